@@ -1,0 +1,106 @@
+cmake_minimum_required(VERSION 3.22)
+project(tethersim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TETHERSIM_BUILD_TESTS "Build the test suite" ON)
+option(TETHERSIM_BUILD_BENCHMARKS "Build the Google Benchmark cases in bench/" OFF)
+option(TETHERSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(TETHERSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+# The files in config/ and scenarios/default.yaml are compiled into the binary,
+# so that tethersim runs from any folder with the defaults it was built with.
+set(EMBEDDED_FILES
+  config/world.yaml config/solver.yaml config/block.yaml config/tether.yaml
+  config/robot.yaml config/control.yaml config/run.yaml scenarios/default.yaml)
+set(EMBED_CPP ${CMAKE_BINARY_DIR}/generated/embedded_files.cpp)
+set(EMBED_INPUTS)
+foreach(f ${EMBEDDED_FILES})
+  list(APPEND EMBED_INPUTS ${CMAKE_SOURCE_DIR}/${f})
+endforeach()
+string(REPLACE ";" "," EMBEDDED_FILES_ARG "${EMBEDDED_FILES}")
+add_custom_command(
+  OUTPUT ${EMBED_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${EMBED_CPP} -DROOT=${CMAKE_SOURCE_DIR}
+          -DFILES=${EMBEDDED_FILES_ARG} -P ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${EMBED_INPUTS} ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding config/ and the default scenario")
+
+# Pure computation: Eigen only, no Bullet, no I/O.
+add_library(tethersim_math STATIC
+  src/math/grasp_map.cpp
+  src/math/wrench_rule.cpp
+  src/math/tension_allocation.cpp
+  src/math/block_geometry.cpp)
+target_include_directories(tethersim_math PUBLIC include)
+target_link_libraries(tethersim_math PUBLIC Eigen3::Eigen)
+
+# Scenario files: YAML in, validated plain structs out.
+add_library(tethersim_scenario STATIC
+  src/scenario/input_error.cpp
+  src/scenario/schema.cpp
+  src/scenario/yaml_layers.cpp
+  src/scenario/scenario_loader.cpp
+  src/scenario/embedded_config.cpp
+  src/scenario/initial_pose.cpp
+  ${EMBED_CPP})
+target_include_directories(tethersim_scenario PUBLIC include PRIVATE src)
+target_link_libraries(tethersim_scenario PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+
+# The physics: the only library that sees Bullet.
+add_library(tethersim_world STATIC
+  src/world/world.cpp
+  src/world/bullet_scene.cpp
+  src/world/tether_chain.cpp
+  src/world/robot_body.cpp)
+target_include_directories(tethersim_world PUBLIC include PRIVATE src)
+target_link_libraries(tethersim_world PUBLIC tethersim_scenario Eigen3::Eigen PRIVATE PkgConfig::BULLET)
+
+# Controllers: pure computation over the world's plain state.
+add_library(tethersim_control STATIC
+  src/control/grasp_controller.cpp
+  src/control/tension_tracker.cpp
+  src/control/controller_bank.cpp)
+target_include_directories(tethersim_control PUBLIC include)
+target_link_libraries(tethersim_control PUBLIC tethersim_math tethersim_scenario)
+
+# Running a scenario: the loop, writers, summaries.
+add_library(tethersim_app STATIC
+  src/app/atomic_file.cpp
+  src/app/timeseries_writer.cpp
+  src/app/run_metrics.cpp
+  src/app/simulation.cpp
+  src/app/run_command.cpp)
+target_include_directories(tethersim_app PUBLIC include)
+target_link_libraries(tethersim_app PUBLIC tethersim_world tethersim_control
+  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog)
+
+add_executable(tethersim src/app/main.cpp)
+target_link_libraries(tethersim PRIVATE tethersim_app CLI11::CLI11 spdlog::spdlog)
+
+if(TETHERSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TETHERSIM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

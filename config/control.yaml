@@ -1,0 +1,25 @@
+# Control: the quasi-static grasp controller (thesis ch. 3.2, Example 4) and the
+# per-robot tension trackers. Numbers from original-setup.md where it gives them.
+control:
+  enabled: false
+  rate_hz: 100.0              # grasp controller and tracker update rate
+  target_angle_rad: 0.0       # as block_angle_rad: negative tips the top toward -x
+  target_dx_m: 0.0            # translation of the reference point from its start
+  x_reference: pivot          # pivot (the bottom edge the block tips on) | centre
+  accel_time_s: 15.0          # T: alpha = 4 dtheta / T^2, a = 4 dx / T^2
+  angle_tolerance_rad: 0.1
+  x_tolerance_m: 0.05
+  min_tension_N: 0.05         # a tether is never asked to push; clamp to this
+  max_tension_N: 3.0
+  max_condition: 1.0e6        # cond(G) above this: singular, hold the last tensions
+  friction_feedforward: 0.0   # fraction of mu N of the ground contact added to F_x when translating
+  tracker:                    # defaults for every robot; robots[].tracker overrides
+    type: velocity            # velocity | torque
+    step_gain_m_N: 0.02       # velocity: step = K x tension error (thesis: 0.02 robot 1, 0.2 robot 2)
+    overshoot_scale: 0.2      # velocity: step scale when the tension is too high
+    position_gain_1_s: 30.0   # velocity: chassis speed = gain x step
+    kp_N_m_N: 0.02            # torque: wheel torque per N of tension error
+    kd_N_m_s_N: 0.002         # torque: wheel torque per N/s of tension-error rate
+    feedforward: 1.0          # torque: fraction of t_des x wheel radius / 4 fed forward per wheel
+    tension_tolerance_N: 0.05 # no adjustment inside this error
+    error_filter_s: 0.05      # low-pass time constant on the measured tension

@@ -1,0 +1,36 @@
+// Files that appear whole or not at all: written beside the target under a
+// temporary name, flushed, then renamed over it.
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+namespace tethersim {
+
+// Writes text to path atomically. Throws std::runtime_error on failure.
+void WriteFileAtomic(const std::string& path, const std::string& text);
+
+// A file written in pieces under a temporary name; Commit() renames it to its
+// final name. Destroyed uncommitted, the temporary file is removed.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::string final_path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  void Write(const char* data, std::size_t n);
+  void Write(const std::string& s) { Write(s.data(), s.size()); }
+  // Flushes, syncs and renames to final_path (or to another name, e.g. a
+  // ".partial" file for a run that stopped early).
+  void Commit();
+  void CommitAs(const std::string& path);
+  const std::string& final_path() const { return final_path_; }
+
+ private:
+  std::string final_path_;
+  std::string temp_path_;
+  std::FILE* f_ = nullptr;
+};
+
+}  // namespace tethersim

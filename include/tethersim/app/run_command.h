@@ -1,0 +1,21 @@
+// `tethersim run`: load a scenario, simulate it headless, write
+// DIR/timeseries.csv and DIR/summary.json atomically.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace tethersim {
+
+struct RunOptions {
+  std::string scenario_path;          // empty: the embedded default
+  std::vector<std::string> overrides; // "key.path=value"
+  std::string out_dir;                // empty: out/<scenario name>
+  bool progress = true;               // shown only when stderr is a terminal
+};
+
+// Exit status: 0 done, 2 bad input (nothing written), 3 the simulation broke a
+// limit (partial CSV kept as timeseries.partial.csv, summary says why), 1 I/O.
+int RunCommand(const RunOptions& opt);
+
+}  // namespace tethersim

@@ -1,0 +1,55 @@
+// Running statistics of a run, folded in sample by sample, and the metrics of
+// summary.json computed from them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace tethersim {
+
+// Mean, standard deviation and extremes by Welford's method.
+class RunningStats {
+ public:
+  void Add(double x);
+  long count() const { return n_; }
+  double mean() const { return mean_; }
+  double std() const;
+  double min() const { return min_; }
+  double max() const { return max_; }
+  double rms() const;
+
+ private:
+  long n_ = 0;
+  double mean_ = 0.0, m2_ = 0.0, sum_sq_ = 0.0;
+  double min_ = 0.0, max_ = 0.0;
+};
+
+struct TetherMetrics {
+  std::string name;
+  RunningStats tension_N;        // mean of the two end sensors
+  RunningStats block_end_N;
+  RunningStats far_end_N;
+  RunningStats stretch;
+  RunningStats tracking_error_N; // measured minus desired, while controlled
+  double final_tension_N = 0.0;
+};
+
+struct ControlMetrics {
+  bool enabled = false;
+  bool converged = false;
+  double settle_time_s = -1.0;     // first time after which the block stays within tolerance; -1 if never
+  double final_angle_error_rad = 0.0;
+  double final_x_error_m = 0.0;
+  double angle_overshoot_rad = 0.0;
+  double x_overshoot_m = 0.0;
+  long infeasible_steps = 0;
+  long singular_steps = 0;
+  double max_wheel_torque_N_m = 0.0;
+};
+
+struct RunMetrics {
+  std::vector<TetherMetrics> tethers;
+  ControlMetrics control;
+};
+
+}  // namespace tethersim

@@ -1,0 +1,46 @@
+// Everything that controls a run: the grasp controller and one tension
+// tracker per robot that holds a tether, updated at the control rate.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "tethersim/control/grasp_controller.h"
+#include "tethersim/control/tension_tracker.h"
+#include "tethersim/scenario/scenario.h"
+#include "tethersim/world/world_state.h"
+
+namespace tethersim {
+
+struct RobotCommand {
+  int robot;
+  WheelCommand wheel;
+};
+
+class ControllerBank {
+ public:
+  ControllerBank(const Scenario& s, const BlockState& start);
+
+  // Whether the controllers act at this step number (the control rate).
+  bool Due(long step) const { return step % every_ == 0; }
+  // New commands from the current state.
+  std::vector<RobotCommand> Update(const BlockState& block, const std::vector<TetherReading>& readings);
+
+  const GraspCommand& last() const { return last_; }
+  // desired tension of each scenario tether (0 for those it does not command)
+  double desired_N(int tether) const;
+  double command(int robot) const;   // last wheel command of each robot
+  const std::vector<int>& tethers() const { return tethers_; }
+
+ private:
+  std::vector<int> tethers_;       // controlled tethers
+  std::vector<int> robots_;        // their robots
+  std::vector<TensionTracker> trackers_;
+  std::unique_ptr<GraspController> grasp_;
+  GraspCommand last_;
+  std::vector<double> desired_by_tether_;
+  std::vector<double> command_by_robot_;
+  long every_;
+};
+
+}  // namespace tethersim

@@ -1,0 +1,53 @@
+// The quasi-static grasp controller (thesis ch. 3.2 with Example 4's grasp):
+// from the block's pose and the tethers' measured directions to the tension
+// each tether should carry. Pure computation over plain state; no physics.
+//
+// It works in the vertical x-z plane seen from -y, as the thesis's 2-D frame
+// (x, y up): planar angles are counter-clockwise, so the planar block angle is
+// minus block_angle_rad. Moments are taken about the pivot edge the block tips
+// on; the pivot is a frictionless point contact pushing up.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "tethersim/math/grasp_map.h"
+#include "tethersim/math/wrench_rule.h"
+#include "tethersim/scenario/scenario.h"
+#include "tethersim/world/world_state.h"
+
+namespace tethersim {
+
+struct GraspCommand {
+  Eigen::VectorXd desired_N;   // per controlled tether
+  bool holding = false;        // inside the goal tolerance: hold against gravity only
+  Eigen::Vector3d wrench;      // W = (F_x [N], F_y [N], tau [N m]) about the pivot
+  ForceStatus status = ForceStatus::kOk;
+  bool clamped = false;
+  double condition = 0.0;
+  double angle_error_rad = 0.0;  // target minus current, as block_angle_rad
+  double x_error_m = 0.0;        // target minus current reference x
+};
+
+class GraspController {
+ public:
+  // tethers: indices (into the scenario's tethers) of the tethers it commands.
+  // x_start_m: the reference point's x at the start; the target is x_start + target_dx.
+  GraspController(const Scenario& s, std::vector<int> tethers, double x_start_m);
+
+  GraspCommand Update(const BlockState& block, const std::vector<TetherReading>& readings);
+
+  // The x of the controlled reference point (pivot or centre) for a block state.
+  static double ReferenceX(const Scenario& s, const BlockState& block);
+
+ private:
+  ControlConfig cfg_;
+  WrenchRuleParams rule_;
+  double mass_kg_, gravity_, ground_mu_;
+  Eigen::Vector3d half_m_;
+  std::vector<int> tethers_;
+  double x_target_m_;
+  Eigen::VectorXd last_good_;
+};
+
+}  // namespace tethersim

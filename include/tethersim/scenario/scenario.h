@@ -1,0 +1,178 @@
+// A scenario: every number that shapes a run, validated, in SI units.
+// Produced once by LoadScenario(); nothing downstream reads YAML.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tethersim {
+
+enum class SolverType { kSequentialImpulse, kNncg, kDantzig, kLemke, kPgs };
+enum class TetherConstruction { kMultibody, kRigidChain };
+enum class TetherEndType { kRobot, kFixed, kPath, kForce };
+enum class DriveMode { kVelocity, kTorque };
+enum class TrackerType { kVelocity, kTorque };
+enum class XReference { kPivot, kCentre };
+
+struct SolverConfig {
+  double time_step_s;   // fixed physics step (> 0)
+  int iterations;       // constraint solver iterations per step
+  SolverType type;
+  bool split_impulse;
+  double erp;           // joint error reduction (0..1]
+  double contact_erp;   // contact error reduction (0..1]
+};
+
+struct BlockConfig {
+  Eigen::Vector3d size_m;  // x, y, z extents
+  double mass_kg;
+  double ground_mu;        // effective block-ground friction coefficient
+  double x_m;              // initial x of the centre
+  double z_m;              // initial height of the resting bottom edge above z = 0
+  double angle_rad;        // initial tilt about world +y
+  double damping_1_s;      // drag on the block, linear and angular (Bullet's damping)
+};
+
+struct SpringConfig {
+  bool enabled;
+  double stiffness_N_m;
+  double damping_N_s_m;
+  double rest_length_m;
+};
+
+struct TetherModel {
+  TetherConstruction construction;
+  int links;
+  double mass_kg;          // whole tether
+  double radius_m;
+  double ground_mu;
+  bool collide_with_ground;
+  double damping_1_s;          // mass-proportional drag on each link
+  SpringConfig spring;
+};
+
+struct RobotModel {
+  Eigen::Vector3d chassis_size_m;
+  double chassis_mass_kg;
+  double wheel_mass_kg;
+  double wheel_radius_m;
+  double wheel_width_m;
+  double wheelbase_m;
+  double track_m;
+  double wheel_ground_mu;
+  Eigen::Vector3d hitch_m;   // in the robot frame (x forward, z up), from the chassis centre
+  double max_wheel_torque_N_m;
+  double max_wheel_speed_rad_s;
+  double total_mass_kg() const { return chassis_mass_kg + 4.0 * wheel_mass_kg; }
+};
+
+// Open-loop drive command, used when control is disabled.
+struct DriveConfig {
+  DriveMode mode;
+  double wheel_speed_rad_s;   // velocity mode: all four wheels (forward positive)
+  double wheel_torque_N_m;    // torque mode: all four wheels
+};
+
+// Per-robot tension tracker (thesis ch. 3.2, "Robot Controllers").
+struct TrackerConfig {
+  TrackerType type;
+  // velocity tracker: step_m = step_gain_m_N * error, scaled by
+  // overshoot_scale when the tension is too high; then v = position_gain * step
+  double step_gain_m_N;
+  double overshoot_scale;
+  double position_gain_1_s;
+  // torque tracker: PD on the tension error
+  double kp_N_m_N;
+  double kd_N_m_s_N;
+  double feedforward;          // torque tracker: fraction of t_des r_wheel / 4 added per wheel
+  double tension_tolerance_N;  // inside it the robot stops adjusting
+  double error_filter_s;       // time constant of the tension low-pass filter
+};
+
+struct RobotSpec {
+  std::string name;
+  double x_m;
+  double y_m;
+  double heading_rad;   // about world +z; 0 faces +x
+  DriveConfig drive;
+  TrackerConfig tracker;
+};
+
+struct Waypoint {
+  double t_s;
+  Eigen::Vector3d p_m;
+};
+
+struct TetherEnd {
+  TetherEndType type;
+  std::string robot;            // kRobot
+  int robot_index = -1;         // resolved index into Scenario::robots
+  Eigen::Vector3d point_m;      // kFixed: world point
+  std::vector<Waypoint> path;   // kPath: world points, linear in time, held after the last
+  Eigen::Vector3d force_N;      // kForce: world force on the far end
+  double ramp_s;                // kForce: linear ramp from zero over this time
+};
+
+struct TetherSpec {
+  std::string name;
+  double length_m;
+  Eigen::Vector3d block_point_m;   // attachment in the block frame (origin at the centre)
+  TetherEnd end;
+};
+
+struct SensorConfig {
+  double noise_std_N;
+};
+
+struct OutputConfig {
+  double rate_hz;
+  bool tether_links;
+};
+
+struct LimitsConfig {
+  double max_speed_m_s;
+  double max_stretch;
+  double max_distance_m;
+};
+
+// The grasp controller (thesis ch. 3.2 and Example 4).
+struct ControlConfig {
+  bool enabled;
+  double rate_hz;
+  double target_angle_rad;     // about world +y, as block_angle_rad
+  double target_dx_m;          // translation of the reference point from its start
+  XReference x_reference;
+  double accel_time_s;         // T in alpha = 4 dtheta / T^2
+  double angle_tolerance_rad;
+  double x_tolerance_m;
+  double min_tension_N;        // infeasible (pushing) tensions are clamped to this
+  double max_tension_N;
+  double max_condition;        // G worse conditioned than this is reported singular
+  double friction_feedforward; // fraction of the estimated sliding friction added to F_x
+};
+
+struct Scenario {
+  std::string name;
+  std::string source;          // file it came from, or "<embedded default>"
+  double duration_s;
+  std::uint64_t seed;
+  double gravity_m_s2;
+  bool ground_enabled;
+  SolverConfig solver;
+  BlockConfig block;
+  TetherModel tether;
+  RobotModel robot;
+  std::vector<RobotSpec> robots;
+  std::vector<TetherSpec> tethers;
+  SensorConfig sensor;
+  OutputConfig output;
+  LimitsConfig limits;
+  ControlConfig control;
+};
+
+const char* ToString(SolverType t);
+const char* ToString(TetherConstruction c);
+
+}  // namespace tethersim

@@ -1,0 +1,20 @@
+// Turns a scenario file, the defaults in config/ and --set overrides into a
+// validated Scenario. Every problem is an InputError naming file, line, key.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tethersim/scenario/scenario.h"
+
+namespace tethersim {
+
+// Loads the scenario at path (empty: the embedded default scenario) and applies
+// the overrides, each "key.path=value", in order.
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// The same from YAML text, named `source` in errors (for tests and tools).
+Scenario LoadScenarioText(const std::string& text, const std::string& source,
+                          const std::vector<std::string>& overrides = {});
+
+}  // namespace tethersim

@@ -1,0 +1,52 @@
+// The physical world of a scenario: ground, block, tethers with an end force
+// sensor at each end, and wheeled robots. The only door to Bullet; everything
+// it returns is plain data. Advance with Step().
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "tethersim/scenario/scenario.h"
+#include "tethersim/world/world_state.h"
+
+namespace tethersim {
+
+class BulletScene;
+
+class World {
+ public:
+  explicit World(const Scenario& scenario);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // Advances one time step (scenario.solver.time_step_s) and reads the sensors.
+  void Step();
+
+  double time_s() const;
+  long steps() const;
+  double time_step_s() const;
+
+  BlockState Block() const;
+  int num_tethers() const;
+  int num_robots() const;
+  // Sensor read-outs after the last step (zero before the first).
+  const TetherReading& Tether(int i) const;
+  RobotState Robot(int i) const;
+  // Joint positions of tether i from the block end to the far end (links + 1 points).
+  std::vector<Eigen::Vector3d> TetherPoints(int i) const;
+
+  // Commands hold until replaced. Speeds and torques are clamped to the robot
+  // model's limits; forward is positive.
+  void CommandWheelSpeeds(int robot, double left_rad_s, double right_rad_s);
+  void CommandWheelTorques(int robot, double left_N_m, double right_N_m);
+
+  // The first limit the current state breaks, if any (checked by Step()).
+  const std::optional<Fault>& fault() const;
+
+ private:
+  std::unique_ptr<BulletScene> scene_;
+};
+
+}  // namespace tethersim

@@ -1,0 +1,55 @@
+#include "tethersim/app/atomic_file.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+namespace tethersim {
+namespace {
+std::string TempName(const std::string& path) {
+  std::filesystem::path p(path);
+  return (p.parent_path() / ("." + p.filename().string() + ".tmp-" + std::to_string(::getpid()))).string();
+}
+[[noreturn]] void Fail(const std::string& what, const std::string& path) {
+  throw std::runtime_error(what + " " + path + ": " + std::strerror(errno));
+}
+}  // namespace
+
+AtomicFile::AtomicFile(std::string final_path) : final_path_(std::move(final_path)), temp_path_(TempName(final_path_)) {
+  f_ = std::fopen(temp_path_.c_str(), "wb");
+  if (!f_) Fail("cannot create", temp_path_);
+  static constexpr std::size_t kBuffer = 1 << 20;
+  std::setvbuf(f_, nullptr, _IOFBF, kBuffer);
+}
+
+AtomicFile::~AtomicFile() {
+  if (f_) {
+    std::fclose(f_);
+    std::remove(temp_path_.c_str());
+  }
+}
+
+void AtomicFile::Write(const char* data, std::size_t n) {
+  if (std::fwrite(data, 1, n, f_) != n) Fail("cannot write", temp_path_);
+}
+
+void AtomicFile::Commit() { CommitAs(final_path_); }
+
+void AtomicFile::CommitAs(const std::string& path) {
+  if (std::fflush(f_) != 0) Fail("cannot write", temp_path_);
+  ::fsync(::fileno(f_));
+  std::fclose(f_);
+  f_ = nullptr;
+  if (std::rename(temp_path_.c_str(), path.c_str()) != 0) Fail("cannot rename to", path);
+}
+
+void WriteFileAtomic(const std::string& path, const std::string& text) {
+  AtomicFile f(path);
+  f.Write(text);
+  f.Commit();
+}
+
+}  // namespace tethersim

@@ -1,0 +1,151 @@
+#include "tethersim/app/run_command.h"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "tethersim/app/atomic_file.h"
+#include "tethersim/app/simulation.h"
+#include "tethersim/app/timeseries_writer.h"
+#include "tethersim/scenario/input_error.h"
+#include "tethersim/scenario/scenario_loader.h"
+
+namespace tethersim {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+Json Num(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+Json SummaryJson(const Scenario& s, const RunOptions& opt, const RunResult& r, double wall_s) {
+  Json j;
+  j["scenario"] = s.name;
+  j["source"] = s.source;
+  j["overrides"] = opt.overrides;
+  j["complete"] = !r.fault.has_value();
+  if (r.fault) {
+    j["failure"] = {{"message", r.fault->ToString()}, {"t_s", r.fault->t_s}, {"body", r.fault->body},
+                    {"quantity", r.fault->quantity}, {"value", Num(r.fault->value)}};
+  }
+  j["steps"] = r.steps;
+  j["time_step_s"] = s.solver.time_step_s;
+  j["simulated_s"] = r.sim_s;
+  j["wall_s"] = wall_s;
+  j["real_time_factor"] = wall_s > 0 ? r.sim_s / wall_s : 0.0;
+  j["tether_construction"] = ToString(s.tether.construction);
+  j["solver"] = ToString(s.solver.type);
+  const BlockState& b = r.final_block;
+  j["final_block"] = {{"x_m", Num(b.p_WB_m.x())}, {"y_m", Num(b.p_WB_m.y())}, {"z_m", Num(b.p_WB_m.z())},
+                      {"angle_rad", Num(b.angle_rad)}, {"pivot_x_m", Num(b.p_pivot_m.x())}};
+  Json tethers = Json::array();
+  for (const TetherMetrics& t : r.metrics.tethers) {
+    Json tj = {{"name", t.name},
+               {"mean_tension_N", Num(t.tension_N.mean())},
+               {"max_tension_N", Num(t.tension_N.max())},
+               {"std_tension_N", Num(t.tension_N.std())},
+               {"final_tension_N", Num(t.final_tension_N)},
+               {"mean_block_end_N", Num(t.block_end_N.mean())},
+               {"mean_far_end_N", Num(t.far_end_N.mean())},
+               {"max_stretch", Num(t.stretch.max())}};
+    if (r.metrics.control.enabled) {
+      tj["tracking_rms_error_N"] = Num(t.tracking_error_N.rms());
+      tj["tracking_max_error_N"] = Num(std::max(std::abs(t.tracking_error_N.min()), std::abs(t.tracking_error_N.max())));
+    }
+    tethers.push_back(tj);
+  }
+  j["tethers"] = tethers;
+  const ControlMetrics& c = r.metrics.control;
+  if (c.enabled) {
+    j["control"] = {{"converged", c.converged},
+                    {"settle_time_s", c.settle_time_s >= 0 ? Json(c.settle_time_s) : Json(nullptr)},
+                    {"final_angle_error_rad", Num(c.final_angle_error_rad)},
+                    {"final_x_error_m", Num(c.final_x_error_m)},
+                    {"angle_overshoot_rad", Num(c.angle_overshoot_rad)},
+                    {"x_overshoot_m", Num(c.x_overshoot_m)},
+                    {"infeasible_steps", c.infeasible_steps},
+                    {"singular_steps", c.singular_steps},
+                    {"max_wheel_torque_N_m", Num(c.max_wheel_torque_N_m)},
+                    {"target_angle_rad", s.control.target_angle_rad},
+                    {"target_dx_m", s.control.target_dx_m}};
+  }
+  return j;
+}
+
+}  // namespace
+
+int RunCommand(const RunOptions& opt) {
+  Scenario s;
+  try {
+    s = LoadScenario(opt.scenario_path, opt.overrides);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "tethersim: %s\n", e.what());
+    return 2;
+  }
+  const std::string dir = opt.out_dir.empty() ? (fs::path("out") / s.name).string() : opt.out_dir;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    std::fprintf(stderr, "tethersim: --out %s: cannot create the folder: %s\n", dir.c_str(), ec.message().c_str());
+    return 2;
+  }
+  const std::string csv = (fs::path(dir) / "timeseries.csv").string();
+  const std::string partial = (fs::path(dir) / "timeseries.partial.csv").string();
+  const std::string links_csv = (fs::path(dir) / "tether_links.csv").string();
+  const std::string summary = (fs::path(dir) / "summary.json").string();
+
+  try {
+    Simulation sim(s);
+    TimeseriesWriter out(csv, sim.columns());
+    std::unique_ptr<TimeseriesWriter> links;
+    if (s.output.tether_links) links = std::make_unique<TimeseriesWriter>(links_csv, sim.link_columns());
+    const bool show = opt.progress && ::isatty(STDERR_FILENO);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto last_shown = t0;
+    auto progress = [&](double sim_s, long) {
+      if (!show) return;
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_shown < std::chrono::milliseconds(200)) return;
+      last_shown = now;
+      const double wall = std::chrono::duration<double>(now - t0).count();
+      const double frac = sim_s / s.duration_s;
+      const int bar = static_cast<int>(30 * frac);
+      std::fprintf(stderr, "\r%s [%-30s] %5.1f%%  t = %.1f / %.1f s  %.1fx real time ", s.name.c_str(),
+                   std::string(static_cast<std::size_t>(bar), '#').c_str(), 100 * frac, sim_s, s.duration_s,
+                   wall > 0 ? sim_s / wall : 0.0);
+    };
+    RunResult r = sim.Run([&](const std::vector<double>& row) { out.Row(row); },
+                          links ? Simulation::RowSink([&](const std::vector<double>& row) { links->Row(row); })
+                                : Simulation::RowSink(),
+                          progress);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (show) std::fprintf(stderr, "\n");
+    fs::remove(csv, ec);
+    fs::remove(partial, ec);
+    if (r.fault) {
+      out.CommitAs(partial);
+      if (links) links->CommitAs((fs::path(dir) / "tether_links.partial.csv").string());
+    } else {
+      out.Commit();
+      if (links) links->Commit();
+    }
+    WriteFileAtomic(summary, SummaryJson(s, opt, r, wall).dump(2) + "\n");
+    if (r.fault) {
+      std::fprintf(stderr, "tethersim: %s: %s\n", s.name.c_str(), r.fault->ToString().c_str());
+      return 3;
+    }
+    spdlog::info("{}: {} steps, {:.2f} s simulated in {:.2f} s ({:.1f}x real time) -> {}", s.name, r.steps, r.sim_s,
+                 wall, wall > 0 ? r.sim_s / wall : 0.0, dir);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tethersim: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace tethersim

@@ -1,0 +1,40 @@
+#include "tethersim/control/controller_bank.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tethersim {
+
+ControllerBank::ControllerBank(const Scenario& s, const BlockState& start)
+    : desired_by_tether_(s.tethers.size(), 0.0), command_by_robot_(s.robots.size(), 0.0) {
+  every_ = std::max<long>(1, std::lround(1.0 / (s.control.rate_hz * s.solver.time_step_s)));
+  const double control_dt = every_ * s.solver.time_step_s;
+  for (std::size_t i = 0; i < s.tethers.size(); ++i) {
+    const TetherEnd& e = s.tethers[i].end;
+    if (e.type != TetherEndType::kRobot) continue;
+    tethers_.push_back(static_cast<int>(i));
+    robots_.push_back(e.robot_index);
+    trackers_.emplace_back(s.robots[static_cast<std::size_t>(e.robot_index)].tracker, s.robot, control_dt);
+  }
+  grasp_ = std::make_unique<GraspController>(s, tethers_, GraspController::ReferenceX(s, start));
+  last_.desired_N = Eigen::VectorXd::Zero(static_cast<int>(tethers_.size()));
+}
+
+std::vector<RobotCommand> ControllerBank::Update(const BlockState& block, const std::vector<TetherReading>& readings) {
+  last_ = grasp_->Update(block, readings);
+  std::vector<RobotCommand> out;
+  for (std::size_t k = 0; k < tethers_.size(); ++k) {
+    const int t = tethers_[k];
+    const double desired = last_.desired_N(static_cast<int>(k));
+    desired_by_tether_[static_cast<std::size_t>(t)] = desired;
+    const WheelCommand w = trackers_[k].Update(desired, readings[static_cast<std::size_t>(t)].tension_N);
+    command_by_robot_[static_cast<std::size_t>(robots_[k])] = w.value;
+    out.push_back({robots_[k], w});
+  }
+  return out;
+}
+
+double ControllerBank::desired_N(int tether) const { return desired_by_tether_.at(static_cast<std::size_t>(tether)); }
+double ControllerBank::command(int robot) const { return command_by_robot_.at(static_cast<std::size_t>(robot)); }
+
+}  // namespace tethersim

@@ -1,0 +1,82 @@
+#include "tethersim/control/grasp_controller.h"
+
+#include <cmath>
+
+#include "tethersim/math/block_geometry.h"
+#include "tethersim/math/tension_allocation.h"
+
+namespace tethersim {
+namespace {
+
+Eigen::Vector2d Planar(const Eigen::Vector3d& v) { return Eigen::Vector2d(v.x(), v.z()); }
+
+// The bottom edge the block rests on: the lower of its two bottom edges, the
+// -x one (the thesis's) unless the +x one is lower by more than 1 mm.
+Eigen::Vector3d PivotEdge(const BlockState& b, const Eigen::Vector3d& half) {
+  const Eigen::Vector3d left = b.p_WB_m + b.R_WB * Eigen::Vector3d(-half.x(), 0, -half.z());
+  const Eigen::Vector3d right = b.p_WB_m + b.R_WB * Eigen::Vector3d(half.x(), 0, -half.z());
+  return right.z() < left.z() - 1e-3 ? right : left;
+}
+
+}  // namespace
+
+GraspController::GraspController(const Scenario& s, std::vector<int> tethers, double x_start_m)
+    : cfg_(s.control),
+      mass_kg_(s.block.mass_kg),
+      gravity_(s.gravity_m_s2),
+      ground_mu_(s.block.ground_mu),
+      half_m_(0.5 * s.block.size_m),
+      tethers_(std::move(tethers)),
+      x_target_m_(x_start_m + s.control.target_dx_m) {
+  rule_.mass_kg = s.block.mass_kg;
+  rule_.inertia_kg_m2 = TippingInertia(s.block.mass_kg, half_m_.x(), half_m_.z());
+  rule_.accel_time_s = s.control.accel_time_s;
+  last_good_ = Eigen::VectorXd::Constant(static_cast<int>(tethers_.size()), s.control.min_tension_N);
+}
+
+double GraspController::ReferenceX(const Scenario& s, const BlockState& block) {
+  if (s.control.x_reference == XReference::kCentre) return block.p_WB_m.x();
+  return PivotEdge(block, 0.5 * s.block.size_m).x();
+}
+
+GraspCommand GraspController::Update(const BlockState& block, const std::vector<TetherReading>& readings) {
+  GraspCommand cmd;
+  const Eigen::Vector3d pivot = PivotEdge(block, half_m_);
+  const Eigen::Vector2d p0 = Planar(pivot);
+
+  std::vector<PlanarContact> contacts;
+  std::vector<int> tether_cols;
+  for (int k : tethers_) {
+    const TetherReading& r = readings.at(static_cast<std::size_t>(k));
+    Eigen::Vector2d u = Planar(r.u_block);
+    if (u.norm() < 1e-9) u = Eigen::Vector2d(1, 0);
+    tether_cols.push_back(static_cast<int>(contacts.size()));
+    contacts.push_back({Planar(r.p_block_attach_m) - p0, TetherContactAngle(u.normalized()), ContactModel::kTether});
+  }
+  contacts.push_back({Eigen::Vector2d::Zero(), 0.0, ContactModel::kFrictionless});
+  const Eigen::MatrixXd G = GraspMap(contacts);
+
+  cmd.angle_error_rad = cfg_.target_angle_rad - block.angle_rad;
+  cmd.x_error_m = x_target_m_ - (cfg_.x_reference == XReference::kCentre ? block.p_WB_m.x() : pivot.x());
+  cmd.holding = std::abs(cmd.angle_error_rad) <= cfg_.angle_tolerance_rad && std::abs(cmd.x_error_m) <= cfg_.x_tolerance_m;
+
+  WrenchRuleInput in;
+  in.dx_m = cmd.holding ? 0.0 : cmd.x_error_m;
+  in.dtheta_rad = cmd.holding ? 0.0 : -cmd.angle_error_rad;  // planar angles are CCW
+  in.hold_torque_N_m = GravityHoldTorque(mass_kg_, gravity_, Planar(block.p_WB_m), p0);
+  const bool translating = !cmd.holding && std::abs(cmd.x_error_m) > cfg_.x_tolerance_m;
+  in.friction_N = translating ? cfg_.friction_feedforward * ground_mu_ * mass_kg_ * gravity_ : 0.0;
+  cmd.wrench = DesiredWrench(rule_, in);
+
+  const ContactForces forces = SolveContactForces(G, cmd.wrench, cfg_.max_condition, tether_cols);
+  const TensionAllocation a = AllocateTensions(forces, static_cast<int>(tethers_.size()), cfg_.min_tension_N,
+                                               cfg_.max_tension_N, last_good_);
+  cmd.desired_N = a.tension_N;
+  cmd.status = a.status;
+  cmd.clamped = a.clamped;
+  cmd.condition = a.condition;
+  if (a.status != ForceStatus::kSingular) last_good_ = a.tension_N;
+  return cmd;
+}
+
+}  // namespace tethersim

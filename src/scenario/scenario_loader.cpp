@@ -1,0 +1,440 @@
+#include "tethersim/scenario/scenario_loader.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "scenario/yaml_layers.h"
+#include "tethersim/scenario/initial_pose.h"
+#include "tethersim/scenario/embedded_config.h"
+#include "tethersim/scenario/input_error.h"
+
+namespace tethersim {
+namespace {
+
+std::string Fmt(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+// Reads typed, range-checked values through the layered source.
+class Reader {
+ public:
+  explicit Reader(const ScenarioSource& src) : src_(src) {}
+
+  double Number(const KeyPath& p) const {
+    Located l = Need(p);
+    const KeyInfo& k = Info(p);
+    double v = ScalarNumber(l, p);
+    CheckRange(k, v, l, p);
+    return v;
+  }
+
+  int Integer(const KeyPath& p) const {
+    Located l = Need(p);
+    const KeyInfo& k = Info(p);
+    double v = ScalarNumber(l, p);
+    if (v != std::floor(v)) Fail(l, p, "must be a whole number (got " + Text(l) + ")");
+    CheckRange(k, v, l, p);
+    return static_cast<int>(v);
+  }
+
+  std::uint64_t Unsigned(const KeyPath& p) const {
+    Located l = Need(p);
+    const KeyInfo& k = Info(p);
+    double v = ScalarNumber(l, p);
+    if (v != std::floor(v)) Fail(l, p, "must be a whole number (got " + Text(l) + ")");
+    CheckRange(k, v, l, p);
+    try {
+      return l.node.as<std::uint64_t>();
+    } catch (const YAML::Exception&) {
+      return static_cast<std::uint64_t>(v);
+    }
+  }
+
+  bool Bool(const KeyPath& p) const {
+    Located l = Need(p);
+    if (!l.node.IsScalar()) Fail(l, p, "must be true or false");
+    try {
+      return l.node.as<bool>();
+    } catch (const YAML::Exception&) {
+      Fail(l, p, "must be true or false (got " + Text(l) + ")");
+    }
+    return false;
+  }
+
+  std::string String(const KeyPath& p) const {
+    Located l = Need(p);
+    if (!l.node.IsScalar()) Fail(l, p, "must be a string");
+    return l.node.as<std::string>();
+  }
+
+  std::string OptionalString(const KeyPath& p) const {
+    Located l = src_.Get(p);
+    if (!l.node.IsDefined() || l.node.IsNull()) return "";
+    if (!l.node.IsScalar()) Fail(l, p, "must be a string");
+    return l.node.as<std::string>();
+  }
+
+  std::string Choice(const KeyPath& p) const {
+    Located l = Need(p);
+    const KeyInfo& k = Info(p);
+    const std::string v = l.node.IsScalar() ? l.node.as<std::string>() : "";
+    for (const std::string& c : k.choices)
+      if (c == v) return v;
+    std::string all;
+    for (const std::string& c : k.choices) all += (all.empty() ? "" : ", ") + c;
+    Fail(l, p, "must be one of " + all + " (got '" + (l.node.IsScalar() ? v : Text(l)) + "')");
+    return "";
+  }
+
+  bool Has(const KeyPath& p) const {
+    Located l = src_.Get(p);
+    return l.node.IsDefined() && !l.node.IsNull();
+  }
+
+  Eigen::Vector3d Vec3(const KeyPath& p, bool positive = false) const {
+    Located l = Need(p);
+    if (!l.node.IsSequence() || l.node.size() != 3)
+      Fail(l, p, "must be a list of 3 numbers [x, y, z] (got " + Text(l) + ")");
+    Eigen::Vector3d v;
+    for (int i = 0; i < 3; ++i) {
+      Located e{l.node[static_cast<std::size_t>(i)], l.origin};
+      v[i] = ScalarNumber(e, p);
+      if (positive && !(v[i] > 0)) Fail(l, p, "each component must be > 0 (got " + Text(l) + ")");
+    }
+    return v;
+  }
+
+  std::vector<Waypoint> Waypoints(const KeyPath& p) const {
+    Located l = Need(p);
+    if (!l.node.IsSequence() || l.node.size() == 0)
+      Fail(l, p, "must be a non-empty list of [t_s, x_m, y_m, z_m]");
+    std::vector<Waypoint> out;
+    for (std::size_t i = 0; i < l.node.size(); ++i) {
+      const YAML::Node w = l.node[i];
+      if (!w.IsSequence() || w.size() != 4)
+        Fail(l, p, "item " + std::to_string(i) + " must be [t_s, x_m, y_m, z_m]");
+      double vals[4];
+      for (std::size_t j = 0; j < 4; ++j) vals[j] = ScalarNumber(Located{w[j], l.origin}, p);
+      if (!out.empty() && !(vals[0] > out.back().t_s))
+        Fail(l, p, "waypoint times must increase (item " + std::to_string(i) + ")");
+      out.push_back({vals[0], Eigen::Vector3d(vals[1], vals[2], vals[3])});
+    }
+    return out;
+  }
+
+  std::size_t ListSize(const KeyPath& p) const {
+    Located l = src_.Get(p);
+    if (!l.node.IsDefined() || l.node.IsNull()) return 0;
+    return l.node.size();
+  }
+
+  [[noreturn]] void Fail(const Located& l, const KeyPath& p, const std::string& what) const {
+    throw InputError(l.origin, DisplayPath(p), what);
+  }
+  [[noreturn]] void FailAt(const KeyPath& p, const std::string& what) const {
+    Fail(src_.Get(p), p, what);
+  }
+
+ private:
+  static const KeyInfo& Info(const KeyPath& p) {
+    const KeyInfo* k = FindKey(PatternPath(p));
+    if (!k) throw std::logic_error("key missing from the schema: " + DisplayPath(p));
+    return *k;
+  }
+
+  Located Need(const KeyPath& p) const {
+    Located l = src_.Get(p);
+    if (!l.node.IsDefined() || l.node.IsNull()) Fail(l, p, "has no value");
+    return l;
+  }
+
+  static std::string Text(const Located& l) {
+    YAML::Emitter e;
+    e.SetSeqFormat(YAML::Flow);
+    e.SetMapFormat(YAML::Flow);
+    e << l.node;
+    return e.c_str();
+  }
+
+  double ScalarNumber(const Located& l, const KeyPath& p) const {
+    if (!l.node.IsScalar()) Fail(l, p, "must be a number (got " + Text(l) + ")");
+    const std::string s = l.node.Scalar();
+    double v = 0;
+    try {
+      v = l.node.as<double>();
+    } catch (const YAML::Exception&) {
+      Fail(l, p, "must be a number (got '" + s + "')");
+    }
+    if (!std::isfinite(v)) Fail(l, p, "must be a finite number (got '" + s + "')");
+    return v;
+  }
+
+  void CheckRange(const KeyInfo& k, double v, const Located& l, const KeyPath& p) const {
+    const bool low = k.min_open ? !(v > k.min) : !(v >= k.min);
+    const bool high = k.max_open ? !(v < k.max) : !(v <= k.max);
+    if (low) Fail(l, p, std::string("must be ") + (k.min_open ? "> " : ">= ") + Fmt(k.min) + " (got " + Fmt(v) + ")");
+    if (high) Fail(l, p, std::string("must be ") + (k.max_open ? "< " : "<= ") + Fmt(k.max) + " (got " + Fmt(v) + ")");
+  }
+
+  const ScenarioSource& src_;
+};
+
+KeyPath P(std::initializer_list<std::string> parts) { return KeyPath(parts); }
+KeyPath Item(const char* list, std::size_t i, std::initializer_list<std::string> rest) {
+  KeyPath p{list, std::to_string(i)};
+  p.insert(p.end(), rest.begin(), rest.end());
+  return p;
+}
+
+SolverType ParseSolver(const std::string& s) {
+  if (s == "nncg") return SolverType::kNncg;
+  if (s == "dantzig") return SolverType::kDantzig;
+  if (s == "lemke") return SolverType::kLemke;
+  if (s == "pgs") return SolverType::kPgs;
+  return SolverType::kSequentialImpulse;
+}
+
+TrackerConfig ReadTracker(const Reader& r, std::size_t i) {
+  auto k = [&](const char* key) { return Item("robots", i, {"tracker", key}); };
+  TrackerConfig t;
+  t.type = r.Choice(k("type")) == "torque" ? TrackerType::kTorque : TrackerType::kVelocity;
+  t.step_gain_m_N = r.Number(k("step_gain_m_N"));
+  t.overshoot_scale = r.Number(k("overshoot_scale"));
+  t.position_gain_1_s = r.Number(k("position_gain_1_s"));
+  t.kp_N_m_N = r.Number(k("kp_N_m_N"));
+  t.kd_N_m_s_N = r.Number(k("kd_N_m_s_N"));
+  t.feedforward = r.Number(k("feedforward"));
+  t.tension_tolerance_N = r.Number(k("tension_tolerance_N"));
+  t.error_filter_s = r.Number(k("error_filter_s"));
+  return t;
+}
+
+Scenario Build(const ScenarioSource& src) {
+  src.CheckKeys();
+  Reader r(src);
+  Scenario s;
+  s.name = r.String(P({"name"}));
+  s.source = src.file();
+  s.duration_s = r.Number(P({"duration_s"}));
+  s.seed = r.Unsigned(P({"seed"}));
+  s.gravity_m_s2 = r.Number(P({"gravity_m_s2"}));
+  s.ground_enabled = r.Bool(P({"ground", "enabled"}));
+
+  s.solver.time_step_s = r.Number(P({"solver", "time_step_s"}));
+  s.solver.iterations = r.Integer(P({"solver", "iterations"}));
+  s.solver.type = ParseSolver(r.Choice(P({"solver", "type"})));
+  s.solver.split_impulse = r.Bool(P({"solver", "split_impulse"}));
+  s.solver.erp = r.Number(P({"solver", "erp"}));
+  s.solver.contact_erp = r.Number(P({"solver", "contact_erp"}));
+
+  s.block.size_m = r.Vec3(P({"block", "size_m"}), true);
+  s.block.mass_kg = r.Number(P({"block", "mass_kg"}));
+  s.block.ground_mu = r.Number(P({"block", "ground_mu"}));
+  s.block.x_m = r.Number(P({"block", "x_m"}));
+  s.block.z_m = r.Number(P({"block", "z_m"}));
+  s.block.angle_rad = r.Number(P({"block", "angle_rad"}));
+  s.block.damping_1_s = r.Number(P({"block", "damping_1_s"}));
+
+  auto& t = s.tether;
+  t.construction = r.Choice(P({"tether", "construction"})) == "rigid_chain" ? TetherConstruction::kRigidChain
+                                                                           : TetherConstruction::kMultibody;
+  t.links = r.Integer(P({"tether", "links"}));
+  t.mass_kg = r.Number(P({"tether", "mass_kg"}));
+  t.radius_m = r.Number(P({"tether", "radius_m"}));
+  t.ground_mu = r.Number(P({"tether", "ground_mu"}));
+  t.collide_with_ground = r.Bool(P({"tether", "collide_with_ground"}));
+  t.damping_1_s = r.Number(P({"tether", "damping_1_s"}));
+  t.spring.enabled = r.Bool(P({"tether", "spring", "enabled"}));
+  t.spring.stiffness_N_m = r.Number(P({"tether", "spring", "stiffness_N_m"}));
+  t.spring.damping_N_s_m = r.Number(P({"tether", "spring", "damping_N_s_m"}));
+  t.spring.rest_length_m = r.Number(P({"tether", "spring", "rest_length_m"}));
+
+  auto& m = s.robot;
+  m.chassis_size_m = r.Vec3(P({"robot", "chassis_size_m"}), true);
+  m.chassis_mass_kg = r.Number(P({"robot", "chassis_mass_kg"}));
+  m.wheel_mass_kg = r.Number(P({"robot", "wheel_mass_kg"}));
+  m.wheel_radius_m = r.Number(P({"robot", "wheel_radius_m"}));
+  m.wheel_width_m = r.Number(P({"robot", "wheel_width_m"}));
+  m.wheelbase_m = r.Number(P({"robot", "wheelbase_m"}));
+  m.track_m = r.Number(P({"robot", "track_m"}));
+  m.wheel_ground_mu = r.Number(P({"robot", "wheel_ground_mu"}));
+  m.hitch_m = r.Vec3(P({"robot", "hitch_m"}));
+  m.max_wheel_torque_N_m = r.Number(P({"robot", "max_wheel_torque_N_m"}));
+  m.max_wheel_speed_rad_s = r.Number(P({"robot", "max_wheel_speed_rad_s"}));
+  if (m.track_m <= m.wheel_width_m)
+    r.FailAt(P({"robot", "track_m"}), "must exceed robot.wheel_width_m so the wheels do not overlap");
+
+  std::map<std::string, int> robot_index;
+  for (std::size_t i = 0; i < r.ListSize(P({"robots"})); ++i) {
+    RobotSpec rs;
+    rs.name = r.String(Item("robots", i, {"name"}));
+    if (rs.name.empty()) r.FailAt(Item("robots", i, {"name"}), "must not be empty");
+    if (!robot_index.emplace(rs.name, static_cast<int>(i)).second)
+      r.FailAt(Item("robots", i, {"name"}), "duplicate robot name '" + rs.name + "'");
+    rs.x_m = r.Number(Item("robots", i, {"x_m"}));
+    rs.y_m = r.Number(Item("robots", i, {"y_m"}));
+    rs.heading_rad = r.Number(Item("robots", i, {"heading_rad"}));
+    rs.drive.mode = r.Choice(Item("robots", i, {"drive", "mode"})) == "torque" ? DriveMode::kTorque
+                                                                                : DriveMode::kVelocity;
+    rs.drive.wheel_speed_rad_s = r.Number(Item("robots", i, {"drive", "wheel_speed_rad_s"}));
+    rs.drive.wheel_torque_N_m = r.Number(Item("robots", i, {"drive", "wheel_torque_N_m"}));
+    rs.tracker = ReadTracker(r, i);
+    s.robots.push_back(rs);
+  }
+
+  std::set<std::string> tether_names;
+  std::set<int> robots_used;
+  for (std::size_t i = 0; i < r.ListSize(P({"tethers"})); ++i) {
+    TetherSpec ts;
+    ts.name = r.String(Item("tethers", i, {"name"}));
+    if (ts.name.empty() || ts.name.find_first_of(", \"\t\n") != std::string::npos)
+      r.FailAt(Item("tethers", i, {"name"}), "must be a non-empty name without spaces, commas or quotes");
+    if (!tether_names.insert(ts.name).second)
+      r.FailAt(Item("tethers", i, {"name"}), "duplicate tether name '" + ts.name + "'");
+    ts.length_m = r.Number(Item("tethers", i, {"length_m"}));
+    ts.block_point_m = r.Vec3(Item("tethers", i, {"block_point_m"}));
+    const std::string type = r.Choice(Item("tethers", i, {"end", "type"}));
+    TetherEnd& e = ts.end;
+    e.point_m.setZero();
+    e.force_N.setZero();
+    e.ramp_s = r.Number(Item("tethers", i, {"end", "ramp_s"}));
+    auto need = [&](const char* key) {
+      KeyPath p = Item("tethers", i, {"end", key});
+      if (!r.Has(p)) r.FailAt(p, std::string("is required for end.type ") + type);
+      return p;
+    };
+    if (type == "robot") {
+      e.type = TetherEndType::kRobot;
+      KeyPath p = need("robot");
+      e.robot = r.String(p);
+      auto it = robot_index.find(e.robot);
+      if (it == robot_index.end()) {
+        std::string names;
+        for (const auto& [n, idx] : robot_index) names += (names.empty() ? "" : ", ") + n;
+        r.FailAt(p, "no robot named '" + e.robot + "' (robots: " + (names.empty() ? "none" : names) + ")");
+      }
+      e.robot_index = it->second;
+      if (!robots_used.insert(e.robot_index).second)
+        r.FailAt(p, "robot '" + e.robot + "' already holds another tether (one tether per robot)");
+    } else if (type == "fixed") {
+      e.type = TetherEndType::kFixed;
+      e.point_m = r.Vec3(need("point_m"));
+    } else if (type == "path") {
+      e.type = TetherEndType::kPath;
+      e.path = r.Waypoints(need("path"));
+      e.point_m = e.path.front().p_m;
+    } else {
+      e.type = TetherEndType::kForce;
+      e.force_N = r.Vec3(need("force_N"));
+      e.point_m = r.Vec3(need("point_m"));
+    }
+    s.tethers.push_back(ts);
+  }
+
+  s.sensor.noise_std_N = r.Number(P({"sensor", "noise_std_N"}));
+  s.output.rate_hz = r.Number(P({"output", "rate_hz"}));
+  s.output.tether_links = r.Bool(P({"output", "tether_links"}));
+  s.limits.max_speed_m_s = r.Number(P({"limits", "max_speed_m_s"}));
+  s.limits.max_stretch = r.Number(P({"limits", "max_stretch"}));
+  s.limits.max_distance_m = r.Number(P({"limits", "max_distance_m"}));
+
+  auto& c = s.control;
+  c.enabled = r.Bool(P({"control", "enabled"}));
+  c.rate_hz = r.Number(P({"control", "rate_hz"}));
+  c.target_angle_rad = r.Number(P({"control", "target_angle_rad"}));
+  c.target_dx_m = r.Number(P({"control", "target_dx_m"}));
+  c.x_reference = r.Choice(P({"control", "x_reference"})) == "centre" ? XReference::kCentre : XReference::kPivot;
+  c.accel_time_s = r.Number(P({"control", "accel_time_s"}));
+  c.angle_tolerance_rad = r.Number(P({"control", "angle_tolerance_rad"}));
+  c.x_tolerance_m = r.Number(P({"control", "x_tolerance_m"}));
+  c.min_tension_N = r.Number(P({"control", "min_tension_N"}));
+  c.max_tension_N = r.Number(P({"control", "max_tension_N"}));
+  c.max_condition = r.Number(P({"control", "max_condition"}));
+  c.friction_feedforward = r.Number(P({"control", "friction_feedforward"}));
+  if (c.max_tension_N <= c.min_tension_N)
+    r.FailAt(P({"control", "max_tension_N"}), "must exceed control.min_tension_N");
+
+  // Cross-checks that need several keys.
+  const double dt = s.solver.time_step_s;
+  if (s.output.rate_hz * dt > 1.0 + 1e-12)
+    r.FailAt(P({"output", "rate_hz"}), "must be at most 1 / solver.time_step_s (" + Fmt(1.0 / dt) + " Hz)");
+  if (c.rate_hz * dt > 1.0 + 1e-12)
+    r.FailAt(P({"control", "rate_hz"}), "must be at most 1 / solver.time_step_s (" + Fmt(1.0 / dt) + " Hz)");
+  if (s.duration_s / dt > 1e9) r.FailAt(P({"duration_s"}), "needs more than 1e9 steps; lengthen the time step");
+  for (std::size_t i = 0; i < s.tethers.size(); ++i) {
+    const TetherSpec& ts = s.tethers[i];
+    const double link = ts.length_m / t.links;
+    if (link < t.radius_m)
+      r.FailAt(Item("tethers", i, {"length_m"}),
+               "gives links of " + Fmt(link) + " m, shorter than the link radius tether.radius_m = " +
+                   Fmt(t.radius_m) + " m; use fewer links or a smaller radius");
+    if (t.spring.enabled && t.spring.rest_length_m >= ts.length_m)
+      r.FailAt(P({"tether", "spring", "rest_length_m"}), "must be shorter than tether '" + ts.name + "'");
+    const Eigen::Vector3d half = 0.5 * s.block.size_m;
+    if ((ts.block_point_m.cwiseAbs() - half).maxCoeff() > 1e-9)
+      r.FailAt(Item("tethers", i, {"block_point_m"}), "lies outside the block (half size " + Fmt(half.x()) +
+                                                          ", " + Fmt(half.y()) + ", " + Fmt(half.z()) + " m)");
+  }
+  if (s.tether.construction == TetherConstruction::kMultibody && s.solver.type == SolverType::kNncg)
+    r.FailAt(P({"solver", "type"}), "nncg does not solve btMultiBody chains; use tether.construction rigid_chain or another solver");
+  for (std::size_t i = 0; i < s.tethers.size(); ++i) {
+    const double chain = s.tethers[i].length_m - (t.spring.enabled ? t.spring.rest_length_m : 0.0);
+    const double gap = (InitialFarAttachment(s, static_cast<int>(i)) - InitialBlockAttachment(s, static_cast<int>(i))).norm();
+    if (gap > chain * (1.0 + 1e-9))
+      r.FailAt(Item("tethers", i, {"length_m"}), "is " + Fmt(s.tethers[i].length_m) + " m, but its ends start " +
+                                                   Fmt(gap + s.tethers[i].length_m - chain) + " m apart");
+  }
+  return s;
+}
+
+}  // namespace
+
+Scenario LoadScenarioText(const std::string& text, const std::string& source,
+                          const std::vector<std::string>& overrides) {
+  ScenarioSource src(text, source);
+  for (const std::string& o : overrides) src.ApplySet(o);
+  Scenario s = Build(src);
+  return s;
+}
+
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  if (path.empty()) {
+    return LoadScenarioText(std::string(EmbeddedFile(kDefaultScenarioPath)), "<embedded default>", overrides);
+  }
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(Origin{path, 0, 0}, "", "is a folder, not a scenario file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(Origin{path, 0, 0}, "", std::string("cannot open: ") + std::strerror(errno));
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  if (in.bad()) throw InputError(Origin{path, 0, 0}, "", "cannot read the file");
+  Scenario s = LoadScenarioText(buf.str(), path, overrides);
+  if (s.name == "unnamed") s.name = std::filesystem::path(path).stem().string();
+  return s;
+}
+
+const char* ToString(SolverType t) {
+  switch (t) {
+    case SolverType::kSequentialImpulse: return "sequential_impulse";
+    case SolverType::kNncg: return "nncg";
+    case SolverType::kDantzig: return "dantzig";
+    case SolverType::kLemke: return "lemke";
+    case SolverType::kPgs: return "pgs";
+  }
+  return "?";
+}
+
+const char* ToString(TetherConstruction c) {
+  return c == TetherConstruction::kMultibody ? "multibody" : "rigid_chain";
+}
+
+}  // namespace tethersim

@@ -1,0 +1,173 @@
+#include "world/bullet_scene.h"
+
+#include <BulletDynamics/ConstraintSolver/btNNCGConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
+#include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>
+#include <BulletDynamics/MLCPSolvers/btLemkeSolver.h>
+#include <BulletDynamics/MLCPSolvers/btMLCPSolver.h>
+#include <BulletDynamics/MLCPSolvers/btSolveProjectedGaussSeidel.h>
+
+#include <cmath>
+
+#include "tethersim/scenario/initial_pose.h"
+#include "world/bullet_util.h"
+
+namespace tethersim {
+namespace {
+
+std::unique_ptr<btMLCPSolverInterface> MakeMlcp(SolverType t) {
+  switch (t) {
+    case SolverType::kDantzig: return std::make_unique<btDantzigSolver>();
+    case SolverType::kLemke: return std::make_unique<btLemkeSolver>();
+    case SolverType::kPgs: return std::make_unique<btSolveProjectedGaussSeidel>();
+    default: return nullptr;
+  }
+}
+
+bool Finite(const btVector3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+
+}  // namespace
+
+BulletScene::BulletScene(const Scenario& s) : scenario(s), dt_s(s.solver.time_step_s), rng_(s.seed) {
+  config_ = std::make_unique<btDefaultCollisionConfiguration>();
+  dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
+  broadphase_ = std::make_unique<btDbvtBroadphase>();
+  mlcp_ = MakeMlcp(s.solver.type);
+  if (s.tether.construction == TetherConstruction::kMultibody) {
+    btMultiBodyConstraintSolver* solver = nullptr;
+    if (mlcp_) {
+      solver = new btMultiBodyMLCPConstraintSolver(mlcp_.get());
+    } else {
+      solver = new btMultiBodyConstraintSolver();
+    }
+    solver_.reset(solver);
+    auto* w = new btMultiBodyDynamicsWorld(dispatcher_.get(), broadphase_.get(), solver, config_.get());
+    world_.reset(w);
+    mb_world_ = w;
+  } else {
+    if (mlcp_) {
+      solver_ = std::make_unique<btMLCPSolver>(mlcp_.get());
+    } else if (s.solver.type == SolverType::kNncg) {
+      solver_ = std::make_unique<btNNCGConstraintSolver>();
+    } else {
+      solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
+    }
+    world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
+                                                       config_.get());
+  }
+  world_->setGravity(btVector3(0, 0, -s.gravity_m_s2));
+  btContactSolverInfo& info = world_->getSolverInfo();
+  info.m_numIterations = s.solver.iterations;
+  info.m_erp = s.solver.erp;
+  info.m_erp2 = s.solver.contact_erp;
+  info.m_splitImpulse = s.solver.split_impulse ? 1 : 0;
+  info.m_splitImpulsePenetrationThreshold = 0.0;   // split every penetration, not only deep ones
+  info.m_globalCfm = 0.0;
+  info.m_timeStep = dt_s;
+
+  if (s.ground_enabled) {
+    // A thick box, so that box-box contact gives the block a full manifold.
+    ground_shape_ = std::make_unique<btBoxShape>(btVector3(500, 500, 1));
+    ground_shape_->setMargin(0.001);
+    btRigidBody::btRigidBodyConstructionInfo gi(0.0, nullptr, ground_shape_.get());
+    gi.m_startWorldTransform.setOrigin(btVector3(0, 0, -1));
+    gi.m_friction = 1.0;   // every pair's mu is the other body's coefficient
+    gi.m_restitution = 0.0;
+    ground_ = std::make_unique<btRigidBody>(gi);
+    world_->addRigidBody(ground_.get(), kGroundGroup, kBlockGroup | kRobotGroup | kTetherGroup);
+  }
+
+  auto box = std::make_unique<btBoxShape>(ToBt(0.5 * s.block.size_m));
+  box->setMargin(std::min(0.001, 0.25 * s.block.size_m.minCoeff()));
+  block_shape_ = std::move(box);
+  btVector3 inertia;
+  block_shape_->calculateLocalInertia(s.block.mass_kg, inertia);
+  block_state_ = std::make_unique<btDefaultMotionState>(ToBt(InitialBlockPose(s)));
+  btRigidBody::btRigidBodyConstructionInfo bi(s.block.mass_kg, block_state_.get(), block_shape_.get(), inertia);
+  bi.m_friction = s.block.ground_mu;
+  bi.m_restitution = 0.0;
+  block_ = std::make_unique<btRigidBody>(bi);
+  block_->setActivationState(DISABLE_DEACTIVATION);
+  // Bullet scales velocities by (1 - d)^dt each step: d = 1 - exp(-rate).
+  const double d = 1.0 - std::exp(-s.block.damping_1_s);
+  block_->setDamping(d, d);
+  world_->addRigidBody(block_.get(), kBlockGroup, kGroundGroup | kRobotGroup);
+
+  for (int i = 0; i < static_cast<int>(s.robots.size()); ++i)
+    robots.push_back(std::make_unique<RobotBody>(world_.get(), s, i));
+  for (int i = 0; i < static_cast<int>(s.tethers.size()); ++i) {
+    const TetherEnd& e = s.tethers[static_cast<std::size_t>(i)].end;
+    btRigidBody* far = nullptr;
+    btVector3 pivot(0, 0, 0);
+    if (e.type == TetherEndType::kRobot) {
+      RobotBody& r = *robots[static_cast<std::size_t>(e.robot_index)];
+      far = r.chassis();
+      pivot = r.hitch_local();
+    }
+    tethers.push_back(std::make_unique<TetherChain>(world_.get(), mb_world_, s, i, block_.get(), far, pivot));
+  }
+  // Geometry read-outs before the first step; the forces are zero until then.
+  readings.resize(tethers.size());
+  for (std::size_t i = 0; i < tethers.size(); ++i) {
+    tethers[i]->Read(dt_s, 0.0, rng_, &readings[i]);
+    readings[i].block_end_N = readings[i].far_end_N = readings[i].tension_N = 0.0;
+    readings[i].f_block_N.setZero();
+  }
+}
+
+BulletScene::~BulletScene() {
+  tethers.clear();
+  robots.clear();
+  if (block_) world_->removeRigidBody(block_.get());
+  if (ground_) world_->removeRigidBody(ground_.get());
+  world_.reset();
+  solver_.reset();
+}
+
+void BulletScene::Step() {
+  for (auto& r : robots) r->PreStep(dt_s);
+  for (auto& t : tethers) t->PreStep(t_s, dt_s);
+  world_->stepSimulation(dt_s, 0, dt_s);
+  ++steps;
+  t_s = steps * dt_s;
+  for (std::size_t i = 0; i < tethers.size(); ++i)
+    tethers[i]->Read(dt_s, scenario.sensor.noise_std_N, rng_, &readings[i]);
+  if (!fault) fault = Check();
+}
+
+BlockState BulletScene::Block() const {
+  BlockState b;
+  const btTransform& X = block_->getCenterOfMassTransform();
+  b.p_WB_m = ToEigen(X.getOrigin());
+  b.R_WB = ToEigen(X.getRotation());
+  const btVector3 x_axis = X.getBasis().getColumn(0);
+  b.angle_rad = std::atan2(-x_axis.z(), x_axis.x());
+  b.v_WB_m_s = ToEigen(block_->getLinearVelocity());
+  b.w_WB_rad_s = ToEigen(block_->getAngularVelocity());
+  const Eigen::Vector3d h = 0.5 * scenario.block.size_m;
+  b.p_pivot_m = ToEigen(X * btVector3(-h.x(), 0, -h.z()));
+  return b;
+}
+
+std::optional<Fault> BulletScene::Check() const {
+  const LimitsConfig& lim = scenario.limits;
+  const btVector3 p = block_->getCenterOfMassPosition();
+  const btVector3 v = block_->getLinearVelocity();
+  if (!Finite(p)) return Fault{t_s, "block", "position", std::nan("")};
+  if (!Finite(v) || !Finite(block_->getAngularVelocity())) return Fault{t_s, "block", "velocity", std::nan("")};
+  if (v.length() > lim.max_speed_m_s) return Fault{t_s, "block", "speed_m_s", v.length()};
+  if (p.length() > lim.max_distance_m) return Fault{t_s, "block", "distance_m", p.length()};
+  for (const auto& r : robots)
+    if (auto f = r->Check(t_s, lim.max_speed_m_s, lim.max_distance_m)) return f;
+  for (std::size_t i = 0; i < tethers.size(); ++i) {
+    if (auto f = tethers[i]->Check(t_s, lim.max_speed_m_s, lim.max_distance_m)) return f;
+    const double st = readings[i].stretch;
+    if (!std::isfinite(st) || st > lim.max_stretch) return Fault{t_s, tethers[i]->name(), "stretch", st};
+    if (!std::isfinite(readings[i].tension_N)) return Fault{t_s, tethers[i]->name(), "tension_N", readings[i].tension_N};
+  }
+  return std::nullopt;
+}
+
+}  // namespace tethersim

@@ -1,0 +1,57 @@
+// The Bullet objects of one world: solver, ground, block, tethers, robots.
+// Internal to the world library.
+#pragma once
+
+#include <btBulletDynamicsCommon.h>
+
+#include <memory>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "tethersim/scenario/scenario.h"
+#include "tethersim/world/world_state.h"
+#include "world/robot_body.h"
+#include "world/tether_chain.h"
+
+class btMultiBodyDynamicsWorld;
+class btMLCPSolverInterface;
+
+namespace tethersim {
+
+class BulletScene {
+ public:
+  explicit BulletScene(const Scenario& s);
+  ~BulletScene();
+
+  void Step();
+  BlockState Block() const;
+  std::optional<Fault> Check() const;
+
+  const Scenario scenario;
+  double dt_s;
+  long steps = 0;
+  double t_s = 0.0;
+  std::vector<TetherReading> readings;
+  std::optional<Fault> fault;
+  std::vector<std::unique_ptr<RobotBody>> robots;
+  std::vector<std::unique_ptr<TetherChain>> tethers;
+
+ private:
+  std::unique_ptr<btDefaultCollisionConfiguration> config_;
+  std::unique_ptr<btCollisionDispatcher> dispatcher_;
+  std::unique_ptr<btBroadphaseInterface> broadphase_;
+  std::unique_ptr<btMLCPSolverInterface> mlcp_;
+  std::unique_ptr<btConstraintSolver> solver_;
+  std::unique_ptr<btDiscreteDynamicsWorld> world_;
+  btMultiBodyDynamicsWorld* mb_world_ = nullptr;   // world_ when it is a multibody world
+
+  std::unique_ptr<btCollisionShape> ground_shape_;
+  std::unique_ptr<btRigidBody> ground_;
+  std::unique_ptr<btCollisionShape> block_shape_;
+  std::unique_ptr<btDefaultMotionState> block_state_;
+  std::unique_ptr<btRigidBody> block_;
+  std::mt19937_64 rng_;
+};
+
+}  // namespace tethersim

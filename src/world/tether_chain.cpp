@@ -1,0 +1,341 @@
+#include "world/tether_chain.h"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <BulletDynamics/Featherstone/btMultiBodyPoint2Point.h>
+
+#include <cmath>
+
+#include "tethersim/scenario/initial_pose.h"
+#include "world/bullet_util.h"
+
+namespace tethersim {
+namespace {
+
+btVector3 RodInertia(double m, double len, double r) {
+  const double axial = 0.5 * m * r * r;
+  const double lateral = m * (3.0 * r * r + len * len) / 12.0;
+  return btVector3(axial, lateral, lateral);
+}
+
+bool Finite(const btVector3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+
+}  // namespace
+
+TetherChain::TetherChain(btDiscreteDynamicsWorld* world, btMultiBodyDynamicsWorld* mb_world, const Scenario& s,
+                         int index, btRigidBody* block, btRigidBody* far_body, const btVector3& far_pivot_local)
+    : world_(world), mb_world_(mb_world), block_(block), far_body_(far_body), far_pivot_(far_pivot_local) {
+  const TetherSpec& spec = s.tethers.at(static_cast<std::size_t>(index));
+  name_ = spec.name;
+  end_ = spec.end;
+  spring_ = s.tether.spring;
+  n_ = s.tether.links;
+  radius_ = s.tether.radius_m;
+  ground_mu_ = s.tether.ground_mu;
+  damping_ = s.tether.damping_1_s;
+  collide_ = s.tether.collide_with_ground && s.ground_enabled;
+  nominal_length_ = spec.length_m;
+  const double chain_len = spec.length_m - (spring_.enabled ? spring_.rest_length_m : 0.0);
+  link_len_ = chain_len / n_;
+  link_mass_ = s.tether.mass_kg / n_;
+
+  // The block attachment, in the block's centre-of-mass frame.
+  const Eigen::Vector3d a = InitialBlockAttachment(s, index);
+  const Eigen::Vector3d b = InitialFarAttachment(s, index);
+  block_pivot_ = block_->getCenterOfMassTransform().inverse() * ToBt(a);
+  Eigen::Vector3d chain_start = a;
+  if (spring_.enabled) {
+    const Eigen::Vector3d dir = (b - a).norm() > 1e-12 ? Eigen::Vector3d((b - a).normalized())
+                                                       : Eigen::Vector3d(1, 0, 0);
+    chain_start = a + spring_.rest_length_m * dir;
+  }
+  const std::vector<Eigen::Vector3d> pts = ChainPoints(chain_start, b, chain_len, n_, radius_);
+
+  // Fixed and path ends are pinned to a world point (far_pivot_, world frame).
+  world_anchor_ = end_.type == TetherEndType::kFixed || end_.type == TetherEndType::kPath;
+  if (world_anchor_) far_pivot_ = ToBt(end_.point_m);
+
+  const double len = std::max(link_len_ - 2.0 * radius_, 1e-4);
+  link_shape_ = std::make_unique<btCapsuleShapeX>(radius_, len);
+  if (s.tether.construction == TetherConstruction::kMultibody) {
+    BuildMultibody(pts);
+  } else {
+    BuildRigid(pts);
+  }
+}
+
+void TetherChain::BuildMultibody(const std::vector<Eigen::Vector3d>& pts) {
+  const btVector3 inertia = RodInertia(link_mass_, link_len_, radius_);
+  mb_ = std::make_unique<btMultiBody>(n_ - 1, link_mass_, inertia, false, false);
+  std::vector<btQuaternion> q(static_cast<std::size_t>(n_));
+  for (int i = 0; i < n_; ++i) q[static_cast<std::size_t>(i)] = FrameAlongX(pts[i + 1] - pts[i]);
+  const btVector3 half(0.5 * link_len_, 0, 0);
+  mb_->setBasePos(ToBt(0.5 * (pts[0] + pts[1])));
+  mb_->setWorldToBaseRot(q[0].inverse());
+  for (int i = 1; i < n_; ++i) {
+    const btQuaternion rot_parent_to_this = q[i].inverse() * q[i - 1];
+    mb_->setupSpherical(i - 1, link_mass_, inertia, i - 2, rot_parent_to_this, half, half, true);
+  }
+  mb_->finalizeMultiDof();
+  mb_->setLinearDamping(damping_);
+  mb_->setAngularDamping(damping_);
+  mb_->setHasSelfCollision(false);
+  mb_->setUseGyroTerm(true);
+  mb_->setMaxCoordinateVelocity(1e3);
+  mb_world_->addMultiBody(mb_.get());
+
+  const int mask = collide_ ? kGroundGroup : 0;
+  for (int i = 0; i < n_; ++i) {
+    auto col = std::make_unique<btMultiBodyLinkCollider>(mb_.get(), i - 1);
+    col->setCollisionShape(link_shape_.get());
+    col->setFriction(ground_mu_);
+    col->setRestitution(0);
+    btTransform X(q[static_cast<std::size_t>(i)], ToBt(0.5 * (pts[i] + pts[i + 1])));
+    col->setWorldTransform(X);
+    mb_world_->addCollisionObject(col.get(), kTetherGroup, mask);
+    if (i == 0) {
+      mb_->setBaseCollider(col.get());
+    } else {
+      mb_->getLink(i - 1).m_collider = col.get();
+    }
+    colliders_.push_back(std::move(col));
+  }
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_v;
+  mb_->forwardKinematics(scratch_q, scratch_v);
+  mb_->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
+
+  if (!spring_.enabled) {
+    mb_block_c_ = std::make_unique<btMultiBodyPoint2Point>(mb_.get(), -1, block_, -half, block_pivot_);
+    mb_world_->addMultiBodyConstraint(mb_block_c_.get());
+  }
+  if (far_body_ || world_anchor_) {
+    // A null body B pins the link to the world point far_pivot_.
+    mb_far_c_ = std::make_unique<btMultiBodyPoint2Point>(mb_.get(), n_ - 2, far_body_, half, far_pivot_);
+    mb_world_->addMultiBodyConstraint(mb_far_c_.get());
+  }
+}
+
+void TetherChain::BuildRigid(const std::vector<Eigen::Vector3d>& pts) {
+  const btVector3 inertia = RodInertia(link_mass_, link_len_, radius_);
+  const int mask = collide_ ? kGroundGroup : 0;
+  const btVector3 half(0.5 * link_len_, 0, 0);
+  for (int i = 0; i < n_; ++i) {
+    btTransform X(FrameAlongX(pts[i + 1] - pts[i]), ToBt(0.5 * (pts[i] + pts[i + 1])));
+    auto st = std::make_unique<btDefaultMotionState>(X);
+    btRigidBody::btRigidBodyConstructionInfo info(link_mass_, st.get(), link_shape_.get(), inertia);
+    info.m_friction = ground_mu_;
+    info.m_restitution = 0;
+    auto rb = std::make_unique<btRigidBody>(info);
+    rb->setActivationState(DISABLE_DEACTIVATION);
+    rb->setDamping(1.0 - std::exp(-damping_), 1.0 - std::exp(-damping_));
+    world_->addRigidBody(rb.get(), kTetherGroup, mask);
+    states_.push_back(std::move(st));
+    links_.push_back(std::move(rb));
+  }
+  for (int i = 1; i < n_; ++i) {
+    auto c = std::make_unique<btPoint2PointConstraint>(*links_[i - 1], *links_[i], half, -half);
+    world_->addConstraint(c.get(), true);
+    joints_.push_back(std::move(c));
+  }
+  if (!spring_.enabled) {
+    rb_block_c_ = std::make_unique<btPoint2PointConstraint>(*links_.front(), *block_, -half, block_pivot_);
+    block_fb_ = std::make_unique<btJointFeedback>();
+    rb_block_c_->enableFeedback(true);
+    rb_block_c_->setJointFeedback(block_fb_.get());
+    world_->addConstraint(rb_block_c_.get(), true);
+  }
+  if (far_body_ || world_anchor_) {
+    rb_far_c_ = far_body_ ? std::make_unique<btPoint2PointConstraint>(*links_.back(), *far_body_, half, far_pivot_)
+                          : std::make_unique<btPoint2PointConstraint>(*links_.back(), half);
+    if (!far_body_) rb_far_c_->setPivotB(far_pivot_);
+    far_fb_ = std::make_unique<btJointFeedback>();
+    rb_far_c_->enableFeedback(true);
+    rb_far_c_->setJointFeedback(far_fb_.get());
+    world_->addConstraint(rb_far_c_.get(), true);
+  }
+}
+
+TetherChain::~TetherChain() {
+  if (mb_) {
+    if (mb_far_c_) mb_world_->removeMultiBodyConstraint(mb_far_c_.get());
+    if (mb_block_c_) mb_world_->removeMultiBodyConstraint(mb_block_c_.get());
+    for (auto& c : colliders_) mb_world_->removeCollisionObject(c.get());
+    mb_world_->removeMultiBody(mb_.get());
+  }
+  if (rb_far_c_) world_->removeConstraint(rb_far_c_.get());
+  if (rb_block_c_) world_->removeConstraint(rb_block_c_.get());
+  for (auto& j : joints_) world_->removeConstraint(j.get());
+  for (auto& l : links_) world_->removeRigidBody(l.get());
+}
+
+btVector3 TetherChain::LinkPoint(int i, double along) const {
+  const btVector3 local(0.5 * link_len_ * along, 0, 0);
+  if (mb_) return mb_->localPosToWorld(i - 1, local);
+  return links_[static_cast<std::size_t>(i)]->getCenterOfMassTransform() * local;
+}
+
+btVector3 TetherChain::LinkCom(int i) const { return LinkPoint(i, 0.0); }
+
+btVector3 TetherChain::LinkVelocity(int i) const {
+  return links_[static_cast<std::size_t>(i)]->getLinearVelocity();
+}
+
+void TetherChain::ApplyForce(int i, const btVector3& f, const btVector3& at) {
+  const btVector3 torque = (at - LinkCom(i)).cross(f);
+  if (mb_) {
+    if (i == 0) {
+      mb_->addBaseForce(f);
+      mb_->addBaseTorque(torque);
+    } else {
+      mb_->addLinkForce(i - 1, f);
+      mb_->addLinkTorque(i - 1, torque);
+    }
+  } else {
+    links_[static_cast<std::size_t>(i)]->applyForce(f, at - LinkCom(i));
+  }
+}
+
+btVector3 TetherChain::PathPoint(double t_s) const {
+  const auto& p = end_.path;
+  if (t_s <= p.front().t_s) return ToBt(p.front().p_m);
+  for (std::size_t k = 1; k < p.size(); ++k) {
+    if (t_s <= p[k].t_s) {
+      const double w = (t_s - p[k - 1].t_s) / (p[k].t_s - p[k - 1].t_s);
+      return ToBt(p[k - 1].p_m + w * (p[k].p_m - p[k - 1].p_m));
+    }
+  }
+  return ToBt(p.back().p_m);
+}
+
+btVector3 TetherChain::ForceAt(double t_s) const {
+  const double w = end_.ramp_s > 0 ? std::min(1.0, t_s / end_.ramp_s) : 1.0;
+  return ToBt(end_.force_N * w);
+}
+
+void TetherChain::PreStep(double t_s, double dt_s) {
+  if (end_.type == TetherEndType::kPath) {
+    // The constraint pulls the end to where the path is at the end of the step.
+    far_pivot_ = PathPoint(t_s + dt_s);
+    if (mb_far_c_) mb_far_c_->setPivotInB(far_pivot_);
+    if (rb_far_c_) rb_far_c_->setPivotB(far_pivot_);
+  }
+  if (end_.type == TetherEndType::kForce) {
+    applied_end_force_ = ForceAt(t_s);
+    ApplyForce(n_ - 1, applied_end_force_, LinkPoint(n_ - 1, 1.0));
+  }
+  if (spring_.enabled) {
+    const btVector3 pa = block_->getCenterOfMassTransform() * block_pivot_;
+    const btVector3 pb = LinkPoint(0, -1.0);
+    const btVector3 d = pb - pa;
+    const double len = d.length();
+    const double ext = len - spring_.rest_length_m;
+    const double rate = (ext - last_extension_) / dt_s;
+    last_extension_ = ext;
+    double f = spring_.stiffness_N_m * ext + spring_.damping_N_s_m * rate;
+    if (f < 0) f = 0;  // a tether does not push
+    last_spring_force_ = f;
+    if (len > 1e-12) {
+      const btVector3 u = d / len;
+      block_->applyForce(f * u, pa - block_->getCenterOfMassPosition());
+      ApplyForce(0, -f * u, pb);
+    }
+  }
+}
+
+btVector3 TetherChain::BlockEndForceOnLink(double dt) const {
+  if (mb_block_c_)
+    return -btVector3(mb_block_c_->getAppliedImpulse(0), mb_block_c_->getAppliedImpulse(1),
+                      mb_block_c_->getAppliedImpulse(2)) / dt;
+  if (block_fb_) return block_fb_->m_appliedForceBodyA;
+  return btVector3(0, 0, 0);
+}
+
+btVector3 TetherChain::FarEndForceOnLink(double dt) const {
+  if (mb_far_c_)
+    return -btVector3(mb_far_c_->getAppliedImpulse(0), mb_far_c_->getAppliedImpulse(1),
+                      mb_far_c_->getAppliedImpulse(2)) / dt;
+  if (far_fb_) return far_fb_->m_appliedForceBodyA;
+  return applied_end_force_;
+}
+
+void TetherChain::Read(double dt_s, double noise_std_N, std::mt19937_64& rng, TetherReading* out) const {
+  const btVector3 pa = block_->getCenterOfMassTransform() * block_pivot_;
+  const btVector3 start = LinkPoint(0, -1.0);
+  btVector3 f_block;
+  if (spring_.enabled) {
+    btVector3 d = start - pa;
+    f_block = d.length() > 1e-12 ? d.normalized() * last_spring_force_ : btVector3(0, 0, 0);
+    out->spring_extension_m = d.length() - spring_.rest_length_m;
+  } else {
+    f_block = -BlockEndForceOnLink(dt_s);
+    out->spring_extension_m = 0.0;
+  }
+  const btVector3 f_far = FarEndForceOnLink(dt_s);
+  double nb = f_block.length(), nf = f_far.length();
+  if (noise_std_N > 0) {
+    std::normal_distribution<double> noise(0.0, noise_std_N);
+    nb += noise(rng);
+    nf += noise(rng);
+  }
+  out->block_end_N = nb;
+  out->far_end_N = nf;
+  out->tension_N = 0.5 * (nb + nf);
+  out->f_block_N = ToEigen(f_block);
+  const btVector3 first_dir = spring_.enabled ? (start - pa) : (LinkPoint(0, 1.0) - start);
+  out->u_block = ToEigen(first_dir.length() > 1e-12 ? first_dir.normalized() : btVector3(1, 0, 0));
+  out->p_block_attach_m = ToEigen(pa);
+
+  // Stretch: every gap between points that should coincide, over the length.
+  double gaps = spring_.enabled ? 0.0 : (start - pa).length();
+  for (int i = 1; i < n_; ++i) gaps += (LinkPoint(i, -1.0) - LinkPoint(i - 1, 1.0)).length();
+  const btVector3 last = LinkPoint(n_ - 1, 1.0);
+  btVector3 far = last;
+  if (far_body_ || world_anchor_) {
+    far = far_body_ ? far_body_->getCenterOfMassTransform() * far_pivot_ : far_pivot_;
+    gaps += (far - last).length();
+  }
+  out->p_far_attach_m = ToEigen(far);
+  out->stretch = gaps / nominal_length_;
+}
+
+std::vector<Eigen::Vector3d> TetherChain::JointPoints() const {
+  std::vector<Eigen::Vector3d> pts;
+  pts.reserve(static_cast<std::size_t>(n_) + 1);
+  pts.push_back(ToEigen(LinkPoint(0, -1.0)));
+  for (int i = 0; i < n_; ++i) pts.push_back(ToEigen(LinkPoint(i, 1.0)));
+  return pts;
+}
+
+std::optional<Fault> TetherChain::Check(double t_s, double max_speed_m_s, double max_distance_m) const {
+  for (int i = 0; i < n_; ++i) {
+    const btVector3 p = LinkCom(i);
+    const std::string body = name_ + " link " + std::to_string(i);
+    if (!Finite(p)) return Fault{t_s, body, "position", std::nan("")};
+    if (p.length() > max_distance_m) return Fault{t_s, body, "distance_m", p.length()};
+  }
+  if (mb_) {
+    for (int k = 0; k < mb_->getNumDofs() + 6; ++k) {
+      const double v = mb_->getVelocityVector()[k];
+      if (!std::isfinite(v)) return Fault{t_s, name_, "velocity", v};
+    }
+    const double v = mb_->getBaseVel().length();
+    if (v > max_speed_m_s) return Fault{t_s, name_ + " link 0", "speed_m_s", v};
+    // Link speeds: finite differences are not kept; bound joint rates instead.
+    for (int l = 0; l < n_ - 1; ++l) {
+      const btScalar* w = mb_->getJointVelMultiDof(l);
+      const double rate = btVector3(w[0], w[1], w[2]).length() * link_len_;
+      if (rate > max_speed_m_s) return Fault{t_s, name_ + " link " + std::to_string(l + 1), "speed_m_s", rate};
+    }
+  } else {
+    for (int i = 0; i < n_; ++i) {
+      const double v = LinkVelocity(i).length();
+      if (!std::isfinite(v) || v > max_speed_m_s)
+        return Fault{t_s, name_ + " link " + std::to_string(i), "speed_m_s", v};
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace tethersim

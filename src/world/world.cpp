@@ -1,0 +1,40 @@
+#include "tethersim/world/world.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "world/bullet_scene.h"
+
+namespace tethersim {
+
+std::string Fault::ToString() const {
+  std::ostringstream os;
+  os.precision(6);
+  os << "simulation stopped at t = " << t_s << " s: " << body << " " << quantity << " = " << value;
+  return os.str();
+}
+
+World::World(const Scenario& scenario) : scene_(std::make_unique<BulletScene>(scenario)) {}
+World::~World() = default;
+
+void World::Step() { scene_->Step(); }
+double World::time_s() const { return scene_->t_s; }
+long World::steps() const { return scene_->steps; }
+double World::time_step_s() const { return scene_->dt_s; }
+BlockState World::Block() const { return scene_->Block(); }
+int World::num_tethers() const { return static_cast<int>(scene_->tethers.size()); }
+int World::num_robots() const { return static_cast<int>(scene_->robots.size()); }
+const TetherReading& World::Tether(int i) const { return scene_->readings.at(static_cast<std::size_t>(i)); }
+RobotState World::Robot(int i) const { return scene_->robots.at(static_cast<std::size_t>(i))->State(); }
+std::vector<Eigen::Vector3d> World::TetherPoints(int i) const {
+  return scene_->tethers.at(static_cast<std::size_t>(i))->JointPoints();
+}
+void World::CommandWheelSpeeds(int robot, double left_rad_s, double right_rad_s) {
+  scene_->robots.at(static_cast<std::size_t>(robot))->CommandSpeeds(left_rad_s, right_rad_s);
+}
+void World::CommandWheelTorques(int robot, double left_N_m, double right_N_m) {
+  scene_->robots.at(static_cast<std::size_t>(robot))->CommandTorques(left_N_m, right_N_m);
+}
+const std::optional<Fault>& World::fault() const { return scene_->fault; }
+
+}  // namespace tethersim
