@@ -1,9 +1,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# tethersim_test(name LABEL label LIBS lib...): one test binary per file, each
+# GoogleTest case a CTest test carrying the label (unit, physics, cli, paper).
 function(tethersim_test name)
+  cmake_parse_arguments(T "" "LABEL" "LIBS" ${ARGN})
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  target_compile_definitions(${name} PRIVATE TETHERSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                             TETHERSIM_BINARY="$<TARGET_FILE:tethersim>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${T_LABEL} TIMEOUT 1500)
 endfunction()
+
+tethersim_test(statics_test LABEL physics LIBS tethersim_app)
+tethersim_test(scenario_loader_test LABEL unit LIBS tethersim_scenario)
+tethersim_test(cli_test LABEL cli LIBS)
+add_dependencies(cli_test tethersim)

@@ -1,0 +1,105 @@
+// The tethersim binary as a user runs it: exit statuses, what is (not)
+// written, and byte-identical output for the same scenario.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status;
+  std::string err;
+};
+
+Result Tethersim(const std::string& args) {
+  const fs::path err = fs::temp_directory_path() / ("tethersim_cli_err_" + std::to_string(::getpid()));
+  const std::string cmd = std::string(TETHERSIM_BINARY) + " " + args + " >/dev/null 2>" + err.string();
+  const int raw = std::system(cmd.c_str());
+  std::ifstream in(err);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  fs::remove(err);
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, buf.str()};
+}
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
+fs::path FreshDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("tethersim_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+TEST(Cli, BadInputExitsTwoWithOneLineAndWritesNothing) {
+  const fs::path bad = FreshDir("bad_yaml");
+  fs::create_directories(bad);
+  {
+    std::ofstream(bad / "typo.yaml") << "block:\n  mass_kgg: 1\n";
+  }
+  const fs::path out = FreshDir("bad_out");
+  const std::string src = std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/default.yaml";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {(bad / "typo.yaml").string(), "typo.yaml:2:3: block.mass_kgg: unknown key"},
+      {(bad / "missing.yaml").string(), "missing.yaml: cannot open"},
+      {src + " --set block.mass_kg=-1", "block.mass_kg: must be > 0 (got -1)"},
+      {src + " --set tether.links=0", "tether.links: must be >= 1 (got 0)"},
+      {src + " --set solver.time_step_s=0", "solver.time_step_s: must be >= 1e-06"},
+      {src + " --set tethers.0.end.robot=robot9", "no robot named 'robot9'"},
+      {src + " --set block.mass_kg", "expected key.path=value"},
+  };
+  for (const auto& [args, expect] : cases) {
+    const Result r = Tethersim("run " + args + " --out " + out.string());
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find(expect), std::string::npos) << args << " said: " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "not one line: " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << "output written for " << args;
+  }
+  EXPECT_EQ(Tethersim("run --no-such-flag").status, 2);
+  fs::remove_all(bad);
+}
+
+TEST(Cli, SameScenarioGivesIdenticalBytes) {
+  const fs::path a = FreshDir("det_a"), b = FreshDir("det_b");
+  const std::string args = " --set duration_s=1.5 --set sensor.noise_std_N=0.01 --quiet --out ";
+  ASSERT_EQ(Tethersim("run" + args + a.string()).status, 0);
+  ASSERT_EQ(Tethersim("run" + args + b.string()).status, 0);
+  const std::string ca = Slurp(a / "timeseries.csv");
+  ASSERT_GT(ca.size(), 1000u);
+  EXPECT_EQ(ca, Slurp(b / "timeseries.csv"));
+  EXPECT_NE(ca.find("time_s,block_x_m"), std::string::npos);
+  EXPECT_NE(Slurp(a / "summary.json").find("\"complete\": true"), std::string::npos);
+  // A different seed changes the noisy sensor columns.
+  const fs::path c = FreshDir("det_c");
+  ASSERT_EQ(Tethersim("run" + args + c.string() + " --set seed=2").status, 0);
+  EXPECT_NE(ca, Slurp(c / "timeseries.csv"));
+  for (const auto& d : {a, b, c}) fs::remove_all(d);
+}
+
+TEST(Cli, BlowUpStopsWithStatusThreeAndKeepsAPartialCsv) {
+  const fs::path out = FreshDir("blowup");
+  // An absurd pull on a tether's free end: the chain is torn past the stretch limit.
+  const std::string scenario = std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/statics/friction_onset.yaml";
+  const Result r = Tethersim("run " + scenario + " --set tethers.0.end.force_N=[1e6,0,0] --set tethers.0.end.ramp_s=0 --out " +
+                             out.string());
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("simulation stopped at t = "), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "timeseries.csv"));
+  EXPECT_TRUE(fs::exists(out / "timeseries.partial.csv"));
+  const std::string summary = Slurp(out / "summary.json");
+  EXPECT_NE(summary.find("\"complete\": false"), std::string::npos);
+  EXPECT_NE(summary.find("\"failure\""), std::string::npos);
+  fs::remove_all(out);
+}
+
+}  // namespace

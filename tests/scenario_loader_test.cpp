@@ -1,0 +1,138 @@
+// Bad input gets one clear line naming file, line, column and key.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "tethersim/scenario/embedded_config.h"
+#include "tethersim/scenario/input_error.h"
+#include "tethersim/scenario/scenario_loader.h"
+#include "tethersim/scenario/schema.h"
+
+namespace tethersim {
+namespace {
+
+// The error message for text (or "" if it loads).
+std::string ErrorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
+  try {
+    LoadScenarioText(text, "test.yaml", sets);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const std::string kTwoRobots = R"(
+robots:
+  - {name: a, x_m: -0.75, heading_rad: 3.14159}
+  - {name: b, x_m: 0.8}
+tethers:
+  - {name: t1, length_m: 0.7419, block_point_m: [-0.15, 0, 0.25], end: {type: robot, robot: a}}
+  - {name: t2, length_m: 0.5527, block_point_m: [0.15, 0, -0.25], end: {type: robot, robot: b}}
+)";
+
+TEST(ScenarioLoader, EmbeddedDefaultIsTheThesisSetup) {
+  const Scenario s = LoadScenario("");
+  ASSERT_EQ(s.robots.size(), 2u);
+  ASSERT_EQ(s.tethers.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.robots[0].x_m, -0.75);
+  EXPECT_DOUBLE_EQ(s.robots[1].x_m, 0.80);
+  EXPECT_DOUBLE_EQ(s.tethers[0].length_m, 0.7419);
+  EXPECT_DOUBLE_EQ(s.tethers[1].length_m, 0.5527);
+  EXPECT_DOUBLE_EQ(s.block.mass_kg, 0.1);
+  EXPECT_DOUBLE_EQ(s.robot.total_mass_kg(), 0.16);
+  EXPECT_EQ(s.tether.links, 20);
+}
+
+TEST(ScenarioLoader, ScenarioOverridesDefaultsAndSetOverridesBoth) {
+  const Scenario s = LoadScenarioText(kTwoRobots + "block: {mass_kg: 0.2}\n", "x.yaml", {"block.mass_kg=0.3", "tether.links=12"});
+  EXPECT_DOUBLE_EQ(s.block.mass_kg, 0.3);
+  EXPECT_EQ(s.tether.links, 12);
+  EXPECT_DOUBLE_EQ(s.block.ground_mu, 0.5);  // untouched default
+  const Scenario t = LoadScenarioText(kTwoRobots, "x.yaml", {"tethers[1].length_m=0.6", "robots.0.x_m=-0.8"});
+  EXPECT_DOUBLE_EQ(t.tethers[1].length_m, 0.6);
+  EXPECT_DOUBLE_EQ(t.robots[0].x_m, -0.8);
+}
+
+TEST(ScenarioLoader, UnknownKeyNamesFileLineColumnAndKey) {
+  EXPECT_EQ(ErrorOf(kTwoRobots + "block:\n  mass_kgg: 0.2\n"), "test.yaml:9:3: block.mass_kgg: unknown key");
+  EXPECT_EQ(ErrorOf("solvr: {}\n"), "test.yaml:1:1: solvr: unknown key");
+  EXPECT_EQ(ErrorOf(kTwoRobots, {"tether.linkz=3"}), "--set tether.linkz=3: tether.linkz: unknown key");
+}
+
+TEST(ScenarioLoader, WrongTypes) {
+  EXPECT_EQ(ErrorOf(kTwoRobots + "tether: {links: many}\n"),
+            "test.yaml:8:17: tether.links: must be a number (got 'many')");
+  EXPECT_EQ(ErrorOf(kTwoRobots + "tether: {links: 2.5}\n"),
+            "test.yaml:8:17: tether.links: must be a whole number (got 2.5)");
+  EXPECT_EQ(ErrorOf(kTwoRobots + "block: {size_m: [1, 2]}\n"),
+            "test.yaml:8:17: block.size_m: must be a list of 3 numbers [x, y, z] (got [1, 2])");
+  EXPECT_EQ(ErrorOf(kTwoRobots + "ground: {enabled: maybe}\n"),
+            "test.yaml:8:19: ground.enabled: must be true or false (got maybe)");
+  EXPECT_EQ(ErrorOf(kTwoRobots + "solver: {type: magic}\n"),
+            "test.yaml:8:16: solver.type: must be one of sequential_impulse, nncg, dantzig, lemke, pgs (got 'magic')");
+  EXPECT_EQ(ErrorOf("block: 3\n"), "test.yaml:1:8: block: must be a section (a map of keys)");
+}
+
+TEST(ScenarioLoader, OutOfRangeValues) {
+  EXPECT_EQ(ErrorOf(kTwoRobots + "block: {mass_kg: -1}\n"), "test.yaml:8:18: block.mass_kg: must be > 0 (got -1)");
+  EXPECT_EQ(ErrorOf(kTwoRobots + "tether: {links: 0}\n"), "test.yaml:8:17: tether.links: must be >= 1 (got 0)");
+  EXPECT_EQ(ErrorOf(kTwoRobots + "solver: {time_step_s: 0}\n"),
+            "test.yaml:8:23: solver.time_step_s: must be >= 1e-06 (got 0)");
+  EXPECT_EQ(ErrorOf(kTwoRobots + "block: {mass_kg: .nan}\n"),
+            "test.yaml:8:18: block.mass_kg: must be a finite number (got '.nan')");
+  EXPECT_EQ(ErrorOf(kTwoRobots, {"block.mass_kg=nan"}), "--set block.mass_kg=nan: block.mass_kg: must be a number (got 'nan')");
+  EXPECT_EQ(ErrorOf(kTwoRobots, {"solver.time_step_s=-0.001"}),
+            "--set solver.time_step_s=-0.001: solver.time_step_s: must be >= 1e-06 (got -0.001)");
+}
+
+TEST(ScenarioLoader, TetherToMissingRobot) {
+  std::string text = kTwoRobots;
+  text.replace(text.find("robot: b"), 8, "robot: c");
+  EXPECT_EQ(ErrorOf(text), "test.yaml:7:93: tethers[1].end.robot: no robot named 'c' (robots: a, b)");
+}
+
+TEST(ScenarioLoader, GeometryThatCannotBeBuilt) {
+  EXPECT_EQ(ErrorOf(kTwoRobots, {"tethers.1.length_m=0.3"}),
+            "--set tethers.1.length_m=0.3: tethers[1].length_m: is 0.3 m, but its ends start 0.5505678886 m apart");
+  EXPECT_EQ(ErrorOf(kTwoRobots, {"tethers.0.block_point_m=[0,0,1]"}),
+            "--set tethers.0.block_point_m=[0,0,1]: tethers[0].block_point_m: lies outside the block (half size 0.15, 0.15, 0.25 m)");
+  EXPECT_EQ(ErrorOf(kTwoRobots, {"tethers.5.length_m=1"}),
+            "--set tethers.5.length_m=1: tethers[5].length_m: index 5 is out of range (the list has 2 items)");
+}
+
+TEST(ScenarioLoader, DuplicatesAndMissingRequiredKeys) {
+  EXPECT_EQ(ErrorOf(kTwoRobots + "block: {mass_kg: 1, mass_kg: 2}\n"), "test.yaml:8:21: block.mass_kg: duplicate key");
+  EXPECT_EQ(ErrorOf("robots:\n  - {x_m: 1}\n"), "test.yaml:2:5: robots[0].name: is required");
+  EXPECT_EQ(ErrorOf("robots:\n  - {name: a, x_m: 1}\n  - {name: a, x_m: 2}\n"),
+            "test.yaml:3:12: robots[1].name: duplicate robot name 'a'");
+}
+
+TEST(ScenarioLoader, InvalidYamlAndMissingFile) {
+  EXPECT_EQ(ErrorOf("block: {mass_kg: [1\n"), "test.yaml:2:1: invalid YAML: end of sequence flow not found");
+  try {
+    LoadScenario("/nonexistent/x.yaml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/x.yaml: cannot open: No such file or directory");
+  }
+}
+
+TEST(ScenarioLoader, EveryShippedScenarioLoads) {
+  for (const char* f : {"scenarios/default.yaml", "scenarios/statics/suspended_symmetric.yaml",
+                        "scenarios/statics/suspended_asymmetric.yaml", "scenarios/statics/hanging.yaml",
+                        "scenarios/statics/friction_onset.yaml"}) {
+    EXPECT_NO_THROW(LoadScenario(std::string(TETHERSIM_SOURCE_DIR) + "/" + f)) << f;
+  }
+}
+
+TEST(Schema, DocumentedTableMatchesTheSchema) {
+  std::ifstream in(std::string(TETHERSIM_SOURCE_DIR) + "/docs/scenario-schema.md");
+  ASSERT_TRUE(in) << "docs/scenario-schema.md is missing";
+  std::stringstream buf;
+  buf << in.rdbuf();
+  EXPECT_NE(buf.str().find(SchemaMarkdown()), std::string::npos)
+      << "docs/scenario-schema.md is out of date: regenerate the table with `tethersim schema`";
+}
+
+}  // namespace
+}  // namespace tethersim

@@ -1,0 +1,68 @@
+// Runs scenario files through Simulation, the code path of `tethersim run`,
+// and keeps what the physics tests compare against closed forms.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "tethersim/app/simulation.h"
+#include "tethersim/scenario/scenario_loader.h"
+
+namespace tethersim::testing {
+
+inline std::string SourcePath(const std::string& rel) { return std::string(TETHERSIM_SOURCE_DIR) + "/" + rel; }
+
+// One sample of the world after a step.
+struct Sample {
+  double t_s;
+  BlockState block;
+  std::vector<TetherReading> tethers;
+};
+
+// Runs the scenario, sampling every `every` output rows (output.rate_hz sets the row rate).
+struct Recorded {
+  Scenario scenario;
+  RunResult result;
+  std::vector<Sample> samples;
+};
+
+inline Recorded RunAndRecord(const std::string& rel_path, const std::vector<std::string>& overrides = {}) {
+  Recorded r;
+  r.scenario = LoadScenario(SourcePath(rel_path), overrides);
+  Simulation sim(r.scenario);
+  World& w = sim.world();
+  r.result = sim.Run(
+      [&](const std::vector<double>&) {
+        Sample s{w.time_s(), w.Block(), {}};
+        for (int i = 0; i < w.num_tethers(); ++i) s.tethers.push_back(w.Tether(i));
+        r.samples.push_back(s);
+      },
+      {}, {});
+  return r;
+}
+
+// Mean and std/mean of a quantity over samples with t >= t0.
+struct Stat {
+  double mean = 0, rel_std = 0, max = 0;
+};
+inline Stat StatOf(const Recorded& r, double t0, const std::function<double(const Sample&)>& f) {
+  double sum = 0, sq = 0, mx = -1e300;
+  int n = 0;
+  for (const Sample& s : r.samples) {
+    if (s.t_s < t0) continue;
+    const double v = f(s);
+    sum += v;
+    sq += v * v;
+    mx = std::max(mx, v);
+    ++n;
+  }
+  Stat st;
+  if (n == 0) return st;
+  st.mean = sum / n;
+  st.rel_std = std::sqrt(std::max(0.0, sq / n - st.mean * st.mean)) / std::abs(st.mean);
+  st.max = mx;
+  return st;
+}
+
+}  // namespace tethersim::testing

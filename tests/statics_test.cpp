@@ -1,0 +1,114 @@
+// The physics against closed forms (thesis ch. 3 Examples 1 and 2, a hanging
+// tether), each a real simulation through Simulation, as `tethersim run` does.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim_fixture.h"
+#include "tethersim/math/grasp_map.h"
+
+namespace tethersim {
+namespace {
+
+using testing::RunAndRecord;
+using testing::StatOf;
+
+constexpr double kG = 9.81;
+constexpr double kTensionTol = 0.02;     // 2 %: measured against the statics answer
+constexpr double kNoiseTol = 0.02;       // std/mean over the last 5 s
+constexpr double kStretchTol = 0.005;    // 0.5 % of the length
+constexpr double kSettle_s = 1.0;        // samples before this are the release transient
+
+// The 3x2 system of Example 1 in the world frame about the block's centre:
+// G t = (0, M g, 0), G's columns from the measured tether directions at the
+// block; least squares.
+Eigen::VectorXd Example1Tensions(const testing::Sample& s, double mass_kg) {
+  std::vector<PlanarContact> contacts;
+  for (const TetherReading& r : s.tethers) {
+    const Eigen::Vector2d p(r.p_block_attach_m.x() - s.block.p_WB_m.x(), r.p_block_attach_m.z() - s.block.p_WB_m.z());
+    const Eigen::Vector2d u(r.u_block.x(), r.u_block.z());
+    contacts.push_back({p, TetherContactAngle(u.normalized()), ContactModel::kTether});
+  }
+  const Eigen::MatrixXd G = GraspMap(contacts);
+  return SolveContactForces(G, Eigen::Vector3d(0, mass_kg * kG, 0), 1e9, {0, 1}).f;
+}
+
+TEST(Example1, SymmetricMatchesHeavyChainClosedForm) {
+  const auto r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml");
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  // Heavy-chain (catenary) answer at the block end, 0.01 kg tethers: 0.5808 N.
+  for (int i = 0; i < 2; ++i) {
+    const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].block_end_N; });
+    EXPECT_NEAR(st.mean, 0.5808, kTensionTol * 0.5808) << "tether " << i;
+  }
+}
+
+TEST(Example1, SymmetricAndAsymmetricMatchThe3x2System) {
+  for (const char* file : {"scenarios/statics/suspended_symmetric.yaml", "scenarios/statics/suspended_asymmetric.yaml"}) {
+    const auto r = RunAndRecord(file);
+    ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+    const auto& last = r.samples.back();
+    const Eigen::VectorXd t = Example1Tensions(last, r.scenario.block.mass_kg);
+    for (int i = 0; i < 2; ++i) {
+      const auto st = StatOf(r, r.scenario.duration_s - 2.0, [i](const auto& s) { return s.tethers[i].block_end_N; });
+      EXPECT_NEAR(st.mean, t(i), kTensionTol * t(i)) << file << " tether " << i;
+    }
+  }
+}
+
+TEST(HangingTether, TopSensorReadsTetherPlusLoad) {
+  const auto r = RunAndRecord("scenarios/statics/hanging.yaml");
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  const double M = r.scenario.block.mass_kg, m = r.scenario.tether.mass_kg;
+  const auto top = StatOf(r, kSettle_s, [](const auto& s) { return s.tethers[0].far_end_N; });
+  const auto bottom = StatOf(r, kSettle_s, [](const auto& s) { return s.tethers[0].block_end_N; });
+  EXPECT_NEAR(top.mean, (M + m) * kG, kTensionTol * (M + m) * kG);
+  EXPECT_NEAR(bottom.mean, M * kG, kTensionTol * M * kG);
+}
+
+TEST(TetherQuality, StretchUnderOneNewtonAndNoise) {
+  // ~1 N: the hanging line carries 0.98 N at the bottom and 1.08 N at the top.
+  const auto h = RunAndRecord("scenarios/statics/hanging.yaml");
+  ASSERT_FALSE(h.result.fault);
+  const auto stretch = StatOf(h, kSettle_s, [](const auto& s) { return s.tethers[0].stretch; });
+  EXPECT_LT(stretch.max, kStretchTol);
+  // Noise of the measured tension over the last 5 s of the suspended block.
+  const auto r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml");
+  ASSERT_FALSE(r.result.fault);
+  for (int i = 0; i < 2; ++i) {
+    const auto n = StatOf(r, r.scenario.duration_s - 5.0, [i](const auto& s) { return s.tethers[i].tension_N; });
+    EXPECT_LT(n.rel_std, kNoiseTol) << "tether " << i;
+    const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].stretch; });
+    EXPECT_LT(st.max, kStretchTol) << "tether " << i;
+  }
+}
+
+TEST(Example2, SlidesOnlyAboveMuTimesNormalForce) {
+  const auto r = RunAndRecord("scenarios/statics/friction_onset.yaml");
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  const double mu = r.scenario.block.ground_mu, M = r.scenario.block.mass_kg;
+  const double x0 = r.samples.front().block.p_WB_m.x();
+  // Onset: the first sample where the block has moved 0.5 mm.
+  const testing::Sample* onset = nullptr;
+  for (const auto& s : r.samples) {
+    if (s.block.p_WB_m.x() - x0 > 5e-4) {
+      onset = &s;
+      break;
+    }
+  }
+  ASSERT_NE(onset, nullptr) << "the block never slid";
+  // Statics at onset: pull_x = mu (M g - f_z), f_z the tether's vertical pull on the block.
+  const Eigen::Vector3d f = onset->tethers[0].f_block_N;
+  const double limit = mu * (M * kG - f.z());
+  EXPECT_NEAR(f.x(), limit, 0.05 * limit) << "onset at t = " << onset->t_s;
+  // Thesis Example 2 in its own terms: t > mu M g (within 5 %, tether weight included above).
+  EXPECT_GT(f.x(), 0.95 * mu * M * kG);
+  // Below 95 % of the limit the block stays put.
+  for (const auto& s : r.samples) {
+    if (s.tethers[0].f_block_N.x() < 0.95 * mu * (M * kG - s.tethers[0].f_block_N.z()))
+      ASSERT_LT(std::abs(s.block.p_WB_m.x() - x0), 2e-4) << "crept at t = " << s.t_s;
+  }
+}
+
+}  // namespace
+}  // namespace tethersim
