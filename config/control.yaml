@@ -13,6 +13,10 @@ control:
   max_tension_N: 3.0
   max_condition: 1.0e6        # cond(G) above this: singular, hold the last tensions
   friction_feedforward: 0.0   # fraction of mu N of the ground contact added to F_x when translating
+  angle_integral_N_m_rad_s: 0.0   # integral action on the angle error (0: the thesis's rule alone; see docs/control.md)
+  x_integral_N_m_s: 0.0           # integral action on the x error
+  integral_torque_limit_N_m: 0.1
+  integral_force_limit_N: 0.5
   tracker:                    # defaults for every robot; robots[].tracker overrides
     type: velocity            # velocity | torque
     step_gain_m_N: 0.02       # velocity: step = K x tension error (thesis: 0.02 robot 1, 0.2 robot 2)

@@ -10,4 +10,4 @@ robot:
   wheel_ground_mu: 1.0                 # effective wheel-ground friction coefficient
   hitch_m: [-0.10, 0.0, 0.0]           # tether attachment in the robot frame, from the chassis centre
   max_wheel_torque_N_m: 0.05
-  max_wheel_speed_rad_s: 20.0
+  max_wheel_speed_rad_s: 8.0           # 0.2 m/s on 25 mm wheels

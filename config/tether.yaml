@@ -5,7 +5,7 @@ tether:
   mass_kg: 0.01               # whole tether
   radius_m: 0.004             # collision radius of a link
   ground_mu: 0.3              # effective tether-ground friction coefficient
-  collide_with_ground: true
+  collide_with_ground: false  # on: links rest on the ground (slow and jittery with the multibody chain; see docs)
   damping_1_s: 1.0            # mass-proportional drag on each link (air, internal losses)
   spring:                     # optional stiff spring in series at the block end (thesis set-up 2)
     enabled: false

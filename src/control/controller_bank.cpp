@@ -16,7 +16,7 @@ ControllerBank::ControllerBank(const Scenario& s, const BlockState& start)
     robots_.push_back(e.robot_index);
     trackers_.emplace_back(s.robots[static_cast<std::size_t>(e.robot_index)].tracker, s.robot, control_dt);
   }
-  grasp_ = std::make_unique<GraspController>(s, tethers_, GraspController::ReferenceX(s, start));
+  grasp_ = std::make_unique<GraspController>(s, tethers_, GraspController::ReferenceX(s, start), control_dt);
   last_.desired_N = Eigen::VectorXd::Zero(static_cast<int>(tethers_.size()));
 }
 

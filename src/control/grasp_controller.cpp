@@ -1,5 +1,6 @@
 #include "tethersim/control/grasp_controller.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "tethersim/math/block_geometry.h"
@@ -20,14 +21,15 @@ Eigen::Vector3d PivotEdge(const BlockState& b, const Eigen::Vector3d& half) {
 
 }  // namespace
 
-GraspController::GraspController(const Scenario& s, std::vector<int> tethers, double x_start_m)
+GraspController::GraspController(const Scenario& s, std::vector<int> tethers, double x_start_m, double control_dt_s)
     : cfg_(s.control),
       mass_kg_(s.block.mass_kg),
       gravity_(s.gravity_m_s2),
       ground_mu_(s.block.ground_mu),
       half_m_(0.5 * s.block.size_m),
       tethers_(std::move(tethers)),
-      x_target_m_(x_start_m + s.control.target_dx_m) {
+      x_target_m_(x_start_m + s.control.target_dx_m),
+      control_dt_s_(control_dt_s) {
   rule_.mass_kg = s.block.mass_kg;
   rule_.inertia_kg_m2 = TippingInertia(s.block.mass_kg, half_m_.x(), half_m_.z());
   rule_.accel_time_s = s.control.accel_time_s;
@@ -67,6 +69,18 @@ GraspCommand GraspController::Update(const BlockState& block, const std::vector<
   const bool translating = !cmd.holding && std::abs(cmd.x_error_m) > cfg_.x_tolerance_m;
   in.friction_N = translating ? cfg_.friction_feedforward * ground_mu_ * mass_kg_ * gravity_ : 0.0;
   cmd.wrench = DesiredWrench(rule_, in);
+  // Integral action (an extension; zero gains give the thesis's rule): it
+  // grows while the block is away from the goal and is kept while holding.
+  if (!cmd.holding) {
+    integral_tau_N_m_ = std::clamp(integral_tau_N_m_ + cfg_.angle_integral_N_m_rad_s * in.dtheta_rad * control_dt_s_,
+                                   -cfg_.integral_torque_limit_N_m, cfg_.integral_torque_limit_N_m);
+    integral_fx_N_ = std::clamp(integral_fx_N_ + cfg_.x_integral_N_m_s * in.dx_m * control_dt_s_,
+                                -cfg_.integral_force_limit_N, cfg_.integral_force_limit_N);
+  }
+  cmd.wrench(0) += integral_fx_N_;
+  cmd.wrench(2) += integral_tau_N_m_;
+  cmd.integral_tau_N_m = integral_tau_N_m_;
+  cmd.integral_fx_N = integral_fx_N_;
 
   const ContactForces forces = SolveContactForces(G, cmd.wrench, cfg_.max_condition, tether_cols);
   const TensionAllocation a = AllocateTensions(forces, static_cast<int>(tethers_.size()), cfg_.min_tension_N,

@@ -360,6 +360,10 @@ Scenario Build(const ScenarioSource& src) {
   c.max_tension_N = r.Number(P({"control", "max_tension_N"}));
   c.max_condition = r.Number(P({"control", "max_condition"}));
   c.friction_feedforward = r.Number(P({"control", "friction_feedforward"}));
+  c.angle_integral_N_m_rad_s = r.Number(P({"control", "angle_integral_N_m_rad_s"}));
+  c.x_integral_N_m_s = r.Number(P({"control", "x_integral_N_m_s"}));
+  c.integral_torque_limit_N_m = r.Number(P({"control", "integral_torque_limit_N_m"}));
+  c.integral_force_limit_N = r.Number(P({"control", "integral_force_limit_N"}));
   if (c.max_tension_N <= c.min_tension_N)
     r.FailAt(P({"control", "max_tension_N"}), "must exceed control.min_tension_N");
 

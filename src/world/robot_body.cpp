@@ -97,7 +97,8 @@ void RobotBody::PreStep(double dt_s) {
       wheels_[k]->applyTorque(axis * tq);
       chassis_->applyTorque(-axis * tq);
     } else {
-      hinges_[k]->enableAngularMotor(true, command_[k], model_.max_wheel_torque_N_m * dt_s);
+      // The hinge measures B relative to A about -y here: forward is a negative target.
+      hinges_[k]->enableAngularMotor(true, -command_[k], model_.max_wheel_torque_N_m * dt_s);
     }
   }
 }

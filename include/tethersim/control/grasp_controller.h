@@ -22,6 +22,8 @@ struct GraspCommand {
   Eigen::VectorXd desired_N;   // per controlled tether
   bool holding = false;        // inside the goal tolerance: hold against gravity only
   Eigen::Vector3d wrench;      // W = (F_x [N], F_y [N], tau [N m]) about the pivot
+  double integral_tau_N_m = 0.0;  // the integral parts of tau and F_x
+  double integral_fx_N = 0.0;
   ForceStatus status = ForceStatus::kOk;
   bool clamped = false;
   double condition = 0.0;
@@ -33,7 +35,7 @@ class GraspController {
  public:
   // tethers: indices (into the scenario's tethers) of the tethers it commands.
   // x_start_m: the reference point's x at the start; the target is x_start + target_dx.
-  GraspController(const Scenario& s, std::vector<int> tethers, double x_start_m);
+  GraspController(const Scenario& s, std::vector<int> tethers, double x_start_m, double control_dt_s);
 
   GraspCommand Update(const BlockState& block, const std::vector<TetherReading>& readings);
 
@@ -48,6 +50,9 @@ class GraspController {
   std::vector<int> tethers_;
   double x_target_m_;
   Eigen::VectorXd last_good_;
+  double control_dt_s_;
+  double integral_tau_N_m_ = 0.0;   // planar, CCW
+  double integral_fx_N_ = 0.0;
 };
 
 }  // namespace tethersim

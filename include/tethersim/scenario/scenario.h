@@ -151,6 +151,10 @@ struct ControlConfig {
   double max_tension_N;
   double max_condition;        // G worse conditioned than this is reported singular
   double friction_feedforward; // fraction of the estimated sliding friction added to F_x
+  double angle_integral_N_m_rad_s;  // integral gain on the angle error, added to tau (0: thesis rule)
+  double x_integral_N_m_s;          // integral gain on the x error, added to F_x (0: thesis rule)
+  double integral_torque_limit_N_m; // anti-windup bound on the integral torque
+  double integral_force_limit_N;    // anti-windup bound on the integral force
 };
 
 struct Scenario {

@@ -1,0 +1,67 @@
+#!/usr/bin/env python3
+"""Measures tether constructions on the suspended-block scene (thesis Example 1:
+a 0.1 kg block hung from two 20-link, 0.5 m tethers at 30 degrees) and prints a
+Markdown table: block-end tension error against the exact heavy-chain answer
+(0.5808 N), stretch, noise (std/mean of the mean tension over the last 5 s),
+and speed. Uses only the standard library.
+
+    scripts/measure_tethers.py [--binary build/tethersim]
+"""
+import argparse
+import csv
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+
+EXACT_N = 0.5808
+SCENARIO = "scenarios/statics/suspended_symmetric.yaml"
+CASES = [
+    ("multibody", 10, True), ("multibody", 20, True), ("multibody", 50, True), ("multibody", 100, True),
+    ("multibody", 50, False),
+    ("rigid_chain", 10, True), ("rigid_chain", 20, True), ("rigid_chain", 50, True), ("rigid_chain", 100, True),
+    ("rigid_chain", 50, False),
+]
+
+
+def run(binary, construction, iterations, split):
+    with tempfile.TemporaryDirectory() as out:
+        cmd = [binary, "run", SCENARIO, "--quiet", "--out", out, "--set", f"tether.construction={construction}",
+               "--set", f"solver.iterations={iterations}", "--set", f"solver.split_impulse={'true' if split else 'false'}",
+               "--set", "output.rate_hz=1000"]
+        rc = subprocess.run(cmd, capture_output=True, text=True).returncode
+        summary = json.load(open(os.path.join(out, "summary.json")))
+        if rc != 0:
+            return {"failed": summary.get("failure", {}).get("message", f"exit {rc}")}
+        rows = list(csv.DictReader(open(os.path.join(out, "timeseries.csv"))))
+    t_end = float(rows[-1]["time_s"])
+    settled = [r for r in rows if float(r["time_s"]) >= 1.0]
+    last5 = [r for r in rows if float(r["time_s"]) >= t_end - 5.0]
+    block = statistics.mean(float(r["left_block_end_N"]) for r in settled)
+    stretch = max(float(r["left_stretch"]) for r in settled)
+    mean_t = [float(r["left_tension_N"]) for r in last5]
+    return {"block": block, "err": 100 * (block / EXACT_N - 1), "stretch": 100 * stretch,
+            "noise": 100 * statistics.pstdev(mean_t) / statistics.mean(mean_t),
+            "sps": summary["steps"] / summary["wall_s"], "rtf": summary["real_time_factor"]}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--binary", default="build/tethersim")
+    args = ap.parse_args()
+    print("| construction | iterations | split impulse | block-end N | error vs 0.5808 N | max stretch | noise (std/mean, 5 s) | steps/s |")
+    print("|---|---|---|---|---|---|---|---|")
+    for c, it, split in CASES:
+        m = run(args.binary, c, it, split)
+        if "failed" in m:
+            print(f"| {c} | {it} | {split} | failed: {m['failed']} | | | | |")
+        else:
+            print(f"| {c} | {it} | {split} | {m['block']:.4f} | {m['err']:+.2f} % | {m['stretch']:.3f} % | "
+                  f"{m['noise']:.3f} % | {m['sps']:.0f} |")
+        sys.stdout.flush()
+
+
+if __name__ == "__main__":
+    main()
