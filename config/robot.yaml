@@ -11,3 +11,4 @@ robot:
   hitch_m: [-0.10, 0.0, 0.0]           # tether attachment in the robot frame, from the chassis centre
   max_wheel_torque_N_m: 0.05
   max_wheel_speed_rad_s: 8.0           # 0.2 m/s on 25 mm wheels
+  max_wheel_accel_rad_s2: 20.0         # 0.5 m/s^2

@@ -139,3 +139,21 @@ TEST(WrenchRule, MatchesHandComputedValues) {
 
 }  // namespace
 }  // namespace tethersim
+
+namespace tethersim {
+namespace {
+TEST(TensionAllocation, RaisesALowTensionAndKeepsTheTorque) {
+  const Eigen::MatrixXd G = GraspMap({{{-0.1, 0.44}, TetherContactAngle({-0.83, -0.56}), ContactModel::kTether},
+                                      {{0.26, 0.14}, TetherContactAngle({0.92, -0.38}), ContactModel::kTether},
+                                      {{0, 0}, 0.0, ContactModel::kFrictionless}});
+  const Eigen::Vector3d W(0.0, 0.0, 0.005);
+  const ContactForces f = SolveContactForces(G, W, 1e6, {0, 1});
+  ASSERT_EQ(f.status, ForceStatus::kOk);
+  ASSERT_LT(f.f.head(2).maxCoeff(), 0.1);  // holding near balance needs tiny tensions
+  const TensionAllocation a = AllocateTensions(f, 2, 0.1, 3.0, Eigen::Vector2d::Zero(), &G, W(2));
+  EXPECT_TRUE(a.clamped);
+  EXPECT_GE(a.tension_N.minCoeff(), 0.1 - 1e-12);
+  EXPECT_NEAR(G.row(2).head(2).dot(a.tension_N), W(2), 1e-12);  // torque kept
+}
+}  // namespace
+}  // namespace tethersim

@@ -136,3 +136,16 @@ TEST(Schema, DocumentedTableMatchesTheSchema) {
 
 }  // namespace
 }  // namespace tethersim
+
+namespace tethersim {
+namespace {
+TEST(ScenarioLoader, RobotTrackersFallBackToTheScenariosControlTracker) {
+  const Scenario s = LoadScenarioText(kTwoRobots + "control: {tracker: {kp_N_m_N: 0.5}}\n", "x.yaml",
+                                      {"control.tracker.tension_tolerance_N=0.01", "robots.1.tracker.kp_N_m_N=0.7"});
+  EXPECT_DOUBLE_EQ(s.robots[0].tracker.kp_N_m_N, 0.5);
+  EXPECT_DOUBLE_EQ(s.robots[1].tracker.kp_N_m_N, 0.7);
+  EXPECT_DOUBLE_EQ(s.robots[0].tracker.tension_tolerance_N, 0.01);
+  EXPECT_DOUBLE_EQ(s.robots[1].tracker.tension_tolerance_N, 0.01);
+}
+}  // namespace
+}  // namespace tethersim

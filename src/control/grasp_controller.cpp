@@ -55,7 +55,13 @@ GraspCommand GraspController::Update(const BlockState& block, const std::vector<
     tether_cols.push_back(static_cast<int>(contacts.size()));
     contacts.push_back({Planar(r.p_block_attach_m) - p0, TetherContactAngle(u.normalized()), ContactModel::kTether});
   }
-  contacts.push_back({Eigen::Vector2d::Zero(), 0.0, ContactModel::kFrictionless});
+  // The pivot: frictionless (thesis Example 4), or, while translating with
+  // friction_feedforward > 0, sliding with friction (Example 3's cone at its
+  // edge), which makes the weight's normal force matter: then W_y = M g.
+  const double x_err = x_target_m_ - (cfg_.x_reference == XReference::kCentre ? block.p_WB_m.x() : pivot.x());
+  const bool sliding = cfg_.friction_feedforward > 0 && std::abs(x_err) > cfg_.x_tolerance_m;
+  const double mu = sliding ? cfg_.friction_feedforward * ground_mu_ * (x_err > 0 ? 1.0 : -1.0) : 0.0;
+  contacts.push_back({Eigen::Vector2d::Zero(), 0.0, sliding ? ContactModel::kSliding : ContactModel::kFrictionless, mu});
   const Eigen::MatrixXd G = GraspMap(contacts);
 
   cmd.angle_error_rad = cfg_.target_angle_rad - block.angle_rad;
@@ -66,9 +72,9 @@ GraspCommand GraspController::Update(const BlockState& block, const std::vector<
   in.dx_m = cmd.holding ? 0.0 : cmd.x_error_m;
   in.dtheta_rad = cmd.holding ? 0.0 : -cmd.angle_error_rad;  // planar angles are CCW
   in.hold_torque_N_m = GravityHoldTorque(mass_kg_, gravity_, Planar(block.p_WB_m), p0);
-  const bool translating = !cmd.holding && std::abs(cmd.x_error_m) > cfg_.x_tolerance_m;
-  in.friction_N = translating ? cfg_.friction_feedforward * ground_mu_ * mass_kg_ * gravity_ : 0.0;
+  in.friction_N = 0.0;
   cmd.wrench = DesiredWrench(rule_, in);
+  if (sliding) cmd.wrench(1) = mass_kg_ * gravity_;
   // Integral action (an extension; zero gains give the thesis's rule): it
   // grows while the block is away from the goal and is kept while holding.
   if (!cmd.holding) {
@@ -79,13 +85,28 @@ GraspCommand GraspController::Update(const BlockState& block, const std::vector<
   }
   cmd.wrench(0) += integral_fx_N_;
   cmd.wrench(2) += integral_tau_N_m_;
+  // Damping (an extension; zero gains give the thesis's rule). Planar angular
+  // rate is minus the rate about world +y.
+  const Eigen::Vector3d ref = cfg_.x_reference == XReference::kCentre ? block.p_WB_m : pivot;
+  const double ref_vx = (block.v_WB_m_s + block.w_WB_rad_s.cross(ref - block.p_WB_m)).x();
+  cmd.wrench(0) -= cfg_.x_damping_N_s_m * ref_vx;
+  cmd.wrench(2) -= cfg_.angle_damping_N_m_s_rad * (-block.w_WB_rad_s.y());
   cmd.integral_tau_N_m = integral_tau_N_m_;
   cmd.integral_fx_N = integral_fx_N_;
 
   const ContactForces forces = SolveContactForces(G, cmd.wrench, cfg_.max_condition, tether_cols);
   const TensionAllocation a = AllocateTensions(forces, static_cast<int>(tethers_.size()), cfg_.min_tension_N,
-                                               cfg_.max_tension_N, last_good_);
+                                               cfg_.max_tension_N, last_good_, &G, cmd.wrench(2));
   cmd.desired_N = a.tension_N;
+  // Take-up: a slack tether transmits nothing, so pulling on the others
+  // alone would drag the block. Ask each for the pretension until all are taut.
+  if (!engaged_) {
+    engaged_ = true;
+    for (int k : tethers_)
+      if (readings.at(static_cast<std::size_t>(k)).tension_N < cfg_.pretension_N) engaged_ = false;
+  }
+  cmd.engaged = engaged_;
+  if (!engaged_) cmd.desired_N.setConstant(cfg_.pretension_N);
   cmd.status = a.status;
   cmd.clamped = a.clamped;
   cmd.condition = a.condition;

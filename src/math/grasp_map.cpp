@@ -6,11 +6,12 @@
 
 namespace tethersim {
 
-Eigen::MatrixXd WrenchBasis(ContactModel model) {
+Eigen::MatrixXd WrenchBasis(ContactModel model, double mu) {
   switch (model) {
     case ContactModel::kTether: return (Eigen::MatrixXd(3, 1) << 0, -1, 0).finished();
     case ContactModel::kFrictionless: return (Eigen::MatrixXd(3, 1) << 0, 1, 0).finished();
     case ContactModel::kFrictional: return (Eigen::MatrixXd(3, 2) << 1, 0, 0, 1, 0, 0).finished();
+    case ContactModel::kSliding: return (Eigen::MatrixXd(3, 1) << -mu, 1, 0).finished();
   }
   return Eigen::MatrixXd::Zero(3, 1);
 }
@@ -28,11 +29,11 @@ Eigen::Matrix3d AdjointTranspose(const Eigen::Vector2d& p_m, double theta_rad) {
 
 Eigen::MatrixXd GraspMap(const std::vector<PlanarContact>& contacts) {
   int cols = 0;
-  for (const auto& c : contacts) cols += static_cast<int>(WrenchBasis(c.model).cols());
+  for (const auto& c : contacts) cols += static_cast<int>(WrenchBasis(c.model, c.mu).cols());
   Eigen::MatrixXd G(3, cols);
   int at = 0;
   for (const auto& c : contacts) {
-    const Eigen::MatrixXd B = WrenchBasis(c.model);
+    const Eigen::MatrixXd B = WrenchBasis(c.model, c.mu);
     G.middleCols(at, B.cols()) = AdjointTranspose(c.p_m, c.theta_rad) * B;
     at += static_cast<int>(B.cols());
   }

@@ -270,6 +270,7 @@ Scenario Build(const ScenarioSource& src) {
   m.hitch_m = r.Vec3(P({"robot", "hitch_m"}));
   m.max_wheel_torque_N_m = r.Number(P({"robot", "max_wheel_torque_N_m"}));
   m.max_wheel_speed_rad_s = r.Number(P({"robot", "max_wheel_speed_rad_s"}));
+  m.max_wheel_accel_rad_s2 = r.Number(P({"robot", "max_wheel_accel_rad_s2"}));
   if (m.track_m <= m.wheel_width_m)
     r.FailAt(P({"robot", "track_m"}), "must exceed robot.wheel_width_m so the wheels do not overlap");
 
@@ -357,9 +358,12 @@ Scenario Build(const ScenarioSource& src) {
   c.angle_tolerance_rad = r.Number(P({"control", "angle_tolerance_rad"}));
   c.x_tolerance_m = r.Number(P({"control", "x_tolerance_m"}));
   c.min_tension_N = r.Number(P({"control", "min_tension_N"}));
+  c.pretension_N = r.Number(P({"control", "pretension_N"}));
   c.max_tension_N = r.Number(P({"control", "max_tension_N"}));
   c.max_condition = r.Number(P({"control", "max_condition"}));
   c.friction_feedforward = r.Number(P({"control", "friction_feedforward"}));
+  c.angle_damping_N_m_s_rad = r.Number(P({"control", "angle_damping_N_m_s_rad"}));
+  c.x_damping_N_s_m = r.Number(P({"control", "x_damping_N_s_m"}));
   c.angle_integral_N_m_rad_s = r.Number(P({"control", "angle_integral_N_m_rad_s"}));
   c.x_integral_N_m_s = r.Number(P({"control", "x_integral_N_m_s"}));
   c.integral_torque_limit_N_m = r.Number(P({"control", "integral_torque_limit_N_m"}));

@@ -267,7 +267,14 @@ Located ScenarioSource::Get(const KeyPath& path) const {
   if (!info) throw std::logic_error("scenario key missing from the schema: " + DisplayPath(path));
   const std::string& fb = info->fallback;
   if (fb.rfind("config:", 0) == 0) {
-    Located c = FromConfig(SplitPath(fb.substr(7)));
+    // A key that falls back to another key (robots[].tracker.* to
+    // control.tracker.*) sees that key as the scenario sets it, then config/.
+    const KeyPath other = SplitPath(fb.substr(7));
+    if (other != path) {
+      Located mine = Own(other);
+      if (mine.node.IsDefined()) return mine;
+    }
+    Located c = FromConfig(other);
     if (!c.node.IsDefined()) throw std::logic_error("config/ lacks the default for " + fb.substr(7));
     return c;
   }

@@ -98,7 +98,9 @@ void RobotBody::PreStep(double dt_s) {
       chassis_->applyTorque(-axis * tq);
     } else {
       // The hinge measures B relative to A about -y here: forward is a negative target.
-      hinges_[k]->enableAngularMotor(true, -command_[k], model_.max_wheel_torque_N_m * dt_s);
+      const double dv = model_.max_wheel_accel_rad_s2 * dt_s;
+      target_[k] += std::clamp(command_[k] - target_[k], -dv, dv);
+      hinges_[k]->enableAngularMotor(true, -target_[k], model_.max_wheel_torque_N_m * dt_s);
     }
   }
 }

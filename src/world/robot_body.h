@@ -39,7 +39,7 @@ class RobotBody {
   btDiscreteDynamicsWorld* world_;
   bool torque_mode_ = false;
   std::array<double, 4> command_{};   // rad/s or N m per wheel, forward positive
-  std::array<double, 4> applied_torque_{};
+  std::array<double, 4> target_{};    // rate-limited speed targets [rad/s]
 
   std::unique_ptr<btCollisionShape> chassis_shape_;
   std::unique_ptr<btCollisionShape> wheel_shape_;

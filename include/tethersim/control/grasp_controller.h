@@ -21,6 +21,7 @@ namespace tethersim {
 struct GraspCommand {
   Eigen::VectorXd desired_N;   // per controlled tether
   bool holding = false;        // inside the goal tolerance: hold against gravity only
+  bool engaged = false;        // every tether has been taut (pretension reached)
   Eigen::Vector3d wrench;      // W = (F_x [N], F_y [N], tau [N m]) about the pivot
   double integral_tau_N_m = 0.0;  // the integral parts of tau and F_x
   double integral_fx_N = 0.0;
@@ -53,6 +54,7 @@ class GraspController {
   double control_dt_s_;
   double integral_tau_N_m_ = 0.0;   // planar, CCW
   double integral_fx_N_ = 0.0;
+  bool engaged_ = false;
 };
 
 }  // namespace tethersim

@@ -14,16 +14,18 @@ enum class ContactModel {
   kTether,        // pulls along the contact's -y: B = (0, -1, 0)^T
   kFrictionless,  // pushes along the contact's +y: B = (0, 1, 0)^T
   kFrictional,    // point contact with friction: B = [e_x e_y]
+  kSliding,       // sliding along x with friction mu (signed): B = (-mu, 1, 0)^T
 };
 
 struct PlanarContact {
   Eigen::Vector2d p_m;   // contact position in the object frame
   double theta_rad;      // rotation of the contact frame in the object frame
   ContactModel model;
+  double mu = 0.0;       // kSliding: friction coefficient times the sliding direction (+1 along +x)
 };
 
 // The wrench basis B of a contact model (3 x 1 or 3 x 2).
-Eigen::MatrixXd WrenchBasis(ContactModel model);
+Eigen::MatrixXd WrenchBasis(ContactModel model, double mu = 0.0);
 // Ad^T of the contact frame: [[R, 0], [(-p_y, p_x) R, 1]] (thesis eq. 3.1).
 Eigen::Matrix3d AdjointTranspose(const Eigen::Vector2d& p_m, double theta_rad);
 // G, 3 x (sum of the contacts' basis columns).

@@ -65,6 +65,7 @@ struct RobotModel {
   Eigen::Vector3d hitch_m;   // in the robot frame (x forward, z up), from the chassis centre
   double max_wheel_torque_N_m;
   double max_wheel_speed_rad_s;
+  double max_wheel_accel_rad_s2;   // wheel speed targets change no faster than this
   double total_mass_kg() const { return chassis_mass_kg + 4.0 * wheel_mass_kg; }
 };
 
@@ -148,9 +149,12 @@ struct ControlConfig {
   double angle_tolerance_rad;
   double x_tolerance_m;
   double min_tension_N;        // infeasible (pushing) tensions are clamped to this
+  double pretension_N;         // until every tether has carried this, all are asked for it alone
   double max_tension_N;
   double max_condition;        // G worse conditioned than this is reported singular
-  double friction_feedforward; // fraction of the estimated sliding friction added to F_x
+  double friction_feedforward; // translating: pivot slides with friction this x block.ground_mu (0: frictionless)
+  double angle_damping_N_m_s_rad;   // tau -= this x angular rate (0: thesis rule)
+  double x_damping_N_s_m;           // F_x -= this x the reference point's x velocity (0: thesis rule)
   double angle_integral_N_m_rad_s;  // integral gain on the angle error, added to tau (0: thesis rule)
   double x_integral_N_m_s;          // integral gain on the x error, added to F_x (0: thesis rule)
   double integral_torque_limit_N_m; // anti-windup bound on the integral torque

@@ -1,0 +1,79 @@
+#!/usr/bin/env python3
+"""Runs every scenario in scenarios/paper/ (the thesis's section 4.2
+experiments) and prints a Markdown table comparing the velocity and the
+torque controllers: convergence, settle time, final errors, overshoot and the
+RMS tension-tracking error of each tether. Standard library only.
+
+    scripts/paper_table.py [--binary build/tethersim] [--jobs N] [--out DIR] [--set key=value ...]
+
+With --set the overrides apply to every run, e.g. the five-fold tighter
+tolerances: --set control.angle_tolerance_rad=0.02 --set control.x_tolerance_m=0.01
+"""
+import argparse
+import concurrent.futures
+import glob
+import json
+import os
+import subprocess
+import sys
+
+CASES = [("rotate", "-0.5 rad"), ("translate", "0.3 m (with -0.08 rad)"), ("rotate_translate_05", "-0.5 rad, 0.3 m"),
+         ("rotate_translate_06", "-0.6 rad, 0.3 m"), ("rotate_translate_04", "-0.4 rad, 0.3 m")]
+
+
+def run_one(binary, scenario, out_dir, sets):
+    name = os.path.splitext(os.path.basename(scenario))[0]
+    out = os.path.join(out_dir, name)
+    cmd = [binary, "run", scenario, "--quiet", "--out", out]
+    for s in sets:
+        cmd += ["--set", s]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    summary_path = os.path.join(out, "summary.json")
+    if not os.path.exists(summary_path):
+        return name, {"error": proc.stderr.strip() or f"exit {proc.returncode}"}
+    return name, json.load(open(summary_path))
+
+
+def fmt(v, spec):
+    return "-" if v is None else format(v, spec)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--binary", default="build/tethersim")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--out", default="out/paper")
+    ap.add_argument("--set", action="append", default=[], dest="sets")
+    ap.add_argument("--scenarios", default="scenarios/paper")
+    args = ap.parse_args()
+    files = sorted(glob.glob(os.path.join(args.scenarios, "*.yaml")))
+    if not files:
+        sys.exit(f"no scenarios in {args.scenarios}")
+    with concurrent.futures.ThreadPoolExecutor(args.jobs) as ex:
+        results = dict(ex.map(lambda f: run_one(args.binary, f, args.out, args.sets), files))
+
+    print("| case | controller | converged | settle time (s) | final angle error (rad) | final x error (m) | "
+          "angle overshoot (rad) | x overshoot (m) | tension RMS error t1 / t2 (N) | infeasible steps | real-time factor |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    failures = 0
+    for case, label in CASES:
+        for ctl in ("velocity", "torque"):
+            s = results.get(f"{case}_{ctl}")
+            if s is None:
+                continue
+            if "error" in s or "control" not in s:
+                failures += 1
+                msg = s.get("error") or s.get("failure", {}).get("message", "no control summary")
+                print(f"| {label} | {ctl} | failed: {msg} | | | | | | | | |")
+                continue
+            c = s["control"]
+            rms = " / ".join(fmt(t.get("tracking_rms_error_N"), ".3f") for t in s["tethers"])
+            failures += 0 if c["converged"] else 1
+            print(f"| {label} | {ctl} | {'yes' if c['converged'] else 'no'} | {fmt(c['settle_time_s'], '.1f')} | "
+                  f"{c['final_angle_error_rad']:+.3f} | {c['final_x_error_m']:+.3f} | {c['angle_overshoot_rad']:.3f} | "
+                  f"{c['x_overshoot_m']:.3f} | {rms} | {c['infeasible_steps']} | {s['real_time_factor']:.1f} |")
+    sys.exit(1 if failures else 0)
+
+
+if __name__ == "__main__":
+    main()
