@@ -1,7 +1,8 @@
 # Bullet's constraint solver. See docs/tether-construction.md for how these were chosen.
 solver:
   time_step_s: 0.001          # fixed physics step
-  iterations: 50              # solver iterations per step
+  iterations: 50              # solver iterations per step (at most)
+  residual_threshold: 0.0     # stop early below this squared residual (0: always all iterations)
   type: sequential_impulse    # sequential_impulse | nncg | dantzig | lemke | pgs
   split_impulse: true         # position correction that adds no energy
   erp: 0.2                    # error reduction parameter for joints and contacts

@@ -231,6 +231,7 @@ Scenario Build(const ScenarioSource& src) {
 
   s.solver.time_step_s = r.Number(P({"solver", "time_step_s"}));
   s.solver.iterations = r.Integer(P({"solver", "iterations"}));
+  s.solver.residual_threshold = r.Number(P({"solver", "residual_threshold"}));
   s.solver.type = ParseSolver(r.Choice(P({"solver", "type"})));
   s.solver.split_impulse = r.Bool(P({"solver", "split_impulse"}));
   s.solver.erp = r.Number(P({"solver", "erp"}));

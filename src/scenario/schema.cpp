@@ -61,6 +61,8 @@ std::vector<KeyInfo> BuildSchema() {
 
       Num("solver.time_step_s", "s", 1e-6, 0.1, "fixed physics time step", false),
       Int("solver.iterations", 1, 10000, "constraint solver iterations per step"),
+      NonNeg("solver.residual_threshold", "(m/s)^2",
+             "the solver stops early once its squared velocity residual is below this (0: always all iterations)"),
       Choice("solver.type", {"sequential_impulse", "nncg", "dantzig", "lemke", "pgs"},
              "Bullet constraint solver; dantzig, lemke, pgs are the MLCP solvers"),
       Bool("solver.split_impulse", "split-impulse position correction"),

@@ -60,6 +60,7 @@ BulletScene::BulletScene(const Scenario& s) : scenario(s), dt_s(s.solver.time_st
   world_->setGravity(btVector3(0, 0, -s.gravity_m_s2));
   btContactSolverInfo& info = world_->getSolverInfo();
   info.m_numIterations = s.solver.iterations;
+  info.m_leastSquaresResidualThreshold = s.solver.residual_threshold;
   info.m_erp = s.solver.erp;
   info.m_erp2 = s.solver.contact_erp;
   info.m_splitImpulse = s.solver.split_impulse ? 1 : 0;

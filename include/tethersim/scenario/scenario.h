@@ -18,7 +18,8 @@ enum class XReference { kPivot, kCentre };
 
 struct SolverConfig {
   double time_step_s;   // fixed physics step (> 0)
-  int iterations;       // constraint solver iterations per step
+  int iterations;       // constraint solver iterations per step (at most)
+  double residual_threshold;  // stop iterating once the squared residual is below this (0: never)
   SolverType type;
   bool split_impulse;
   double erp;           // joint error reduction (0..1]

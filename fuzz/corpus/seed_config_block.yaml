@@ -1,0 +1,9 @@
+# The manipulated object: a box on the ground (thesis ch. 6 and original-setup.md).
+block:
+  size_m: [0.30, 0.30, 0.50]  # x (pulling direction), y (depth), z (height)
+  mass_kg: 0.1
+  ground_mu: 0.5              # effective block-ground friction coefficient
+  x_m: 0.0                    # initial x of the block's centre
+  z_m: 0.0                    # initial height of the resting bottom edge (0: on the ground)
+  angle_rad: 0.0
+  damping_1_s: 0.0            # drag on the block, linear and angular (0: none)              # initial tilt about world +y, pivoting on the bottom edge it tips over

@@ -1,0 +1,12 @@
+# How a run is carried out and recorded.
+duration_s: 10.0
+seed: 1                       # seeds the sensor noise (the only randomness)
+sensor:
+  noise_std_N: 0.0            # Gaussian noise added to each end sensor's reading
+output:
+  rate_hz: 100.0              # timeseries.csv rows per simulated second
+  tether_links: false         # also write tether_links.csv (link joint positions)
+limits:                       # a run stops with exit status 3 past any of these
+  max_speed_m_s: 50.0
+  max_stretch: 0.25           # tether path length over nominal, minus 1
+  max_distance_m: 100.0       # any body from the origin

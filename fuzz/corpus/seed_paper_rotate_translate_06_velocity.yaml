@@ -1,0 +1,24 @@
+# Thesis section 4.2: -0.6 rad and 0.3 m with the velocity controller.
+name: rotate_translate_06_velocity
+duration_s: 200.0
+robots:
+  - name: robot1
+    x_m: -0.75
+    heading_rad: 3.141592653589793
+    tracker: {type: velocity, step_gain_m_N: 0.02}
+  - name: robot2
+    x_m: 0.80
+    tracker: {type: velocity, step_gain_m_N: 0.05}
+tethers:
+  - name: tether1
+    length_m: 0.7419
+    block_point_m: [-0.15, 0.0, 0.25]
+    end: {type: robot, robot: robot1}
+  - name: tether2
+    length_m: 0.5527
+    block_point_m: [0.15, 0.0, -0.25]
+    end: {type: robot, robot: robot2}
+control:
+  enabled: true
+  target_angle_rad: -0.6
+  target_dx_m: 0.3

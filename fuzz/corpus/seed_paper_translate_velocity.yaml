@@ -1,0 +1,27 @@
+# Thesis section 4.2: 0.3 m with the velocity controller.
+name: translate_velocity
+duration_s: 200.0
+robots:
+  - name: robot1
+    x_m: -0.75
+    heading_rad: 3.141592653589793
+    tracker: {type: velocity, step_gain_m_N: 0.02}
+  - name: robot2
+    x_m: 0.80
+    tracker: {type: velocity, step_gain_m_N: 0.05}
+tethers:
+  - name: tether1
+    length_m: 0.7419
+    block_point_m: [-0.15, 0.0, 0.25]
+    end: {type: robot, robot: robot1}
+  - name: tether2
+    length_m: 0.5527
+    block_point_m: [0.15, 0.0, -0.25]
+    end: {type: robot, robot: robot2}
+control:
+  enabled: true
+  # Pure translation is impossible here, as in the thesis: the friction under
+  # the whole base exceeds what the quasi-static wrench asks for. As the thesis
+  # did, a small rotation (-0.08 rad) lifts the base onto its pivot edge.
+  target_angle_rad: -0.08
+  target_dx_m: 0.3
