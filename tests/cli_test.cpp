@@ -102,4 +102,33 @@ TEST(Cli, BlowUpStopsWithStatusThreeAndKeepsAPartialCsv) {
   fs::remove_all(out);
 }
 
+TEST(Cli, EachKindOfBlowUpIsCaught) {
+  const std::string src = std::string(TETHERSIM_SOURCE_DIR) + "/";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      // A huge time step.
+      {"run --set solver.time_step_s=0.1 --set output.rate_hz=10 --set control.rate_hz=10 "
+       "--set robots.0.drive.wheel_speed_rad_s=8",
+       "tether1 stretch"},
+      // An absurd gain, with the robot's limits lifted so that it can act on it.
+      {"run " + src + "scenarios/paper/rotate_velocity.yaml --set robots.0.tracker.step_gain_m_N=1000 "
+       "--set robot.max_wheel_speed_rad_s=5000 --set robot.max_wheel_accel_rad_s2=1e6 "
+       "--set robot.max_wheel_torque_N_m=100 --set duration_s=5",
+       "speed_m_s"},
+      // An impossible geometry: the far end dragged 18 m away in 0.2 s.
+      {"run " + src + "scenarios/statics/hanging.yaml --set tethers.0.end.type=path "
+       "--set tethers.0.end.path=[[0,0,0,1.5],[0.2,0,0,20]]",
+       "line stretch"},
+  };
+  for (const auto& [args, expect] : cases) {
+    const fs::path out = FreshDir("blowup_kind");
+    const Result r = Tethersim(args + " --out " + out.string());
+    EXPECT_EQ(r.status, 3) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(expect), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("simulation stopped at t = "), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::exists(out / "timeseries.partial.csv"));
+    EXPECT_FALSE(fs::exists(out / "timeseries.csv"));
+    fs::remove_all(out);
+  }
+}
+
 }  // namespace
