@@ -68,6 +68,7 @@ add_library(tethersim_scenario STATIC
   src/scenario/scenario_loader.cpp
   src/scenario/embedded_config.cpp
   src/scenario/initial_pose.cpp
+  src/scenario/sweep_spec.cpp
   ${EMBED_CPP})
 target_include_directories(tethersim_scenario PUBLIC include PRIVATE src)
 target_link_libraries(tethersim_scenario PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
@@ -95,7 +96,8 @@ add_library(tethersim_app STATIC
   src/app/timeseries_writer.cpp
   src/app/run_metrics.cpp
   src/app/simulation.cpp
-  src/app/run_command.cpp)
+  src/app/run_command.cpp
+  src/app/sweep_command.cpp)
 target_include_directories(tethersim_app PUBLIC include)
 target_link_libraries(tethersim_app PUBLIC tethersim_world tethersim_control
   PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog)

@@ -29,3 +29,5 @@ target_compile_definitions(paper_test PRIVATE TETHERSIM_SOURCE_DIR="${CMAKE_SOUR
 gtest_discover_tests(paper_test TEST_FILTER "Paper.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS paper TIMEOUT 1500)
 gtest_discover_tests(paper_test TEST_FILTER "*KnownFailing*" TEST_SUFFIX .known DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS known_failing TIMEOUT 1500)
+tethersim_test(sweep_test LABEL cli LIBS)
+add_dependencies(sweep_test tethersim)

@@ -2,9 +2,12 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <unistd.h>
+
 #include <cstdio>
 
 #include "tethersim/app/run_command.h"
+#include "tethersim/app/sweep_command.h"
 #include "tethersim/scenario/schema.h"
 
 int main(int argc, char** argv) {
@@ -22,6 +25,20 @@ int main(int argc, char** argv) {
 
   auto* schema_cmd = app.add_subcommand("schema", "print every scenario key as a Markdown table");
 
+  tethersim::SweepOptions sweep;
+  std::string shard;
+  auto* sweep_cmd = app.add_subcommand("sweep", "run every combination of a sweep file, in parallel, resumable");
+  sweep_cmd->add_option("sweep", sweep.sweep_path, "sweep YAML file")->required();
+  sweep_cmd->add_option("--jobs,-j", sweep.jobs, "runs at once (default: all cores)")->check(CLI::NonNegativeNumber);
+  sweep_cmd->add_option("--out", sweep.out_dir, "sweep folder (default: out/sweeps/<name>)");
+  sweep_cmd->add_option("--shard", shard, "K/N: run only the K-th of N disjoint slices");
+
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  auto* merge_cmd = app.add_subcommand("sweep-merge", "merge shard folders of one sweep into one results.csv");
+  merge_cmd->add_option("shards", merge_dirs, "shard sweep folders")->required();
+  merge_cmd->add_option("--out", merge_out, "merged folder")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -32,6 +49,19 @@ int main(int argc, char** argv) {
     std::fputs(tethersim::SchemaMarkdown().c_str(), stdout);
     return 0;
   }
+  if (*sweep_cmd) {
+    if (!shard.empty()) {
+      if (std::sscanf(shard.c_str(), "%d/%d", &sweep.shard_k, &sweep.shard_n) != 2) {
+        std::fprintf(stderr, "tethersim: --shard %s: expected K/N, e.g. 2/4\n", shard.c_str());
+        return 2;
+      }
+    }
+    char self[4096];
+    const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
+    sweep.self_exe = n > 0 ? std::string(self, static_cast<std::size_t>(n)) : std::string(argv[0]);
+    return tethersim::SweepCommand(sweep);
+  }
+  if (*merge_cmd) return tethersim::SweepMergeCommand(merge_dirs, merge_out);
   if (quiet) {
     run.progress = false;
     spdlog::set_level(spdlog::level::warn);

@@ -1,0 +1,169 @@
+// `tethersim sweep` and `sweep-merge` as a user runs them: kill and resume,
+// shards and merge, failed runs as rows, folders never silently reused.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path Temp(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("tethersim_sweep_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream b;
+  b << in.rdbuf();
+  return b.str();
+}
+
+// results.csv without the wall-clock columns, which differ from run to run.
+std::string Deterministic(const fs::path& csv) {
+  std::stringstream in(Slurp(csv)), out;
+  std::string line;
+  std::vector<bool> keep;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::string cell;
+    std::stringstream ls(line);
+    while (std::getline(ls, cell, ',')) f.push_back(cell);
+    if (keep.empty())
+      for (const auto& c : f) keep.push_back(c != "wall_s" && c != "real_time_factor");
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (i < keep.size() && keep[i]) out << f[i] << ",";
+    out << "\n";
+  }
+  return out.str();
+}
+
+pid_t Start(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(TETHERSIM_BINARY));
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::freopen("/dev/null", "w", stderr);
+    ::execv(TETHERSIM_BINARY, argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int Wait(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int Tethersim(const std::vector<std::string>& args) { return Wait(Start(args)); }
+
+// Waits (bounded) until the file exists.
+bool AppearsWithin(const fs::path& p, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    if (fs::exists(p)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+fs::path WriteSweep(const fs::path& dir, const std::string& text) {
+  fs::create_directories(dir);
+  const fs::path p = dir / "sweep.yaml";
+  std::ofstream(p) << text;
+  return p;
+}
+
+const char* kSweep = R"(
+name: test_sweep
+set: ["duration_s=0.4"]
+parameters:
+  - key: block.mass_kg
+    values: [0.1, 0.15, 0.2]
+  - key: tether.links
+    range: {start: 6, stop: 12, count: 3}
+)";
+
+TEST(Sweep, KilledSweepResumesToTheSameResults) {
+  const fs::path work = Temp("kill");
+  const fs::path spec = WriteSweep(work, kSweep);
+  const fs::path ref = work / "reference", out = work / "killed";
+  ASSERT_EQ(Tethersim({"sweep", spec.string(), "--jobs", "2", "--out", ref.string()}), 0);
+  for (int sig : {SIGKILL, SIGINT}) {
+    fs::remove_all(out);
+    const pid_t pid = Start({"sweep", spec.string(), "--jobs", "1", "--out", out.string()});
+    ASSERT_TRUE(AppearsWithin(out / "runs" / "run_0001" / "summary.json", 120)) << "no run finished";
+    ::kill(pid, sig);
+    const int code = Wait(pid);
+    EXPECT_EQ(code, sig == SIGKILL ? 128 + SIGKILL : 130);
+    EXPECT_FALSE(fs::exists(out / "results.csv")) << "an interrupted sweep wrote results.csv";
+    int done = 0;
+    for (const auto& e : fs::directory_iterator(out / "runs")) done += fs::exists(e.path() / "summary.json");
+    EXPECT_LT(done, 9) << "the sweep finished before it was killed";
+    ASSERT_EQ(Tethersim({"sweep", spec.string(), "--jobs", "2", "--out", out.string()}), 0);
+    EXPECT_EQ(Deterministic(out / "results.csv"), Deterministic(ref / "results.csv"));
+  }
+  // A finished sweep run again does nothing.
+  const auto before = fs::last_write_time(out / "runs" / "run_0000" / "summary.json");
+  EXPECT_EQ(Tethersim({"sweep", spec.string(), "--out", out.string()}), 0);
+  EXPECT_EQ(fs::last_write_time(out / "runs" / "run_0000" / "summary.json"), before);
+  fs::remove_all(work);
+}
+
+TEST(Sweep, ShardsMergeToTheSingleMachineResults) {
+  const fs::path work = Temp("shard");
+  const fs::path spec = WriteSweep(work, kSweep);
+  ASSERT_EQ(Tethersim({"sweep", spec.string(), "--out", (work / "all").string()}), 0);
+  for (const char* k : {"1/3", "2/3", "3/3"})
+    ASSERT_EQ(Tethersim({"sweep", spec.string(), "--shard", k, "--out", (work / (std::string("s") + k[0])).string()}), 0);
+  ASSERT_EQ(Tethersim({"sweep-merge", (work / "s1").string(), (work / "s2").string(), (work / "s3").string(), "--out",
+                 (work / "merged").string()}),
+            0);
+  EXPECT_EQ(Deterministic(work / "merged" / "results.csv"), Deterministic(work / "all" / "results.csv"));
+  // Shard 1/3 alone holds runs 0, 3, 6.
+  const std::string s1 = Slurp(work / "s1" / "results.csv");
+  EXPECT_NE(s1.find("run_0003"), std::string::npos);
+  EXPECT_EQ(s1.find("run_0001"), std::string::npos);
+  fs::remove_all(work);
+}
+
+TEST(Sweep, FailedRunsAreRowsAndFoldersAreNotReused) {
+  const fs::path work = Temp("fail");
+  const fs::path spec = WriteSweep(work, R"(
+name: failing
+set: ["duration_s=0.3", "output.rate_hz=5", "robots.0.drive.wheel_speed_rad_s=8"]
+parameters:
+  - key: block.mass_kg
+    values: [0.1, -1]
+  - key: solver.time_step_s
+    values: [0.001, 0.1]
+)");
+  ASSERT_EQ(Tethersim({"sweep", spec.string(), "--out", (work / "out").string()}), 0);
+  const std::string csv = Slurp(work / "out" / "results.csv");
+  EXPECT_NE(csv.find("run_0000,0.1,0.001,ok"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("run_0001,0.1,0.1,failed,simulation stopped"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("run_0002,-1,0.001,error"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("block.mass_kg: must be > 0"), std::string::npos) << csv;
+  // Another sweep into the same folder is refused.
+  const fs::path other = WriteSweep(work / "other", kSweep);
+  EXPECT_EQ(Tethersim({"sweep", other.string(), "--out", (work / "out").string()}), 2);
+  // A bad sweep file is refused before anything is written.
+  const fs::path bad = WriteSweep(work / "bad", "parameters:\n  - {key: block.mass_kgg, values: [1]}\n");
+  EXPECT_EQ(Tethersim({"sweep", bad.string(), "--out", (work / "bad_out").string()}), 2);
+  EXPECT_FALSE(fs::exists(work / "bad_out"));
+  fs::remove_all(work);
+}
+
+}  // namespace
