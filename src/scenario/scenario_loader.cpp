@@ -376,7 +376,7 @@ Scenario Build(const ScenarioSource& src) {
   const double dt = s.solver.time_step_s;
   if (s.output.rate_hz * dt > 1.0 + 1e-12)
     r.FailAt(P({"output", "rate_hz"}), "must be at most 1 / solver.time_step_s (" + Fmt(1.0 / dt) + " Hz)");
-  if (c.rate_hz * dt > 1.0 + 1e-12)
+  if (c.enabled && c.rate_hz * dt > 1.0 + 1e-12)
     r.FailAt(P({"control", "rate_hz"}), "must be at most 1 / solver.time_step_s (" + Fmt(1.0 / dt) + " Hz)");
   if (s.duration_s / dt > 1e9) r.FailAt(P({"duration_s"}), "needs more than 1e9 steps; lengthen the time step");
   for (std::size_t i = 0; i < s.tethers.size(); ++i) {
