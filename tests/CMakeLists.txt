@@ -31,3 +31,5 @@ gtest_discover_tests(paper_test TEST_FILTER "*KnownFailing*" TEST_SUFFIX .known 
                      PROPERTIES LABELS known_failing TIMEOUT 1500)
 tethersim_test(sweep_test LABEL cli LIBS)
 add_dependencies(sweep_test tethersim)
+tethersim_test(plots_test LABEL cli LIBS)
+add_dependencies(plots_test tethersim)

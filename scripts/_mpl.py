@@ -1,0 +1,40 @@
+"""Imports matplotlib (Agg) and numpy, re-running the calling script under
+Debian's /usr/bin/python3 when the python3 on PATH lacks them (as a pyenv
+build does; scripts/setup.sh installs python3-matplotlib for Debian's)."""
+import os
+import sys
+
+
+def load():
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        import numpy as np
+        return plt, np
+    except ImportError:
+        debian = "/usr/bin/python3"
+        if os.path.exists(debian) and os.path.realpath(sys.executable) != os.path.realpath(debian) \
+                and not os.environ.get("TETHERSIM_REEXEC"):
+            os.environ["TETHERSIM_REEXEC"] = "1"
+            os.execv(debian, [debian] + sys.argv)
+        sys.exit("matplotlib and numpy are needed: apt-get install python3-matplotlib python3-numpy")
+
+
+def read_csv(path):
+    """A CSV of numbers as {column: numpy array}."""
+    plt, np = load()
+    import csv
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    header, data = rows[0], rows[1:]
+    cols = {}
+    for i, name in enumerate(header):
+        vals = []
+        for r in data:
+            try:
+                vals.append(float(r[i]))
+            except (ValueError, IndexError):
+                vals.append(float("nan"))
+        cols[name] = np.array(vals)
+    return cols
