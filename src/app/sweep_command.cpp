@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -295,8 +297,10 @@ int SweepCommand(const SweepOptions& opt) {
   }
   if (tty) std::fprintf(stderr, "\n");
   WriteResults(plan, run_dirs, mine, dir);
-  std::fprintf(stderr, "%s: %zu runs, %zu failed -> %s\n", spec.name.c_str(), done, failed,
-               (dir / "results.csv").string().c_str());
+  struct rusage self {};
+  ::getrusage(RUSAGE_SELF, &self);
+  std::fprintf(stderr, "%s: %zu runs, %zu failed -> %s (sweep process peak memory %.1f MiB)\n", spec.name.c_str(), done,
+               failed, (dir / "results.csv").string().c_str(), static_cast<double>(self.ru_maxrss) / 1024.0);
   return 0;
 }
 
