@@ -3,17 +3,22 @@
 namespace tethersim {
 
 std::string Origin::ToString() const {
-  if (line <= 0) return source;
-  std::string s = source + ":" + std::to_string(line);
-  if (column > 0) s += ":" + std::to_string(column);
+  std::string s = source;
+  if (line > 0) {
+    s.append(":").append(std::to_string(line));
+    if (column > 0) s.append(":").append(std::to_string(column));
+  }
   return s;
 }
 
 namespace {
 std::string Compose(const Origin& origin, const std::string& key, const std::string& problem) {
-  std::string msg = origin.ToString();
-  if (!key.empty()) msg += (msg.empty() ? "" : ": ") + key;
-  msg += (msg.empty() ? "" : ": ") + problem;
+  std::string msg;
+  for (const std::string& part : {origin.ToString(), key, problem}) {
+    if (part.empty()) continue;
+    if (!msg.empty()) msg.append(": ");
+    msg.append(part);
+  }
   for (char& c : msg)
     if (c == '\n' || c == '\r') c = ' ';
   return msg;
