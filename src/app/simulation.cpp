@@ -117,14 +117,17 @@ RunResult Simulation::Run(const RowSink& rows, const RowSink& links, const Progr
   ControlScorer scorer(scenario_, start.angle_rad, GraspController::ReferenceX(scenario_, start));
 
   std::vector<double> row;
-  if (rows) {
-    Sample(&row);
-    rows(row);
-  }
-  if (links) {
-    SampleLinks(&row);
-    links(row);
-  }
+  auto emit = [&]() {
+    if (rows) {
+      Sample(&row);
+      rows(row);
+    }
+    if (links) {
+      SampleLinks(&row);
+      links(row);
+    }
+  };
+  emit();
   std::vector<TetherReading> readings(scenario_.tethers.size());
   for (long step = 0; step < total; ++step) {
     if (control_ && control_->Due(step)) {
@@ -166,16 +169,7 @@ RunResult Simulation::Run(const RowSink& rows, const RowSink& links, const Progr
       for (int i = 0; i < world_.num_robots(); ++i)
         for (double w : world_.Robot(i).wheel_torque_N_m) cm.max_wheel_torque_N_m = std::max(cm.max_wheel_torque_N_m, std::abs(w));
     }
-    if ((step + 1) % every == 0) {
-      if (rows) {
-        Sample(&row);
-        rows(row);
-      }
-      if (links) {
-        SampleLinks(&row);
-        links(row);
-      }
-    }
+    if ((step + 1) % every == 0) emit();
     if (progress && (step + 1) % 1000 == 0) progress(world_.time_s(), step + 1);
   }
   res.steps = world_.steps();
