@@ -199,8 +199,14 @@ int SweepCommand(const SweepOptions& opt) {
     std::fprintf(stderr, "tethersim: --out %s: %s\n", dir.string().c_str(), ec.message().c_str());
     return 2;
   }
-  if (!fs::exists(dir / "plan.json")) WriteFileAtomic((dir / "plan.json").string(), plan.dump(2) + "\n");
-  fs::copy_file(opt.sweep_path, dir / "sweep.yaml", fs::copy_options::overwrite_existing, ec);
+  if (!fs::exists(dir / "plan.json")) {
+    // Snapshots: every run reads the base scenario from the sweep folder, so
+    // that its command.txt re-runs exactly what it ran.
+    if (!spec.scenario.empty()) fs::copy_file(spec.scenario, dir / "base_scenario.yaml", fs::copy_options::overwrite_existing, ec);
+    fs::copy_file(opt.sweep_path, dir / "sweep.yaml", fs::copy_options::overwrite_existing, ec);
+    WriteFileAtomic((dir / "plan.json").string(), plan.dump(2) + "\n");
+  }
+  const std::string base = spec.scenario.empty() ? "" : fs::absolute(dir / "base_scenario.yaml").string();
 
   std::vector<fs::path> run_dirs;
   std::vector<int> mine, todo;
@@ -246,8 +252,8 @@ int SweepCommand(const SweepOptions& opt) {
       const fs::path rd = run_dirs[static_cast<std::size_t>(i)];
       fs::create_directories(rd, ec);
       std::vector<std::string> args = {"run"};
-      if (!spec.scenario.empty()) args.push_back(spec.scenario);
-      args.insert(args.end(), {"--quiet", "--out", rd.string()});
+      if (!base.empty()) args.push_back(base);
+      args.insert(args.end(), {"--quiet", "--out", fs::absolute(rd).string()});
       std::string cmd = opt.self_exe;
       for (const std::string& o : spec.Overrides(r)) args.insert(args.end(), {"--set", o});
       for (const std::string& a : args) cmd += " '" + a + "'";
