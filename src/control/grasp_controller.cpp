@@ -69,8 +69,21 @@ GraspCommand GraspController::Update(const BlockState& block, const std::vector<
   cmd.holding = std::abs(cmd.angle_error_rad) <= cfg_.angle_tolerance_rad && std::abs(cmd.x_error_m) <= cfg_.x_tolerance_m;
 
   WrenchRuleInput in;
-  in.dx_m = cmd.holding ? 0.0 : cmd.x_error_m;
-  in.dtheta_rad = cmd.holding ? 0.0 : -cmd.angle_error_rad;  // planar angles are CCW
+  // Holding keeps the block where it is: with hold_pose, against the pose at
+  // which holding began; otherwise (the thesis) against gravity alone.
+  const double x_now = cfg_.x_reference == XReference::kCentre ? block.p_WB_m.x() : pivot.x();
+  if (cmd.holding && !was_holding_) {
+    hold_angle_rad_ = block.angle_rad;
+    hold_x_m_ = x_now;
+  }
+  was_holding_ = cmd.holding;
+  if (cmd.holding) {
+    in.dx_m = cfg_.hold_pose ? hold_x_m_ - x_now : 0.0;
+    in.dtheta_rad = cfg_.hold_pose ? -(hold_angle_rad_ - block.angle_rad) : 0.0;
+  } else {
+    in.dx_m = cmd.x_error_m;
+    in.dtheta_rad = -cmd.angle_error_rad;  // planar angles are CCW
+  }
   in.hold_torque_N_m = GravityHoldTorque(mass_kg_, gravity_, Planar(block.p_WB_m), p0);
   in.friction_N = 0.0;
   cmd.wrench = DesiredWrench(rule_, in);

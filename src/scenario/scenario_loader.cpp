@@ -360,6 +360,7 @@ Scenario Build(const ScenarioSource& src) {
   c.x_tolerance_m = r.Number(P({"control", "x_tolerance_m"}));
   c.min_tension_N = r.Number(P({"control", "min_tension_N"}));
   c.pretension_N = r.Number(P({"control", "pretension_N"}));
+  c.hold_pose = r.Bool(P({"control", "hold_pose"}));
   c.max_tension_N = r.Number(P({"control", "max_tension_N"}));
   c.max_condition = r.Number(P({"control", "max_condition"}));
   c.friction_feedforward = r.Number(P({"control", "friction_feedforward"}));

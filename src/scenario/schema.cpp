@@ -169,6 +169,8 @@ std::vector<KeyInfo> BuildSchema() {
       NonNeg("control.min_tension_N", "N", "tensions below this (pushing) are clamped to it"),
       NonNeg("control.pretension_N", "N",
              "take-up: until every tether has measured this once, each is asked for this only (0: off)"),
+      Bool("control.hold_pose",
+           "inside the tolerance, hold the pose where holding began with the rule's stiffness (false: gravity only, the thesis)"),
       Pos("control.max_tension_N", "N", "tensions above this are clamped to it"),
       Num("control.max_condition", "", 1.0, 1e300, "condition number of G above which it is singular"),
       NonNeg("control.friction_feedforward", "",

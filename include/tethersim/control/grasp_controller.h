@@ -55,6 +55,9 @@ class GraspController {
   double integral_tau_N_m_ = 0.0;   // planar, CCW
   double integral_fx_N_ = 0.0;
   bool engaged_ = false;
+  bool was_holding_ = false;
+  double hold_angle_rad_ = 0.0;  // pose at which holding began
+  double hold_x_m_ = 0.0;
 };
 
 }  // namespace tethersim
