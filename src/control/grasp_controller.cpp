@@ -85,7 +85,7 @@ GraspCommand GraspController::Update(const BlockState& block, const std::vector<
     in.dtheta_rad = -cmd.angle_error_rad;  // planar angles are CCW
   }
   in.hold_torque_N_m = GravityHoldTorque(mass_kg_, gravity_, Planar(block.p_WB_m), p0);
-  in.friction_N = 0.0;
+  in.friction_N = 0.0;  // friction enters through the sliding pivot contact instead
   cmd.wrench = DesiredWrench(rule_, in);
   if (sliding) cmd.wrench(1) = mass_kg_ * gravity_;
   // Integral action (an extension; zero gains give the thesis's rule): it

@@ -37,7 +37,6 @@ enum CollisionGroup : int {
   kBlockGroup = 1 << 7,
   kRobotGroup = 1 << 8,
   kTetherGroup = 1 << 9,
-  kNoGroup = 1 << 10,
 };
 
 }  // namespace tethersim
