@@ -12,6 +12,7 @@ control:
   min_tension_N: 0.1          # a tether is never asked for less (nor to push); the torque is kept
   pretension_N: 0.1           # take up slack first: no manipulation until every tether carries this
   hold_pose: false            # holding: true also resists drift from where holding began (false: gravity only, the thesis)
+  measured_tension: mean      # mean (of the two end sensors, the thesis) | block_end
   max_tension_N: 3.0
   max_condition: 1.0e6        # cond(G) above this: singular, hold the last tensions
   friction_feedforward: 1.0   # translating: the pivot slides with friction this x block.ground_mu (0: frictionless pivot, the thesis)

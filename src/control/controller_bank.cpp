@@ -6,7 +6,9 @@
 namespace tethersim {
 
 ControllerBank::ControllerBank(const Scenario& s, const BlockState& start)
-    : desired_by_tether_(s.tethers.size(), 0.0), command_by_robot_(s.robots.size(), 0.0) {
+    : desired_by_tether_(s.tethers.size(), 0.0),
+      command_by_robot_(s.robots.size(), 0.0),
+      track_block_end_(s.control.track_block_end) {
   every_ = std::max<long>(1, std::lround(1.0 / (s.control.rate_hz * s.solver.time_step_s)));
   const double control_dt = every_ * s.solver.time_step_s;
   for (std::size_t i = 0; i < s.tethers.size(); ++i) {
@@ -27,7 +29,8 @@ std::vector<RobotCommand> ControllerBank::Update(const BlockState& block, const 
     const int t = tethers_[k];
     const double desired = last_.desired_N(static_cast<int>(k));
     desired_by_tether_[static_cast<std::size_t>(t)] = desired;
-    const WheelCommand w = trackers_[k].Update(desired, readings[static_cast<std::size_t>(t)].tension_N);
+    const TetherReading& r = readings[static_cast<std::size_t>(t)];
+    const WheelCommand w = trackers_[k].Update(desired, track_block_end_ ? r.block_end_N : r.tension_N);
     command_by_robot_[static_cast<std::size_t>(robots_[k])] = w.value;
     out.push_back({robots_[k], w});
   }

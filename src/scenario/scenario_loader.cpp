@@ -361,6 +361,7 @@ Scenario Build(const ScenarioSource& src) {
   c.min_tension_N = r.Number(P({"control", "min_tension_N"}));
   c.pretension_N = r.Number(P({"control", "pretension_N"}));
   c.hold_pose = r.Bool(P({"control", "hold_pose"}));
+  c.track_block_end = r.Choice(P({"control", "measured_tension"})) == "block_end";
   c.max_tension_N = r.Number(P({"control", "max_tension_N"}));
   c.max_condition = r.Number(P({"control", "max_condition"}));
   c.friction_feedforward = r.Number(P({"control", "friction_feedforward"}));

@@ -171,6 +171,8 @@ std::vector<KeyInfo> BuildSchema() {
              "take-up: until every tether has measured this once, each is asked for this only (0: off)"),
       Bool("control.hold_pose",
            "inside the tolerance, hold the pose where holding began with the rule's stiffness (false: gravity only, the thesis)"),
+      Choice("control.measured_tension", {"mean", "block_end"},
+             "what the trackers compare with the desired tension: the mean of the two end sensors (the thesis) or the block-end sensor"),
       Pos("control.max_tension_N", "N", "tensions above this are clamped to it"),
       Num("control.max_condition", "", 1.0, 1e300, "condition number of G above which it is singular"),
       NonNeg("control.friction_feedforward", "",

@@ -41,6 +41,7 @@ class ControllerBank {
   std::vector<double> desired_by_tether_;
   std::vector<double> command_by_robot_;
   long every_;
+  bool track_block_end_;
 };
 
 }  // namespace tethersim

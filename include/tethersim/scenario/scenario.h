@@ -152,6 +152,7 @@ struct ControlConfig {
   double min_tension_N;        // infeasible (pushing) tensions are clamped to this
   double pretension_N;         // until every tether has carried this, all are asked for it alone
   bool hold_pose;              // holding also resists motion away from the pose where it began
+  bool track_block_end;        // trackers use the block-end sensor instead of the mean of both ends
   double max_tension_N;
   double max_condition;        // G worse conditioned than this is reported singular
   double friction_feedforward; // translating: pivot slides with friction this x block.ground_mu (0: frictionless)
