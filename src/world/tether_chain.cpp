@@ -172,7 +172,9 @@ TetherChain::~TetherChain() {
 
 btVector3 TetherChain::LinkPoint(int i, double along) const {
   const btVector3 local(0.5 * link_len_ * along, 0, 0);
-  if (mb_) return mb_->localPosToWorld(i - 1, local);
+  // The link colliders carry each link's world frame after every step (O(1);
+  // btMultiBody::localPosToWorld walks the chain to the base).
+  if (mb_) return colliders_[static_cast<std::size_t>(i)]->getWorldTransform() * local;
   return links_[static_cast<std::size_t>(i)]->getCenterOfMassTransform() * local;
 }
 

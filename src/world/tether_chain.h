@@ -75,7 +75,7 @@ class TetherChain {
   btRigidBody* far_body_;
   btVector3 far_pivot_;     // in far_body's frame, or the world point of a fixed or path end
   bool world_anchor_ = false;
-  mutable double last_spring_force_ = 0.0;
+  double last_spring_force_ = 0.0;
   double last_extension_ = 0.0;
   btVector3 applied_end_force_{0, 0, 0};
 
