@@ -56,6 +56,7 @@ add_library(tethersim_math STATIC
   src/math/grasp_map.cpp
   src/math/wrench_rule.cpp
   src/math/tension_allocation.cpp
+  src/math/friction_allocation.cpp
   src/math/block_geometry.cpp)
 target_include_directories(tethersim_math PUBLIC include)
 target_link_libraries(tethersim_math PUBLIC Eigen3::Eigen)

@@ -18,6 +18,7 @@ tethersim_test(scenario_loader_test LABEL unit LIBS tethersim_scenario)
 tethersim_test(cli_test LABEL cli LIBS)
 add_dependencies(cli_test tethersim)
 tethersim_test(grasp_map_test LABEL unit LIBS tethersim_math)
+tethersim_test(friction_allocation_test LABEL unit LIBS tethersim_math)
 tethersim_test(controller_test LABEL unit LIBS tethersim_control)
 
 # The paper scenarios: the converging subset is label `paper`; the strict

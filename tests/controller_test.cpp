@@ -42,7 +42,8 @@ std::vector<TetherReading> Taut(double t) {
 
 TEST(GraspController, TensionsProduceTheRuleWrenchAboutThePivot) {
   const Scenario s = Thesis({"control.target_angle_rad=-0.5", "control.friction_feedforward=0",
-                             "control.angle_damping_N_m_s_rad=0", "control.min_tension_N=0.0001"});
+                             "control.angle_damping_N_m_s_rad=0", "control.min_tension_N=0.0001",
+                             "control.pivot_friction_use=0"});
   GraspController g(s, {0, 1}, -0.15, 0.01);
   const auto readings = Taut(0.5);
   const GraspCommand c = g.Update(Upright(), readings);
@@ -68,6 +69,67 @@ TEST(GraspController, TensionsProduceTheRuleWrenchAboutThePivot) {
   EXPECT_GT(c.desired_N.minCoeff(), 0.0);
 }
 
+TEST(GraspController, PivotFrictionKeepsTheTorqueWithOneTetherAtItsMinimum) {
+  const Scenario s = Thesis({"control.target_angle_rad=-0.5", "control.angle_damping_N_m_s_rad=0",
+                             "control.pivot_friction_use=1", "block.ground_mu=1"});
+  GraspController g(s, {0, 1}, -0.15, 0.01);
+  const auto readings = Taut(0.5);
+  const GraspCommand c = g.Update(Upright(), readings);
+  ASSERT_TRUE(c.pivot_friction);
+  EXPECT_EQ(c.status, ForceStatus::kOk);
+  double torque = 0, fx = 0, fz = 0;
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector3d r = readings[i].p_block_attach_m - Eigen::Vector3d(-0.15, 0, 0);
+    const Eigen::Vector3d f = c.desired_N(i) * readings[i].u_block;
+    torque += r.x() * f.z() - r.z() * f.x();
+    fx += f.x();
+    fz += f.z();
+  }
+  EXPECT_NEAR(torque, c.wrench(2), 1e-9);
+  // Tipping toward tether 1 with ample friction: tether 2 keeps only its
+  // minimum, and the horizontal force left to the pivot is inside the cone.
+  EXPECT_NEAR(c.desired_N(1), s.control.min_tension_N, 1e-12);
+  EXPECT_GT(c.desired_N(0), s.control.min_tension_N);
+  const double normal = s.block.mass_kg * s.gravity_m_s2 - fz;
+  EXPECT_LE(std::abs(fx), s.control.pivot_friction_use * s.block.ground_mu * normal + 1e-12);
+}
+
+TEST(GraspController, HoldingBeginsInsideTheSettleFractionAndEndsOutsideTheTolerance) {
+  const Scenario s = Thesis({"control.target_angle_rad=-0.5", "control.settle_fraction=0.5"});
+  GraspController g(s, {0, 1}, -0.15, 0.01);
+  auto at = [](double angle) {
+    BlockState b = Upright();
+    b.angle_rad = angle;
+    return b;
+  };
+  EXPECT_FALSE(g.Update(at(-0.42), Taut(0.5)).holding);  // inside 0.1, outside 0.05
+  EXPECT_TRUE(g.Update(at(-0.47), Taut(0.5)).holding);
+  EXPECT_TRUE(g.Update(at(-0.42), Taut(0.5)).holding);   // stays while inside the tolerance
+  EXPECT_FALSE(g.Update(at(-0.38), Taut(0.5)).holding);
+  EXPECT_FALSE(g.Update(at(-0.42), Taut(0.5)).holding);
+}
+
+TEST(GraspController, TranslateFirstHoldsTheSlidingTiltUntilXIsReached) {
+  const Scenario s = Thesis({"control.target_angle_rad=-0.5", "control.target_dx_m=0.3", "control.friction_feedforward=0",
+                             "control.angle_damping_N_m_s_rad=0", "control.angle_integral_N_m_rad_s=0",
+                             "control.sequence=translate_first", "control.translate_angle_rad=-0.08"});
+  GraspController g(s, {0, 1}, -0.15, 0.01);
+  const double I = 0.1 * (0.09 + 0.25) / 3.0;
+  const double hold = GravityHoldTorque(0.1, 9.81, {0, 0.25}, {-0.15, 0});
+  const GraspCommand sliding = g.Update(Upright(), Taut(0.5));
+  EXPECT_TRUE(sliding.sliding_first);
+  EXPECT_NEAR(sliding.wrench(2), I * 4 * 0.08 / 0.25 + hold, kTol);
+  // x capped: damping 5 N s/m at 0.02 m/s is 0.1 N.
+  EXPECT_NEAR(sliding.wrench(0), 0.1, kTol);
+  BlockState there = Upright();
+  there.p_WB_m.x() += 0.3;
+  const GraspCommand rotating = g.Update(there, Taut(0.5));
+  EXPECT_FALSE(rotating.sliding_first);
+  EXPECT_NEAR(rotating.wrench(2), I * 4 * 0.5 / 0.25 + hold, kTol);
+  // Latched: back away from x, it keeps rotating toward the target.
+  EXPECT_FALSE(g.Update(Upright(), Taut(0.5)).sliding_first);
+}
+
 TEST(GraspController, HoldsAgainstGravityInsideTheTolerance) {
   const Scenario s = Thesis({"control.friction_feedforward=0", "control.angle_damping_N_m_s_rad=0",
                              "control.min_tension_N=0.0001"});
@@ -91,7 +153,7 @@ TEST(GraspController, AsksOnlyForPretensionUntilEveryTetherIsTaut) {
 }
 
 TEST(GraspController, SingularGeometryKeepsTheLastTensions) {
-  const Scenario s = Thesis({"control.target_angle_rad=-0.5"});
+  const Scenario s = Thesis({"control.target_angle_rad=-0.5", "control.state_filter_s=0"});
   GraspController g(s, {0, 1}, -0.15, 0.01);
   const GraspCommand good = g.Update(Upright(), Taut(0.5));
   // Both tethers pulling straight down through the pivot: G loses rank.
@@ -127,14 +189,33 @@ TEST(TensionTracker, TorqueLawIsPDWithFeedforward) {
   TrackerConfig cfg = s.robots[0].tracker;
   cfg.type = TrackerType::kTorque;
   cfg.error_filter_s = 0;
+  cfg.speed_damping_N_s_m = 0;
   TensionTracker t(cfg, s.robot, 0.01);
   const double r = s.robot.wheel_radius_m;
-  WheelCommand c = t.Update(0.5, 0.4);  // first call: de from 0 to 0.1
+  WheelCommand c = t.Update(0.5, 0.4);  // first call: no rate yet
   EXPECT_TRUE(c.torque);
-  EXPECT_NEAR(c.value, 0.5 * r / 4 + cfg.kp_N_m_N * 0.1 + cfg.kd_N_m_s_N * 0.1 / 0.01, kTol);
-  c = t.Update(0.5, 0.4);  // steady error: no derivative
   EXPECT_NEAR(c.value, 0.5 * r / 4 + cfg.kp_N_m_N * 0.1, kTol);
-  EXPECT_EQ(t.Update(1e3, 0.0).value, s.robot.max_wheel_torque_N_m);
+  // The measurement rises by 0.05 N in 0.01 s: D acts on minus its rate.
+  c = t.Update(0.5, 0.45);
+  EXPECT_NEAR(c.value, 0.5 * r / 4 + cfg.kp_N_m_N * 0.05 - cfg.kd_N_m_s_N * 0.05 / 0.01, kTol);
+  // A step in the desired tension does not kick the D term.
+  c = t.Update(0.8, 0.45);
+  EXPECT_NEAR(c.value, 0.8 * r / 4 + cfg.kp_N_m_N * 0.35, kTol);
+  EXPECT_EQ(t.Update(1e3, 0.45).value, s.robot.max_wheel_torque_N_m);
+}
+
+TEST(TensionTracker, TorqueSpeedDampingReducesThePullWhileDrivingAway) {
+  const Scenario s = Thesis();
+  TrackerConfig cfg = s.robots[0].tracker;
+  cfg.type = TrackerType::kTorque;
+  cfg.error_filter_s = 0;
+  cfg.speed_damping_N_s_m = 3.0;
+  TensionTracker t(cfg, s.robot, 0.01);
+  const double r = s.robot.wheel_radius_m;
+  // At the desired tension, driving away at 0.1 m/s: 0.3 N less pull,
+  // shared by the four wheels.
+  const WheelCommand c = t.Update(0.5, 0.5, 0.1);
+  EXPECT_NEAR(c.value, (0.5 - 3.0 * 0.1) * r / 4, kTol);
 }
 
 }  // namespace

@@ -137,6 +137,27 @@ TEST(WrenchRule, MatchesHandComputedValues) {
   EXPECT_LT(GravityHoldTorque(0.1, 9.81, {-0.2, 0.2}, {-0.15, 0.0}), 0.0);
 }
 
+TEST(WrenchRule, CapsTheErrorsItSees) {
+  const double I = TippingInertia(0.1, r, d);
+  // Damping 0.2 N m s/rad at 0.1 rad/s: the stiffness term stops growing at
+  // 0.02 N m, i.e. at the error 0.02 T^2 / (4 I).
+  const double cap = ErrorCapForRate(I, 0.5, 0.2, 0.1);
+  EXPECT_NEAR(cap, 0.1 * 0.2 * 0.25 / (4 * I), kTol);
+  EXPECT_NEAR(4 * I * cap / 0.25, 0.02, kTol);
+  EXPECT_EQ(ErrorCapForRate(I, 0.5, 0.0, 0.1), 0.0);  // no damping: no cap
+  EXPECT_EQ(ErrorCapForRate(I, 0.5, 0.2, 0.0), 0.0);
+  WrenchRuleParams p{0.1, I, 0.5};
+  p.max_dtheta_rad = cap;
+  p.max_dx_m = 0.05;
+  const Eigen::Vector3d far = DesiredWrench(p, {0.3, -0.5, 0.0, 0.0});
+  EXPECT_NEAR(far(2), -0.02, kTol);
+  EXPECT_NEAR(far(0), 0.1 * 4 * 0.05 / 0.25, kTol);
+  // Inside the caps the rule is unchanged.
+  const Eigen::Vector3d near = DesiredWrench(p, {0.01, 0.5 * cap, 0.0, 0.0});
+  EXPECT_NEAR(near(2), I * 4 * 0.5 * cap / 0.25, kTol);
+  EXPECT_NEAR(near(0), 0.1 * 4 * 0.01 / 0.25, kTol);
+}
+
 }  // namespace
 }  // namespace tethersim
 

@@ -129,11 +129,14 @@ RunResult Simulation::Run(const RowSink& rows, const RowSink& links, const Progr
   };
   emit();
   std::vector<TetherReading> readings(scenario_.tethers.size());
+  std::vector<double> robot_speeds(scenario_.robots.size(), 0.0);
   for (long step = 0; step < total; ++step) {
     if (control_ && control_->Due(step)) {
       const BlockState b = world_.Block();
       for (int i = 0; i < world_.num_tethers(); ++i) readings[static_cast<std::size_t>(i)] = world_.Tether(i);
-      for (const RobotCommand& c : control_->Update(b, readings)) {
+      for (int i = 0; i < world_.num_robots(); ++i)
+        robot_speeds[static_cast<std::size_t>(i)] = world_.Robot(i).forward_speed_m_s;
+      for (const RobotCommand& c : control_->Update(b, readings, robot_speeds)) {
         if (c.wheel.torque) {
           world_.CommandWheelTorques(c.robot, c.wheel.value, c.wheel.value);
         } else {

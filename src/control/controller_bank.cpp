@@ -22,7 +22,8 @@ ControllerBank::ControllerBank(const Scenario& s, const BlockState& start)
   last_.desired_N = Eigen::VectorXd::Zero(static_cast<int>(tethers_.size()));
 }
 
-std::vector<RobotCommand> ControllerBank::Update(const BlockState& block, const std::vector<TetherReading>& readings) {
+std::vector<RobotCommand> ControllerBank::Update(const BlockState& block, const std::vector<TetherReading>& readings,
+                                                 const std::vector<double>& robot_speed_m_s) {
   last_ = grasp_->Update(block, readings);
   std::vector<RobotCommand> out;
   for (std::size_t k = 0; k < tethers_.size(); ++k) {
@@ -30,7 +31,8 @@ std::vector<RobotCommand> ControllerBank::Update(const BlockState& block, const 
     const double desired = last_.desired_N(static_cast<int>(k));
     desired_by_tether_[static_cast<std::size_t>(t)] = desired;
     const TetherReading& r = readings[static_cast<std::size_t>(t)];
-    const WheelCommand w = trackers_[k].Update(desired, track_block_end_ ? r.block_end_N : r.tension_N);
+    const WheelCommand w = trackers_[k].Update(desired, track_block_end_ ? r.block_end_N : r.tension_N,
+                                               robot_speed_m_s.at(static_cast<std::size_t>(robots_[k])));
     command_by_robot_[static_cast<std::size_t>(robots_[k])] = w.value;
     out.push_back({robots_[k], w});
   }

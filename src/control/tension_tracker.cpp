@@ -12,7 +12,8 @@ TensionTracker::TensionTracker(const TrackerConfig& cfg, const RobotModel& robot
       max_torque_(robot.max_wheel_torque_N_m),
       dt_s_(dt_s) {}
 
-WheelCommand TensionTracker::Update(double desired_N, double measured_N) {
+WheelCommand TensionTracker::Update(double desired_N, double measured_N, double speed_m_s) {
+  const double previous = filtered_;
   if (!started_) {
     filtered_ = measured_N;
     started_ = true;
@@ -21,8 +22,10 @@ WheelCommand TensionTracker::Update(double desired_N, double measured_N) {
     filtered_ += a * (measured_N - filtered_);
   }
   const double e = desired_N - filtered_;
-  const double de = (e - last_error_) / dt_s_;
-  last_error_ = e;
+  // The D term acts on the measurement only (minus its rate), so that a step
+  // in the desired tension does not kick the wheels.
+  const double de = first_ ? 0.0 : -(filtered_ - previous) / dt_s_;
+  first_ = false;
   const bool inside = std::abs(e) <= cfg_.tension_tolerance_N;
 
   WheelCommand c;
@@ -35,7 +38,8 @@ WheelCommand TensionTracker::Update(double desired_N, double measured_N) {
     c.value = std::clamp(speed_m_s / wheel_radius_m_, -max_speed_, max_speed_);
   } else {
     const double hold = cfg_.feedforward * desired_N * wheel_radius_m_ / 4.0;
-    const double tq = hold + (inside ? 0.0 : cfg_.kp_N_m_N * e) + cfg_.kd_N_m_s_N * de;
+    const double damping = cfg_.speed_damping_N_s_m * speed_m_s * wheel_radius_m_ / 4.0;
+    const double tq = hold + (inside ? 0.0 : cfg_.kp_N_m_N * e) + cfg_.kd_N_m_s_N * de - damping;
     c.torque = true;
     c.value = std::clamp(tq, -max_torque_, max_torque_);
   }

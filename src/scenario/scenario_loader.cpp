@@ -213,6 +213,7 @@ TrackerConfig ReadTracker(const Reader& r, std::size_t i) {
   t.kp_N_m_N = r.Number(k("kp_N_m_N"));
   t.kd_N_m_s_N = r.Number(k("kd_N_m_s_N"));
   t.feedforward = r.Number(k("feedforward"));
+  t.speed_damping_N_s_m = r.Number(k("speed_damping_N_s_m"));
   t.tension_tolerance_N = r.Number(k("tension_tolerance_N"));
   t.error_filter_s = r.Number(k("error_filter_s"));
   return t;
@@ -360,7 +361,20 @@ Scenario Build(const ScenarioSource& src) {
   c.x_tolerance_m = r.Number(P({"control", "x_tolerance_m"}));
   c.min_tension_N = r.Number(P({"control", "min_tension_N"}));
   c.pretension_N = r.Number(P({"control", "pretension_N"}));
-  c.hold_pose = r.Bool(P({"control", "hold_pose"}));
+  {
+    const std::string h = r.Choice(P({"control", "hold"}));
+    c.hold = h == "gravity" ? HoldMode::kGravity : (h == "entry" ? HoldMode::kEntry : HoldMode::kTarget);
+  }
+  c.sequence = r.Choice(P({"control", "sequence"})) == "simultaneous" ? Sequence::kSimultaneous
+                                                                       : Sequence::kTranslateFirst;
+  c.translate_angle_rad = r.Number(P({"control", "translate_angle_rad"}));
+  c.settle_fraction = r.Number(P({"control", "settle_fraction"}));
+  c.pivot_friction_use = r.Number(P({"control", "pivot_friction_use"}));
+  c.state_filter_s = r.Number(P({"control", "state_filter_s"}));
+  c.max_angle_rate_rad_s = r.Number(P({"control", "max_angle_rate_rad_s"}));
+  c.max_x_speed_m_s = r.Number(P({"control", "max_x_speed_m_s"}));
+  c.integral_window_rad = r.Number(P({"control", "integral_window_rad"}));
+  c.integral_window_m = r.Number(P({"control", "integral_window_m"}));
   c.track_block_end = r.Choice(P({"control", "measured_tension"})) == "block_end";
   c.max_tension_N = r.Number(P({"control", "max_tension_N"}));
   c.max_condition = r.Number(P({"control", "max_condition"}));

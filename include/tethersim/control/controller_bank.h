@@ -23,8 +23,10 @@ class ControllerBank {
 
   // Whether the controllers act at this step number (the control rate).
   bool Due(long step) const { return step % every_ == 0; }
-  // New commands from the current state.
-  std::vector<RobotCommand> Update(const BlockState& block, const std::vector<TetherReading>& readings);
+  // New commands from the current state; robot_speed_m_s: each scenario
+  // robot's forward speed (each tracker reads only its own robot's).
+  std::vector<RobotCommand> Update(const BlockState& block, const std::vector<TetherReading>& readings,
+                                   const std::vector<double>& robot_speed_m_s);
 
   const GraspCommand& last() const { return last_; }
   // desired tension of each scenario tether (0 for those it does not command)

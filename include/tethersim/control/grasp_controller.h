@@ -22,11 +22,13 @@ struct GraspCommand {
   Eigen::VectorXd desired_N;   // per controlled tether
   bool holding = false;        // inside the goal tolerance: hold against gravity only
   bool engaged = false;        // every tether has been taut (pretension reached)
+  bool sliding_first = false;  // translate_first: still sliding at the tilt, before rotating
   Eigen::Vector3d wrench;      // W = (F_x [N], F_y [N], tau [N m]) about the pivot
   double integral_tau_N_m = 0.0;  // the integral parts of tau and F_x
   double integral_fx_N = 0.0;
   ForceStatus status = ForceStatus::kOk;
   bool clamped = false;
+  bool pivot_friction = false;   // the tensions rely on the pivot's static friction (control.pivot_friction_use)
   double condition = 0.0;
   double angle_error_rad = 0.0;  // target minus current, as block_angle_rad
   double x_error_m = 0.0;        // target minus current reference x
@@ -55,6 +57,16 @@ class GraspController {
   double integral_tau_N_m_ = 0.0;   // planar, CCW
   double integral_fx_N_ = 0.0;
   bool engaged_ = false;
+  // First-order low-pass (time constant control.state_filter_s) of a measurement.
+  template <typename T>
+  T Smooth(T* state, const T& value) const;
+
+  bool holding_ = false;
+  bool filter_started_ = false;
+  std::vector<Eigen::Vector2d> direction_;  // smoothed planar tether directions at the block
+  double vx_ = 0.0;                         // smoothed x speed of the reference point [m/s]
+  double rate_ = 0.0;                       // smoothed planar angular rate [rad/s]
+  bool sliding_first_;           // translate_first, before x is first reached
   bool was_holding_ = false;
   double hold_angle_rad_ = 0.0;  // pose at which holding began
   double hold_x_m_ = 0.0;

@@ -17,8 +17,9 @@ class TensionTracker {
  public:
   TensionTracker(const TrackerConfig& cfg, const RobotModel& robot, double dt_s);
 
-  // Called at the control rate with the latest measured tension.
-  WheelCommand Update(double desired_N, double measured_N);
+  // Called at the control rate with the latest measured tension and the
+  // robot's own forward speed [m/s] (from its wheels; forward raises tension).
+  WheelCommand Update(double desired_N, double measured_N, double speed_m_s = 0.0);
 
   double filtered_N() const { return filtered_; }
 
@@ -28,7 +29,7 @@ class TensionTracker {
   double dt_s_;
   bool started_ = false;
   double filtered_ = 0.0;
-  double last_error_ = 0.0;
+  bool first_ = true;
 };
 
 }  // namespace tethersim

@@ -10,6 +10,8 @@ struct WrenchRuleParams {
   double mass_kg;          // M
   double inertia_kg_m2;    // I about the pivot
   double accel_time_s;     // T
+  double max_dx_m = 0.0;        // the x error the rule sees is capped at this (0: no cap)
+  double max_dtheta_rad = 0.0;  // the angle error the rule sees is capped at this (0: no cap)
 };
 
 struct WrenchRuleInput {
@@ -20,7 +22,14 @@ struct WrenchRuleInput {
 };
 
 // alpha = 4 dtheta / T^2, a = 4 dx / T^2; W = (M a + sign(dx) friction, 0,
-// I alpha + hold torque). F_y = 0: drag, never lift.
+// I alpha + hold torque). F_y = 0: drag, never lift. With the caps set, dx and
+// dtheta are first clamped to +-max_dx_m and +-max_dtheta_rad (far from the
+// goal the rule then asks for a bounded wrench; the thesis has no cap).
 Eigen::Vector3d DesiredWrench(const WrenchRuleParams& p, const WrenchRuleInput& in);
+
+// The error cap that bounds the rule's stiffness term at damping x rate: with
+// stiffness 4 inertia / T^2 (or 4 mass / T^2) and damping D, a block moving
+// under the capped term alone settles at `rate`. 0 when rate or D is 0.
+double ErrorCapForRate(double inertia_or_mass, double accel_time_s, double damping, double rate);
 
 }  // namespace tethersim

@@ -15,6 +15,10 @@ enum class TetherEndType { kRobot, kFixed, kPath, kForce };
 enum class DriveMode { kVelocity, kTorque };
 enum class TrackerType { kVelocity, kTorque };
 enum class XReference { kPivot, kCentre };
+// What holding (inside the goal tolerance) holds the block against.
+enum class HoldMode { kTarget, kEntry, kGravity };
+// The order of a combined rotation and translation.
+enum class Sequence { kSimultaneous, kTranslateFirst };
 
 struct SolverConfig {
   double time_step_s;   // fixed physics step (> 0)
@@ -89,6 +93,7 @@ struct TrackerConfig {
   double kp_N_m_N;
   double kd_N_m_s_N;
   double feedforward;          // torque tracker: fraction of t_des r_wheel / 4 added per wheel
+  double speed_damping_N_s_m;  // torque tracker: pull reduced by this x the robot's forward speed
   double tension_tolerance_N;  // inside it the robot stops adjusting
   double error_filter_s;       // time constant of the tension low-pass filter
 };
@@ -151,7 +156,16 @@ struct ControlConfig {
   double x_tolerance_m;
   double min_tension_N;        // infeasible (pushing) tensions are clamped to this
   double pretension_N;         // until every tether has carried this, all are asked for it alone
-  bool hold_pose;              // holding also resists motion away from the pose where it began
+  HoldMode hold;               // target: the rule toward the target; entry: toward where holding began; gravity: the thesis
+  Sequence sequence;           // translate_first: slide at translate_angle_rad, then rotate
+  double translate_angle_rad;  // the tilt held while sliding first (as block_angle_rad)
+  double state_filter_s;       // low-pass on the block's rates (damping) and the tethers' directions
+  double pivot_friction_use;   // not sliding: fraction of block.ground_mu the allocation may rely on (0: frictionless)
+  double settle_fraction;      // holding begins once both errors are within this fraction of the tolerances
+  double max_angle_rate_rad_s; // caps the rule's angle error so damping alone limits the rate to this (0: no cap)
+  double max_x_speed_m_s;      // the same for x
+  double integral_window_rad;  // the integrals grow only while the angle error is within this
+  double integral_window_m;    // and the x error within this
   bool track_block_end;        // trackers use the block-end sensor instead of the mean of both ends
   double max_tension_N;
   double max_condition;        // G worse conditioned than this is reported singular
