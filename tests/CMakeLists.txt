@@ -21,13 +21,13 @@ tethersim_test(grasp_map_test LABEL unit LIBS tethersim_math)
 tethersim_test(friction_allocation_test LABEL unit LIBS tethersim_math)
 tethersim_test(controller_test LABEL unit LIBS tethersim_control)
 
-# The paper scenarios: the converging subset is label `paper`; the strict
+# The paper scenarios: the targets met are label `paper`; the strict
 # targets not met yet are label `known_failing`, left out of scripts/test.sh.
 add_executable(paper_test paper_test.cpp)
 target_link_libraries(paper_test PRIVATE tethersim_app GTest::gtest GTest::gtest_main)
 target_include_directories(paper_test PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_compile_definitions(paper_test PRIVATE TETHERSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(paper_test TEST_FILTER "Paper.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS paper TIMEOUT 1500)
+gtest_discover_tests(paper_test TEST_FILTER "Paper.*:Paper/*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS paper TIMEOUT 1500)
 gtest_discover_tests(paper_test TEST_FILTER "*KnownFailing*" TEST_SUFFIX .known DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS known_failing TIMEOUT 1500)
 tethersim_test(sweep_test LABEL cli LIBS)

@@ -1,10 +1,12 @@
 // The thesis's section 4.2 experiments through the same code as `run`.
-// Label `paper`: the cases that converge today. Label `known_failing`: the
-// targets the controller does not meet yet (see docs/control.md for the
-// numbers); they stay strict and are not part of the default test command.
+// Label `paper`: the targets met today. Label `known_failing`: the targets
+// the controller does not meet yet (see docs/control.md for the numbers);
+// they stay strict and are not part of the default test command.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "sim_fixture.h"
 
@@ -23,27 +25,51 @@ void ExpectConvergesAndStays(const std::string& file, const std::vector<std::str
   EXPECT_LE(std::abs(c.final_x_error_m), r.scenario.control.x_tolerance_m);
 }
 
-TEST(Paper, RotateVelocity) { ExpectConvergesAndStays("scenarios/paper/rotate_velocity.yaml", {"duration_s=60"}); }
-
-TEST(PaperKnownFailing, StaticHoldDriftsLessThanTwoHundredthsRad) {
-  const auto r = RunAndRecord("scenarios/control/hold_velocity.yaml");
-  ASSERT_FALSE(r.result.fault);
+// The static holds: the block starts tipped to -0.5 rad inside the goal
+// tolerance and is held there for 30 s; the largest departure from -0.5 rad
+// over the whole run (the take-up of the slack included) must stay below
+// 0.02 rad.
+double HoldDrift(const std::string& file) {
+  const auto r = RunAndRecord(file);
+  EXPECT_FALSE(r.result.fault);
   double drift = 0;
   for (const auto& s : r.samples) drift = std::max(drift, std::abs(s.block.angle_rad - r.scenario.control.target_angle_rad));
-  EXPECT_LT(drift, 0.02);
+  return drift;
+}
+TEST(Paper, StaticHoldVelocityDriftsLessThanTwoHundredthsRad) {
+  EXPECT_LT(HoldDrift("scenarios/control/hold_velocity.yaml"), 0.02);
+}
+TEST(PaperKnownFailing, StaticHoldTorqueDriftsLessThanTwoHundredthsRad) {
+  EXPECT_LT(HoldDrift("scenarios/control/hold_torque.yaml"), 0.02);
 }
 
-class PaperAll : public ::testing::TestWithParam<std::string> {};
-TEST_P(PaperAll, Converges) { ExpectConvergesAndStays("scenarios/paper/" + GetParam() + ".yaml"); }
-TEST_P(PaperAll, ConvergesWithTolerancesTightenedFiveFold) {
+std::string Name(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
+
+const std::vector<std::string> kAll = {"rotate_velocity", "rotate_torque", "translate_velocity", "translate_torque",
+                            "rotate_translate_05_velocity", "rotate_translate_05_torque",
+                            "rotate_translate_06_velocity", "rotate_translate_06_torque",
+                            "rotate_translate_04_velocity", "rotate_translate_04_torque"};
+
+// The ten runs at the thesis's tolerances (0.1 rad, 0.05 m).
+class PaperConverges : public ::testing::TestWithParam<std::string> {};
+TEST_P(PaperConverges, AtTheThesisTolerances) { ExpectConvergesAndStays("scenarios/paper/" + GetParam() + ".yaml"); }
+INSTANTIATE_TEST_SUITE_P(Paper, PaperConverges, ::testing::ValuesIn(kAll), Name);
+
+const std::vector<std::string> kTightPassing = {"rotate_velocity", "rotate_torque", "translate_torque",
+                                                "rotate_translate_06_velocity", "rotate_translate_04_velocity",
+                                                "rotate_translate_04_torque"};
+const std::vector<std::string> kTightFailing = {"translate_velocity", "rotate_translate_05_velocity",
+                                                "rotate_translate_05_torque", "rotate_translate_06_torque"};
+
+// Five-fold tighter (0.02 rad, 0.01 m), split into the ones that meet it
+// and the ones that do not yet (see docs/control.md).
+class PaperTight : public ::testing::TestWithParam<std::string> {};
+TEST_P(PaperTight, WithTolerancesTightenedFiveFold) {
   ExpectConvergesAndStays("scenarios/paper/" + GetParam() + ".yaml",
                           {"control.angle_tolerance_rad=0.02", "control.x_tolerance_m=0.01"});
 }
-INSTANTIATE_TEST_SUITE_P(KnownFailing, PaperAll,
-                         ::testing::Values("rotate_velocity", "rotate_torque", "translate_velocity", "translate_torque",
-                                           "rotate_translate_05_velocity", "rotate_translate_05_torque",
-                                           "rotate_translate_06_velocity", "rotate_translate_06_torque",
-                                           "rotate_translate_04_velocity", "rotate_translate_04_torque"));
+INSTANTIATE_TEST_SUITE_P(Paper, PaperTight, ::testing::ValuesIn(kTightPassing), Name);
+INSTANTIATE_TEST_SUITE_P(KnownFailing, PaperTight, ::testing::ValuesIn(kTightFailing), Name);
 
 }  // namespace
 }  // namespace tethersim

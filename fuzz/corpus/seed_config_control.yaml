@@ -11,13 +11,24 @@ control:
   x_tolerance_m: 0.05
   min_tension_N: 0.1          # a tether is never asked for less (nor to push); the torque is kept
   pretension_N: 0.1           # take up slack first: no manipulation until every tether carries this
+  hold: target                # holding: target (the rule toward the target) | entry (toward where holding began) | gravity (the thesis)
+  sequence: translate_first   # translate_first (slide tilted by translate_angle_rad, then rotate) | simultaneous (the thesis)
+  translate_angle_rad: -0.08  # the tilt held while sliding first (the thesis's small rotation onto the pivot edge)
+  state_filter_s: 0.05        # low-pass on the block's rates (damping) and the tethers' measured directions
+  pivot_friction_use: 0.5     # not sliding: the allocation may rely on this fraction of the pivot's friction (0: frictionless, the thesis)
+  settle_fraction: 0.5        # holding begins inside this fraction of both tolerances, ends outside the tolerances
+  max_angle_rate_rad_s: 0.0   # caps the angle error the rule sees so damping alone limits the rate to this (0: no cap)
+  max_x_speed_m_s: 0.02       # the same for x (needs x_damping_N_s_m > 0)
+  measured_tension: mean      # mean (of the two end sensors, the thesis) | block_end
   max_tension_N: 3.0
   max_condition: 1.0e6        # cond(G) above this: singular, hold the last tensions
   friction_feedforward: 1.0   # translating: the pivot slides with friction this x block.ground_mu (0: frictionless pivot, the thesis)
   angle_damping_N_m_s_rad: 0.2   # damping on the block's rotation (0: the thesis's rule alone)
-  x_damping_N_s_m: 0.0           # damping on the reference point's x motion
-  angle_integral_N_m_rad_s: 0.0   # integral action on the angle error (0: the thesis's rule alone; see docs/control.md)
+  x_damping_N_s_m: 5.0           # damping on the reference point's x motion
+  angle_integral_N_m_rad_s: 0.05  # integral action on the angle error (0: the thesis's rule alone; see docs/control.md)
   x_integral_N_m_s: 0.0           # integral action on the x error
+  integral_window_rad: 0.3        # the integrals grow only while the angle error is within this
+  integral_window_m: 0.05         # and the x error within this
   integral_torque_limit_N_m: 0.1
   integral_force_limit_N: 0.5
   tracker:                    # defaults for every robot; robots[].tracker overrides
@@ -25,8 +36,9 @@ control:
     step_gain_m_N: 0.02       # velocity: step = K x tension error (thesis: 0.02 robot 1, 0.2 robot 2)
     overshoot_scale: 0.2      # velocity: step scale when the tension is too high
     position_gain_1_s: 30.0   # velocity: chassis speed = gain x step
-    kp_N_m_N: 0.02            # torque: wheel torque per N of tension error
-    kd_N_m_s_N: 0.002         # torque: wheel torque per N/s of tension-error rate
+    kp_N_m_N: 0.005           # torque: wheel torque per N of tension error
+    kd_N_m_s_N: 0.0005        # torque: wheel torque per N/s of the measured tension's rate (minus)
     feedforward: 1.0          # torque: fraction of t_des x wheel radius / 4 fed forward per wheel
+    speed_damping_N_s_m: 3.0  # torque: pull reduced by this x the robot's own forward speed
     tension_tolerance_N: 0.02 # no adjustment inside this error (the thesis: 0.05 N)
     error_filter_s: 0.05      # low-pass time constant on the measured tension
