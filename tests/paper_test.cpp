@@ -55,21 +55,13 @@ class PaperConverges : public ::testing::TestWithParam<std::string> {};
 TEST_P(PaperConverges, AtTheThesisTolerances) { ExpectConvergesAndStays("scenarios/paper/" + GetParam() + ".yaml"); }
 INSTANTIATE_TEST_SUITE_P(Paper, PaperConverges, ::testing::ValuesIn(kAll), Name);
 
-const std::vector<std::string> kTightPassing = {"rotate_velocity", "rotate_torque", "translate_torque",
-                                                "rotate_translate_06_velocity", "rotate_translate_04_velocity",
-                                                "rotate_translate_04_torque"};
-const std::vector<std::string> kTightFailing = {"translate_velocity", "rotate_translate_05_velocity",
-                                                "rotate_translate_05_torque", "rotate_translate_06_torque"};
-
-// Five-fold tighter (0.02 rad, 0.01 m), split into the ones that meet it
-// and the ones that do not yet (see docs/control.md).
+// Five-fold tighter (0.02 rad, 0.01 m).
 class PaperTight : public ::testing::TestWithParam<std::string> {};
 TEST_P(PaperTight, WithTolerancesTightenedFiveFold) {
   ExpectConvergesAndStays("scenarios/paper/" + GetParam() + ".yaml",
                           {"control.angle_tolerance_rad=0.02", "control.x_tolerance_m=0.01"});
 }
-INSTANTIATE_TEST_SUITE_P(Paper, PaperTight, ::testing::ValuesIn(kTightPassing), Name);
-INSTANTIATE_TEST_SUITE_P(KnownFailing, PaperTight, ::testing::ValuesIn(kTightFailing), Name);
+INSTANTIATE_TEST_SUITE_P(Paper, PaperTight, ::testing::ValuesIn(kAll), Name);
 
 }  // namespace
 }  // namespace tethersim
