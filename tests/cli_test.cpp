@@ -109,10 +109,11 @@ TEST(Cli, EachKindOfBlowUpIsCaught) {
       {"run --set solver.time_step_s=0.1 --set output.rate_hz=10 --set control.rate_hz=10 "
        "--set robots.0.drive.wheel_speed_rad_s=8",
        "tether1 stretch"},
-      // An absurd gain, with the robot's limits lifted so that it can act on it.
+      // An absurd gain, with the robot's limits lifted so that it can act on
+      // it (and the stretch check off, so that the speed check is the one hit).
       {"run " + src + "scenarios/paper/rotate_velocity.yaml --set robots.0.tracker.step_gain_m_N=1000 "
        "--set robot.max_wheel_speed_rad_s=5000 --set robot.max_wheel_accel_rad_s2=1e6 "
-       "--set robot.max_wheel_torque_N_m=100 --set duration_s=5",
+       "--set robot.max_wheel_torque_N_m=100 --set duration_s=5 --set limits.max_stretch=100",
        "speed_m_s"},
       // An impossible geometry: the far end dragged 18 m away in 0.2 s.
       {"run " + src + "scenarios/statics/hanging.yaml --set tethers.0.end.type=path "
