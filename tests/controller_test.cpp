@@ -184,12 +184,18 @@ TEST(TensionTracker, VelocityLawFollowsTheThesis) {
   EXPECT_EQ(t.Update(100.0, 0.0).value, s.robot.max_wheel_speed_rad_s);
 }
 
-TEST(TensionTracker, TorqueLawIsPDWithFeedforward) {
-  const Scenario s = Thesis();
+// The default torque tracker without its filter, with the given speed damping.
+TrackerConfig TorqueTracker(const Scenario& s, double speed_damping_N_s_m) {
   TrackerConfig cfg = s.robots[0].tracker;
   cfg.type = TrackerType::kTorque;
   cfg.error_filter_s = 0;
-  cfg.speed_damping_N_s_m = 0;
+  cfg.speed_damping_N_s_m = speed_damping_N_s_m;
+  return cfg;
+}
+
+TEST(TensionTracker, TorqueLawIsPDWithFeedforward) {
+  const Scenario s = Thesis();
+  const TrackerConfig cfg = TorqueTracker(s, 0.0);
   TensionTracker t(cfg, s.robot, 0.01);
   const double r = s.robot.wheel_radius_m;
   WheelCommand c = t.Update(0.5, 0.4);  // first call: no rate yet
@@ -206,11 +212,7 @@ TEST(TensionTracker, TorqueLawIsPDWithFeedforward) {
 
 TEST(TensionTracker, TorqueSpeedDampingReducesThePullWhileDrivingAway) {
   const Scenario s = Thesis();
-  TrackerConfig cfg = s.robots[0].tracker;
-  cfg.type = TrackerType::kTorque;
-  cfg.error_filter_s = 0;
-  cfg.speed_damping_N_s_m = 3.0;
-  TensionTracker t(cfg, s.robot, 0.01);
+  TensionTracker t(TorqueTracker(s, 3.0), s.robot, 0.01);
   const double r = s.robot.wheel_radius_m;
   // At the desired tension, driving away at 0.1 m/s: 0.3 N less pull,
   // shared by the four wheels.
