@@ -64,6 +64,7 @@ target_link_libraries(tethersim_math PUBLIC Eigen3::Eigen)
 # Scenario files: YAML in, validated plain structs out.
 add_library(tethersim_scenario STATIC
   src/scenario/input_error.cpp
+  src/scenario/input_file.cpp
   src/scenario/schema.cpp
   src/scenario/yaml_layers.cpp
   src/scenario/scenario_loader.cpp

@@ -8,9 +8,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "test_files.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using tethersim::testing::Slurp;
 
 struct Result {
   int status;
@@ -21,25 +24,12 @@ Result Tethersim(const std::string& args) {
   const fs::path err = fs::temp_directory_path() / ("tethersim_cli_err_" + std::to_string(::getpid()));
   const std::string cmd = std::string(TETHERSIM_BINARY) + " " + args + " >/dev/null 2>" + err.string();
   const int raw = std::system(cmd.c_str());
-  std::ifstream in(err);
-  std::stringstream buf;
-  buf << in.rdbuf();
+  std::string text = Slurp(err);
   fs::remove(err);
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, buf.str()};
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text};
 }
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
-}
-
-fs::path FreshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("tethersim_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
+fs::path FreshDir(const std::string& name) { return tethersim::testing::FreshTempDir("cli", name); }
 
 TEST(Cli, BadInputExitsTwoWithOneLineAndWritesNothing) {
   const fs::path bad = FreshDir("bad_yaml");

@@ -11,22 +11,14 @@
 #include <sstream>
 #include <thread>
 
+#include "test_files.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path Temp(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("tethersim_sweep_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream b;
-  b << in.rdbuf();
-  return b.str();
-}
+using tethersim::testing::Slurp;
+fs::path Temp(const std::string& name) { return tethersim::testing::FreshTempDir("sweep", name); }
 
 // results.csv without the wall-clock columns, which differ from run to run.
 std::string Deterministic(const fs::path& csv) {

@@ -83,15 +83,15 @@ GraspCommand GraspController::Update(const BlockState& block, const std::vector<
   const double angle_setpoint = sliding_first_ ? cfg_.translate_angle_rad : cfg_.target_angle_rad;
   // Holding, with hysteresis: it begins once both errors are within
   // settle_fraction of their tolerances and ends when either leaves its tolerance.
-  const double enter = holding_ ? 1.0 : cfg_.settle_fraction;
+  const bool was_holding = holding_;
+  const double enter = was_holding ? 1.0 : cfg_.settle_fraction;
   holding_ = std::abs(cmd.angle_error_rad) <= enter * cfg_.angle_tolerance_rad &&
              std::abs(cmd.x_error_m) <= enter * cfg_.x_tolerance_m;
   cmd.holding = holding_;
-  if (cmd.holding && !was_holding_) {
+  if (holding_ && !was_holding) {
     hold_angle_rad_ = block.angle_rad;
     hold_x_m_ = x_now;
   }
-  was_holding_ = cmd.holding;
 
   // The pivot: frictionless (thesis Example 4), or, while translating with
   // friction_feedforward > 0, sliding with friction (Example 3's cone at its
@@ -145,13 +145,12 @@ GraspCommand GraspController::Update(const BlockState& block, const std::vector<
   cmd.integral_fx_N = integral_fx_N_;
 
   const ContactForces forces = SolveContactForces(G, cmd.wrench, cfg_.max_condition, tether_cols);
-  TensionAllocation a = AllocateTensions(forces, static_cast<int>(tethers_.size()), cfg_.min_tension_N,
-                                         cfg_.max_tension_N, last_good_, &G, cmd.wrench(2));
   // Not sliding, the pivot's static friction can take up the horizontal
   // force: the least total tension that gives the torque (one tether at its
   // minimum, the other pulling), instead of Example 4's frictionless pivot
-  // where both tethers rise and fall together. Falls back to the above when
-  // no such tensions exist.
+  // where both tethers rise and fall together. Falls back to Example 4 with
+  // the torque-keeping clamp when no such tensions exist.
+  TensionAllocation a;
   cmd.pivot_friction = false;
   if (!sliding && cfg_.pivot_friction_use > 0 && forces.status != ForceStatus::kSingular) {
     PivotFrictionProblem pf;
@@ -166,10 +165,13 @@ GraspCommand GraspController::Update(const BlockState& block, const std::vector<
     if (f.feasible) {
       a.tension_N = f.tension_N;
       a.status = ForceStatus::kOk;
-      a.clamped = false;
+      a.condition = forces.condition;
       cmd.pivot_friction = true;
     }
   }
+  if (!cmd.pivot_friction)
+    a = AllocateTensions(forces, static_cast<int>(tethers_.size()), cfg_.min_tension_N, cfg_.max_tension_N, last_good_,
+                         &G, cmd.wrench(2));
   cmd.desired_N = a.tension_N;
   // Take-up: a slack tether transmits nothing, so pulling on the others
   // alone would drag the block. Ask each for the pretension until all are taut.

@@ -14,7 +14,8 @@ TensionTracker::TensionTracker(const TrackerConfig& cfg, const RobotModel& robot
 
 WheelCommand TensionTracker::Update(double desired_N, double measured_N, double speed_m_s) {
   const double previous = filtered_;
-  if (!started_) {
+  const bool first = !started_;
+  if (first) {
     filtered_ = measured_N;
     started_ = true;
   } else {
@@ -24,8 +25,7 @@ WheelCommand TensionTracker::Update(double desired_N, double measured_N, double 
   const double e = desired_N - filtered_;
   // The D term acts on the measurement only (minus its rate), so that a step
   // in the desired tension does not kick the wheels.
-  const double de = first_ ? 0.0 : -(filtered_ - previous) / dt_s_;
-  first_ = false;
+  const double de = first ? 0.0 : -(filtered_ - previous) / dt_s_;
   const bool inside = std::abs(e) <= cfg_.tension_tolerance_N;
 
   WheelCommand c;

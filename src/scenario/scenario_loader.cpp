@@ -1,10 +1,7 @@
 #include "tethersim/scenario/scenario_loader.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -13,6 +10,7 @@
 #include "tethersim/scenario/initial_pose.h"
 #include "tethersim/scenario/embedded_config.h"
 #include "tethersim/scenario/input_error.h"
+#include "tethersim/scenario/input_file.h"
 
 namespace tethersim {
 namespace {
@@ -435,14 +433,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   if (path.empty()) {
     return LoadScenarioText(std::string(EmbeddedFile(kDefaultScenarioPath)), "<embedded default>", overrides);
   }
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(Origin{path, 0, 0}, "", "is a folder, not a scenario file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(Origin{path, 0, 0}, "", std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (in.bad()) throw InputError(Origin{path, 0, 0}, "", "cannot read the file");
-  Scenario s = LoadScenarioText(buf.str(), path, overrides);
+  Scenario s = LoadScenarioText(ReadInputFile(path, "a scenario file"), path, overrides);
   if (s.name == "unnamed") s.name = std::filesystem::path(path).stem().string();
   return s;
 }

@@ -6,12 +6,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <random>
 #include <set>
 #include <sstream>
 
 #include "tethersim/scenario/input_error.h"
+#include "tethersim/scenario/input_file.h"
 #include "scenario/yaml_layers.h"
 #include "tethersim/scenario/schema.h"
 
@@ -177,14 +177,11 @@ std::vector<std::string> SweepSpec::Overrides(const SweepRunSpec& run) const {
 }
 
 SweepSpec LoadSweep(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(Origin{path, 0, 0}, "", "cannot open");
-  std::stringstream buf;
-  buf << in.rdbuf();
+  const std::string text = ReadInputFile(path, "a sweep file");
   SweepParser p(path);
   YAML::Node root;
   try {
-    root = YAML::Load(buf.str());
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(Origin{path, e.mark.line + 1, e.mark.column + 1}, "", "invalid YAML: " + e.msg);
   }

@@ -67,7 +67,6 @@ class GraspController {
   double vx_ = 0.0;                         // smoothed x speed of the reference point [m/s]
   double rate_ = 0.0;                       // smoothed planar angular rate [rad/s]
   bool sliding_first_;           // translate_first, before x is first reached
-  bool was_holding_ = false;
   double hold_angle_rad_ = 0.0;  // pose at which holding began
   double hold_x_m_ = 0.0;
 };

@@ -29,7 +29,6 @@ class TensionTracker {
   double dt_s_;
   bool started_ = false;
   double filtered_ = 0.0;
-  bool first_ = true;
 };
 
 }  // namespace tethersim

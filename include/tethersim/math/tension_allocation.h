@@ -10,7 +10,7 @@ namespace tethersim {
 
 struct TensionAllocation {
   Eigen::VectorXd tension_N;   // one per tether
-  ForceStatus status;          // of the solve
+  ForceStatus status = ForceStatus::kOk;  // of the solve
   bool clamped = false;        // some tension was moved into [min, max]
   double condition = 0.0;
 };
