@@ -33,9 +33,9 @@ WheelCommand TensionTracker::Update(double desired_N, double measured_N, double 
     // step = K e (scaled when the tension is too high); speed = P x step.
     double step = inside ? 0.0 : cfg_.step_gain_m_N * e;
     if (e < 0) step *= cfg_.overshoot_scale;
-    const double speed_m_s = cfg_.position_gain_1_s * step;
+    const double chassis_m_s = cfg_.position_gain_1_s * step;
     c.torque = false;
-    c.value = std::clamp(speed_m_s / wheel_radius_m_, -max_speed_, max_speed_);
+    c.value = std::clamp(chassis_m_s / wheel_radius_m_, -max_speed_, max_speed_);
   } else {
     const double hold = cfg_.feedforward * desired_N * wheel_radius_m_ / 4.0;
     const double damping = cfg_.speed_damping_N_s_m * speed_m_s * wheel_radius_m_ / 4.0;
