@@ -26,6 +26,7 @@ endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -57,9 +58,13 @@ add_library(tethersim_math STATIC
   src/math/wrench_rule.cpp
   src/math/tension_allocation.cpp
   src/math/friction_allocation.cpp
-  src/math/block_geometry.cpp)
+  src/math/block_geometry.cpp
+  src/math/spatial_force.cpp
+  src/math/spatial_grasp_map.cpp
+  src/math/support_set.cpp
+  src/math/wrench_allocation.cpp)
 target_include_directories(tethersim_math PUBLIC include)
-target_link_libraries(tethersim_math PUBLIC Eigen3::Eigen)
+target_link_libraries(tethersim_math PUBLIC Eigen3::Eigen PRIVATE PkgConfig::CLP)
 
 # Scenario files: YAML in, validated plain structs out.
 add_library(tethersim_scenario STATIC

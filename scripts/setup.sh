@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 PACKAGES=(build-essential cmake pkg-config libbullet-dev libeigen3-dev libyaml-cpp-dev libcli11-dev
-          libspdlog-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev clang libclang-rt-14-dev
+          libspdlog-dev nlohmann-json3-dev coinor-libclp-dev libgtest-dev libbenchmark-dev clang libclang-rt-14-dev
           python3-matplotlib python3-numpy)
 missing=()
 for p in "${PACKAGES[@]}"; do

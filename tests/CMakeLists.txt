@@ -19,6 +19,8 @@ tethersim_test(cli_test LABEL cli LIBS)
 add_dependencies(cli_test tethersim)
 tethersim_test(grasp_map_test LABEL unit LIBS tethersim_math)
 tethersim_test(friction_allocation_test LABEL unit LIBS tethersim_math)
+tethersim_test(spatial_grasp_map_test LABEL unit LIBS tethersim_math)
+tethersim_test(wrench_allocation_test LABEL unit LIBS tethersim_math)
 tethersim_test(controller_test LABEL unit LIBS tethersim_control)
 
 # The paper scenarios: the targets met are label `paper`; the strict

@@ -1,0 +1,116 @@
+#include "tethersim/math/wrench_allocation.h"
+
+#include <ClpSimplex.hpp>
+
+#include <algorithm>
+
+#include <cmath>
+#include <vector>
+
+namespace tethersim {
+namespace {
+
+// A column-major sparse matrix being built column by column for CLP.
+struct Columns {
+  std::vector<CoinBigIndex> start{0};
+  std::vector<int> index;
+  std::vector<double> value;
+  std::vector<double> lower, upper, cost;
+
+  void Add(const std::vector<std::pair<int, double>>& entries, double lo, double hi, double c) {
+    for (const auto& [row, v] : entries) {
+      if (v == 0.0) continue;
+      index.push_back(row);
+      value.push_back(v);
+    }
+    start.push_back(static_cast<CoinBigIndex>(index.size()));
+    lower.push_back(lo);
+    upper.push_back(hi);
+    cost.push_back(c);
+  }
+  int size() const { return static_cast<int>(lower.size()); }
+};
+
+}  // namespace
+
+WrenchAllocation AllocateWrench(const AllocationProblem& p) {
+  WrenchAllocation out;
+  const int n = static_cast<int>(p.tethers.cols());
+  const int m = static_cast<int>(p.contacts.cols());
+  out.tension_N = p.min_N.size() == n ? p.min_N : Eigen::VectorXd::Zero(n);
+  out.contact = Eigen::VectorXd::Zero(m);
+  const bool smooth = p.smooth_weight > 0 && p.previous_N.size() == n;
+  if (n == 0 || p.tethers.rows() != 6 || (m > 0 && p.contacts.rows() != 6) || p.min_N.size() != n ||
+      p.max_N.size() != n || !p.tethers.allFinite() || !p.contacts.allFinite() || !p.wrench.allFinite() ||
+      !p.min_N.allFinite() || !p.max_N.allFinite() || (smooth && !p.previous_N.allFinite()))
+    return out;
+
+  // Columns: t (n), contact generators (m), smoothing s (n, if smoothing),
+  // residual e+ (6) and e- (6). Rows: the 6 wrench equations, then
+  // s_i - t_i >= -prev_i and s_i + t_i >= prev_i.
+  const int rows = 6 + (smooth ? 2 * n : 0);
+  Columns c;
+  for (int i = 0; i < n; ++i) {
+    std::vector<std::pair<int, double>> e;
+    for (int r = 0; r < 6; ++r) e.push_back({r, p.tethers(r, i)});
+    if (smooth) {
+      e.push_back({6 + 2 * i, -1.0});
+      e.push_back({6 + 2 * i + 1, 1.0});
+    }
+    c.Add(e, p.min_N(i), std::max(p.min_N(i), p.max_N(i)), 1.0);
+  }
+  for (int j = 0; j < m; ++j) {
+    std::vector<std::pair<int, double>> e;
+    for (int r = 0; r < 6; ++r) e.push_back({r, p.contacts(r, j)});
+    c.Add(e, 0.0, COIN_DBL_MAX, 0.0);
+  }
+  if (smooth) {
+    for (int i = 0; i < n; ++i) c.Add({{6 + 2 * i, 1.0}, {6 + 2 * i + 1, 1.0}}, 0.0, COIN_DBL_MAX, p.smooth_weight);
+  }
+  const int first_residual = c.size();
+  for (int sign : {1, -1})
+    for (int r = 0; r < 6; ++r) c.Add({{r, static_cast<double>(sign)}}, 0.0, COIN_DBL_MAX, p.residual_weight(r));
+
+  std::vector<double> row_lo(static_cast<std::size_t>(rows)), row_hi(static_cast<std::size_t>(rows));
+  for (int r = 0; r < 6; ++r) row_lo[static_cast<std::size_t>(r)] = row_hi[static_cast<std::size_t>(r)] = p.wrench(r);
+  for (int i = 0; smooth && i < n; ++i) {
+    row_lo[static_cast<std::size_t>(6 + 2 * i)] = -p.previous_N(i);
+    row_lo[static_cast<std::size_t>(6 + 2 * i + 1)] = p.previous_N(i);
+    row_hi[static_cast<std::size_t>(6 + 2 * i)] = row_hi[static_cast<std::size_t>(6 + 2 * i + 1)] = COIN_DBL_MAX;
+  }
+
+  ClpSimplex lp;
+  lp.setLogLevel(0);
+  lp.loadProblem(c.size(), rows, c.start.data(), c.index.data(), c.value.data(), c.lower.data(), c.upper.data(),
+                 c.cost.data(), row_lo.data(), row_hi.data());
+  lp.dual();
+  if (lp.status() != 0) {
+    lp.primal();
+    if (lp.status() != 0) return out;
+  }
+  const double* x = lp.primalColumnSolution();
+  for (int i = 0; i < n; ++i) out.tension_N(i) = std::clamp(x[i], p.min_N(i), std::max(p.min_N(i), p.max_N(i)));
+  for (int j = 0; j < m; ++j) out.contact(j) = std::max(0.0, x[n + j]);
+  out.achieved = p.tethers * out.tension_N;
+  if (m > 0) out.achieved += p.contacts * out.contact;
+  out.residual = p.wrench - out.achieved;
+  out.force_residual_N = out.residual.head<3>().norm();
+  out.moment_residual_N_m = out.residual.tail<3>().norm();
+  double worst = 0.0;
+  for (int k = 0; k < 12; ++k) worst = std::max(worst, x[first_residual + k]);
+  out.status = worst > p.residual_tolerance ? AllocationStatus::kInfeasible : AllocationStatus::kOk;
+  for (int i = 0; i < n; ++i)
+    if (p.max_N(i) > p.min_N(i) && out.tension_N(i) >= p.max_N(i) - 1e-9) out.at_max.push_back(i);
+  return out;
+}
+
+const char* ToString(AllocationStatus s) {
+  switch (s) {
+    case AllocationStatus::kOk: return "ok";
+    case AllocationStatus::kInfeasible: return "infeasible";
+    case AllocationStatus::kFailed: return "failed";
+  }
+  return "?";
+}
+
+}  // namespace tethersim

@@ -1,0 +1,163 @@
+// The LP tension allocation: on the planar pivot problem it finds the same
+// least total tension as the vertex search that a brute-force grid checks
+// (friction_allocation_test), it returns the closest wrench with its residual
+// when the wrench is out of reach, respects per-tether bounds, and smooths.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tethersim/math/friction_allocation.h"
+#include "tethersim/math/grasp_map.h"
+#include "tethersim/math/spatial_grasp_map.h"
+#include "tethersim/math/wrench_allocation.h"
+
+namespace tethersim {
+namespace {
+
+// The thesis's set-up at a tilt, about the pivot at the origin (as in
+// friction_allocation_test): tether 1 at the top pulling left and down, tether
+// 2 at the raised lower corner pulling right and slightly down.
+const Eigen::Vector2d kU1 = Eigen::Vector2d(-0.78, -0.62).normalized();
+const Eigen::Vector2d kU2 = Eigen::Vector2d(0.98, -0.17).normalized();
+const Eigen::Vector2d kP1(-0.24, 0.44), kP2(0.26, 0.14);
+constexpr double kWeight = 0.981, kMu = 0.25, kMin = 0.1, kMax = 3.0;
+
+AllocationProblem Spatial(double tau_planar, double fx) {
+  std::vector<SpatialContact> tethers(2);
+  tethers[0].p_OC = {kP1.x(), 0, kP1.y()};
+  tethers[0].n_O = {kU1.x(), 0, kU1.y()};
+  tethers[1].p_OC = {kP2.x(), 0, kP2.y()};
+  tethers[1].n_O = {kU2.x(), 0, kU2.y()};
+  SpatialContact pivot;
+  pivot.model = SpatialContactModel::kFrictionCone;
+  pivot.mu = kMu;
+  pivot.facets = 4;
+  AllocationProblem p;
+  p.tethers = SpatialGraspMap(tethers);
+  p.contacts = SpatialGraspMap({pivot});
+  p.min_N = Eigen::Vector2d::Constant(kMin);
+  p.max_N = Eigen::Vector2d::Constant(kMax);
+  p.wrench << fx, 0, kWeight, 0, -tau_planar, 0;   // the contacts carry the weight too
+  return p;
+}
+
+TEST(WrenchAllocation, MatchesTheVertexSearchOnThePlanarPivot) {
+  int feasible = 0;
+  for (double tau : {-0.2, -0.05, 0.0, 0.03, 0.1, 0.25, 0.6, 2.0}) {
+    for (double fx : {-0.1, 0.0, 0.1}) {
+      SCOPED_TRACE("tau " + std::to_string(tau) + " fx " + std::to_string(fx));
+      PivotFrictionProblem pf;
+      pf.tethers = GraspMap({{kP1, TetherContactAngle(kU1), ContactModel::kTether},
+                             {kP2, TetherContactAngle(kU2), ContactModel::kTether}});
+      pf.wrench = Eigen::Vector3d(fx, 0.0, tau);
+      pf.weight_N = kWeight;
+      pf.mu = kMu;
+      pf.min_N = kMin;
+      pf.max_N = kMax;
+      const PivotFrictionAllocation ref = AllocateWithPivotFriction(pf);
+      const WrenchAllocation a = AllocateWrench(Spatial(tau, fx));
+      ASSERT_NE(a.status, AllocationStatus::kFailed);
+      EXPECT_EQ(a.status == AllocationStatus::kOk, ref.feasible);
+      if (!ref.feasible) {
+        EXPECT_GT(a.force_residual_N + a.moment_residual_N_m, 1e-7);
+        continue;
+      }
+      ++feasible;
+      EXPECT_NEAR(a.tension_N.sum(), ref.tension_N.sum(), 1e-9);
+      EXPECT_LT(a.residual.cwiseAbs().maxCoeff(), 1e-9);
+      EXPECT_GE(a.tension_N.minCoeff(), kMin - 1e-12);
+      EXPECT_LE(a.tension_N.maxCoeff(), kMax + 1e-12);
+    }
+  }
+  EXPECT_GE(feasible, 12);   // the grid covers both outcomes
+}
+
+TEST(WrenchAllocation, OutOfReachGivesTheClosestWrenchAndItsResidual) {
+  // One tether along +x at the origin, at most 1 N; 2.5 N asked.
+  SpatialContact t;
+  t.n_O = Eigen::Vector3d::UnitX();
+  AllocationProblem p;
+  p.tethers = SpatialGraspMap({t});
+  p.min_N = Eigen::VectorXd::Constant(1, 0.1);
+  p.max_N = Eigen::VectorXd::Constant(1, 1.0);
+  p.wrench << 2.5, 0, 0, 0, 0, 0;
+  const WrenchAllocation a = AllocateWrench(p);
+  EXPECT_EQ(a.status, AllocationStatus::kInfeasible);
+  EXPECT_NEAR(a.tension_N(0), 1.0, 1e-12);
+  EXPECT_NEAR(a.force_residual_N, 1.5, 1e-9);
+  EXPECT_NEAR(a.residual(0), 1.5, 1e-9);
+  ASSERT_EQ(a.at_max.size(), 1u);
+  // A per-tether bound below the minimum is raised to it.
+  p.max_N(0) = 0.05;
+  EXPECT_NEAR(AllocateWrench(p).tension_N(0), 0.1, 1e-12);
+}
+
+TEST(WrenchAllocation, ThreeTethersTurnABlockOnTheGround) {
+  // Three tethers 120 degrees apart, tangent to a 0.2 m circle, turn about z;
+  // four sticking corners carry the weight. The least-tension solution is
+  // symmetric and meets the moment exactly.
+  std::vector<SpatialContact> tethers(3);
+  for (int i = 0; i < 3; ++i) {
+    const double a = 2.0 * M_PI * i / 3.0;
+    tethers[static_cast<std::size_t>(i)].p_OC = {0.2 * std::cos(a), 0.2 * std::sin(a), 0.0};
+    tethers[static_cast<std::size_t>(i)].n_O = {-std::sin(a), std::cos(a), 0.0};
+  }
+  std::vector<SpatialContact> corners;
+  for (double sx : {-1.0, 1.0})
+    for (double sy : {-1.0, 1.0}) {
+      SpatialContact c;
+      c.model = SpatialContactModel::kFrictionless;
+      c.p_OC = {0.15 * sx, 0.15 * sy, -0.25};
+      corners.push_back(c);
+    }
+  AllocationProblem p;
+  p.tethers = SpatialGraspMap(tethers);
+  p.contacts = SpatialGraspMap(corners);
+  p.min_N = Eigen::VectorXd::Constant(3, 0.1);
+  p.max_N = Eigen::VectorXd::Constant(3, 3.0);
+  p.wrench << 0, 0, 0.981, 0, 0, 0.12;
+  const WrenchAllocation a = AllocateWrench(p);
+  ASSERT_EQ(a.status, AllocationStatus::kOk);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(a.tension_N(i), 0.2, 1e-9);
+  EXPECT_NEAR(a.contact.sum(), 0.981, 1e-9);
+  // Two tethers cannot turn it without pushing it sideways.
+  AllocationProblem two = p;
+  two.tethers = p.tethers.leftCols(2);
+  two.min_N = p.min_N.head(2);
+  two.max_N = p.max_N.head(2);
+  EXPECT_EQ(AllocateWrench(two).status, AllocationStatus::kInfeasible);
+}
+
+TEST(WrenchAllocation, SmoothingKeepsTheLastTensionsWhenTheyStillWork) {
+  // Two parallel tethers share a pull: every split of 1 N is optimal for the
+  // total; with smoothing the last split is kept, not a vertex.
+  std::vector<SpatialContact> t(2);
+  t[0].n_O = t[1].n_O = Eigen::Vector3d::UnitX();
+  AllocationProblem p;
+  p.tethers = SpatialGraspMap(t);
+  p.min_N = Eigen::Vector2d::Constant(0.1);
+  p.max_N = Eigen::Vector2d::Constant(3.0);
+  p.wrench << 1.0, 0, 0, 0, 0, 0;
+  p.previous_N = Eigen::Vector2d(0.37, 0.63);
+  p.smooth_weight = 0.5;
+  const WrenchAllocation a = AllocateWrench(p);
+  ASSERT_EQ(a.status, AllocationStatus::kOk);
+  EXPECT_NEAR(a.tension_N(0), 0.37, 1e-9);
+  EXPECT_NEAR(a.tension_N(1), 0.63, 1e-9);
+}
+
+TEST(WrenchAllocation, BadInputFailsWithoutNaN) {
+  AllocationProblem p;
+  EXPECT_EQ(AllocateWrench(p).status, AllocationStatus::kFailed);
+  SpatialContact t;
+  p.tethers = SpatialGraspMap({t});
+  p.min_N = Eigen::VectorXd::Constant(1, 0.1);
+  p.max_N = Eigen::VectorXd::Constant(1, 1.0);
+  p.wrench(0) = std::nan("");
+  const WrenchAllocation a = AllocateWrench(p);
+  EXPECT_EQ(a.status, AllocationStatus::kFailed);
+  EXPECT_TRUE(a.tension_N.allFinite());
+}
+
+}  // namespace
+}  // namespace tethersim
