@@ -91,6 +91,13 @@ target_link_libraries(tethersim_world PUBLIC tethersim_scenario Eigen3::Eigen PR
 
 # Controllers: pure computation over the world's plain state.
 add_library(tethersim_control STATIC
+  src/control/object_estimate.cpp
+  src/control/pose_target.cpp
+  src/control/control_mode.cpp
+  src/control/wrench_law.cpp
+  src/control/ground_contacts.cpp
+  src/control/robot_limits.cpp
+  src/control/progress_monitor.cpp
   src/control/grasp_controller.cpp
   src/control/tension_tracker.cpp
   src/control/controller_bank.cpp)

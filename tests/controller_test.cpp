@@ -1,10 +1,12 @@
 // The controllers without the physics: the grasp controller's wrench and
-// tensions from hand-made states, and each tension tracker's law.
+// tensions from hand-made states, its modes, and each tension tracker's law.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "tethersim/control/grasp_controller.h"
+#include "tethersim/control/robot_limits.h"
 #include "tethersim/control/tension_tracker.h"
 #include "tethersim/math/block_geometry.h"
 #include "tethersim/scenario/scenario_loader.h"
@@ -14,18 +16,42 @@ namespace {
 
 constexpr double kTol = 1e-9;
 
-// The thesis's set-up with the block upright at x = 0.
-Scenario Thesis(const std::vector<std::string>& sets = {}) { return LoadScenario("", sets); }
+// The thesis's set-up with the block upright at x = 0 and control on.
+constexpr const char* kThesis = R"(
+name: thesis
+robots:
+  - {name: robot1, x_m: -0.75, heading_rad: 3.141592653589793}
+  - {name: robot2, x_m: 0.80}
+tethers:
+  - {name: tether1, length_m: 0.7419, block_point_m: [-0.15, 0.0, 0.25], end: {type: robot, robot: robot1}}
+  - {name: tether2, length_m: 0.5527, block_point_m: [0.15, 0.0, -0.25], end: {type: robot, robot: robot2}}
+control:
+  enabled: true
+)";
+Scenario Thesis(const std::vector<std::string>& sets = {}) { return LoadScenarioText(kThesis, "thesis", sets); }
 
-BlockState Upright() {
-  BlockState b;
-  b.p_WB_m = Eigen::Vector3d(0, 0, 0.25);
-  b.R_WB = Eigen::Quaterniond::Identity();
-  b.angle_rad = 0;
+// The block tilted by `angle` about +y, resting on its -x bottom edge at x = dx - 0.15.
+BlockState Tilted(double angle, double dx = 0.0) {
+  BlockState b{};
+  b.R_WB = Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY()));
+  b.angle_rad = angle;
+  const Eigen::Vector3d pivot(-0.15 + dx, 0, 0);
+  b.p_WB_m = pivot - b.R_WB * Eigen::Vector3d(-0.15, 0, -0.25);
   b.v_WB_m_s.setZero();
   b.w_WB_rad_s.setZero();
-  b.p_pivot_m = Eigen::Vector3d(-0.15, 0, 0);
   return b;
+}
+BlockState Upright(double dx = 0.0) { return Tilted(0.0, dx); }
+
+// The physics' contacts of a block resting on its whole base (4 corners) or on its -x edge (2).
+std::vector<GroundContact> Corners(const BlockState& b, bool whole_base) {
+  std::vector<GroundContact> out;
+  for (double sx : {-1.0, 1.0})
+    for (double sy : {-1.0, 1.0}) {
+      if (!whole_base && sx > 0) continue;
+      out.push_back({b.p_WB_m + b.R_WB * Eigen::Vector3d(0.15 * sx, 0.15 * sy, -0.25), Eigen::Vector3d::UnitZ(), 0.0, 0.0});
+    }
+  return out;
 }
 
 TetherReading Reading(const Eigen::Vector3d& attach, const Eigen::Vector3d& toward, double tension) {
@@ -36,133 +62,163 @@ TetherReading Reading(const Eigen::Vector3d& attach, const Eigen::Vector3d& towa
   return r;
 }
 
-std::vector<TetherReading> Taut(double t) {
-  return {Reading({-0.15, 0, 0.5}, {-0.65, 0, 0.025}, t), Reading({0.15, 0, 0}, {0.70, 0, 0.025}, t)};
+std::vector<TetherReading> Taut(double t, double dx = 0.0) {
+  const Eigen::Vector3d d(dx, 0, 0);
+  return {Reading(Eigen::Vector3d(-0.15, 0, 0.5) + d, Eigen::Vector3d(-0.65, 0, 0.025) + d, t),
+          Reading(Eigen::Vector3d(0.15, 0, 0) + d, Eigen::Vector3d(0.70, 0, 0.025) + d, t)};
 }
+
+// The wrench the tethers apply about the -x bottom edge's midpoint at x = dx - 0.15.
+Wrench TetherWrench(const std::vector<TetherReading>& r, const Eigen::VectorXd& t, double dx = 0.0) {
+  Wrench W = Wrench::Zero();
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector3d f = t(i) * r[static_cast<std::size_t>(i)].u_block;
+    W.head<3>() += f;
+    W.tail<3>() += (r[static_cast<std::size_t>(i)].p_block_attach_m - Eigen::Vector3d(-0.15 + dx, 0, 0)).cross(f);
+  }
+  return W;
+}
+
+const double kI = 0.1 * (0.09 + 0.25) / 3.0;   // about the edge
+const double kHold = 0.1 * 9.81 * 0.15;        // gravity about the edge, upright
 
 TEST(GraspController, TensionsProduceTheRuleWrenchAboutThePivot) {
   const Scenario s = Thesis({"control.target_angle_rad=-0.5", "control.friction_feedforward=0",
                              "control.angle_damping_N_m_s_rad=0", "control.min_tension_N=0.0001",
-                             "control.pivot_friction_use=0"});
-  GraspController g(s, {0, 1}, -0.15, 0.01);
+                             "control.pivot_friction_use=0", "control.smooth_weight=0"});
+  GraspController g(s, {0, 1}, 0.01);
   const auto readings = Taut(0.5);
-  const GraspCommand c = g.Update(Upright(), readings);
+  const GraspCommand c = g.Update(0.0, Upright(), Corners(Upright(), true), readings);
   ASSERT_TRUE(c.engaged);
   EXPECT_FALSE(c.holding);
-  // Hand-computed rule: planar dtheta = +0.5 (CCW), I = M (0.3^2 + 0.5^2) / 3,
-  // T = 0.5 s: tau = I 4 (0.5) / T^2 + M g r.
-  const double I = 0.1 * (0.09 + 0.25) / 3.0;
-  const double tau = I * 4 * 0.5 / (0.5 * 0.5) + 0.1 * 9.81 * 0.15;
-  EXPECT_NEAR(c.wrench(2), tau, kTol);
-  EXPECT_NEAR(c.wrench(1), 0.0, kTol);
-  EXPECT_NEAR(c.wrench(0), 0.0, kTol);  // no translation asked
-  // The tensions reproduce it: torques about the pivot and horizontal forces.
-  double torque = 0, fx = 0;
-  for (int i = 0; i < 2; ++i) {
-    const Eigen::Vector3d r = readings[i].p_block_attach_m - Eigen::Vector3d(-0.15, 0, 0);
-    const Eigen::Vector3d f = c.desired_N(i) * readings[i].u_block;
-    torque += r.x() * f.z() - r.z() * f.x();  // planar CCW torque
-    fx += f.x();
-  }
-  EXPECT_NEAR(torque, tau, 1e-9);
-  EXPECT_NEAR(fx, 0.0, 1e-9);
+  // The rule by hand (T = 0.5 s): tipping toward -x is a negative rotation about +y.
+  const double tau = kI * 4 * 0.5 / (0.5 * 0.5) + kHold;
+  EXPECT_NEAR(c.wrench(4), -tau, kTol);
+  EXPECT_NEAR(c.wrench(2), 0.1 * 9.81, kTol);   // the contacts carry the weight
+  EXPECT_NEAR(c.wrench(0), 0.0, kTol);          // no translation asked
+  for (int k : {1, 3, 5}) EXPECT_NEAR(c.wrench(k), 0.0, kTol);
+  EXPECT_EQ(c.status, AllocationStatus::kOk);
+  // Frictionless support on the -x corners (the asked tilt lifts the +x ones):
+  // the tethers alone give the moment about the edge and no horizontal force.
+  const Wrench W = TetherWrench(readings, c.desired_N);
+  EXPECT_NEAR(W(4), -tau, 1e-9);
+  EXPECT_NEAR(W(0), 0.0, 1e-9);
   EXPECT_GT(c.desired_N.minCoeff(), 0.0);
 }
 
-TEST(GraspController, PivotFrictionKeepsTheTorqueWithOneTetherAtItsMinimum) {
+TEST(GraspController, StaticFrictionKeepsTheMomentWithOneTetherAtItsMinimum) {
   const Scenario s = Thesis({"control.target_angle_rad=-0.5", "control.angle_damping_N_m_s_rad=0",
-                             "control.pivot_friction_use=1", "block.ground_mu=1"});
-  GraspController g(s, {0, 1}, -0.15, 0.01);
+                             "control.pivot_friction_use=1", "block.ground_mu=1", "control.smooth_weight=0"});
+  GraspController g(s, {0, 1}, 0.01);
   const auto readings = Taut(0.5);
-  const GraspCommand c = g.Update(Upright(), readings);
-  ASSERT_TRUE(c.pivot_friction);
-  EXPECT_EQ(c.status, ForceStatus::kOk);
-  double torque = 0, fx = 0, fz = 0;
-  for (int i = 0; i < 2; ++i) {
-    const Eigen::Vector3d r = readings[i].p_block_attach_m - Eigen::Vector3d(-0.15, 0, 0);
-    const Eigen::Vector3d f = c.desired_N(i) * readings[i].u_block;
-    torque += r.x() * f.z() - r.z() * f.x();
-    fx += f.x();
-    fz += f.z();
-  }
-  EXPECT_NEAR(torque, c.wrench(2), 1e-9);
+  const GraspCommand c = g.Update(0.0, Tilted(-0.2), Corners(Tilted(-0.2), false), readings);
+  EXPECT_EQ(c.status, AllocationStatus::kOk);
+  const Wrench W = TetherWrench(readings, c.desired_N);
+  EXPECT_NEAR(W(4), c.wrench(4), 1e-9);
   // Tipping toward tether 1 with ample friction: tether 2 keeps only its
-  // minimum, and the horizontal force left to the pivot is inside the cone.
+  // minimum; the horizontal force left to the edge is inside the cone.
   EXPECT_NEAR(c.desired_N(1), s.control.min_tension_N, 1e-12);
   EXPECT_GT(c.desired_N(0), s.control.min_tension_N);
-  const double normal = s.block.mass_kg * s.gravity_m_s2 - fz;
-  EXPECT_LE(std::abs(fx), s.control.pivot_friction_use * s.block.ground_mu * normal + 1e-12);
+  const double normal = s.block.mass_kg * s.gravity_m_s2 - W(2);
+  EXPECT_LE(std::abs(W(0)), s.block.ground_mu * normal + 1e-12);
 }
 
 TEST(GraspController, HoldingBeginsInsideTheSettleFractionAndEndsOutsideTheTolerance) {
   const Scenario s = Thesis({"control.target_angle_rad=-0.5", "control.settle_fraction=0.5"});
-  GraspController g(s, {0, 1}, -0.15, 0.01);
-  auto at = [](double angle) {
-    BlockState b = Upright();
-    b.angle_rad = angle;
-    return b;
+  GraspController g(s, {0, 1}, 0.01);
+  auto at = [&](double t, double angle) {
+    return g.Update(t, Tilted(angle), Corners(Tilted(angle), false), Taut(0.5)).holding;
   };
-  EXPECT_FALSE(g.Update(at(-0.42), Taut(0.5)).holding);  // inside 0.1, outside 0.05
-  EXPECT_TRUE(g.Update(at(-0.47), Taut(0.5)).holding);
-  EXPECT_TRUE(g.Update(at(-0.42), Taut(0.5)).holding);   // stays while inside the tolerance
-  EXPECT_FALSE(g.Update(at(-0.38), Taut(0.5)).holding);
-  EXPECT_FALSE(g.Update(at(-0.42), Taut(0.5)).holding);
+  EXPECT_FALSE(at(0.00, -0.42));  // inside 0.1, outside 0.05
+  EXPECT_TRUE(at(0.01, -0.47));
+  EXPECT_TRUE(at(0.02, -0.42));   // stays while inside the tolerance
+  EXPECT_FALSE(at(0.03, -0.38));
+  EXPECT_FALSE(at(0.04, -0.42));
+  EXPECT_NEAR(g.mode().state().reached_s[0], 0.01, 1e-12);
 }
 
 TEST(GraspController, TranslateFirstHoldsTheSlidingTiltUntilXIsReached) {
   const Scenario s = Thesis({"control.target_angle_rad=-0.5", "control.target_dx_m=0.3", "control.friction_feedforward=0",
                              "control.angle_damping_N_m_s_rad=0", "control.angle_integral_N_m_rad_s=0",
                              "control.sequence=translate_first", "control.translate_angle_rad=-0.08"});
-  GraspController g(s, {0, 1}, -0.15, 0.01);
-  const double I = 0.1 * (0.09 + 0.25) / 3.0;
-  const double hold = GravityHoldTorque(0.1, 9.81, {0, 0.25}, {-0.15, 0});
-  const GraspCommand sliding = g.Update(Upright(), Taut(0.5));
+  GraspController g(s, {0, 1}, 0.01);
+  const GraspCommand sliding = g.Update(0.0, Upright(), Corners(Upright(), true), Taut(0.5));
   EXPECT_TRUE(sliding.sliding_first);
-  EXPECT_NEAR(sliding.wrench(2), I * 4 * 0.08 / 0.25 + hold, kTol);
+  EXPECT_NEAR(sliding.wrench(4), -(kI * 4 * 0.08 / 0.25 + kHold), kTol);
   // x capped: damping 5 N s/m at 0.02 m/s is 0.1 N.
   EXPECT_NEAR(sliding.wrench(0), 0.1, kTol);
-  BlockState there = Upright();
-  there.p_WB_m.x() += 0.3;
-  const GraspCommand rotating = g.Update(there, Taut(0.5));
+  const GraspCommand rotating = g.Update(0.01, Upright(0.3), Corners(Upright(0.3), true), Taut(0.5, 0.3));
   EXPECT_FALSE(rotating.sliding_first);
-  EXPECT_NEAR(rotating.wrench(2), I * 4 * 0.5 / 0.25 + hold, kTol);
+  EXPECT_NEAR(rotating.wrench(4), -(kI * 4 * 0.5 / 0.25 + kHold), kTol);
   // Latched: back away from x, it keeps rotating toward the target.
-  EXPECT_FALSE(g.Update(Upright(), Taut(0.5)).sliding_first);
+  EXPECT_FALSE(g.Update(0.02, Upright(), Corners(Upright(), true), Taut(0.5)).sliding_first);
 }
 
 TEST(GraspController, HoldsAgainstGravityInsideTheTolerance) {
   const Scenario s = Thesis({"control.friction_feedforward=0", "control.angle_damping_N_m_s_rad=0",
                              "control.min_tension_N=0.0001"});
-  GraspController g(s, {0, 1}, -0.15, 0.01);
-  const GraspCommand c = g.Update(Upright(), Taut(0.5));
+  GraspController g(s, {0, 1}, 0.01);
+  const GraspCommand c = g.Update(0.0, Upright(), Corners(Upright(), true), Taut(0.5));
   EXPECT_TRUE(c.holding);
-  EXPECT_NEAR(c.wrench(2), GravityHoldTorque(0.1, 9.81, {0, 0.25}, {-0.15, 0}), kTol);
+  EXPECT_NEAR(c.wrench(4), -kHold, kTol);
+  EXPECT_EQ(c.status, AllocationStatus::kOk);
 }
 
 TEST(GraspController, AsksOnlyForPretensionUntilEveryTetherIsTaut) {
   const Scenario s = Thesis({"control.target_angle_rad=-0.5", "control.pretension_N=0.1"});
-  GraspController g(s, {0, 1}, -0.15, 0.01);
+  GraspController g(s, {0, 1}, 0.01);
   auto readings = Taut(0.5);
   readings[0].tension_N = 0.0;  // tether 1 still slack
-  const GraspCommand slack = g.Update(Upright(), readings);
+  const GraspCommand slack = g.Update(0.0, Upright(), Corners(Upright(), true), readings);
   EXPECT_FALSE(slack.engaged);
   EXPECT_EQ(slack.desired_N, Eigen::Vector2d(0.1, 0.1));
-  const GraspCommand taut = g.Update(Upright(), Taut(0.5));
+  const GraspCommand taut = g.Update(0.01, Upright(), Corners(Upright(), true), Taut(0.5));
   EXPECT_TRUE(taut.engaged);
   EXPECT_GT(taut.desired_N(0), 0.1);
 }
 
-TEST(GraspController, SingularGeometryKeepsTheLastTensions) {
+TEST(GraspController, AWrenchOutOfReachGivesTheClosestAndSaysSo) {
   const Scenario s = Thesis({"control.target_angle_rad=-0.5", "control.state_filter_s=0"});
-  GraspController g(s, {0, 1}, -0.15, 0.01);
-  const GraspCommand good = g.Update(Upright(), Taut(0.5));
-  // Both tethers pulling straight down through the pivot: G loses rank.
+  GraspController g(s, {0, 1}, 0.01);
+  // Both tethers pulling straight down through the pivot edge: no tipping moment.
   std::vector<TetherReading> bad = {Reading({-0.15, 0, 0.5}, {-0.15, 0, -1}, 0.5),
                                     Reading({-0.15, 0, 0.2}, {-0.15, 0, -1}, 0.5)};
-  const GraspCommand c = g.Update(Upright(), bad);
-  EXPECT_EQ(c.status, ForceStatus::kSingular);
+  const GraspCommand c = g.Update(0.0, Upright(), Corners(Upright(), true), bad);
+  EXPECT_EQ(c.status, AllocationStatus::kInfeasible);
+  EXPECT_GT(c.residual_N_m, 0.1);
   EXPECT_TRUE(c.desired_N.allFinite());
-  EXPECT_EQ(c.desired_N, good.desired_N);
+  EXPECT_GE(c.desired_N.minCoeff(), s.control.min_tension_N - 1e-12);
+}
+
+TEST(GraspController, BoundsEachTetherByItsRobotsTraction) {
+  const Scenario s = Thesis();
+  GraspController g(s, {0, 1}, 0.01);
+  const double traction = s.robot.wheel_ground_mu * s.robot.total_mass_kg() * s.gravity_m_s2;
+  EXPECT_NEAR(TractionLimit_N(s.robot, s.gravity_m_s2), traction, 1e-12);
+  EXPECT_NEAR(MotorLimit_N(s.robot), 4 * s.robot.max_wheel_torque_N_m / s.robot.wheel_radius_m, 1e-12);
+  for (int k = 0; k < 2; ++k) EXPECT_NEAR(g.upper_N()(k), s.control.traction_use * traction, 1e-12);
+}
+
+TEST(GraspController, PathWaypointsAdvanceAfterTheirHold) {
+  const Scenario s = Thesis({"control.path=[{tilt_rad: -0.5, hold_s: 0.02}, {tilt_rad: -0.3}]"});
+  GraspController g(s, {0, 1}, 0.01);
+  ASSERT_EQ(g.targets().size(), 2u);
+  auto step = [&](double t) { return g.Update(t, Tilted(-0.5), Corners(Tilted(-0.5), false), Taut(0.5)); };
+  EXPECT_EQ(step(0.00).waypoint, 0);   // holding begins at 0.00
+  EXPECT_EQ(step(0.01).waypoint, 0);
+  const GraspCommand next = step(0.02);   // held 0.02 s: on to the next
+  EXPECT_EQ(next.waypoint, 1);
+  EXPECT_NEAR(next.error.tilt_rad, 0.2, 1e-12);
+}
+
+TrackerInput In(double desired, double measured, double speed = 0.0, double heading_error = 0.0, double yaw_rate = 0.0) {
+  TrackerInput in;
+  in.desired_N = desired;
+  in.measured_N = measured;
+  in.speed_m_s = speed;
+  in.heading_error_rad = heading_error;
+  in.yaw_rate_rad_s = yaw_rate;
+  return in;
 }
 
 TEST(TensionTracker, VelocityLawFollowsTheThesis) {
@@ -172,16 +228,38 @@ TEST(TensionTracker, VelocityLawFollowsTheThesis) {
   cfg.error_filter_s = 0;  // no filter: the law alone
   TensionTracker t(cfg, s.robot, 0.01);
   // Too low by 0.1 N: step = K e = 0.002 m, speed = 30 x step = 0.06 m/s forward.
-  WheelCommand c = t.Update(0.5, 0.4);
+  WheelCommand c = t.Update(In(0.5, 0.4));
   EXPECT_FALSE(c.torque);
   EXPECT_NEAR(c.value, 30 * 0.02 * 0.1 / s.robot.wheel_radius_m, kTol);
+  EXPECT_EQ(c.left, c.value);
+  EXPECT_EQ(c.right, c.value);
   // Too high by 0.1 N: backward, scaled by 0.2.
-  c = t.Update(0.5, 0.6);
+  c = t.Update(In(0.5, 0.6));
   EXPECT_NEAR(c.value, -0.2 * 30 * 0.02 * 0.1 / s.robot.wheel_radius_m, kTol);
   // Inside the tolerance: stop.
-  EXPECT_EQ(t.Update(0.5, 0.51).value, 0.0);
+  EXPECT_EQ(t.Update(In(0.5, 0.51)).value, 0.0);
   // Saturation at the wheel speed limit.
-  EXPECT_EQ(t.Update(100.0, 0.0).value, s.robot.max_wheel_speed_rad_s);
+  EXPECT_EQ(t.Update(In(100.0, 0.0)).value, s.robot.max_wheel_speed_rad_s);
+}
+
+TEST(TensionTracker, SteersToKeepTheTetherBehind) {
+  const Scenario s = Thesis();
+  TrackerConfig cfg = s.robots[0].tracker;
+  cfg.error_filter_s = 0;
+  cfg.type = TrackerType::kVelocity;
+  TensionTracker v(cfg, s.robot, 0.01);
+  // Heading 0.2 rad to the right of the tether's line: turn left (right wheels faster).
+  const WheelCommand c = v.Update(In(0.5, 0.5, 0.0, 0.2));
+  const double diff = cfg.steer_gain_1_s * 0.2 * 0.5 * s.robot.track_m / s.robot.wheel_radius_m;
+  EXPECT_NEAR(c.right - c.value, diff, kTol);
+  EXPECT_NEAR(c.value - c.left, diff, kTol);
+  cfg.type = TrackerType::kTorque;
+  TensionTracker q(cfg, s.robot, 0.01);
+  const WheelCommand d = q.Update(In(0.5, 0.5, 0.0, 0.2, 0.5));
+  EXPECT_NEAR(d.right - d.value, cfg.steer_kp_N_m_rad * 0.2 - cfg.steer_kd_N_m_s_rad * 0.5, kTol);
+  // The heading error: a robot east of its attachment facing north-east is 45 degrees left of its line.
+  EXPECT_NEAR(TetherHeadingError(M_PI / 4, 0, 0, 1, 0), -M_PI / 4, 1e-12);
+  EXPECT_NEAR(TetherHeadingError(-3.0, 0, 0, -1, 0), 3.0 - M_PI, 1e-12);
 }
 
 // The default torque tracker without its filter, with the given speed damping.
@@ -198,16 +276,16 @@ TEST(TensionTracker, TorqueLawIsPDWithFeedforward) {
   const TrackerConfig cfg = TorqueTracker(s, 0.0);
   TensionTracker t(cfg, s.robot, 0.01);
   const double r = s.robot.wheel_radius_m;
-  WheelCommand c = t.Update(0.5, 0.4);  // first call: no rate yet
+  WheelCommand c = t.Update(In(0.5, 0.4));  // first call: no rate yet
   EXPECT_TRUE(c.torque);
   EXPECT_NEAR(c.value, 0.5 * r / 4 + cfg.kp_N_m_N * 0.1, kTol);
   // The measurement rises by 0.05 N in 0.01 s: D acts on minus its rate.
-  c = t.Update(0.5, 0.45);
+  c = t.Update(In(0.5, 0.45));
   EXPECT_NEAR(c.value, 0.5 * r / 4 + cfg.kp_N_m_N * 0.05 - cfg.kd_N_m_s_N * 0.05 / 0.01, kTol);
   // A step in the desired tension does not kick the D term.
-  c = t.Update(0.8, 0.45);
+  c = t.Update(In(0.8, 0.45));
   EXPECT_NEAR(c.value, 0.8 * r / 4 + cfg.kp_N_m_N * 0.35, kTol);
-  EXPECT_EQ(t.Update(1e3, 0.45).value, s.robot.max_wheel_torque_N_m);
+  EXPECT_EQ(t.Update(In(1e3, 0.45)).value, s.robot.max_wheel_torque_N_m);
 }
 
 TEST(TensionTracker, TorqueSpeedDampingReducesThePullWhileDrivingAway) {
@@ -216,7 +294,7 @@ TEST(TensionTracker, TorqueSpeedDampingReducesThePullWhileDrivingAway) {
   const double r = s.robot.wheel_radius_m;
   // At the desired tension, driving away at 0.1 m/s: 0.3 N less pull,
   // shared by the four wheels.
-  const WheelCommand c = t.Update(0.5, 0.5, 0.1);
+  const WheelCommand c = t.Update(In(0.5, 0.5, 0.1));
   EXPECT_NEAR(c.value, (0.5 - 3.0 * 0.1) * r / 4, kTol);
 }
 

@@ -4,6 +4,8 @@ block:
   mass_kg: 0.1
   ground_mu: 0.5              # effective block-ground friction coefficient
   x_m: 0.0                    # initial x of the block's centre
+  y_m: 0.0                    # initial y of the block's centre
+  yaw_rad: 0.0                # initial heading about world +z
   z_m: 0.0                    # initial height of the resting bottom edge (0: on the ground)
-  angle_rad: 0.0
-  damping_1_s: 0.0            # drag on the block, linear and angular (0: none)              # initial tilt about world +y, pivoting on the bottom edge it tips over
+  angle_rad: 0.0              # initial tilt about the body y axis, resting on the bottom edge it tips onto
+  damping_1_s: 0.0            # drag on the block, linear and angular (0: none)

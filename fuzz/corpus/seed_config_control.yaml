@@ -5,6 +5,9 @@ control:
   rate_hz: 100.0              # grasp controller and tracker update rate
   target_angle_rad: 0.0       # as block_angle_rad: negative tips the top toward -x
   target_dx_m: 0.0            # translation of the reference point from its start
+  target_dy_m: 0.0
+  target_yaw_rad: 0.0         # turn about world +z from the start
+  tilt_axis: x                # x: tilt in the body x-z plane onto the -x or +x bottom edge (the thesis) | y: in the y-z plane
   x_reference: pivot          # pivot (the bottom edge the block tips on) | centre
   accel_time_s: 0.5           # T: alpha = 4 dtheta / T^2, a = 4 dx / T^2 (the thesis: 15 s; see docs/control.md)
   angle_tolerance_rad: 0.1
@@ -21,7 +24,15 @@ control:
   max_x_speed_m_s: 0.02       # the same for x (needs x_damping_N_s_m > 0)
   measured_tension: mean      # mean (of the two end sensors, the thesis) | block_end
   max_tension_N: 3.0
-  max_condition: 1.0e6        # cond(G) above this: singular, hold the last tensions
+  traction_use: 0.9           # a robot's tether is asked for at most this x what its wheels can pull
+  friction_facets: 8          # generators of each ground contact's linearised friction cone
+  contact_gap_m: 0.002        # ground contact points up to this gap are support
+  smooth_weight: 0.05         # allocation: weight of sum |t - t_last| against the total tension
+  residual_force_weight: 1000.0   # allocation: weight of an unmet force, per N
+  residual_moment_weight: 10000.0 # and of an unmet moment, per N m
+  stall_window_s: 20.0        # no progress over this long (while not holding) is reported as a stall (0: off)
+  stall_progress: 0.05        # progress: the pose error (in tolerances) falls by this fraction over the window
+  refuse_infeasible: true     # refuse up front a target motion the tethers cannot produce (tethersim analyze)
   friction_feedforward: 1.0   # translating: the pivot slides with friction this x block.ground_mu (0: frictionless pivot, the thesis)
   angle_damping_N_m_s_rad: 0.2   # damping on the block's rotation (0: the thesis's rule alone)
   x_damping_N_s_m: 5.0           # damping on the reference point's x motion
@@ -42,3 +53,6 @@ control:
     speed_damping_N_s_m: 3.0  # torque: pull reduced by this x the robot's own forward speed
     tension_tolerance_N: 0.02 # no adjustment inside this error (the thesis: 0.05 N)
     error_filter_s: 0.05      # low-pass time constant on the measured tension
+    steer_gain_1_s: 2.0       # velocity: turn rate asked per rad of heading error (skid steer)
+    steer_kp_N_m_rad: 0.01    # torque: wheel torque difference per rad of heading error
+    steer_kd_N_m_s_rad: 0.002 # torque: minus this x the turning rate

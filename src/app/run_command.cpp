@@ -12,6 +12,7 @@
 #include "tethersim/app/atomic_file.h"
 #include "tethersim/app/simulation.h"
 #include "tethersim/app/timeseries_writer.h"
+#include "tethersim/scenario/initial_pose.h"
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/scenario_loader.h"
 
@@ -41,8 +42,17 @@ Json SummaryJson(const Scenario& s, const RunOptions& opt, const RunResult& r, d
   j["tether_construction"] = ToString(s.tether.construction);
   j["solver"] = ToString(s.solver.type);
   const BlockState& b = r.final_block;
-  j["final_block"] = {{"x_m", Num(b.p_WB_m.x())}, {"y_m", Num(b.p_WB_m.y())}, {"z_m", Num(b.p_WB_m.z())},
-                      {"angle_rad", Num(b.angle_rad)}, {"pivot_x_m", Num(b.p_pivot_m.x())}};
+  const Eigen::Vector3d pivot = b.p_WB_m + b.R_WB * PivotPoint_B(s);
+  j["final_block"] = {{"x_m", Num(b.p_WB_m.x())},
+                      {"y_m", Num(b.p_WB_m.y())},
+                      {"z_m", Num(b.p_WB_m.z())},
+                      {"angle_rad", Num(b.angle_rad)},
+                      {"roll_rad", Num(b.roll_rad)},
+                      {"pitch_rad", Num(b.pitch_rad)},
+                      {"yaw_rad", Num(b.yaw_rad)},
+                      {"quaternion_wxyz", {Num(b.R_WB.w()), Num(b.R_WB.x()), Num(b.R_WB.y()), Num(b.R_WB.z())}},
+                      {"pivot_x_m", Num(pivot.x())},
+                      {"pivot_y_m", Num(pivot.y())}};
   Json tethers = Json::array();
   for (const TetherMetrics& t : r.metrics.tethers) {
     Json tj = {{"name", t.name},
@@ -62,17 +72,36 @@ Json SummaryJson(const Scenario& s, const RunOptions& opt, const RunResult& r, d
   j["tethers"] = tethers;
   const ControlMetrics& c = r.metrics.control;
   if (c.enabled) {
-    j["control"] = {{"converged", c.converged},
-                    {"settle_time_s", c.settle_time_s >= 0 ? Json(c.settle_time_s) : Json(nullptr)},
-                    {"final_angle_error_rad", Num(c.final_angle_error_rad)},
-                    {"final_x_error_m", Num(c.final_x_error_m)},
-                    {"angle_overshoot_rad", Num(c.angle_overshoot_rad)},
-                    {"x_overshoot_m", Num(c.x_overshoot_m)},
-                    {"infeasible_steps", c.infeasible_steps},
-                    {"singular_steps", c.singular_steps},
-                    {"max_wheel_torque_N_m", Num(c.max_wheel_torque_N_m)},
-                    {"target_angle_rad", s.control.target_angle_rad},
-                    {"target_dx_m", s.control.target_dx_m}};
+    Json waypoints = Json::array();
+    for (std::size_t k = 0; k < c.waypoint_reached_s.size(); ++k)
+      waypoints.push_back({{"index", k},
+                           {"reached_s", c.waypoint_reached_s[k] >= 0 ? Json(c.waypoint_reached_s[k]) : Json(nullptr)}});
+    j["control"] = {
+        {"converged", c.converged},
+        {"settle_time_s", c.settle_time_s >= 0 ? Json(c.settle_time_s) : Json(nullptr)},
+        {"final_angle_error_rad", Num(c.final_angle_error_rad)},
+        {"final_x_error_m", Num(c.final_x_error_m)},
+        {"final_rotation_error_rad", {Num(c.final_rotation_error_rad[0]), Num(c.final_rotation_error_rad[1]),
+                                      Num(c.final_rotation_error_rad[2])}},
+        {"final_position_error_m", {Num(c.final_position_error_m[0]), Num(c.final_position_error_m[1])}},
+        {"final_yaw_error_rad", Num(c.final_yaw_error_rad)},
+        {"angle_overshoot_rad", Num(c.angle_overshoot_rad)},
+        {"x_overshoot_m", Num(c.x_overshoot_m)},
+        {"allocation", {{"ok_steps", c.ok_steps},
+                        {"infeasible_steps", c.infeasible_steps},
+                        {"failed_steps", c.failed_steps},
+                        {"max_residual_N", Num(c.max_residual_N)},
+                        {"max_residual_N_m", Num(c.max_residual_N_m)}}},
+        {"infeasible_steps", c.infeasible_steps},
+        {"waypoints", waypoints},
+        {"stall", {{"first_s", c.stall_s >= 0 ? Json(c.stall_s) : Json(nullptr)},
+                   {"reason", c.stall_reason},
+                   {"stalled_steps", c.stalled_steps}}},
+        {"max_wheel_torque_N_m", Num(c.max_wheel_torque_N_m)},
+        {"target_angle_rad", s.control.target_angle_rad},
+        {"target_dx_m", s.control.target_dx_m},
+        {"target_dy_m", s.control.target_dy_m},
+        {"target_yaw_rad", s.control.target_yaw_rad}};
   }
   return j;
 }

@@ -5,7 +5,7 @@
 
 namespace tethersim {
 
-ControllerBank::ControllerBank(const Scenario& s, const BlockState& start)
+ControllerBank::ControllerBank(const Scenario& s)
     : desired_by_tether_(s.tethers.size(), 0.0),
       command_by_robot_(s.robots.size(), 0.0),
       track_block_end_(s.control.track_block_end) {
@@ -18,21 +18,30 @@ ControllerBank::ControllerBank(const Scenario& s, const BlockState& start)
     robots_.push_back(e.robot_index);
     trackers_.emplace_back(s.robots[static_cast<std::size_t>(e.robot_index)].tracker, s.robot, control_dt);
   }
-  grasp_ = std::make_unique<GraspController>(s, tethers_, GraspController::ReferenceX(s, start), control_dt);
+  grasp_ = std::make_unique<GraspController>(s, tethers_, control_dt);
   last_.desired_N = Eigen::VectorXd::Zero(static_cast<int>(tethers_.size()));
 }
 
-std::vector<RobotCommand> ControllerBank::Update(const BlockState& block, const std::vector<TetherReading>& readings,
-                                                 const std::vector<double>& robot_speed_m_s) {
-  last_ = grasp_->Update(block, readings);
+std::vector<RobotCommand> ControllerBank::Update(double t_s, const BlockState& block,
+                                                 const std::vector<GroundContact>& contacts,
+                                                 const std::vector<TetherReading>& readings,
+                                                 const std::vector<RobotState>& robots) {
+  last_ = grasp_->Update(t_s, block, contacts, readings);
   std::vector<RobotCommand> out;
   for (std::size_t k = 0; k < tethers_.size(); ++k) {
     const int t = tethers_[k];
     const double desired = last_.desired_N(static_cast<int>(k));
     desired_by_tether_[static_cast<std::size_t>(t)] = desired;
     const TetherReading& r = readings[static_cast<std::size_t>(t)];
-    const WheelCommand w = trackers_[k].Update(desired, track_block_end_ ? r.block_end_N : r.tension_N,
-                                               robot_speed_m_s.at(static_cast<std::size_t>(robots_[k])));
+    const RobotState& robot = robots.at(static_cast<std::size_t>(robots_[k]));
+    TrackerInput in;
+    in.desired_N = desired;
+    in.measured_N = track_block_end_ ? r.block_end_N : r.tension_N;
+    in.speed_m_s = robot.forward_speed_m_s;
+    in.heading_error_rad = TetherHeadingError(robot.heading_rad, r.p_block_attach_m.x(), r.p_block_attach_m.y(),
+                                              robot.p_hitch_m.x(), robot.p_hitch_m.y());
+    in.yaw_rate_rad_s = robot.yaw_rate_rad_s;
+    const WheelCommand w = trackers_[k].Update(in);
     command_by_robot_[static_cast<std::size_t>(robots_[k])] = w.value;
     out.push_back({robots_[k], w});
   }

@@ -1,19 +1,49 @@
 #include "tethersim/scenario/initial_pose.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tethersim {
 
-Eigen::Isometry3d InitialBlockPose(const Scenario& s) {
+double PivotSide(const Scenario& s) {
+  const ControlConfig& c = s.control;
+  std::vector<double> tilts;
+  if (c.enabled) {
+    for (const PoseTarget& w : c.path) tilts.push_back(w.tilt_rad);
+    tilts.push_back(c.target_angle_rad);
+    const bool moves = c.target_dx_m != 0.0 || c.target_dy_m != 0.0 ||
+                       std::any_of(c.path.begin(), c.path.end(), [](const PoseTarget& w) { return w.dx_m != 0.0 || w.dy_m != 0.0; });
+    if (c.sequence == Sequence::kTranslateFirst && moves) tilts.push_back(c.translate_angle_rad);
+  }
+  tilts.push_back(s.block.angle_rad);
+  for (double t : tilts)
+    if (t != 0.0) return t < 0 ? -1.0 : 1.0;
+  return -1.0;
+}
+
+Eigen::Vector3d PivotPoint_B(const Scenario& s) {
   const Eigen::Vector3d h = 0.5 * s.block.size_m;
-  const double a = s.block.angle_rad;
-  const double side = a < 0 ? -1.0 : 1.0;  // the bottom edge it rests on
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  const Eigen::Vector3d edge_B(side * h.x(), 0.0, -h.z());
-  const Eigen::Vector3d edge_W(s.block.x_m + side * h.x(), 0.0, s.block.z_m);
+  const double side = PivotSide(s);
+  const bool y_axis = s.control.enabled && s.control.tilt_axis == TiltAxis::kY;
+  return y_axis ? Eigen::Vector3d(0.0, side * h.y(), -h.z()) : Eigen::Vector3d(side * h.x(), 0.0, -h.z());
+}
+
+Eigen::Vector3d ReferencePoint_B(const Scenario& s) {
+  return s.control.x_reference == XReference::kCentre ? Eigen::Vector3d::Zero() : PivotPoint_B(s);
+}
+
+Eigen::Isometry3d InitialBlockPose(const Scenario& s) {
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(s.block.yaw_rad, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(s.block.angle_rad, Eigen::Vector3d::UnitY()))
+                                .toRotationMatrix();
+  // The pivot edge rests on the ground where the untilted block's would be.
+  const Eigen::Vector3d pivot_B = PivotPoint_B(s);
+  const Eigen::Matrix3d R_yaw = Eigen::AngleAxisd(s.block.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  Eigen::Vector3d pivot_W = Eigen::Vector3d(s.block.x_m, s.block.y_m, 0.0) + R_yaw * pivot_B;
+  pivot_W.z() = s.block.z_m;
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = R;
-  X.translation() = edge_W - R * edge_B;
+  X.translation() = pivot_W - R * pivot_B;
   return X;
 }
 

@@ -214,6 +214,9 @@ TrackerConfig ReadTracker(const Reader& r, std::size_t i) {
   t.speed_damping_N_s_m = r.Number(k("speed_damping_N_s_m"));
   t.tension_tolerance_N = r.Number(k("tension_tolerance_N"));
   t.error_filter_s = r.Number(k("error_filter_s"));
+  t.steer_gain_1_s = r.Number(k("steer_gain_1_s"));
+  t.steer_kp_N_m_rad = r.Number(k("steer_kp_N_m_rad"));
+  t.steer_kd_N_m_s_rad = r.Number(k("steer_kd_N_m_s_rad"));
   return t;
 }
 
@@ -240,6 +243,8 @@ Scenario Build(const ScenarioSource& src) {
   s.block.mass_kg = r.Number(P({"block", "mass_kg"}));
   s.block.ground_mu = r.Number(P({"block", "ground_mu"}));
   s.block.x_m = r.Number(P({"block", "x_m"}));
+  s.block.y_m = r.Number(P({"block", "y_m"}));
+  s.block.yaw_rad = r.Number(P({"block", "yaw_rad"}));
   s.block.z_m = r.Number(P({"block", "z_m"}));
   s.block.angle_rad = r.Number(P({"block", "angle_rad"}));
   s.block.damping_1_s = r.Number(P({"block", "damping_1_s"}));
@@ -353,6 +358,19 @@ Scenario Build(const ScenarioSource& src) {
   c.rate_hz = r.Number(P({"control", "rate_hz"}));
   c.target_angle_rad = r.Number(P({"control", "target_angle_rad"}));
   c.target_dx_m = r.Number(P({"control", "target_dx_m"}));
+  c.target_dy_m = r.Number(P({"control", "target_dy_m"}));
+  c.target_yaw_rad = r.Number(P({"control", "target_yaw_rad"}));
+  c.tilt_axis = r.Choice(P({"control", "tilt_axis"})) == "y" ? TiltAxis::kY : TiltAxis::kX;
+  for (std::size_t i = 0; i < r.ListSize(P({"control", "path"})); ++i) {
+    auto k = [&](const char* key) { return KeyPath{"control", "path", std::to_string(i), key}; };
+    PoseTarget w;
+    w.dx_m = r.Number(k("dx_m"));
+    w.dy_m = r.Number(k("dy_m"));
+    w.yaw_rad = r.Number(k("yaw_rad"));
+    w.tilt_rad = r.Number(k("tilt_rad"));
+    w.hold_s = r.Number(k("hold_s"));
+    c.path.push_back(w);
+  }
   c.x_reference = r.Choice(P({"control", "x_reference"})) == "centre" ? XReference::kCentre : XReference::kPivot;
   c.accel_time_s = r.Number(P({"control", "accel_time_s"}));
   c.angle_tolerance_rad = r.Number(P({"control", "angle_tolerance_rad"}));
@@ -375,7 +393,15 @@ Scenario Build(const ScenarioSource& src) {
   c.integral_window_m = r.Number(P({"control", "integral_window_m"}));
   c.track_block_end = r.Choice(P({"control", "measured_tension"})) == "block_end";
   c.max_tension_N = r.Number(P({"control", "max_tension_N"}));
-  c.max_condition = r.Number(P({"control", "max_condition"}));
+  c.traction_use = r.Number(P({"control", "traction_use"}));
+  c.friction_facets = r.Integer(P({"control", "friction_facets"}));
+  c.contact_gap_m = r.Number(P({"control", "contact_gap_m"}));
+  c.smooth_weight = r.Number(P({"control", "smooth_weight"}));
+  c.residual_force_weight = r.Number(P({"control", "residual_force_weight"}));
+  c.residual_moment_weight = r.Number(P({"control", "residual_moment_weight"}));
+  c.stall_window_s = r.Number(P({"control", "stall_window_s"}));
+  c.stall_progress = r.Number(P({"control", "stall_progress"}));
+  c.refuse_infeasible = r.Bool(P({"control", "refuse_infeasible"}));
   c.friction_feedforward = r.Number(P({"control", "friction_feedforward"}));
   c.angle_damping_N_m_s_rad = r.Number(P({"control", "angle_damping_N_m_s_rad"}));
   c.x_damping_N_s_m = r.Number(P({"control", "x_damping_N_s_m"}));

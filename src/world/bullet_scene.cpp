@@ -145,11 +145,34 @@ BlockState BulletScene::Block() const {
   b.R_WB = ToEigen(X.getRotation());
   const btVector3 x_axis = X.getBasis().getColumn(0);
   b.angle_rad = std::atan2(-x_axis.z(), x_axis.x());
+  btScalar yaw, pitch, roll;
+  X.getBasis().getEulerYPR(yaw, pitch, roll);
+  b.roll_rad = roll;
+  b.pitch_rad = pitch;
+  b.yaw_rad = yaw;
   b.v_WB_m_s = ToEigen(block_->getLinearVelocity());
   b.w_WB_rad_s = ToEigen(block_->getAngularVelocity());
-  const Eigen::Vector3d h = 0.5 * scenario.block.size_m;
-  b.p_pivot_m = ToEigen(X * btVector3(-h.x(), 0, -h.z()));
   return b;
+}
+
+std::vector<GroundContact> BulletScene::BlockGroundContacts() const {
+  std::vector<GroundContact> out;
+  if (!ground_) return out;
+  const int n = dispatcher_->getNumManifolds();
+  for (int i = 0; i < n; ++i) {
+    const btPersistentManifold* m = dispatcher_->getManifoldByIndexInternal(i);
+    const bool block_is_a = m->getBody0() == block_.get() && m->getBody1() == ground_.get();
+    const bool block_is_b = m->getBody1() == block_.get() && m->getBody0() == ground_.get();
+    if (!block_is_a && !block_is_b) continue;
+    for (int k = 0; k < m->getNumContacts(); ++k) {
+      const btManifoldPoint& pt = m->getContactPoint(k);
+      // Bullet's normal points from B to A: into A.
+      const btVector3 n_into_block = block_is_a ? pt.m_normalWorldOnB : -pt.m_normalWorldOnB;
+      const btVector3 p = block_is_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB();
+      out.push_back({ToEigen(p), ToEigen(n_into_block), pt.getAppliedImpulse() / dt_s, -pt.getDistance()});
+    }
+  }
+  return out;
 }
 
 std::optional<Fault> BulletScene::Check() const {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "tethersim/scenario/scenario.h"
-#include "tethersim/world/world_state.h"
+#include "tethersim/state/sim_state.h"
 #include "world/robot_body.h"
 #include "world/tether_chain.h"
 
@@ -26,6 +26,8 @@ class BulletScene {
 
   void Step();
   BlockState Block() const;
+  // The block's contact points with the ground after the last step.
+  std::vector<GroundContact> BlockGroundContacts() const;
   std::optional<Fault> Check() const;
 
   const Scenario scenario;

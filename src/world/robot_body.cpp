@@ -113,6 +113,7 @@ RobotState RobotBody::State() const {
   const btVector3 axis = X.getBasis().getColumn(1);
   s.heading_rad = std::atan2(fwd.y(), fwd.x());
   s.forward_speed_m_s = chassis_->getLinearVelocity().dot(fwd);
+  s.yaw_rate_rad_s = chassis_->getAngularVelocity().z();
   s.p_hitch_m = ToEigen(X * hitch_local());
   for (int k = 0; k < 4; ++k) {
     s.wheel_speed_rad_s[k] = (wheels_[k]->getAngularVelocity() - chassis_->getAngularVelocity()).dot(axis);

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "tethersim/scenario/scenario.h"
-#include "tethersim/world/world_state.h"
+#include "tethersim/state/sim_state.h"
 
 namespace tethersim {
 

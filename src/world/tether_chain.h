@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "tethersim/scenario/scenario.h"
-#include "tethersim/world/world_state.h"
+#include "tethersim/state/sim_state.h"
 
 class btMultiBody;
 class btMultiBodyDynamicsWorld;

@@ -22,6 +22,7 @@ double World::time_s() const { return scene_->t_s; }
 long World::steps() const { return scene_->steps; }
 double World::time_step_s() const { return scene_->dt_s; }
 BlockState World::Block() const { return scene_->Block(); }
+std::vector<GroundContact> World::BlockGroundContacts() const { return scene_->BlockGroundContacts(); }
 int World::num_tethers() const { return static_cast<int>(scene_->tethers.size()); }
 int World::num_robots() const { return static_cast<int>(scene_->robots.size()); }
 const TetherReading& World::Tether(int i) const { return scene_->readings.at(static_cast<std::size_t>(i)); }

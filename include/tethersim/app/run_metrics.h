@@ -36,15 +36,25 @@ struct TetherMetrics {
 
 struct ControlMetrics {
   bool enabled = false;
-  bool converged = false;
+  bool converged = false;          // inside both tolerances of the final target from settle_time_s to the end
   double settle_time_s = -1.0;     // first time after which the block stays within tolerance; -1 if never
-  double final_angle_error_rad = 0.0;
-  double final_x_error_m = 0.0;
+  double final_angle_error_rad = 0.0;   // the tilt part of the rotation error (as control.target_angle_rad)
+  double final_x_error_m = 0.0;         // the x part of the position error
+  double final_rotation_error_rad[3] = {0, 0, 0};  // log(R_target R^T), world frame
+  double final_position_error_m[2] = {0, 0};      // the reference point's target minus its position, x and y
+  double final_yaw_error_rad = 0.0;
   double angle_overshoot_rad = 0.0;
   double x_overshoot_m = 0.0;
-  long infeasible_steps = 0;
-  long singular_steps = 0;
+  long ok_steps = 0;               // control steps whose allocation met the wrench
+  long infeasible_steps = 0;       // the closest wrench was used
+  long failed_steps = 0;           // the solver failed
+  double max_residual_N = 0.0;     // the largest unmet force and moment of any step
+  double max_residual_N_m = 0.0;
   double max_wheel_torque_N_m = 0.0;
+  std::vector<double> waypoint_reached_s;   // when holding first began at each waypoint (-1: never)
+  double stall_s = -1.0;           // when progress first stopped (-1: never)
+  std::string stall_reason;
+  long stalled_steps = 0;
 };
 
 struct RunMetrics {

@@ -49,6 +49,7 @@ class Simulation {
 
   const Scenario scenario_;
   World world_;
+  Eigen::Vector3d pivot_B_;   // the pivot edge's midpoint, block frame
   std::unique_ptr<ControllerBank> control_;
   std::vector<std::string> columns_;
 };

@@ -8,7 +8,7 @@
 #include "tethersim/control/grasp_controller.h"
 #include "tethersim/control/tension_tracker.h"
 #include "tethersim/scenario/scenario.h"
-#include "tethersim/world/world_state.h"
+#include "tethersim/state/sim_state.h"
 
 namespace tethersim {
 
@@ -19,19 +19,20 @@ struct RobotCommand {
 
 class ControllerBank {
  public:
-  ControllerBank(const Scenario& s, const BlockState& start);
+  explicit ControllerBank(const Scenario& s);
 
   // Whether the controllers act at this step number (the control rate).
   bool Due(long step) const { return step % every_ == 0; }
-  // New commands from the current state; robot_speed_m_s: each scenario
-  // robot's forward speed (each tracker reads only its own robot's).
-  std::vector<RobotCommand> Update(const BlockState& block, const std::vector<TetherReading>& readings,
-                                   const std::vector<double>& robot_speed_m_s);
+  // New commands from the current state; robots: every scenario robot's
+  // state (each tracker reads only its own robot's).
+  std::vector<RobotCommand> Update(double t_s, const BlockState& block, const std::vector<GroundContact>& contacts,
+                                   const std::vector<TetherReading>& readings, const std::vector<RobotState>& robots);
 
   const GraspCommand& last() const { return last_; }
+  const GraspController& grasp() const { return *grasp_; }
   // desired tension of each scenario tether (0 for those it does not command)
   double desired_N(int tether) const;
-  double command(int robot) const;   // last wheel command of each robot
+  double command(int robot) const;   // last forward wheel command of each robot
   const std::vector<int>& tethers() const { return tethers_; }
 
  private:

@@ -10,8 +10,22 @@
 
 namespace tethersim {
 
-// The block's initial centre and orientation: tilted by block.angle_rad about
-// world +y, resting on the bottom edge it tips over.
+// The block's pivot: the midpoint of the bottom edge it tilts about, in the
+// block frame (origin at the centre). The one definition used by the initial
+// pose, the controller and the outputs: the edge of control.tilt_axis whose
+// side is the sign of the first non-zero tilt among the control targets (the
+// path's, else control.target_angle_rad, else control.translate_angle_rad
+// when a translation is asked), else of block.angle_rad; -x (or -y) at zero.
+Eigen::Vector3d PivotPoint_B(const Scenario& s);
+// The point whose position the controller steers: the pivot, or the block's
+// centre (control.x_reference), in the block frame.
+Eigen::Vector3d ReferencePoint_B(const Scenario& s);
+// The sign (-1 or +1) of the pivot edge's side.
+double PivotSide(const Scenario& s);
+
+// The block's initial centre and orientation: turned by block.yaw_rad about
+// world +z, tilted by block.angle_rad about its body y axis, resting on its
+// pivot edge.
 Eigen::Isometry3d InitialBlockPose(const Scenario& s);
 // The robot's initial chassis pose (the chassis centre at wheel-axle height).
 Eigen::Isometry3d InitialRobotPose(const Scenario& s, int robot);

@@ -19,6 +19,11 @@ enum class XReference { kPivot, kCentre };
 enum class HoldMode { kTarget, kEntry, kGravity };
 // The order of a combined rotation and translation.
 enum class Sequence { kSimultaneous, kTranslateFirst };
+// The body axis a tilt turns the block in: x tilts it in the body's x-z plane
+// (about the body y axis, as block_angle_rad: negative tips the top toward -x,
+// onto the -x bottom edge); y in the body's y-z plane (negative tips the top
+// toward -y, onto the -y bottom edge).
+enum class TiltAxis { kX, kY };
 
 struct SolverConfig {
   double time_step_s;   // fixed physics step (> 0)
@@ -35,8 +40,10 @@ struct BlockConfig {
   double mass_kg;
   double ground_mu;        // effective block-ground friction coefficient
   double x_m;              // initial x of the centre
+  double y_m;              // initial y of the centre
   double z_m;              // initial height of the resting bottom edge above z = 0
-  double angle_rad;        // initial tilt about world +y
+  double yaw_rad;          // initial heading about world +z
+  double angle_rad;        // initial tilt about the body y axis (after the yaw)
   double damping_1_s;      // drag on the block, linear and angular (Bullet's damping)
 };
 
@@ -96,6 +103,10 @@ struct TrackerConfig {
   double speed_damping_N_s_m;  // torque tracker: pull reduced by this x the robot's forward speed
   double tension_tolerance_N;  // inside it the robot stops adjusting
   double error_filter_s;       // time constant of the tension low-pass filter
+  // steering (skid steer): the robot turns to keep its tether in line behind it
+  double steer_gain_1_s;       // velocity tracker: wheel speed difference [rad/s] per rad of heading error, x wheel radius / half track
+  double steer_kp_N_m_rad;     // torque tracker: wheel torque difference per rad of heading error
+  double steer_kd_N_m_s_rad;   // torque tracker: the same per rad/s of turning rate (minus)
 };
 
 struct RobotSpec {
@@ -144,12 +155,27 @@ struct LimitsConfig {
   double max_distance_m;
 };
 
-// The grasp controller (thesis ch. 3.2 and Example 4).
+// One target pose of the block, relative to its start: the reference point
+// moved by (dx, dy) on the ground, the yaw turned, the block tilted about its
+// pivot edge (control.tilt_axis), and held this long before the next.
+struct PoseTarget {
+  double dx_m = 0.0;
+  double dy_m = 0.0;
+  double yaw_rad = 0.0;
+  double tilt_rad = 0.0;
+  double hold_s = 0.0;
+};
+
+// The grasp controller (thesis ch. 3.2 and Example 4, made spatial).
 struct ControlConfig {
   bool enabled;
   double rate_hz;
-  double target_angle_rad;     // about world +y, as block_angle_rad
+  double target_angle_rad;     // tilt about the pivot edge, as block_angle_rad
   double target_dx_m;          // translation of the reference point from its start
+  double target_dy_m;
+  double target_yaw_rad;       // turn about world +z from the start
+  TiltAxis tilt_axis;
+  std::vector<PoseTarget> path;  // waypoints; empty: the one target above
   XReference x_reference;
   double accel_time_s;         // T in alpha = 4 dtheta / T^2
   double angle_tolerance_rad;
@@ -168,7 +194,15 @@ struct ControlConfig {
   double integral_window_m;    // and the x error within this
   bool track_block_end;        // trackers use the block-end sensor instead of the mean of both ends
   double max_tension_N;
-  double max_condition;        // G worse conditioned than this is reported singular
+  double traction_use;         // a robot's tether is asked for at most this x what its wheels can pull
+  int friction_facets;         // generators of the linearised friction cone at each ground contact
+  double contact_gap_m;        // ground contacts up to this gap count as support
+  double smooth_weight;        // allocation objective: weight of sum |t - t_last| against sum t
+  double residual_force_weight;   // allocation objective: weight of the unmet force [1/N]
+  double residual_moment_weight;  // and of the unmet moment [1/(N m)]
+  double stall_window_s;       // progress is judged over this window (0: off)
+  double stall_progress;       // the scaled pose error must fall by this fraction over the window
+  bool refuse_infeasible;      // refuse a run whose target motion the tethers cannot produce
   double friction_feedforward; // translating: pivot slides with friction this x block.ground_mu (0: frictionless)
   double angle_damping_N_m_s_rad;   // tau -= this x angular rate (0: thesis rule)
   double x_damping_N_s_m;           // F_x -= this x the reference point's x velocity (0: thesis rule)

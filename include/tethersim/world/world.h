@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "tethersim/scenario/scenario.h"
-#include "tethersim/world/world_state.h"
+#include "tethersim/state/sim_state.h"
 
 namespace tethersim {
 
@@ -29,6 +29,9 @@ class World {
   double time_step_s() const;
 
   BlockState Block() const;
+  // The block's contact points with the ground (the physics' manifold) after
+  // the last step; empty before the first.
+  std::vector<GroundContact> BlockGroundContacts() const;
   int num_tethers() const;
   int num_robots() const;
   // Sensor read-outs after the last step (zero before the first).

@@ -1,0 +1,43 @@
+// Target poses of the block and the errors the controller steers by. A target
+// is the block's orientation (a turn about world +z from the start, then a
+// tilt about the pivot edge) and the ground position (x, y) of the reference
+// point. World frame; radians and metres.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "tethersim/scenario/scenario.h"
+
+namespace tethersim {
+
+struct TargetPose {
+  Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();
+  Eigen::Vector2d p_ref_xy = Eigen::Vector2d::Zero();
+  double tilt_rad = 0.0;    // the target's tilt about the pivot edge
+  double hold_s = 0.0;      // held inside the tolerances this long before the next waypoint
+};
+
+struct PoseError {
+  // log(R_target R^T): the rotation, about an axis through the pivot, that
+  // takes the block to the target orientation [rad] (world frame).
+  Eigen::Vector3d rotation_W = Eigen::Vector3d::Zero();
+  Eigen::Vector2d position_xy = Eigen::Vector2d::Zero();  // target minus current reference point [m]
+  double tilt_rad = 0.0;      // the part of the rotation error about the pivot edge's axis (as the target's tilt)
+  double yaw_rad = 0.0;       // the part about world +z
+};
+
+// The orientation of a block turned by yaw about world +z and tilted by tilt
+// about its pivot edge (axis x: about its body y; axis y: about its body -x).
+Eigen::Matrix3d TiltedOrientation(double yaw_rad, TiltAxis axis, double tilt_rad);
+
+// The targets of a scenario's control (the path, else the one target),
+// relative to the start: start_yaw_rad the block's initial heading,
+// p_ref_start_xy the reference point's initial ground position.
+std::vector<TargetPose> ControlTargets(const ControlConfig& c, double start_yaw_rad,
+                                       const Eigen::Vector2d& p_ref_start_xy);
+
+PoseError ComputePoseError(const TargetPose& target, const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& p_ref_W,
+                           TiltAxis axis);
+
+}  // namespace tethersim

@@ -1,0 +1,14 @@
+// What a robot can pull on its tether: its traction (wheel-ground friction
+// times the robot's weight on its wheels) and its motors (four wheels at the
+// torque limit over the wheel radius), the smaller, in N.
+#pragma once
+
+#include "tethersim/scenario/scenario.h"
+
+namespace tethersim {
+
+double TractionLimit_N(const RobotModel& robot, double gravity_m_s2);
+double MotorLimit_N(const RobotModel& robot);
+double MaxPull_N(const RobotModel& robot, double gravity_m_s2);
+
+}  // namespace tethersim

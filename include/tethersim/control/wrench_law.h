@@ -1,0 +1,61 @@
+// The thesis's quasi-static wrench rule (ch. 3.2) made spatial: from the pose
+// error to the wrench, about the pivot in the world frame, that the tethers and
+// the ground together must apply to the block. alpha = 4 e_R / T^2 (e_R the
+// rotation error vector, about the pivot), a = 4 e_p / T^2 (the reference
+// point's ground error); F_xy = M a, F_z = M g (the contacts carry the weight),
+// tau = I_pivot alpha - (c - p) x M g. Per axis, as today's planar controller:
+// damping on the rates, an integral grown inside its windows, error caps.
+// Pure computation.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "tethersim/control/object_estimate.h"
+#include "tethersim/control/pose_target.h"
+#include "tethersim/math/spatial_force.h"
+#include "tethersim/scenario/scenario.h"
+
+namespace tethersim {
+
+struct WrenchLawParams {
+  double mass_kg = 0.0;
+  Eigen::Matrix3d inertia_com_B = Eigen::Matrix3d::Zero();  // about the centre of mass, body frame [kg m^2]
+  double gravity_m_s2 = 9.81;
+  double accel_time_s = 1.0;       // T
+  double max_rotation_rad = 0.0;   // |e_R| the rule sees is capped at this (0: no cap)
+  double max_position_m = 0.0;     // |e_p| the same
+  double angle_damping_N_m_s_rad = 0.0;
+  double x_damping_N_s_m = 0.0;
+  double angle_integral_N_m_rad_s = 0.0;
+  double x_integral_N_m_s = 0.0;
+  double integral_window_rad = 0.0;
+  double integral_window_m = 0.0;
+  double integral_torque_limit_N_m = 0.0;
+  double integral_force_limit_N = 0.0;
+};
+
+// The parameters from a scenario.
+WrenchLawParams WrenchLawFromScenario(const Scenario& s);
+
+// The inertia of a box of the given size about its centre, body frame.
+Eigen::Matrix3d BoxInertia(double mass_kg, const Eigen::Vector3d& size_m);
+
+class WrenchLaw {
+ public:
+  WrenchLaw(const WrenchLawParams& p, double dt_s) : p_(p), dt_s_(dt_s) {}
+
+  // e: the error toward what the rule steers to; stiffness false: no
+  // stiffness term (gravity-only holding); grow_integral: the integrals may grow.
+  Wrench Update(const ObjectEstimate& est, const PoseError& e, bool stiffness, bool grow_integral);
+
+  const Eigen::Vector3d& integral_torque_N_m() const { return integral_tau_; }
+  const Eigen::Vector2d& integral_force_N() const { return integral_f_; }
+
+ private:
+  WrenchLawParams p_;
+  double dt_s_;
+  Eigen::Vector3d integral_tau_ = Eigen::Vector3d::Zero();
+  Eigen::Vector2d integral_f_ = Eigen::Vector2d::Zero();
+};
+
+}  // namespace tethersim

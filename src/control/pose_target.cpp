@@ -1,0 +1,55 @@
+#include "tethersim/control/pose_target.h"
+
+#include <Eigen/Geometry>
+
+namespace tethersim {
+namespace {
+
+// The axis a tilt turns about, in the body frame: x tilts about body +y, y about body -x.
+Eigen::Vector3d TiltAxis_B(TiltAxis axis) {
+  return axis == TiltAxis::kX ? Eigen::Vector3d(0, 1, 0) : Eigen::Vector3d(-1, 0, 0);
+}
+
+}  // namespace
+
+Eigen::Matrix3d TiltedOrientation(double yaw_rad, TiltAxis axis, double tilt_rad) {
+  return (Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(tilt_rad, TiltAxis_B(axis)))
+      .toRotationMatrix();
+}
+
+std::vector<TargetPose> ControlTargets(const ControlConfig& c, double start_yaw_rad,
+                                       const Eigen::Vector2d& p_ref_start_xy) {
+  std::vector<PoseTarget> path = c.path;
+  if (path.empty()) {
+    PoseTarget t;
+    t.dx_m = c.target_dx_m;
+    t.dy_m = c.target_dy_m;
+    t.yaw_rad = c.target_yaw_rad;
+    t.tilt_rad = c.target_angle_rad;
+    path.push_back(t);
+  }
+  std::vector<TargetPose> out;
+  for (const PoseTarget& w : path) {
+    TargetPose t;
+    t.R_WB = TiltedOrientation(start_yaw_rad + w.yaw_rad, c.tilt_axis, w.tilt_rad);
+    t.p_ref_xy = p_ref_start_xy + Eigen::Vector2d(w.dx_m, w.dy_m);
+    t.tilt_rad = w.tilt_rad;
+    t.hold_s = w.hold_s;
+    out.push_back(t);
+  }
+  return out;
+}
+
+PoseError ComputePoseError(const TargetPose& target, const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& p_ref_W,
+                           TiltAxis axis) {
+  PoseError e;
+  const Eigen::AngleAxisd aa(target.R_WB * R_WB.transpose());
+  e.rotation_W = aa.angle() * aa.axis();
+  e.position_xy = target.p_ref_xy - p_ref_W.head<2>();
+  // The pivot edge's axis in the world, signed as the tilt (axis x: body +y).
+  e.tilt_rad = e.rotation_W.dot(R_WB * TiltAxis_B(axis));
+  e.yaw_rad = e.rotation_W.z();
+  return e;
+}
+
+}  // namespace tethersim

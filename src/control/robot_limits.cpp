@@ -1,0 +1,17 @@
+#include "tethersim/control/robot_limits.h"
+
+#include <algorithm>
+
+namespace tethersim {
+
+double TractionLimit_N(const RobotModel& robot, double gravity_m_s2) {
+  return robot.wheel_ground_mu * robot.total_mass_kg() * gravity_m_s2;
+}
+
+double MotorLimit_N(const RobotModel& robot) { return 4.0 * robot.max_wheel_torque_N_m / robot.wheel_radius_m; }
+
+double MaxPull_N(const RobotModel& robot, double gravity_m_s2) {
+  return std::min(TractionLimit_N(robot, gravity_m_s2), MotorLimit_N(robot));
+}
+
+}  // namespace tethersim

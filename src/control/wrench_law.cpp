@@ -1,0 +1,83 @@
+#include "tethersim/control/wrench_law.h"
+
+#include <Eigen/Geometry>
+
+#include "tethersim/math/wrench_rule.h"
+
+namespace tethersim {
+namespace {
+
+template <typename V>
+V CapNorm(const V& v, double cap) {
+  const double n = v.norm();
+  return cap > 0 && n > cap ? V(v * (cap / n)) : v;
+}
+
+// Anti-windup: the norm bounded by limit (0: no integral at all).
+template <typename V>
+V ClampNorm(const V& v, double limit) {
+  if (!(limit > 0)) return V::Zero();
+  const double n = v.norm();
+  return n > limit ? V(v * (limit / n)) : v;
+}
+
+}  // namespace
+
+Eigen::Matrix3d BoxInertia(double mass_kg, const Eigen::Vector3d& size_m) {
+  const Eigen::Vector3d sq = size_m.cwiseProduct(size_m);
+  return (mass_kg / 12.0 * Eigen::Vector3d(sq.y() + sq.z(), sq.x() + sq.z(), sq.x() + sq.y())).asDiagonal();
+}
+
+WrenchLawParams WrenchLawFromScenario(const Scenario& s) {
+  const ControlConfig& c = s.control;
+  WrenchLawParams p;
+  p.mass_kg = s.block.mass_kg;
+  p.inertia_com_B = BoxInertia(s.block.mass_kg, s.block.size_m);
+  p.gravity_m_s2 = s.gravity_m_s2;
+  p.accel_time_s = c.accel_time_s;
+  // The caps use the inertia about the pivot edge, as the planar rule did.
+  const Eigen::Vector3d h = 0.5 * s.block.size_m;
+  const double tip_inertia = s.block.mass_kg * 4.0 * (h.x() * h.x() + h.z() * h.z()) / 3.0;
+  p.max_rotation_rad = ErrorCapForRate(tip_inertia, c.accel_time_s, c.angle_damping_N_m_s_rad, c.max_angle_rate_rad_s);
+  p.max_position_m = ErrorCapForRate(s.block.mass_kg, c.accel_time_s, c.x_damping_N_s_m, c.max_x_speed_m_s);
+  p.angle_damping_N_m_s_rad = c.angle_damping_N_m_s_rad;
+  p.x_damping_N_s_m = c.x_damping_N_s_m;
+  p.angle_integral_N_m_rad_s = c.angle_integral_N_m_rad_s;
+  p.x_integral_N_m_s = c.x_integral_N_m_s;
+  p.integral_window_rad = c.integral_window_rad;
+  p.integral_window_m = c.integral_window_m;
+  p.integral_torque_limit_N_m = c.integral_torque_limit_N_m;
+  p.integral_force_limit_N = c.integral_force_limit_N;
+  return p;
+}
+
+Wrench WrenchLaw::Update(const ObjectEstimate& est, const PoseError& e, bool stiffness, bool grow_integral) {
+  const double T2 = p_.accel_time_s * p_.accel_time_s;
+  const Eigen::Vector3d r = est.p_com_W - est.p_pivot_W;
+  const Eigen::Matrix3d I_com = est.R_WB * p_.inertia_com_B * est.R_WB.transpose();
+  const Eigen::Matrix3d I_pivot = I_com + p_.mass_kg * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+  const Eigen::Vector3d g(0.0, 0.0, -p_.gravity_m_s2);
+
+  Wrench W = Wrench::Zero();
+  if (stiffness) {
+    const Eigen::Vector3d alpha = 4.0 * CapNorm(e.rotation_W, p_.max_rotation_rad) / T2;
+    const Eigen::Vector2d a = 4.0 * CapNorm(e.position_xy, p_.max_position_m) / T2;
+    W.head<2>() = p_.mass_kg * a;
+    W.tail<3>() = I_pivot * alpha;
+  }
+  W(2) = p_.mass_kg * p_.gravity_m_s2;
+  W.tail<3>() -= r.cross(p_.mass_kg * g);
+  if (grow_integral) {
+    if (e.rotation_W.norm() <= p_.integral_window_rad)
+      integral_tau_ = ClampNorm(Eigen::Vector3d(integral_tau_ + p_.angle_integral_N_m_rad_s * e.rotation_W * dt_s_),
+                                p_.integral_torque_limit_N_m);
+    if (e.position_xy.norm() <= p_.integral_window_m)
+      integral_f_ = ClampNorm(Eigen::Vector2d(integral_f_ + p_.x_integral_N_m_s * e.position_xy * dt_s_),
+                              p_.integral_force_limit_N);
+  }
+  W.head<2>() += integral_f_ - p_.x_damping_N_s_m * est.v_ref_W.head<2>();
+  W.tail<3>() += integral_tau_ - p_.angle_damping_N_m_s_rad * est.w_W;
+  return W;
+}
+
+}  // namespace tethersim
