@@ -55,10 +55,6 @@ add_custom_command(
 # Pure computation: Eigen only, no Bullet, no I/O.
 add_library(tethersim_math STATIC
   src/math/grasp_map.cpp
-  src/math/wrench_rule.cpp
-  src/math/tension_allocation.cpp
-  src/math/friction_allocation.cpp
-  src/math/block_geometry.cpp
   src/math/spatial_force.cpp
   src/math/spatial_grasp_map.cpp
   src/math/support_set.cpp
@@ -98,6 +94,7 @@ add_library(tethersim_control STATIC
   src/control/ground_contacts.cpp
   src/control/robot_limits.cpp
   src/control/progress_monitor.cpp
+  src/control/task_feasibility.cpp
   src/control/grasp_controller.cpp
   src/control/tension_tracker.cpp
   src/control/controller_bank.cpp)
@@ -111,6 +108,7 @@ add_library(tethersim_app STATIC
   src/app/run_metrics.cpp
   src/app/simulation.cpp
   src/app/run_command.cpp
+  src/app/analyze_command.cpp
   src/app/sweep_command.cpp)
 target_include_directories(tethersim_app PUBLIC include)
 target_link_libraries(tethersim_app PUBLIC tethersim_world tethersim_control

@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(world_benchmark world_benchmark.cpp)
 target_link_libraries(world_benchmark PRIVATE tethersim_app benchmark::benchmark)
+add_executable(allocation_benchmark allocation_benchmark.cpp)
+target_link_libraries(allocation_benchmark PRIVATE tethersim_math benchmark::benchmark)

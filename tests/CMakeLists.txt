@@ -18,10 +18,10 @@ tethersim_test(scenario_loader_test LABEL unit LIBS tethersim_scenario)
 tethersim_test(cli_test LABEL cli LIBS)
 add_dependencies(cli_test tethersim)
 tethersim_test(grasp_map_test LABEL unit LIBS tethersim_math)
-tethersim_test(friction_allocation_test LABEL unit LIBS tethersim_math)
 tethersim_test(spatial_grasp_map_test LABEL unit LIBS tethersim_math)
 tethersim_test(wrench_allocation_test LABEL unit LIBS tethersim_math)
 tethersim_test(controller_test LABEL unit LIBS tethersim_control)
+tethersim_test(wrench_law_test LABEL unit LIBS tethersim_control)
 
 # The paper scenarios: the targets met are label `paper`; the strict
 # targets not met yet are label `known_failing`, left out of scripts/test.sh.

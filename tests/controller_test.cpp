@@ -8,7 +8,6 @@
 #include "tethersim/control/grasp_controller.h"
 #include "tethersim/control/robot_limits.h"
 #include "tethersim/control/tension_tracker.h"
-#include "tethersim/math/block_geometry.h"
 #include "tethersim/scenario/scenario_loader.h"
 
 namespace tethersim {

@@ -4,10 +4,7 @@
 
 #include <cmath>
 
-#include "tethersim/math/block_geometry.h"
 #include "tethersim/math/grasp_map.h"
-#include "tethersim/math/tension_allocation.h"
-#include "tethersim/math/wrench_rule.h"
 
 namespace tethersim {
 namespace {
@@ -108,73 +105,11 @@ TEST(GraspMap, SingularAndInfeasibleAreReportedNeverNaN) {
                                        {{-r, -d}, 0.0, ContactModel::kFrictionless}});
   const ContactForces inf = SolveContactForces(G2, Eigen::Vector3d(0, 0, -1.0), 1e6, {0, 1});
   EXPECT_EQ(inf.status, ForceStatus::kInfeasible);
-  const TensionAllocation a = AllocateTensions(inf, 2, 0.05, 3.0, Eigen::Vector2d(0.2, 0.2));
-  EXPECT_TRUE(a.clamped);
-  EXPECT_GE(a.tension_N.minCoeff(), 0.05);
-  const TensionAllocation held = AllocateTensions(s, 2, 0.05, 3.0, Eigen::Vector2d(0.2, 0.3));
-  EXPECT_EQ(held.tension_N, Eigen::Vector2d(0.2, 0.3));
   // Non-finite input.
   const ContactForces nan = SolveContactForces(G2, Eigen::Vector3d(NAN, 0, 0), 1e6, {0, 1});
   EXPECT_EQ(nan.status, ForceStatus::kSingular);
   EXPECT_TRUE(nan.f.allFinite());
 }
 
-TEST(WrenchRule, MatchesHandComputedValues) {
-  // M = 0.1 kg, r = 0.15, d = 0.25: I = 0.1 (0.09 + 0.25) / 3 = 0.011333 kg m^2.
-  const double I = TippingInertia(0.1, r, d);
-  EXPECT_NEAR(I, 0.1 * (0.3 * 0.3 + 0.5 * 0.5) / 3.0, kTol);
-  const WrenchRuleParams p{0.1, I, 15.0};
-  // dtheta = 0.5 rad, dx = 0.3 m, T = 15 s: alpha = 2/225, a = 1.2/225.
-  const Eigen::Vector3d W = DesiredWrench(p, {0.3, 0.5, 0.147, 0.0});
-  EXPECT_NEAR(W(0), 0.1 * 1.2 / 225.0, kTol);
-  EXPECT_EQ(W(1), 0.0);
-  EXPECT_NEAR(W(2), I * 2.0 / 225.0 + 0.147, kTol);
-  // Friction feed-forward follows the sign of dx.
-  EXPECT_NEAR(DesiredWrench(p, {-0.3, 0.0, 0.0, 0.2})(0), -0.1 * 1.2 / 225.0 - 0.2, kTol);
-  // Gravity: upright block, centre 0.15 m right of the pivot: M g r.
-  EXPECT_NEAR(GravityHoldTorque(0.1, 9.81, {0.0, 0.25}, {-0.15, 0.0}), 0.1 * 9.81 * 0.15, kTol);
-  // Tipped past the balance point (centre left of the pivot): the sign flips.
-  EXPECT_LT(GravityHoldTorque(0.1, 9.81, {-0.2, 0.2}, {-0.15, 0.0}), 0.0);
-}
-
-TEST(WrenchRule, CapsTheErrorsItSees) {
-  const double I = TippingInertia(0.1, r, d);
-  // Damping 0.2 N m s/rad at 0.1 rad/s: the stiffness term stops growing at
-  // 0.02 N m, i.e. at the error 0.02 T^2 / (4 I).
-  const double cap = ErrorCapForRate(I, 0.5, 0.2, 0.1);
-  EXPECT_NEAR(cap, 0.1 * 0.2 * 0.25 / (4 * I), kTol);
-  EXPECT_NEAR(4 * I * cap / 0.25, 0.02, kTol);
-  EXPECT_EQ(ErrorCapForRate(I, 0.5, 0.0, 0.1), 0.0);  // no damping: no cap
-  EXPECT_EQ(ErrorCapForRate(I, 0.5, 0.2, 0.0), 0.0);
-  WrenchRuleParams p{0.1, I, 0.5};
-  p.max_dtheta_rad = cap;
-  p.max_dx_m = 0.05;
-  const Eigen::Vector3d far = DesiredWrench(p, {0.3, -0.5, 0.0, 0.0});
-  EXPECT_NEAR(far(2), -0.02, kTol);
-  EXPECT_NEAR(far(0), 0.1 * 4 * 0.05 / 0.25, kTol);
-  // Inside the caps the rule is unchanged.
-  const Eigen::Vector3d near = DesiredWrench(p, {0.01, 0.5 * cap, 0.0, 0.0});
-  EXPECT_NEAR(near(2), I * 4 * 0.5 * cap / 0.25, kTol);
-  EXPECT_NEAR(near(0), 0.1 * 4 * 0.01 / 0.25, kTol);
-}
-
-}  // namespace
-}  // namespace tethersim
-
-namespace tethersim {
-namespace {
-TEST(TensionAllocation, RaisesALowTensionAndKeepsTheTorque) {
-  const Eigen::MatrixXd G = GraspMap({{{-0.1, 0.44}, TetherContactAngle({-0.83, -0.56}), ContactModel::kTether},
-                                      {{0.26, 0.14}, TetherContactAngle({0.92, -0.38}), ContactModel::kTether},
-                                      {{0, 0}, 0.0, ContactModel::kFrictionless}});
-  const Eigen::Vector3d W(0.0, 0.0, 0.005);
-  const ContactForces f = SolveContactForces(G, W, 1e6, {0, 1});
-  ASSERT_EQ(f.status, ForceStatus::kOk);
-  ASSERT_LT(f.f.head(2).maxCoeff(), 0.1);  // holding near balance needs tiny tensions
-  const TensionAllocation a = AllocateTensions(f, 2, 0.1, 3.0, Eigen::Vector2d::Zero(), &G, W(2));
-  EXPECT_TRUE(a.clamped);
-  EXPECT_GE(a.tension_N.minCoeff(), 0.1 - 1e-12);
-  EXPECT_NEAR(G.row(2).head(2).dot(a.tension_N), W(2), 1e-12);  // torque kept
-}
 }  // namespace
 }  // namespace tethersim

@@ -1,12 +1,11 @@
-// The LP tension allocation: on the planar pivot problem it finds the same
-// least total tension as the vertex search that a brute-force grid checks
-// (friction_allocation_test), it returns the closest wrench with its residual
-// when the wrench is out of reach, respects per-tether bounds, and smooths.
+// The LP tension allocation: on the planar pivot problem it finds the least
+// total tension that a brute-force grid over the tensions finds, it returns
+// the closest wrench with its residual when the wrench is out of reach,
+// respects per-tether bounds, smooths, and gives wrench margins.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "tethersim/math/friction_allocation.h"
 #include "tethersim/math/grasp_map.h"
 #include "tethersim/math/spatial_grasp_map.h"
 #include "tethersim/math/wrench_allocation.h"
@@ -14,9 +13,9 @@
 namespace tethersim {
 namespace {
 
-// The thesis's set-up at a tilt, about the pivot at the origin (as in
-// friction_allocation_test): tether 1 at the top pulling left and down, tether
-// 2 at the raised lower corner pulling right and slightly down.
+// The thesis's set-up at a tilt, about the pivot at the origin: tether 1 at
+// the top pulling left and down, tether 2 at the raised lower corner pulling
+// right and slightly down.
 const Eigen::Vector2d kU1 = Eigen::Vector2d(-0.78, -0.62).normalized();
 const Eigen::Vector2d kU2 = Eigen::Vector2d(0.98, -0.17).normalized();
 const Eigen::Vector2d kP1(-0.24, 0.44), kP2(0.26, 0.14);
@@ -41,35 +40,80 @@ AllocationProblem Spatial(double tau_planar, double fx) {
   return p;
 }
 
-TEST(WrenchAllocation, MatchesTheVertexSearchOnThePlanarPivot) {
+// Brute force on the planar problem: walk tension 2 on a fine grid, tension 1
+// from the moment row; keep the least total that meets the pivot's cone.
+double GridLeastTotal(double tau, double fx) {
+  const Eigen::Matrix<double, 3, 2> G = GraspMap({{kP1, TetherContactAngle(kU1), ContactModel::kTether},
+                                                  {kP2, TetherContactAngle(kU2), ContactModel::kTether}});
+  double best = INFINITY;
+  for (double t2 = kMin; t2 <= kMax; t2 += 1e-4) {
+    const double t1 = (tau - G(2, 1) * t2) / G(2, 0);
+    if (t1 < kMin - 1e-12 || t1 > kMax + 1e-12) continue;
+    const double ft = fx - G(0, 0) * t1 - G(0, 1) * t2;
+    const double n = kWeight - G(1, 0) * t1 - G(1, 1) * t2;
+    if (n >= 0 && std::abs(ft) <= kMu * n + 1e-12) best = std::min(best, t1 + t2);
+  }
+  return best;
+}
+
+TEST(WrenchAllocation, FindsTheLeastTotalTensionOfABruteForceGrid) {
   int feasible = 0;
   for (double tau : {-0.2, -0.05, 0.0, 0.03, 0.1, 0.25, 0.6, 2.0}) {
     for (double fx : {-0.1, 0.0, 0.1}) {
       SCOPED_TRACE("tau " + std::to_string(tau) + " fx " + std::to_string(fx));
-      PivotFrictionProblem pf;
-      pf.tethers = GraspMap({{kP1, TetherContactAngle(kU1), ContactModel::kTether},
-                             {kP2, TetherContactAngle(kU2), ContactModel::kTether}});
-      pf.wrench = Eigen::Vector3d(fx, 0.0, tau);
-      pf.weight_N = kWeight;
-      pf.mu = kMu;
-      pf.min_N = kMin;
-      pf.max_N = kMax;
-      const PivotFrictionAllocation ref = AllocateWithPivotFriction(pf);
+      const double best = GridLeastTotal(tau, fx);
       const WrenchAllocation a = AllocateWrench(Spatial(tau, fx));
       ASSERT_NE(a.status, AllocationStatus::kFailed);
-      EXPECT_EQ(a.status == AllocationStatus::kOk, ref.feasible);
-      if (!ref.feasible) {
+      EXPECT_EQ(a.status == AllocationStatus::kOk, std::isfinite(best));
+      if (!std::isfinite(best)) {
         EXPECT_GT(a.force_residual_N + a.moment_residual_N_m, 1e-7);
         continue;
       }
       ++feasible;
-      EXPECT_NEAR(a.tension_N.sum(), ref.tension_N.sum(), 1e-9);
+      EXPECT_NEAR(a.tension_N.sum(), best, 2e-4);   // the grid's resolution
+      EXPECT_LE(a.tension_N.sum(), best + 1e-9);
       EXPECT_LT(a.residual.cwiseAbs().maxCoeff(), 1e-9);
       EXPECT_GE(a.tension_N.minCoeff(), kMin - 1e-12);
       EXPECT_LE(a.tension_N.maxCoeff(), kMax + 1e-12);
     }
   }
   EXPECT_GE(feasible, 12);   // the grid covers both outcomes
+}
+
+TEST(WrenchAllocation, MarginIsTheLargestExtraWrench) {
+  // One tether along +x (at most 1.4 N) and a block on four sliding corners
+  // (mu 0.5, weight 0.981 N): the largest push beyond friction is 1.4 - 0.4905 N.
+  SpatialContact t;
+  t.n_O = Eigen::Vector3d::UnitX();
+  t.p_OC = Eigen::Vector3d(0.15, 0, 0.0);
+  std::vector<SpatialContact> corners;
+  for (double sx : {-0.15, 0.15})
+    for (double sy : {-0.15, 0.15}) {
+      SpatialContact g;
+      g.model = SpatialContactModel::kSliding;
+      g.t_O = Eigen::Vector3d::UnitX();
+      g.mu = 0.5;
+      g.p_OC = Eigen::Vector3d(sx, sy, 0);
+      corners.push_back(g);
+    }
+  AllocationProblem p;
+  p.tethers = SpatialGraspMap({t});
+  p.contacts = SpatialGraspMap(corners);
+  p.min_N = Eigen::VectorXd::Constant(1, 0.1);
+  p.max_N = Eigen::VectorXd::Constant(1, 1.4);
+  p.wrench << 0, 0, 0.981, 0, 0, 0;
+  Wrench d = Wrench::Zero();
+  d(0) = 1;
+  const WrenchMargin m = MaxWrenchAlong(p, d);
+  ASSERT_TRUE(m.solved);
+  EXPECT_NEAR(m.s, 1.4 - 0.5 * 0.981, 1e-9);
+  ASSERT_EQ(m.at_max.size(), 1u);
+  // Sliding the other way (friction now along +x) is impossible: a negative
+  // margin, the friction it lacks plus the tether's minimum.
+  for (SpatialContact& g : corners) g.t_O = -Eigen::Vector3d::UnitX();
+  p.contacts = SpatialGraspMap(corners);
+  d(0) = -1;
+  EXPECT_NEAR(MaxWrenchAlong(p, d).s, -(0.1 + 0.5 * 0.981), 1e-9);
 }
 
 TEST(WrenchAllocation, OutOfReachGivesTheClosestWrenchAndItsResidual) {

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 
+#include "tethersim/app/analyze_command.h"
 #include "tethersim/app/run_command.h"
 #include "tethersim/app/sweep_command.h"
 #include "tethersim/scenario/schema.h"
@@ -24,6 +25,13 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--quiet", quiet, "no progress and no closing line");
 
   auto* schema_cmd = app.add_subcommand("schema", "print every scenario key as a Markdown table");
+
+  std::string analyze_path;
+  std::vector<std::string> analyze_sets;
+  auto* analyze_cmd = app.add_subcommand(
+      "analyze", "which motions the tethers can produce from the scenario's start (exit 4 if its task cannot be done)");
+  analyze_cmd->add_option("scenario", analyze_path, "scenario YAML file (default: the embedded default)");
+  analyze_cmd->add_option("--set", analyze_sets, "override a key (repeatable)");
 
   tethersim::SweepOptions sweep;
   std::string shard;
@@ -49,6 +57,7 @@ int main(int argc, char** argv) {
     std::fputs(tethersim::SchemaMarkdown().c_str(), stdout);
     return 0;
   }
+  if (*analyze_cmd) return tethersim::AnalyzeCommand(analyze_path, analyze_sets);
   if (*sweep_cmd) {
     if (!shard.empty()) {
       if (std::sscanf(shard.c_str(), "%d/%d", &sweep.shard_k, &sweep.shard_n) != 2) {

@@ -12,6 +12,7 @@
 #include "tethersim/app/atomic_file.h"
 #include "tethersim/app/simulation.h"
 #include "tethersim/app/timeseries_writer.h"
+#include "tethersim/control/task_feasibility.h"
 #include "tethersim/scenario/initial_pose.h"
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/scenario_loader.h"
@@ -24,7 +25,16 @@ using Json = nlohmann::ordered_json;
 
 Json Num(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
-Json SummaryJson(const Scenario& s, const RunOptions& opt, const RunResult& r, double wall_s) {
+Json FeasibilityJson(const TaskFeasibility& f) {
+  Json motions = Json::array();
+  for (const MotionMargin& m : f.motions)
+    motions.push_back({{"motion", m.motion}, {"needed", m.needed}, {"feasible", m.feasible},
+                       {"margin", Num(m.margin)}, {"unit", m.unit}, {"limit", m.limit}});
+  return {{"feasible", f.feasible}, {"reason", f.reason}, {"motions", motions}};
+}
+
+Json SummaryJson(const Scenario& s, const RunOptions& opt, const RunResult& r, double wall_s,
+                 const TaskFeasibility& feasibility) {
   Json j;
   j["scenario"] = s.name;
   j["source"] = s.source;
@@ -101,7 +111,8 @@ Json SummaryJson(const Scenario& s, const RunOptions& opt, const RunResult& r, d
         {"target_angle_rad", s.control.target_angle_rad},
         {"target_dx_m", s.control.target_dx_m},
         {"target_dy_m", s.control.target_dy_m},
-        {"target_yaw_rad", s.control.target_yaw_rad}};
+        {"target_yaw_rad", s.control.target_yaw_rad},
+        {"feasibility", FeasibilityJson(feasibility)}};
   }
   return j;
 }
@@ -115,6 +126,18 @@ int RunCommand(const RunOptions& opt) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "tethersim: %s\n", e.what());
     return 2;
+  }
+  // A task its tethers cannot do is refused before anything runs.
+  TaskFeasibility feasibility;
+  if (s.control.enabled) {
+    feasibility = AnalyzeTask(s);
+    if (s.control.refuse_infeasible && !feasibility.feasible) {
+      std::fprintf(stderr,
+                   "tethersim: %s: control: the task is infeasible from its start: %s (tethersim analyze tells more; "
+                   "control.refuse_infeasible: false runs it anyway)\n",
+                   s.source.c_str(), feasibility.reason.c_str());
+      return 2;
+    }
   }
   const std::string dir = opt.out_dir.empty() ? (fs::path("out") / s.name).string() : opt.out_dir;
   std::error_code ec;
@@ -163,7 +186,7 @@ int RunCommand(const RunOptions& opt) {
       out.Commit();
       if (links) links->Commit();
     }
-    WriteFileAtomic(summary, SummaryJson(s, opt, r, wall).dump(2) + "\n");
+    WriteFileAtomic(summary, SummaryJson(s, opt, r, wall, feasibility).dump(2) + "\n");
     if (r.fault) {
       std::fprintf(stderr, "tethersim: %s: %s\n", s.name.c_str(), r.fault->ToString().c_str());
       return 3;

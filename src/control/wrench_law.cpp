@@ -2,7 +2,6 @@
 
 #include <Eigen/Geometry>
 
-#include "tethersim/math/wrench_rule.h"
 
 namespace tethersim {
 namespace {
@@ -22,6 +21,11 @@ V ClampNorm(const V& v, double limit) {
 }
 
 }  // namespace
+
+double ErrorCapForRate(double inertia_or_mass, double accel_time_s, double damping, double rate) {
+  if (rate <= 0 || damping <= 0) return 0.0;
+  return rate * damping * accel_time_s * accel_time_s / (4.0 * inertia_or_mass);
+}
 
 Eigen::Matrix3d BoxInertia(double mass_kg, const Eigen::Vector3d& size_m) {
   const Eigen::Vector3d sq = size_m.cwiseProduct(size_m);

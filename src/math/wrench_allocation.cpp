@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace tethersim {
@@ -17,9 +18,14 @@ struct Columns {
   std::vector<double> value;
   std::vector<double> lower, upper, cost;
 
+  // Coefficients below this are round-off (a tether's y component of 1e-17
+  // in a planar scene) and dropped: CLP scales each row, and a row whose only
+  // entry is 1e-17 would become a hard constraint.
+  static constexpr double kRoundOff = 1e-12;
+
   void Add(const std::vector<std::pair<int, double>>& entries, double lo, double hi, double c) {
     for (const auto& [row, v] : entries) {
-      if (v == 0.0) continue;
+      if (std::abs(v) < kRoundOff) continue;
       index.push_back(row);
       value.push_back(v);
     }
@@ -101,6 +107,52 @@ WrenchAllocation AllocateWrench(const AllocationProblem& p) {
   out.status = worst > p.residual_tolerance ? AllocationStatus::kInfeasible : AllocationStatus::kOk;
   for (int i = 0; i < n; ++i)
     if (p.max_N(i) > p.min_N(i) && out.tension_N(i) >= p.max_N(i) - 1e-9) out.at_max.push_back(i);
+  return out;
+}
+
+WrenchMargin MaxWrenchAlong(const AllocationProblem& p, const Wrench& direction) {
+  WrenchMargin out;
+  out.s = -std::numeric_limits<double>::infinity();
+  const int n = static_cast<int>(p.tethers.cols());
+  const int m = static_cast<int>(p.contacts.cols());
+  if (n == 0 || p.tethers.rows() != 6 || (m > 0 && p.contacts.rows() != 6) || p.min_N.size() != n ||
+      p.max_N.size() != n || !p.tethers.allFinite() || !p.contacts.allFinite() || !p.wrench.allFinite() ||
+      !direction.allFinite() || direction.norm() == 0)
+    return out;
+  // Columns: t (n), contact generators (m), s (free); minimise -s subject to
+  // tethers t + contacts c - s direction = wrench.
+  Columns c;
+  for (int i = 0; i < n; ++i) {
+    std::vector<std::pair<int, double>> e;
+    for (int r = 0; r < 6; ++r) e.push_back({r, p.tethers(r, i)});
+    c.Add(e, p.min_N(i), std::max(p.min_N(i), p.max_N(i)), 0.0);
+  }
+  for (int j = 0; j < m; ++j) {
+    std::vector<std::pair<int, double>> e;
+    for (int r = 0; r < 6; ++r) e.push_back({r, p.contacts(r, j)});
+    c.Add(e, 0.0, COIN_DBL_MAX, 0.0);
+  }
+  std::vector<std::pair<int, double>> e;
+  for (int r = 0; r < 6; ++r) e.push_back({r, -direction(r)});
+  c.Add(e, -COIN_DBL_MAX, COIN_DBL_MAX, -1.0);
+  std::vector<double> rows(p.wrench.data(), p.wrench.data() + 6);
+  ClpSimplex lp;
+  lp.setLogLevel(0);
+  lp.loadProblem(c.size(), 6, c.start.data(), c.index.data(), c.value.data(), c.lower.data(), c.upper.data(),
+                 c.cost.data(), rows.data(), rows.data());
+  lp.primal();
+  const double* x = lp.primalColumnSolution();
+  if (lp.status() == 2) {   // unbounded: the tethers' cone spans the direction without limit (no upper bounds bind)
+    out.solved = true;
+    out.s = std::numeric_limits<double>::infinity();
+    return out;
+  }
+  if (lp.status() != 0) return out;
+  out.solved = true;
+  out.s = x[n + m];
+  out.tension_N = Eigen::Map<const Eigen::VectorXd>(x, n);
+  for (int i = 0; i < n; ++i)
+    if (p.max_N(i) > p.min_N(i) && x[i] >= p.max_N(i) - 1e-9) out.at_max.push_back(i);
   return out;
 }
 

@@ -37,6 +37,11 @@ struct WrenchLawParams {
 // The parameters from a scenario.
 WrenchLawParams WrenchLawFromScenario(const Scenario& s);
 
+// The error cap that bounds the rule's stiffness term at damping x rate: with
+// stiffness 4 inertia / T^2 (or 4 mass / T^2) and damping D, a block moving
+// under the capped term alone settles at `rate`. 0 when rate or D is 0.
+double ErrorCapForRate(double inertia_or_mass, double accel_time_s, double damping, double rate);
+
 // The inertia of a box of the given size about its centre, body frame.
 Eigen::Matrix3d BoxInertia(double mass_kg, const Eigen::Vector3d& size_m);
 

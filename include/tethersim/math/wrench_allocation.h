@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "tethersim/math/spatial_force.h"
 
@@ -48,5 +49,17 @@ struct WrenchAllocation {
 WrenchAllocation AllocateWrench(const AllocationProblem& p);
 
 const char* ToString(AllocationStatus s);
+
+// The largest s such that tensions within their bounds and contact forces
+// apply p.wrench + s * direction (p's objective weights and smoothing are not
+// used). A cable robot's wrench-feasibility along one direction: s > 0 means
+// the tethers can push the object that way beyond what holds it.
+struct WrenchMargin {
+  bool solved = false;         // false: no tensions balance the other axes at all (s is then -infinity)
+  double s = 0.0;              // in the direction's units per unit of direction
+  Eigen::VectorXd tension_N;   // at the optimum
+  std::vector<int> at_max;     // tethers at their upper bound there
+};
+WrenchMargin MaxWrenchAlong(const AllocationProblem& p, const Wrench& direction);
 
 }  // namespace tethersim

@@ -1,0 +1,248 @@
+#include "tethersim/control/task_feasibility.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "tethersim/control/ground_contacts.h"
+#include "tethersim/control/pose_target.h"
+#include "tethersim/control/robot_limits.h"
+#include "tethersim/math/spatial_grasp_map.h"
+#include "tethersim/math/wrench_allocation.h"
+#include "tethersim/scenario/initial_pose.h"
+
+namespace tethersim {
+namespace {
+
+struct Start {
+  Eigen::Isometry3d X_WB;
+  std::vector<int> tethers;                  // the controlled (robot-end) tethers
+  std::vector<Eigen::Vector3d> attach_W, far_W;
+  Eigen::VectorXd min_N, max_N;
+  std::vector<Eigen::Vector3d> support_W;    // bottom corners on the ground
+};
+
+Start StartOf(const Scenario& s, const Eigen::Isometry3d& X) {
+  Start st;
+  st.X_WB = X;
+  const double pull = s.control.traction_use * MaxPull_N(s.robot, s.gravity_m_s2);
+  std::vector<double> lo, hi;
+  for (std::size_t i = 0; i < s.tethers.size(); ++i) {
+    if (s.tethers[i].end.type != TetherEndType::kRobot) continue;
+    st.tethers.push_back(static_cast<int>(i));
+    st.attach_W.push_back(X * s.tethers[i].block_point_m);
+    st.far_W.push_back(InitialFarAttachment(s, static_cast<int>(i)));
+    lo.push_back(s.control.min_tension_N);
+    hi.push_back(std::min(s.control.max_tension_N, pull));
+  }
+  st.min_N = Eigen::Map<Eigen::VectorXd>(lo.data(), static_cast<int>(lo.size()));
+  st.max_N = Eigen::Map<Eigen::VectorXd>(hi.data(), static_cast<int>(hi.size()));
+  const Eigen::Vector3d h = 0.5 * s.block.size_m;
+  const double lowest = [&] {
+    double z = std::numeric_limits<double>::infinity();
+    for (double sx : {-1.0, 1.0})
+      for (double sy : {-1.0, 1.0}) z = std::min(z, (X * Eigen::Vector3d(sx * h.x(), sy * h.y(), -h.z())).z());
+    return z;
+  }();
+  for (double sx : {-1.0, 1.0})
+    for (double sy : {-1.0, 1.0}) {
+      const Eigen::Vector3d c = X * Eigen::Vector3d(sx * h.x(), sy * h.y(), -h.z());
+      if (c.z() <= lowest + std::max(s.control.contact_gap_m, 1e-6)) st.support_W.push_back(c);
+    }
+  return st;
+}
+
+// The problem about O: the tethers from their attachments toward their far
+// ends, the given ground contacts, and the wrench that holds the block still.
+AllocationProblem Holding(const Scenario& s, const Start& st, const Eigen::Vector3d& O,
+                          const std::vector<SpatialContact>& ground) {
+  std::vector<SpatialContact> tethers;
+  for (std::size_t k = 0; k < st.tethers.size(); ++k) {
+    SpatialContact c;
+    c.p_OC = st.attach_W[k] - O;
+    const Eigen::Vector3d d = st.far_W[k] - st.attach_W[k];
+    c.n_O = d.norm() > 1e-12 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::UnitX();
+    tethers.push_back(c);
+  }
+  AllocationProblem p;
+  p.tethers = SpatialGraspMap(tethers);
+  p.contacts = ground.empty() ? Eigen::MatrixXd(6, 0) : SpatialGraspMap(ground);
+  p.min_N = st.min_N;
+  p.max_N = st.max_N;
+  const Eigen::Vector3d Mg(0, 0, -s.block.mass_kg * s.gravity_m_s2);
+  p.wrench.head<3>() = -Mg;
+  p.wrench.tail<3>() = -(st.X_WB.translation() - O).cross(Mg);
+  return p;
+}
+
+std::string Limit(const Scenario& s, const Start& st, const std::vector<int>& at_max) {
+  if (at_max.empty()) return "";
+  std::string out;
+  for (int k : at_max) out += (out.empty() ? "" : ", ") + s.tethers[static_cast<std::size_t>(st.tethers[static_cast<std::size_t>(k)])].name;
+  return out + " at the upper bound";
+}
+
+MotionMargin Margin(const Scenario& s, const Start& st, const std::string& name, const Eigen::Vector3d& O,
+                    const std::vector<SpatialContact>& ground, const Wrench& direction, const char* unit) {
+  MotionMargin m;
+  m.motion = name;
+  m.unit = unit;
+  if (st.tethers.empty()) {
+    m.margin = -std::numeric_limits<double>::infinity();
+    m.limit = "no controlled tether";
+    return m;
+  }
+  const WrenchMargin w = MaxWrenchAlong(Holding(s, st, O, ground), direction);
+  m.margin = w.s;
+  m.feasible = w.solved && w.s > 0;
+  m.limit = w.solved ? Limit(s, st, w.at_max) : "no tensions within the bounds balance the other axes";
+  return m;
+}
+
+std::vector<SpatialContact> Sliding(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& O,
+                                    const Eigen::Vector2d& slide, double yaw, double mu) {
+  SupportSet set;
+  set.p_W = pts;
+  MotionIntent motion;
+  motion.slide_xy = slide;
+  motion.yaw_slide_rad = yaw;
+  GroundContactParams gp;
+  gp.mu_slide = mu;
+  gp.lift_m = std::numeric_limits<double>::infinity();
+  return GroundContacts(set, O, motion, gp);
+}
+
+std::vector<SpatialContact> Sticking(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& O, double mu,
+                                     int facets) {
+  std::vector<SpatialContact> out;
+  for (const Eigen::Vector3d& p : pts) {
+    SpatialContact c;
+    c.model = mu > 0 ? SpatialContactModel::kFrictionCone : SpatialContactModel::kFrictionless;
+    c.p_OC = p - O;
+    c.mu = mu;
+    c.facets = facets;
+    out.push_back(c);
+  }
+  return out;
+}
+
+Eigen::Vector3d Centroid(const std::vector<Eigen::Vector3d>& pts) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : pts) c += p;
+  return pts.empty() ? c : Eigen::Vector3d(c / static_cast<double>(pts.size()));
+}
+
+}  // namespace
+
+TaskFeasibility AnalyzeTask(const Scenario& s) {
+  TaskFeasibility out;
+  const Start st = StartOf(s, InitialBlockPose(s));
+  const double mu = s.block.ground_mu;
+  const Eigen::Vector3d O = Centroid(st.support_W);
+  // What the target asks: any waypoint's translation, turn and tilt.
+  const ControlConfig& c = s.control;
+  std::vector<PoseTarget> path = c.path;
+  if (path.empty()) path.push_back({c.target_dx_m, c.target_dy_m, c.target_yaw_rad, c.target_angle_rad, 0.0});
+  bool need[6] = {false, false, false, false, false, false};   // +x -x +y -y +z -z
+  bool tip_further = false, tip_back = false;
+  for (const PoseTarget& w : path) {
+    if (w.dx_m > c.x_tolerance_m) need[0] = true;
+    if (w.dx_m < -c.x_tolerance_m) need[1] = true;
+    if (w.dy_m > c.x_tolerance_m) need[2] = true;
+    if (w.dy_m < -c.x_tolerance_m) need[3] = true;
+    if (w.yaw_rad > c.angle_tolerance_rad) need[4] = true;
+    if (w.yaw_rad < -c.angle_tolerance_rad) need[5] = true;
+    const double dtilt = std::abs(w.tilt_rad) - std::abs(c.tilt_axis == TiltAxis::kX ? s.block.angle_rad : 0.0);
+    if (dtilt > c.angle_tolerance_rad) tip_further = true;
+    if (dtilt < -c.angle_tolerance_rad) tip_back = true;
+  }
+  const char* slide_names[4] = {"slide +x", "slide -x", "slide +y", "slide -y"};
+  const Eigen::Vector2d slide_dirs[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  for (int k = 0; k < 4; ++k) {
+    Wrench d = Wrench::Zero();
+    d.head<2>() = slide_dirs[k];
+    MotionMargin m = Margin(s, st, slide_names[k], O, Sliding(st.support_W, O, slide_dirs[k], 0.0, mu), d, "N");
+    m.needed = need[k];
+    out.motions.push_back(m);
+  }
+  for (int k = 0; k < 2; ++k) {
+    const double sign = k == 0 ? 1.0 : -1.0;
+    Wrench d = Wrench::Zero();
+    d(5) = sign;
+    MotionMargin m = Margin(s, st, k == 0 ? "turn +z" : "turn -z", O,
+                            Sliding(st.support_W, O, Eigen::Vector2d::Zero(), sign, mu), d, "N m");
+    m.needed = need[4 + k];
+    out.motions.push_back(m);
+  }
+  // Tipping over each bottom edge that rests on the ground.
+  const Eigen::Vector3d h = 0.5 * s.block.size_m;
+  const Eigen::Matrix3d R = st.X_WB.linear();
+  const Eigen::Vector3d pivot_B = PivotPoint_B(s);
+  struct Edge { const char* name; Eigen::Vector3d out_B; };
+  const Edge edges[4] = {{"-x", {-1, 0, 0}}, {"+x", {1, 0, 0}}, {"-y", {0, -1, 0}}, {"+y", {0, 1, 0}}};
+  for (const Edge& e : edges) {
+    const Eigen::Vector3d mid_B = e.out_B.cwiseProduct(h) + Eigen::Vector3d(0, 0, -h.z());
+    const Eigen::Vector3d along_B = e.out_B.x() != 0 ? Eigen::Vector3d(0, 1, 0) : Eigen::Vector3d(1, 0, 0);
+    const Eigen::Vector3d ends[2] = {st.X_WB * (mid_B + along_B.cwiseProduct(h)), st.X_WB * (mid_B - along_B.cwiseProduct(h))};
+    std::vector<Eigen::Vector3d> on;
+    for (const Eigen::Vector3d& p : st.support_W)
+      for (const Eigen::Vector3d& q : ends)
+        if ((p - q).norm() < 1e-6) on.push_back(p);
+    if (on.size() != 2) continue;
+    const Eigen::Vector3d mid_W = st.X_WB * mid_B;
+    const Eigen::Vector3d over = (R * Eigen::Vector3d::UnitZ().cross(e.out_B)).normalized();
+    const bool is_pivot = (mid_B - pivot_B).norm() < 1e-9;
+    const bool tilted = st.support_W.size() == 2;
+    for (int sense : {1, -1}) {
+      if (sense < 0 && !tilted) continue;   // upright: tipping back is no motion
+      Wrench d = Wrench::Zero();
+      d.tail<3>() = sense * over;
+      MotionMargin m = Margin(s, st, std::string(sense > 0 ? "tip over " : "tip back from ") + e.name + " edge", mid_W,
+                              Sticking(on, mid_W, mu, c.friction_facets), d, "N m");
+      m.needed = is_pivot && (sense > 0 ? tip_further : tip_back);
+      out.motions.push_back(m);
+    }
+  }
+  // Holding still at the final target, the robots where they start.
+  {
+    const Eigen::Vector3d ref0 = InitialBlockPose(s) * ReferencePoint_B(s);
+    const TargetPose t = ControlTargets(c, s.block.yaw_rad, ref0.head<2>()).back();
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = t.R_WB;
+    Eigen::Vector3d piv = (X * pivot_B);
+    X.translation() = Eigen::Vector3d(t.p_ref_xy.x(), t.p_ref_xy.y(), 0.0) - (X.linear() * ReferencePoint_B(s));
+    piv = X * pivot_B;
+    X.translation().z() -= piv.z();
+    const Start at = StartOf(s, X);
+    MotionMargin m;
+    m.motion = "hold at target";
+    m.unit = "N";
+    m.needed = true;
+    if (!at.tethers.empty()) {
+      AllocationProblem p = Holding(s, at, Centroid(at.support_W), Sticking(at.support_W, Centroid(at.support_W), c.pivot_friction_use * mu, c.friction_facets));
+      const WrenchAllocation a = AllocateWrench(p);
+      m.feasible = a.status == AllocationStatus::kOk;
+      m.margin = m.feasible ? (at.max_N - a.tension_N).minCoeff() : -a.force_residual_N;
+      m.limit = m.feasible ? "" : "the tethers cannot hold the block still there (unmet force " +
+                                      std::to_string(a.force_residual_N) + " N, moment " +
+                                      std::to_string(a.moment_residual_N_m) + " N m)";
+    } else {
+      m.limit = "no controlled tether";
+    }
+    out.motions.push_back(m);
+  }
+  for (const MotionMargin& m : out.motions) {
+    if (!m.needed || m.feasible) continue;
+    out.feasible = false;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%s: the largest %s beyond breakaway is %.3g %s%s%s", m.motion.c_str(),
+                  m.unit == "N" ? "force" : "moment", m.margin, m.unit.c_str(), m.limit.empty() ? "" : "; ",
+                  m.limit.c_str());
+    out.reason = m.motion == "hold at target" ? "hold at target: " + m.limit : buf;
+    break;
+  }
+  return out;
+}
+
+}  // namespace tethersim

@@ -1,0 +1,96 @@
+// The spatial wrench rule against hand-computed values: the thesis's rule
+// about the pivot edge, gravity's moment from the actual geometry (its sign
+// flips past the balance angle), the error caps, damping and the integral.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "tethersim/control/wrench_law.h"
+
+namespace tethersim {
+namespace {
+
+constexpr double kTol = 1e-12;
+constexpr double M = 0.1, g = 9.81, r = 0.15, d = 0.25;
+
+WrenchLawParams Params(double T) {
+  WrenchLawParams p;
+  p.mass_kg = M;
+  p.inertia_com_B = BoxInertia(M, Eigen::Vector3d(2 * r, 0.3, 2 * d));
+  p.gravity_m_s2 = g;
+  p.accel_time_s = T;
+  return p;
+}
+
+// The block tilted by `angle` about +y on its -x bottom edge at the origin.
+ObjectEstimate At(double angle) {
+  ObjectEstimate e;
+  e.R_WB = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  e.p_pivot_W.setZero();
+  e.p_ref_W.setZero();
+  e.p_com_W = -e.R_WB * Eigen::Vector3d(-r, 0, -d);
+  return e;
+}
+
+PoseError Error(double dtheta_y, double dx) {
+  PoseError e;
+  e.rotation_W = Eigen::Vector3d(0, dtheta_y, 0);
+  e.position_xy = Eigen::Vector2d(dx, 0);
+  return e;
+}
+
+TEST(WrenchLaw, IsTheThesisRuleAboutThePivotEdge) {
+  WrenchLaw law(Params(15.0), 0.01);
+  // dtheta = 0.5 rad, dx = 0.3 m, T = 15 s: alpha = 2/225, a = 1.2/225; I about the edge = M ((2r)^2 + (2d)^2) / 3.
+  const double I = M * (4 * r * r + 4 * d * d) / 3.0;
+  const Wrench W = law.Update(At(0.0), Error(-0.5, 0.3), true, false);
+  EXPECT_NEAR(W(0), M * 1.2 / 225.0, kTol);
+  EXPECT_NEAR(W(1), 0.0, kTol);
+  EXPECT_NEAR(W(2), M * g, kTol);
+  // Upright, the centre is r beside the pivot: gravity's moment about +y is -M g r to be held.
+  EXPECT_NEAR(W(4), -I * 2.0 / 225.0 - M * g * r, 1e-12);
+  EXPECT_NEAR(W(3), 0.0, kTol);
+  EXPECT_NEAR(W(5), 0.0, kTol);
+}
+
+TEST(WrenchLaw, GravitysMomentFlipsPastTheBalanceAngle) {
+  WrenchLaw law(Params(0.5), 0.01);
+  const double balance = std::atan(r / d);
+  EXPECT_LT(law.Update(At(-balance + 0.05), Error(0, 0), true, false)(4), 0.0);
+  EXPECT_NEAR(law.Update(At(-balance), Error(0, 0), true, false)(4), 0.0, 1e-12);
+  const Wrench past = law.Update(At(-0.6), Error(0, 0), true, false);
+  EXPECT_NEAR(past(4), M * g * -(r * std::cos(-0.6) + d * std::sin(-0.6)), 1e-12);
+  EXPECT_GT(past(4), 0.0);
+}
+
+TEST(WrenchLaw, CapsDampsAndIntegrates) {
+  WrenchLawParams p = Params(0.5);
+  const double I_edge = M * (4 * r * r + 4 * d * d) / 3.0;
+  // Damping 0.2 N m s/rad at 0.1 rad/s: the stiffness term stops growing at 0.02 N m.
+  const double cap = ErrorCapForRate(I_edge, 0.5, 0.2, 0.1);
+  EXPECT_NEAR(4 * I_edge * cap / 0.25, 0.02, kTol);
+  EXPECT_EQ(ErrorCapForRate(I_edge, 0.5, 0.0, 0.1), 0.0);
+  p.max_rotation_rad = cap;
+  p.max_position_m = 0.05;
+  p.angle_damping_N_m_s_rad = 0.2;
+  p.x_damping_N_s_m = 5.0;
+  p.angle_integral_N_m_rad_s = 0.05;
+  p.integral_window_rad = 0.3;
+  p.integral_torque_limit_N_m = 0.1;
+  WrenchLaw law(p, 0.01);
+  ObjectEstimate e = At(0.0);
+  e.w_W = Eigen::Vector3d(0, -0.1, 0);
+  e.v_ref_W = Eigen::Vector3d(0.02, 0, 0);
+  const Wrench far = law.Update(e, Error(-0.5, 0.3), true, true);
+  EXPECT_NEAR(far(4), -0.02 - M * g * r + 0.2 * 0.1, 1e-12);         // capped; outside the window: no integral
+  EXPECT_NEAR(far(0), M * 4 * 0.05 / 0.25 - 5.0 * 0.02, kTol);
+  const Wrench near = law.Update(At(0.0), Error(-0.1, 0.0), true, true);
+  EXPECT_NEAR(law.integral_torque_N_m().y(), -0.05 * 0.1 * 0.01, kTol);
+  EXPECT_NEAR(near(4), -I_edge * 4 * 0.1 / 0.25 - M * g * r - 0.05 * 0.1 * 0.01, 1e-12);
+  // Without stiffness (gravity-only holding) only gravity, the integral and damping remain.
+  EXPECT_NEAR(law.Update(At(0.0), Error(-0.1, 0.0), false, false)(4), -M * g * r - 0.05 * 0.1 * 0.01, 1e-12);
+}
+
+}  // namespace
+}  // namespace tethersim
