@@ -3,8 +3,11 @@
 summary.json from `tethersim run`) as PNGs in that folder (or --out):
 
   tensions.png  desired and measured tension of each tether over time
-  block.png     block angle and x position over time, with the target lines
+  block.png     block tilt, yaw, x and y over time, with the target lines
   robots.png    robot positions over time
+  topview.png   the scene from above: the block's footprint at the start, the
+                end and (under control) the target, the robots' and the
+                reference point's tracks
 
     python3 scripts/plot_run.py RUN_DIR [--out DIR]
 """
@@ -52,14 +55,20 @@ def main():
 
     control = summary.get("control")
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(9, 5.5), sharex=True)
-    a1.plot(t, d["block_angle_rad"], lw=1.2, label="block angle")
+    a1.plot(t, d["block_angle_rad"], lw=1.2, label="block tilt (about +y)")
+    if "block_yaw_rad" in d:
+        a1.plot(t, d["block_yaw_rad"], lw=1.0, label="block yaw")
     a2.plot(t, d["pivot_x_m"], lw=1.2, label="pivot edge x")
     a2.plot(t, d["block_x_m"], lw=0.8, ls="--", label="block centre x")
+    if "block_y_m" in d:
+        a2.plot(t, d["block_y_m"], lw=0.8, ls="-.", label="block centre y")
     if control:
-        a1.axhline(control["target_angle_rad"], color="k", lw=0.8, ls=":", label="target")
-        a2.axhline(d["pivot_x_m"][0] + control["target_dx_m"], color="k", lw=0.8, ls=":", label="target")
+        a1.axhline(control["target_angle_rad"], color="k", lw=0.8, ls=":", label="target tilt")
+        if control.get("target_yaw_rad"):
+            a1.axhline(d["block_yaw_rad"][0] + control["target_yaw_rad"], color="0.4", lw=0.8, ls=":", label="target yaw")
+        a2.axhline(d["pivot_x_m"][0] + control["target_dx_m"], color="k", lw=0.8, ls=":", label="target x (pivot)")
     a1.set_ylabel("angle [rad]")
-    a2.set_ylabel("x [m]")
+    a2.set_ylabel("position [m]")
     a2.set_xlabel("time [s]")
     for a in (a1, a2):
         a.grid(alpha=0.3)
@@ -81,7 +90,50 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(out, "robots.png"), dpi=110)
     plt.close(fig)
-    print(f"wrote tensions.png, block.png, robots.png in {out}")
+    TopView(d, summary, robots, os.path.join(out, "topview.png"), title)
+    print(f"wrote tensions.png, block.png, robots.png, topview.png in {out}")
+
+
+def Footprint(d, i, size):
+    """The block's base corners in x-y at row i, from its pose (quaternion if logged)."""
+    hx, hy, hz = (v / 2 for v in size)
+    c = np.array([d["block_x_m"][i], d["block_y_m"][i], d["block_z_m"][i]])
+    if "block_qw" in d:
+        w, x, y, z = (d[k][i] for k in ("block_qw", "block_qx", "block_qy", "block_qz"))
+        R = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                      [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                      [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+    else:
+        a = d["block_angle_rad"][i]
+        R = np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])
+    corners = np.array([[-hx, -hy, -hz], [hx, -hy, -hz], [hx, hy, -hz], [-hx, hy, -hz], [-hx, -hy, -hz]])
+    return (corners @ R.T + c)[:, :2]
+
+
+def TopView(d, summary, robots, path, title):
+    size = summary.get("block", {}).get("size_m", [0.3, 0.3, 0.5])
+    fig, ax = plt.subplots(figsize=(7, 7))
+    n = len(d["time_s"])
+    for i, style, label in ((0, "-", "block at the start"), (n - 1, "-", "block at the end")):
+        f = Footprint(d, i, size)
+        ax.plot(f[:, 0], f[:, 1], style, lw=1.5 if i else 1.0, label=label)
+    target = summary.get("control", {}).get("target_block_footprint_m")
+    if target:
+        f = np.array(target + [target[0]])
+        ax.plot(f[:, 0], f[:, 1], ":", color="k", lw=1.2, label="target")
+    ax.plot(d["pivot_x_m"], d.get("pivot_y_m", d["block_y_m"] * 0), lw=0.8, color="0.4", label="pivot track")
+    for r in robots:
+        ax.plot(d[r + "_x_m"], d[r + "_y_m"], lw=1.0, label=f"{r} track")
+        ax.plot(d[r + "_x_m"][-1], d[r + "_y_m"][-1], "o", ms=4, color=ax.lines[-1].get_color())
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="best", fontsize=7)
+    ax.set_title(f"{title}: top view")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
 
 
 if __name__ == "__main__":

@@ -32,6 +32,9 @@ target_compile_definitions(paper_test PRIVATE TETHERSIM_SOURCE_DIR="${CMAKE_SOUR
 gtest_discover_tests(paper_test TEST_FILTER "Paper.*:Paper/*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS paper TIMEOUT 1500)
 gtest_discover_tests(paper_test TEST_FILTER "*KnownFailing*" TEST_SUFFIX .known DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS known_failing TIMEOUT 1500)
+# The spatial scenes of scenarios/spatial/ (label `spatial`).
+tethersim_test(spatial_test LABEL spatial LIBS tethersim_app)
+add_dependencies(spatial_test tethersim)
 tethersim_test(sweep_test LABEL cli LIBS)
 add_dependencies(sweep_test tethersim)
 tethersim_test(plots_test LABEL cli LIBS)

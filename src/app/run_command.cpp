@@ -12,6 +12,7 @@
 #include "tethersim/app/atomic_file.h"
 #include "tethersim/app/simulation.h"
 #include "tethersim/app/timeseries_writer.h"
+#include "tethersim/control/pose_target.h"
 #include "tethersim/control/task_feasibility.h"
 #include "tethersim/scenario/initial_pose.h"
 #include "tethersim/scenario/input_error.h"
@@ -24,6 +25,20 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 Json Num(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+// The final target's base corners in x-y, for plots.
+Json TargetFootprint(const Scenario& s) {
+  const Eigen::Vector3d ref0 = InitialBlockPose(s) * ReferencePoint_B(s);
+  const TargetPose t = ControlTargets(s.control, s.block.yaw_rad, ref0.head<2>()).back();
+  const Eigen::Isometry3d X = TargetPlacement(t, ReferencePoint_B(s), PivotPoint_B(s));
+  const Eigen::Vector3d h = 0.5 * s.block.size_m;
+  Json out = Json::array();
+  for (const auto& [sx, sy] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
+    const Eigen::Vector3d c = X * Eigen::Vector3d(sx * h.x(), sy * h.y(), -h.z());
+    out.push_back({c.x(), c.y()});
+  }
+  return out;
+}
 
 Json FeasibilityJson(const TaskFeasibility& f) {
   Json motions = Json::array();
@@ -49,6 +64,7 @@ Json SummaryJson(const Scenario& s, const RunOptions& opt, const RunResult& r, d
   j["simulated_s"] = r.sim_s;
   j["wall_s"] = wall_s;
   j["real_time_factor"] = wall_s > 0 ? r.sim_s / wall_s : 0.0;
+  j["block"] = {{"size_m", {s.block.size_m.x(), s.block.size_m.y(), s.block.size_m.z()}}, {"mass_kg", s.block.mass_kg}};
   j["tether_construction"] = ToString(s.tether.construction);
   j["solver"] = ToString(s.solver.type);
   const BlockState& b = r.final_block;
@@ -112,6 +128,7 @@ Json SummaryJson(const Scenario& s, const RunOptions& opt, const RunResult& r, d
         {"target_dx_m", s.control.target_dx_m},
         {"target_dy_m", s.control.target_dy_m},
         {"target_yaw_rad", s.control.target_yaw_rad},
+        {"target_block_footprint_m", TargetFootprint(s)},
         {"feasibility", FeasibilityJson(feasibility)}};
   }
   return j;

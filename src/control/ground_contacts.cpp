@@ -10,7 +10,8 @@ std::vector<SpatialContact> GroundContacts(const SupportSet& support, const Eige
   for (const Eigen::Vector3d& c : support.p_W) {
     const Eigen::Vector3d d = c - p_pivot_W;
     if (motion.rotation_W.cross(d).z() > p.lift_m) continue;
-    const Eigen::Vector2d move = motion.slide_xy + motion.yaw_slide_rad * Eigen::Vector2d(-d.y(), d.x());
+    const Eigen::Vector2d arm = c.head<2>() - motion.turn_centre_xy;
+    const Eigen::Vector2d move = motion.slide_xy + motion.yaw_slide_rad * Eigen::Vector2d(-arm.y(), arm.x());
     SpatialContact k;
     k.p_OC = d;
     k.n_O = Eigen::Vector3d::UnitZ();

@@ -40,6 +40,15 @@ std::vector<TargetPose> ControlTargets(const ControlConfig& c, double start_yaw_
   return out;
 }
 
+Eigen::Isometry3d TargetPlacement(const TargetPose& target, const Eigen::Vector3d& p_ref_B,
+                                  const Eigen::Vector3d& p_pivot_B) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = target.R_WB;
+  X.translation() = Eigen::Vector3d(target.p_ref_xy.x(), target.p_ref_xy.y(), 0.0) - target.R_WB * p_ref_B;
+  X.translation().z() -= (X * p_pivot_B).z();
+  return X;
+}
+
 PoseError ComputePoseError(const TargetPose& target, const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& p_ref_W,
                            TiltAxis axis) {
   PoseError e;

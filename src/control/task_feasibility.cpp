@@ -80,7 +80,15 @@ std::string Limit(const Scenario& s, const Start& st, const std::vector<int>& at
   if (at_max.empty()) return "";
   std::string out;
   for (int k : at_max) out += (out.empty() ? "" : ", ") + s.tethers[static_cast<std::size_t>(st.tethers[static_cast<std::size_t>(k)])].name;
-  return out + " at the upper bound";
+  const double bound = st.max_N(at_max.front());
+  char buf[160];
+  if (bound < s.control.max_tension_N) {
+    std::snprintf(buf, sizeof buf, " at the robots' pull limit (%.3g N: %.2f x wheel-ground mu %.2f x the robot's weight)",
+                  bound, s.control.traction_use, s.robot.wheel_ground_mu);
+  } else {
+    std::snprintf(buf, sizeof buf, " at control.max_tension_N (%.3g N)", bound);
+  }
+  return out + buf;
 }
 
 MotionMargin Margin(const Scenario& s, const Start& st, const std::string& name, const Eigen::Vector3d& O,
@@ -107,6 +115,7 @@ std::vector<SpatialContact> Sliding(const std::vector<Eigen::Vector3d>& pts, con
   MotionIntent motion;
   motion.slide_xy = slide;
   motion.yaw_slide_rad = yaw;
+  motion.turn_centre_xy = O.head<2>();
   GroundContactParams gp;
   gp.mu_slide = mu;
   gp.lift_m = std::numeric_limits<double>::infinity();
@@ -146,25 +155,42 @@ TaskFeasibility AnalyzeTask(const Scenario& s) {
   if (path.empty()) path.push_back({c.target_dx_m, c.target_dy_m, c.target_yaw_rad, c.target_angle_rad, 0.0});
   bool need[6] = {false, false, false, false, false, false};   // +x -x +y -y +z -z
   bool tip_further = false, tip_back = false;
+  PoseTarget last;
   for (const PoseTarget& w : path) {
-    if (w.dx_m > c.x_tolerance_m) need[0] = true;
-    if (w.dx_m < -c.x_tolerance_m) need[1] = true;
-    if (w.dy_m > c.x_tolerance_m) need[2] = true;
-    if (w.dy_m < -c.x_tolerance_m) need[3] = true;
-    if (w.yaw_rad > c.angle_tolerance_rad) need[4] = true;
-    if (w.yaw_rad < -c.angle_tolerance_rad) need[5] = true;
+    // Each leg's own motion: along an axis it needs that slide.
+    const double dx = w.dx_m - last.dx_m, dy = w.dy_m - last.dy_m, dyaw = w.yaw_rad - last.yaw_rad;
+    last = w;
+    const bool axis_x = std::abs(dy) < 1e-9, axis_y = std::abs(dx) < 1e-9;
+    if (axis_x && dx > c.x_tolerance_m) need[0] = true;
+    if (axis_x && dx < -c.x_tolerance_m) need[1] = true;
+    if (axis_y && dy > c.x_tolerance_m) need[2] = true;
+    if (axis_y && dy < -c.x_tolerance_m) need[3] = true;
+    if (dyaw > c.angle_tolerance_rad) need[4] = true;
+    if (dyaw < -c.angle_tolerance_rad) need[5] = true;
     const double dtilt = std::abs(w.tilt_rad) - std::abs(c.tilt_axis == TiltAxis::kX ? s.block.angle_rad : 0.0);
     if (dtilt > c.angle_tolerance_rad) tip_further = true;
     if (dtilt < -c.angle_tolerance_rad) tip_back = true;
   }
   const char* slide_names[4] = {"slide +x", "slide -x", "slide +y", "slide -y"};
   const Eigen::Vector2d slide_dirs[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-  for (int k = 0; k < 4; ++k) {
+  auto slide = [&](const std::string& name, const Eigen::Vector2d& dir, bool needed) {
     Wrench d = Wrench::Zero();
-    d.head<2>() = slide_dirs[k];
-    MotionMargin m = Margin(s, st, slide_names[k], O, Sliding(st.support_W, O, slide_dirs[k], 0.0, mu), d, "N");
-    m.needed = need[k];
+    d.head<2>() = dir;
+    MotionMargin m = Margin(s, st, name, O, Sliding(st.support_W, O, dir, 0.0, mu), d, "N");
+    m.needed = needed;
     out.motions.push_back(m);
+  };
+  // The axes, and each waypoint's own direction when it is not along one.
+  for (int k = 0; k < 4; ++k) slide(slide_names[k], slide_dirs[k], need[k]);
+  Eigen::Vector2d from = Eigen::Vector2d::Zero();
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const Eigen::Vector2d to(path[k].dx_m, path[k].dy_m), step = to - from;
+    from = to;
+    if (step.norm() <= c.x_tolerance_m || std::abs(step.x()) < 1e-9 || std::abs(step.y()) < 1e-9) continue;
+    char name[96];
+    std::snprintf(name, sizeof name, "slide toward waypoint %zu (%+.2f, %+.2f)", k, step.normalized().x(),
+                  step.normalized().y());
+    slide(name, step.normalized(), true);
   }
   for (int k = 0; k < 2; ++k) {
     const double sign = k == 0 ? 1.0 : -1.0;
@@ -208,12 +234,7 @@ TaskFeasibility AnalyzeTask(const Scenario& s) {
   {
     const Eigen::Vector3d ref0 = InitialBlockPose(s) * ReferencePoint_B(s);
     const TargetPose t = ControlTargets(c, s.block.yaw_rad, ref0.head<2>()).back();
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.linear() = t.R_WB;
-    Eigen::Vector3d piv = (X * pivot_B);
-    X.translation() = Eigen::Vector3d(t.p_ref_xy.x(), t.p_ref_xy.y(), 0.0) - (X.linear() * ReferencePoint_B(s));
-    piv = X * pivot_B;
-    X.translation().z() -= piv.z();
+    const Eigen::Isometry3d X = TargetPlacement(t, ReferencePoint_B(s), pivot_B);
     const Start at = StartOf(s, X);
     MotionMargin m;
     m.motion = "hold at target";

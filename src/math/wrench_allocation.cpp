@@ -119,8 +119,10 @@ WrenchMargin MaxWrenchAlong(const AllocationProblem& p, const Wrench& direction)
       p.max_N.size() != n || !p.tethers.allFinite() || !p.contacts.allFinite() || !p.wrench.allFinite() ||
       !direction.allFinite() || direction.norm() == 0)
     return out;
-  // Columns: t (n), contact generators (m), s (free); minimise -s subject to
-  // tethers t + contacts c - s direction = wrench.
+  // Columns: t (n), contact generators (m), s (free), residuals e+ and e-
+  // (6 each, weighted as in AllocateWrench, so that rows that only round-off
+  // makes inconsistent do not make the programme infeasible); minimise
+  // -s + w . (e+ + e-) subject to tethers t + contacts c - s direction + e+ - e- = wrench.
   Columns c;
   for (int i = 0; i < n; ++i) {
     std::vector<std::pair<int, double>> e;
@@ -135,6 +137,9 @@ WrenchMargin MaxWrenchAlong(const AllocationProblem& p, const Wrench& direction)
   std::vector<std::pair<int, double>> e;
   for (int r = 0; r < 6; ++r) e.push_back({r, -direction(r)});
   c.Add(e, -COIN_DBL_MAX, COIN_DBL_MAX, -1.0);
+  const int first_residual = c.size();
+  for (int sign : {1, -1})
+    for (int r = 0; r < 6; ++r) c.Add({{r, static_cast<double>(sign)}}, 0.0, COIN_DBL_MAX, p.residual_weight(r));
   std::vector<double> rows(p.wrench.data(), p.wrench.data() + 6);
   ClpSimplex lp;
   lp.setLogLevel(0);
@@ -148,6 +153,9 @@ WrenchMargin MaxWrenchAlong(const AllocationProblem& p, const Wrench& direction)
     return out;
   }
   if (lp.status() != 0) return out;
+  double worst = 0.0;
+  for (int k = 0; k < 12; ++k) worst = std::max(worst, x[first_residual + k]);
+  if (worst > p.residual_tolerance) return out;   // the other axes cannot be balanced
   out.solved = true;
   out.s = x[n + m];
   out.tension_N = Eigen::Map<const Eigen::VectorXd>(x, n);

@@ -66,6 +66,7 @@ class GraspController {
   WrenchLaw law_;
   ProgressMonitor progress_;
   Eigen::VectorXd last_N_;
+  AllocationStatus last_status_ = AllocationStatus::kOk;
   bool was_holding_ = false;
   TargetPose hold_pose_;           // where holding began (control.hold: entry)
 };

@@ -17,6 +17,7 @@ struct MotionIntent {
   Eigen::Vector3d rotation_W = Eigen::Vector3d::Zero();  // the rotation asked, about the pivot [rad]
   Eigen::Vector2d slide_xy = Eigen::Vector2d::Zero();    // the reference point's slide asked [m]
   double yaw_slide_rad = 0.0;                            // the turn about world +z that slides the support [rad]
+  Eigen::Vector2d turn_centre_xy = Eigen::Vector2d::Zero();  // the point that turn is about (the reference point)
 };
 
 struct GroundContactParams {

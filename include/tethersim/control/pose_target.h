@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "tethersim/scenario/scenario.h"
@@ -36,6 +37,12 @@ Eigen::Matrix3d TiltedOrientation(double yaw_rad, TiltAxis axis, double tilt_rad
 // p_ref_start_xy the reference point's initial ground position.
 std::vector<TargetPose> ControlTargets(const ControlConfig& c, double start_yaw_rad,
                                        const Eigen::Vector2d& p_ref_start_xy);
+
+// The block's full pose at a target: its orientation, its reference point
+// (p_ref_B, block frame) over the target's ground position, and its pivot edge
+// (p_pivot_B) on the ground (z = 0).
+Eigen::Isometry3d TargetPlacement(const TargetPose& target, const Eigen::Vector3d& p_ref_B,
+                                  const Eigen::Vector3d& p_pivot_B);
 
 PoseError ComputePoseError(const TargetPose& target, const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& p_ref_W,
                            TiltAxis axis);

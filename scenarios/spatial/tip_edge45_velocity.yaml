@@ -1,0 +1,18 @@
+# Spatial: three robots tip the block to -0.5 rad about its -x bottom edge, turned
+# 45 degrees so that the edge lies at 45 degrees to world x, and hold it: two robots
+# on the top edge (the thesis's tether 1, split) and one on the lower +x edge.
+# velocity trackers.
+name: tip_edge45_velocity
+duration_s: 60.0
+block: {yaw_rad: 0.785398}
+robots:
+  - {name: robot1, x_m: -0.7393, y_m: -0.2977, heading_rad: -2.705260, tracker: {type: velocity}}
+  - {name: robot2, x_m: -0.2977, y_m: -0.7393, heading_rad: -2.007129, tracker: {type: velocity}}
+  - {name: robot3, x_m: 0.5656, y_m: 0.5656, heading_rad: 0.785398, tracker: {type: velocity}}
+tethers:
+  - {name: tether1, length_m: 0.7419, block_point_m: [-0.1500, 0.1000, 0.2500], end: {type: robot, robot: robot1}}
+  - {name: tether2, length_m: 0.7419, block_point_m: [-0.1500, -0.1000, 0.2500], end: {type: robot, robot: robot2}}
+  - {name: tether3, length_m: 0.5527, block_point_m: [0.1500, 0.0000, -0.2500], end: {type: robot, robot: robot3}}
+control:
+  enabled: true
+  target_angle_rad: -0.5
