@@ -51,6 +51,22 @@ add_custom_command(
   DEPENDS ${EMBED_INPUTS} ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Embedding config/ and the default scenario")
 
+# The replay page's own HTML and JavaScript, compiled in the same way
+# (the libraries it inlines are read from /usr/share/javascript at view time).
+set(VIEWER_FILES viewer/replay.html viewer/replay.js viewer/sweep_index.html)
+set(VIEWER_CPP ${CMAKE_BINARY_DIR}/generated/viewer_files.cpp)
+set(VIEWER_INPUTS)
+foreach(f ${VIEWER_FILES})
+  list(APPEND VIEWER_INPUTS ${CMAKE_SOURCE_DIR}/${f})
+endforeach()
+string(REPLACE ";" "," VIEWER_FILES_ARG "${VIEWER_FILES}")
+add_custom_command(
+  OUTPUT ${VIEWER_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${VIEWER_CPP} -DROOT=${CMAKE_SOURCE_DIR} -DFUNCTION=ViewerFiles
+          -DFILES=${VIEWER_FILES_ARG} -P ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${VIEWER_INPUTS} ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding the replay page")
+
 # Pure computation: Eigen only, no Bullet, no I/O.
 add_library(tethersim_math STATIC
   src/math/grasp_map.cpp
@@ -98,8 +114,13 @@ add_library(tethersim_app STATIC
   src/app/timeseries_writer.cpp
   src/app/run_metrics.cpp
   src/app/simulation.cpp
+  src/app/scene_json.cpp
   src/app/run_command.cpp
-  src/app/sweep_command.cpp)
+  src/app/sweep_command.cpp
+  src/app/view_command.cpp
+  src/app/replay_page.cpp
+  src/app/sweep_index_page.cpp
+  ${VIEWER_CPP})
 target_include_directories(tethersim_app PUBLIC include)
 target_link_libraries(tethersim_app PUBLIC tethersim_world tethersim_control
   PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog)

@@ -16,6 +16,8 @@ namespace tethersim {
 namespace {
 
 constexpr double kSimulated_s = 1.0;
+// The thesis's set-up without control, which the cases switch on with their own targets.
+const std::string kPassive = std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/passive.yaml";
 
 void Report(benchmark::State& state, const Scenario& s, long steps_per_iter) {
   const double steps = static_cast<double>(steps_per_iter) * static_cast<double>(state.iterations());
@@ -42,7 +44,7 @@ void RunScene(benchmark::State& state, const Scenario& s) {
 
 // The thesis scene: 2 robots, 2 tethers, block, ground, controller on.
 void BM_ThesisScene(benchmark::State& state) {
-  const Scenario s = LoadScenario("", {"control.enabled=true", "control.target_angle_rad=-0.5",
+  const Scenario s = LoadScenario(kPassive, {"control.enabled=true", "control.target_angle_rad=-0.5",
                                        "tether.links=" + std::to_string(state.range(0)),
                                        "duration_s=" + std::to_string(kSimulated_s)});
   RunScene(state, s);
@@ -91,7 +93,7 @@ BENCHMARK(BM_FixedAnchors)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMil
 // A run with its CSV written at the default rate, against none.
 void BM_RunOutput(benchmark::State& state) {
   const bool write = state.range(0) != 0;
-  const Scenario s = LoadScenario("", {"control.enabled=true", "control.target_angle_rad=-0.5",
+  const Scenario s = LoadScenario(kPassive, {"control.enabled=true", "control.target_angle_rad=-0.5",
                                        "duration_s=" + std::to_string(kSimulated_s)});
   long steps = 0;
   const std::string path = "/tmp/tethersim_bench_" + std::to_string(::getpid()) + ".csv";

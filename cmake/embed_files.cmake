@@ -1,6 +1,10 @@
 # Writes OUT, a C++ file that holds each of FILES (paths relative to ROOT) as a
-# string, looked up by that path through tethersim::EmbeddedFile().
-set(body "#include <map>\n#include <string>\n#include <string_view>\nnamespace tethersim {\nconst std::map<std::string, std::string_view>& EmbeddedFiles() {\n  static const std::map<std::string, std::string_view> files = {\n")
+# string, looked up by that path through tethersim::EmbeddedFile(); FUNCTION
+# names the function that returns them (default EmbeddedFiles).
+if(NOT FUNCTION)
+  set(FUNCTION EmbeddedFiles)
+endif()
+set(body "#include <map>\n#include <string>\n#include <string_view>\nnamespace tethersim {\nconst std::map<std::string, std::string_view>& ${FUNCTION}() {\n  static const std::map<std::string, std::string_view> files = {\n")
 string(REPLACE "," ";" FILES "${FILES}")
 foreach(f ${FILES})
   file(READ ${ROOT}/${f} content HEX)

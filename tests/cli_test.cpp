@@ -96,7 +96,7 @@ TEST(Cli, EachKindOfBlowUpIsCaught) {
   const std::string src = std::string(TETHERSIM_SOURCE_DIR) + "/";
   const std::vector<std::pair<std::string, std::string>> cases = {
       // A huge time step.
-      {"run --set solver.time_step_s=0.1 --set output.rate_hz=10 --set control.rate_hz=10 "
+      {"run " + src + "scenarios/passive.yaml --set solver.time_step_s=0.1 --set output.rate_hz=10 --set control.rate_hz=10 "
        "--set robots.0.drive.wheel_speed_rad_s=8",
        "tether1 stretch"},
       // An absurd gain, with the robot's limits lifted so that it can act on

@@ -14,8 +14,10 @@ namespace {
 
 constexpr double kTol = 1e-9;
 
-// The thesis's set-up with the block upright at x = 0.
-Scenario Thesis(const std::vector<std::string>& sets = {}) { return LoadScenario("", sets); }
+// The thesis's set-up with the block upright at x = 0, no target set.
+Scenario Thesis(const std::vector<std::string>& sets = {}) {
+  return LoadScenario(std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/passive.yaml", sets);
+}
 
 BlockState Upright() {
   BlockState b;

@@ -30,8 +30,23 @@ tethers:
   - {name: t2, length_m: 0.5527, block_point_m: [0.15, 0, -0.25], end: {type: robot, robot: b}}
 )";
 
-TEST(ScenarioLoader, EmbeddedDefaultIsTheThesisSetup) {
+TEST(ScenarioLoader, EmbeddedDefaultIsTheHeadlineExperiment) {
   const Scenario s = LoadScenario("");
+  EXPECT_TRUE(s.control.enabled);
+  EXPECT_DOUBLE_EQ(s.control.target_angle_rad, -0.5);
+  EXPECT_DOUBLE_EQ(s.control.target_dx_m, 0.3);
+  EXPECT_DOUBLE_EQ(s.control.stop_after_settled_s, 5.0);
+  // The paper scenario it stands for, but for stopping once held.
+  const Scenario paper =
+      LoadScenario(std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/paper/rotate_translate_05_velocity.yaml");
+  EXPECT_DOUBLE_EQ(paper.control.stop_after_settled_s, 0.0);
+  EXPECT_EQ(s.solver.iterations, paper.solver.iterations);
+  EXPECT_DOUBLE_EQ(s.duration_s, paper.duration_s);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(s.robots[i].tracker.type, paper.robots[i].tracker.type);
+    EXPECT_DOUBLE_EQ(s.robots[i].tracker.step_gain_m_N, paper.robots[i].tracker.step_gain_m_N);
+    EXPECT_DOUBLE_EQ(s.robots[i].heading_rad, paper.robots[i].heading_rad);
+  }
   ASSERT_EQ(s.robots.size(), 2u);
   ASSERT_EQ(s.tethers.size(), 2u);
   EXPECT_DOUBLE_EQ(s.robots[0].x_m, -0.75);
@@ -118,7 +133,7 @@ TEST(ScenarioLoader, InvalidYamlAndMissingFile) {
 }
 
 TEST(ScenarioLoader, EveryShippedScenarioLoads) {
-  for (const char* f : {"scenarios/default.yaml", "scenarios/statics/suspended_symmetric.yaml",
+  for (const char* f : {"scenarios/default.yaml", "scenarios/passive.yaml", "scenarios/statics/suspended_symmetric.yaml",
                         "scenarios/statics/suspended_asymmetric.yaml", "scenarios/statics/hanging.yaml",
                         "scenarios/statics/friction_onset.yaml"}) {
     EXPECT_NO_THROW(LoadScenario(std::string(TETHERSIM_SOURCE_DIR) + "/" + f)) << f;

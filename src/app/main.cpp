@@ -8,6 +8,7 @@
 
 #include "tethersim/app/run_command.h"
 #include "tethersim/app/sweep_command.h"
+#include "tethersim/app/view_command.h"
 #include "tethersim/scenario/schema.h"
 
 int main(int argc, char** argv) {
@@ -22,6 +23,14 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.overrides, "override a key, e.g. --set block.mass_kg=0.2 (repeatable)");
   run_cmd->add_option("--out", run.out_dir, "output folder (default: out/<scenario name>)");
   run_cmd->add_flag("--quiet", quiet, "no progress and no closing line");
+  run_cmd->add_flag("--view", run.view, "also write DIR/replay.html at the end (as `tethersim view DIR`)");
+
+  tethersim::ViewOptions view;
+  auto* view_cmd = app.add_subcommand("view", "write DIR/replay.html for a run folder, or DIR/index.html and replays for a sweep folder");
+  view_cmd->add_option("dir", view.dir, "run or sweep folder")->required();
+  view_cmd->add_option("--frame-rate", view.frame_rate_hz, "frames per simulated second kept in the page (default 25)")
+      ->check(CLI::PositiveNumber);
+  view_cmd->add_option("--js-root", view.js_root, "where Debian's JavaScript packages are (default /usr/share/javascript)");
 
   auto* schema_cmd = app.add_subcommand("schema", "print every scenario key as a Markdown table");
 
@@ -61,6 +70,7 @@ int main(int argc, char** argv) {
     sweep.self_exe = n > 0 ? std::string(self, static_cast<std::size_t>(n)) : std::string(argv[0]);
     return tethersim::SweepCommand(sweep);
   }
+  if (*view_cmd) return tethersim::ViewCommand(view);
   if (*merge_cmd) return tethersim::SweepMergeCommand(merge_dirs, merge_out);
   if (quiet) {
     run.progress = false;

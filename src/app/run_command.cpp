@@ -10,8 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include "tethersim/app/atomic_file.h"
+#include "tethersim/app/scene_json.h"
 #include "tethersim/app/simulation.h"
 #include "tethersim/app/timeseries_writer.h"
+#include "tethersim/app/view_command.h"
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/scenario_loader.h"
 
@@ -134,6 +136,7 @@ int RunCommand(const RunOptions& opt) {
       out.Commit();
       if (links) links->Commit();
     }
+    WriteFileAtomic((fs::path(dir) / "scene.json").string(), SceneJson(s));
     WriteFileAtomic(summary, SummaryJson(s, opt, r, wall).dump(2) + "\n");
     if (r.fault) {
       std::fprintf(stderr, "tethersim: %s: %s\n", s.name.c_str(), r.fault->ToString().c_str());
@@ -141,7 +144,7 @@ int RunCommand(const RunOptions& opt) {
     }
     spdlog::info("{}: {} steps, {:.2f} s simulated in {:.2f} s ({:.1f}x real time) -> {}", s.name, r.steps, r.sim_s,
                  wall, wall > 0 ? r.sim_s / wall : 0.0, dir);
-    return 0;
+    return opt.view ? ViewCommand({dir}) : 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tethersim: %s\n", e.what());
     return 1;

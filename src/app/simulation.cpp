@@ -172,7 +172,10 @@ RunResult Simulation::Run(const RowSink& rows, const RowSink& links, const Progr
       for (int i = 0; i < world_.num_robots(); ++i)
         for (double w : world_.Robot(i).wheel_torque_N_m) cm.max_wheel_torque_N_m = std::max(cm.max_wheel_torque_N_m, std::abs(w));
     }
-    if ((step + 1) % every == 0) emit();
+    const double hold_s = scenario_.control.stop_after_settled_s;
+    const bool settled = control_ && hold_s > 0 && cm.converged && world_.time_s() - cm.settle_time_s >= hold_s - 0.5 * dt;
+    if ((step + 1) % every == 0 || settled) emit();
+    if (settled) break;
     if (progress && (step + 1) % 1000 == 0) progress(world_.time_s(), step + 1);
   }
   res.steps = world_.steps();

@@ -367,6 +367,7 @@ Scenario Build(const ScenarioSource& src) {
                                                                        : Sequence::kTranslateFirst;
   c.translate_angle_rad = r.Number(P({"control", "translate_angle_rad"}));
   c.settle_fraction = r.Number(P({"control", "settle_fraction"}));
+  c.stop_after_settled_s = r.Number(P({"control", "stop_after_settled_s"}));
   c.pivot_friction_use = r.Number(P({"control", "pivot_friction_use"}));
   c.state_filter_s = r.Number(P({"control", "state_filter_s"}));
   c.max_angle_rate_rad_s = r.Number(P({"control", "max_angle_rate_rad_s"}));

@@ -181,6 +181,8 @@ std::vector<KeyInfo> BuildSchema() {
              "time constant of the low-pass on the block's angular rate and x speed (the damping terms) and on the tethers' measured directions (0: none)"),
       Num("control.pivot_friction_use", "", 0.0, 1.0,
           "not sliding: the allocation may rely on this fraction of block.ground_mu at the pivot and asks for the least total tension (0: the frictionless pivot of Example 4, the thesis)"),
+      NonNeg("control.stop_after_settled_s", "s",
+             "end the run once the block has been inside both tolerances for this long (converged and held; 0: run to duration_s)"),
       Num("control.settle_fraction", "", 0.01, 1.0,
           "holding begins once both errors are within this fraction of their tolerances, and ends when either leaves its tolerance (1: no hysteresis, the thesis)"),
       NonNeg("control.max_angle_rate_rad_s", "rad/s",

@@ -1,5 +1,5 @@
 // `tethersim run`: load a scenario, simulate it headless, write
-// DIR/timeseries.csv and DIR/summary.json atomically.
+// DIR/timeseries.csv, DIR/scene.json and DIR/summary.json atomically.
 #pragma once
 
 #include <string>
@@ -12,6 +12,7 @@ struct RunOptions {
   std::vector<std::string> overrides; // "key.path=value"
   std::string out_dir;                // empty: out/<scenario name>
   bool progress = true;               // shown only when stderr is a terminal
+  bool view = false;                  // also write DIR/replay.html (tethersim view)
 };
 
 // Exit status: 0 done, 2 bad input (nothing written), 3 the simulation broke a

@@ -1,0 +1,20 @@
+// `tethersim view DIR`: a run folder gets DIR/replay.html, a sweep folder
+// (results.csv and runs/) gets DIR/index.html and a replay per run with data.
+// The pages are self-contained: three.js and dygraphs are inlined from
+// Debian's libjs-three and libjs-dygraphs.
+#pragma once
+
+#include <string>
+
+namespace tethersim {
+
+struct ViewOptions {
+  std::string dir;
+  double frame_rate_hz = 25.0;                 // frames kept in the page (the run's rows, decimated)
+  std::string js_root = "/usr/share/javascript";  // where the Debian JavaScript packages install
+};
+
+// Exit status: 0 written, 2 bad input (no such run or sweep, a library missing), 1 I/O.
+int ViewCommand(const ViewOptions& opt);
+
+}  // namespace tethersim

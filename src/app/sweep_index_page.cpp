@@ -1,0 +1,79 @@
+// The index page of a sweep: results.csv as a sortable table whose rows link
+// each run's replay.
+#include <nlohmann/json.hpp>
+
+#include "view_pages.h"
+
+namespace tethersim {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// The fields of one CSV record (RFC 4180 quoting); *pos moves past it.
+std::vector<std::string> CsvRecord(const std::string& text, std::size_t* pos) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  std::size_t i = *pos;
+  for (; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        fields.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else if (c == '\n') {
+      ++i;
+      break;
+    } else if (c != '\r') {
+      fields.back() += c;
+    }
+  }
+  *pos = i;
+  return fields;
+}
+
+}  // namespace
+
+SweepTable ReadSweepTable(const std::filesystem::path& results_csv) {
+  const std::string text = ReadText(results_csv);
+  std::size_t pos = 0;
+  std::vector<std::string> head = CsvRecord(text, &pos);
+  if (head.empty() || head.front() != "run_id") throw ViewError(results_csv.string() + ": the first column is not run_id");
+  SweepTable t;
+  t.columns.assign(head.begin() + 1, head.end());
+  for (const std::string& c : t.columns) {
+    if (c == "status") break;   // the metrics begin here
+    t.parameters.push_back(c);
+  }
+  while (pos < text.size()) {
+    std::vector<std::string> row = CsvRecord(text, &pos);
+    if (row.size() != head.size())
+      throw ViewError(results_csv.string() + ": a row of " + std::to_string(row.size()) + " fields, the header has " +
+                      std::to_string(head.size()));
+    t.ids.push_back(row.front());
+    t.cells.emplace_back(row.begin() + 1, row.end());
+  }
+  return t;
+}
+
+std::string SweepIndexPage(const std::string& name, const SweepTable& table, const std::vector<std::string>& replay_links) {
+  Json data;
+  data["name"] = name;
+  data["columns"] = table.columns;
+  data["parameters"] = table.parameters;
+  Json rows = Json::array();
+  for (std::size_t i = 0; i < table.ids.size(); ++i)
+    rows.push_back({{"id", table.ids[i]}, {"cells", table.cells[i]}, {"replay", replay_links[i]}});
+  data["rows"] = rows;
+  return FillTemplate("viewer/sweep_index.html", {{"TITLE", HtmlEscape(name)}, {"DATA", ScriptSafe(data.dump())}});
+}
+
+}  // namespace tethersim

@@ -1,0 +1,150 @@
+#include "tethersim/app/view_command.h"
+
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string_view>
+
+#include "tethersim/app/atomic_file.h"
+#include "view_pages.h"
+
+namespace tethersim {
+
+const std::map<std::string, std::string_view>& ViewerFiles();   // generated from viewer/
+
+namespace {
+namespace fs = std::filesystem;
+
+std::string Library(const std::string& js_root, const std::string& rel, const char* package) {
+  const fs::path p = fs::path(js_root) / rel;
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw ViewError(p.string() + ": missing; install Debian's " + package + " (bash scripts/setup.sh does)");
+  std::ostringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  // A source map named by the file is not shipped beside the inlined copy.
+  const std::size_t map = text.rfind("//# sourceMappingURL=");
+  if (map != std::string::npos) text.erase(map);
+  const std::size_t css_map = text.rfind("/*# sourceMappingURL=");
+  if (css_map != std::string::npos) text.erase(css_map);
+  return text;
+}
+
+int WriteSweep(const fs::path& dir, const PageLibraries& libs, double rate_hz) {
+  const SweepTable table = ReadSweepTable(dir / "results.csv");
+  std::vector<std::string> links;
+  int written = 0;
+  for (const std::string& id : table.ids) {
+    const fs::path run = dir / "runs" / id;
+    const bool data = fs::exists(run / "scene.json") && fs::exists(run / "summary.json") &&
+                      (fs::exists(run / "timeseries.csv") || fs::exists(run / "timeseries.partial.csv"));
+    if (!data) {
+      links.emplace_back();
+      continue;
+    }
+    WriteFileAtomic((run / "replay.html").string(), ReplayPage(run, libs, rate_hz));
+    links.push_back("runs/" + id + "/replay.html");
+    ++written;
+  }
+  const fs::path index = dir / "index.html";
+  WriteFileAtomic(index.string(), SweepIndexPage(fs::absolute(dir).lexically_normal().filename().string(), table, links));
+  spdlog::info("{}: {} runs, {} replays", index.string(), table.ids.size(), written);
+  return 0;
+}
+
+}  // namespace
+
+PageLibraries LoadPageLibraries(const std::string& js_root) {
+  return {Library(js_root, "three/three.min.js", "libjs-three"),
+          Library(js_root, "three/examples/js/controls/OrbitControls.js", "libjs-three"),
+          Library(js_root, "dygraphs/dygraph.min.js", "libjs-dygraphs"),
+          Library(js_root, "dygraphs/dygraph.min.css", "libjs-dygraphs")};
+}
+
+std::string_view ViewerFile(const std::string& viewer_file) { return ViewerFiles().at(viewer_file); }
+
+std::string FillTemplate(const std::string& viewer_file, const std::vector<std::pair<std::string, std::string>>& values) {
+  const std::string_view t = ViewerFile(viewer_file);
+  std::string out;
+  std::size_t pos = 0;
+  while (true) {
+    const std::size_t a = t.find("@@", pos);
+    if (a == std::string_view::npos) break;
+    const std::size_t b = t.find("@@", a + 2);
+    if (b == std::string_view::npos) break;
+    const std::string_view name = t.substr(a + 2, b - a - 2);
+    out.append(t.substr(pos, a - pos));
+    bool found = false;
+    for (const auto& [k, v] : values) {
+      if (k == name) {
+        out += v;
+        found = true;
+        break;
+      }
+    }
+    if (!found) throw std::logic_error(viewer_file + ": no value for @@" + std::string(name) + "@@");
+    pos = b + 2;
+  }
+  out.append(t.substr(pos));
+  return out;
+}
+
+std::string ReadText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw ViewError(p.string() + ": cannot open");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string HtmlEscape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '&': o += "&amp;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+std::string ScriptSafe(const std::string& json) {
+  std::string out;
+  out.reserve(json.size());
+  for (std::size_t i = 0; i < json.size(); ++i) {
+    out += json[i];
+    if (json[i] == '<' && i + 1 < json.size() && json[i + 1] == '/') out += '\\';
+  }
+  return out;
+}
+
+int ViewCommand(const ViewOptions& opt) {
+  const fs::path dir(opt.dir);
+  try {
+    if (!fs::is_directory(dir)) throw ViewError(opt.dir + ": no such folder");
+    const bool sweep = fs::exists(dir / "results.csv") && fs::is_directory(dir / "runs");
+    const bool run = fs::exists(dir / "summary.json");
+    if (!sweep && !run)
+      throw ViewError(opt.dir + ": neither a run folder (summary.json) nor a sweep folder (results.csv and runs/)");
+    const PageLibraries libs = LoadPageLibraries(opt.js_root);
+    if (sweep) return WriteSweep(dir, libs, opt.frame_rate_hz);
+    const fs::path page = dir / "replay.html";
+    WriteFileAtomic(page.string(), ReplayPage(dir, libs, opt.frame_rate_hz));
+    spdlog::info("{}", page.string());
+    return 0;
+  } catch (const ViewError& e) {
+    std::fprintf(stderr, "tethersim: view: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tethersim: view: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace tethersim

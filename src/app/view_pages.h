@@ -1,0 +1,54 @@
+// The two pages of `tethersim view` and what they share: the inlined
+// libraries, the embedded templates, and their filling.
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace tethersim {
+
+// Bad input to `view` (a missing file or library): exit status 2.
+class ViewError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The JavaScript libraries inlined into the pages, read from js_root.
+struct PageLibraries {
+  std::string three;            // three/three.min.js (r111)
+  std::string orbit_controls;   // three/examples/js/controls/OrbitControls.js
+  std::string dygraph;          // dygraphs/dygraph.min.js
+  std::string dygraph_css;      // dygraphs/dygraph.min.css
+};
+PageLibraries LoadPageLibraries(const std::string& js_root);
+
+// An embedded file of viewer/ with each @@NAME@@ replaced by its value (only
+// in the template: the values are inserted as they are).
+std::string FillTemplate(const std::string& viewer_file, const std::vector<std::pair<std::string, std::string>>& values);
+// An embedded file of viewer/ as it is.
+std::string_view ViewerFile(const std::string& viewer_file);
+std::string ReadText(const std::filesystem::path& p);
+std::string HtmlEscape(const std::string& s);
+// JSON text made safe inside a <script> element ("</" written as "<\/").
+std::string ScriptSafe(const std::string& json);
+
+// The replay page of a run folder (timeseries.csv or .partial.csv, scene.json,
+// summary.json, and tether_links.csv when present).
+std::string ReplayPage(const std::filesystem::path& run_dir, const PageLibraries& libs, double frame_rate_hz);
+
+// The index page of a sweep folder; replay_links[k] is the page of the k-th
+// row of results.csv relative to the folder ("" for a run without data).
+struct SweepTable {
+  std::vector<std::string> columns;                 // results.csv's header after run_id
+  std::vector<std::string> parameters;              // the varied keys among them
+  std::vector<std::string> ids;                     // run_id per row
+  std::vector<std::vector<std::string>> cells;      // the rest of each row
+};
+SweepTable ReadSweepTable(const std::filesystem::path& results_csv);
+std::string SweepIndexPage(const std::string& name, const SweepTable& table, const std::vector<std::string>& replay_links);
+
+}  // namespace tethersim
