@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # Installs what tethersim needs from Debian 12, builds it, and runs the
-# embedded default scenario (the thesis's set-up) into out/thesis_default/.
+# embedded default scenario (the report's headline experiment: the block tipped
+# to -0.5 rad and moved 0.3 m under control) into out/thesis_default/ with its
+# replay page, ending with a line that says whether it converged.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 PACKAGES=(build-essential cmake pkg-config libbullet-dev libeigen3-dev libyaml-cpp-dev libcli11-dev
           libspdlog-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev clang libclang-rt-14-dev
-          python3-matplotlib python3-numpy)
+          python3-matplotlib python3-numpy python3-pil
+          libjs-three libjs-dygraphs chromium chromium-driver python3-selenium)
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -20,5 +23,19 @@ fi
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTETHERSIM_BUILD_BENCHMARKS=ON
 cmake --build build -j "$(nproc)"
 if [ "${1:-}" != "--no-run" ]; then
-  ./build/tethersim run
+  ./build/tethersim run --set output.tether_links=true --view
+  /usr/bin/python3 - out/thesis_default/summary.json <<'PY'
+import json, sys
+with open(sys.argv[1]) as f:
+    s = json.load(f)
+c = s["control"]
+if c["converged"]:
+    print("converged: inside the tolerances from t = %.1f s, held to %.1f s (angle error %+.3f rad, x error %+.3f m); "
+          "open out/thesis_default/replay.html in a browser" % (c["settle_time_s"], s["simulated_s"],
+                                                                c["final_angle_error_rad"], c["final_x_error_m"]))
+else:
+    print("NOT converged after %.1f s (angle error %+.3f rad, x error %+.3f m)"
+          % (s["simulated_s"], c["final_angle_error_rad"], c["final_x_error_m"]))
+    sys.exit(1)
+PY
 fi

@@ -34,3 +34,11 @@ tethersim_test(sweep_test LABEL cli LIBS)
 add_dependencies(sweep_test tethersim)
 tethersim_test(plots_test LABEL cli LIBS)
 add_dependencies(plots_test tethersim)
+
+# The replay and sweep pages in a real headless Chromium (Debian's chromium,
+# chromium-driver and python3-selenium under Debian's /usr/bin/python3).
+foreach(case Replay Sweep BadInput)
+  add_test(NAME Viewer.${case} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/replay_browser_test.py ${case})
+  set_tests_properties(Viewer.${case} PROPERTIES LABELS viewer TIMEOUT 300
+    ENVIRONMENT "TETHERSIM_BINARY=$<TARGET_FILE:tethersim>;TETHERSIM_WORK=${CMAKE_CURRENT_BINARY_DIR}/viewer_${case}")
+endforeach()
