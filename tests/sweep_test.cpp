@@ -135,7 +135,7 @@ TEST(Sweep, FailedRunsAreRowsAndFoldersAreNotReused) {
   const fs::path work = Temp("fail");
   const fs::path spec = WriteSweep(work, R"(
 name: failing
-set: ["duration_s=0.3", "output.rate_hz=5", "robots.0.drive.wheel_speed_rad_s=8"]
+set: ["control.enabled=false", "duration_s=0.3", "output.rate_hz=5", "robots.0.drive.wheel_speed_rad_s=8"]
 parameters:
   - key: block.mass_kg
     values: [0.1, -1]
