@@ -25,6 +25,8 @@ from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
+from selenium.webdriver.support.select import Select
+from selenium.webdriver.support.wait import WebDriverWait
 
 BINARY = os.environ.get("TETHERSIM_BINARY", "build/tethersim")
 WORK = os.environ.get("TETHERSIM_WORK", os.path.join(tempfile.gettempdir(), "tethersim_replay_test"))
@@ -97,7 +99,10 @@ def block_coloured(rgb, block_hue):
 class Replay(unittest.TestCase):
     def test_replay_in_chromium(self):
         run = fresh("run")
-        status, err = tethersim("run", "--quiet", "--set", "duration_s=4", "--set", "output.tether_links=true", "--out", run)
+        # A few seconds of the default; with TETHERSIM_SCREENSHOTS, the whole
+        # run to convergence (about 25 s of wall time), for the README's image.
+        length = [] if SHOTS else ["--set", "duration_s=4"]
+        status, err = tethersim("run", "--quiet", *length, "--set", "output.tether_links=true", "--out", run)
         self.assertEqual(status, 0, err)
         status, err = tethersim("view", run)
         self.assertEqual(status, 0, err)
@@ -140,15 +145,25 @@ class Replay(unittest.TestCase):
                 self.assertLess(abs(pose[k] - fb[k]), 1e-3, k)
             self.assertLess(abs(pose["angle_rad"] - fb["angle_rad"]), 1e-3)
             self.assertIn("t = %.2f" % summary["simulated_s"], d.find_element(By.ID, "time").text)
-            # Play runs on from the start; the first step button moves one frame.
+            # The step buttons move one frame and not past the end; play at
+            # the end starts again from the first frame and moves on.
             d.find_element(By.ID, "fwd").click()
             self.assertEqual(d.execute_script("return replay.frame()"), frames - 1)
             d.find_element(By.ID, "back").click()
             self.assertEqual(d.execute_script("return replay.frame()"), frames - 2)
+            d.find_element(By.ID, "fwd").click()
+            Select(d.find_element(By.ID, "speed")).select_by_value("0.25")   # the 4 s take 16 s to play
+            d.find_element(By.ID, "play").click()
+            self.assertEqual(d.find_element(By.ID, "play").text, "pause")
+            WebDriverWait(d, 20).until(lambda drv: 3 < drv.execute_script("return replay.frame()") < frames - 1)
+            d.find_element(By.ID, "play").click()
+            self.assertEqual(d.find_element(By.ID, "play").text, "play")
             self.assertEqual(console_errors(d), [])
             if SHOTS:
                 os.makedirs(SHOTS, exist_ok=True)
                 d.execute_script("replay.setView('report')")
+                d.execute_script("const s = document.getElementById('slider'); s.value = arguments[0];"
+                                 "s.dispatchEvent(new Event('input'))", int(0.75 * frames))
                 d.save_screenshot(os.path.join(SHOTS, "replay.png"))
 
     def test_run_without_links_draws_straight_tethers_and_says_so(self):
