@@ -15,7 +15,7 @@ endfunction()
 
 tethersim_test(statics_test LABEL physics LIBS tethersim_app)
 tethersim_test(scenario_loader_test LABEL unit LIBS tethersim_scenario)
-tethersim_test(cli_test LABEL cli LIBS)
+tethersim_test(cli_test LABEL cli LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_test tethersim)
 tethersim_test(grasp_map_test LABEL unit LIBS tethersim_math)
 tethersim_test(friction_allocation_test LABEL unit LIBS tethersim_math)

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "test_files.h"
 
 namespace {
@@ -120,6 +122,30 @@ TEST(Cli, EachKindOfBlowUpIsCaught) {
     EXPECT_FALSE(fs::exists(out / "timeseries.csv"));
     fs::remove_all(out);
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, StopAfterSettledEndsTheRunOnceHeld) {
+  // The -0.5 rad rotation settles in about 4 s; held 1 s, the run ends there
+  // instead of at duration_s.
+  const fs::path out = FreshDir("settled");
+  const std::string scenario = std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/paper/rotate_velocity.yaml";
+  ASSERT_EQ(Tethersim("run " + scenario + " --quiet --set duration_s=30 --set control.stop_after_settled_s=1 --out " +
+                      out.string()).status,
+            0);
+  const nlohmann::json s = nlohmann::json::parse(Slurp(out / "summary.json"));
+  ASSERT_TRUE(s["control"]["converged"].get<bool>());
+  const double settle = s["control"]["settle_time_s"].get<double>();
+  EXPECT_GT(settle, 1.0);
+  EXPECT_NEAR(s["simulated_s"].get<double>(), settle + 1.0, 0.011);   // the next control step at 100 Hz
+  // The last row is the state the summary reports.
+  const std::string csv = Slurp(out / "timeseries.csv");
+  const std::string last = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
+  EXPECT_NEAR(std::stod(last), s["simulated_s"].get<double>(), 1e-9);
+  fs::remove_all(out);
 }
 
 }  // namespace
