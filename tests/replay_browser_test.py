@@ -178,6 +178,38 @@ class Replay(unittest.TestCase):
             self.assertIn("no link positions", d.find_element(By.ID, "notice").text)
 
 
+    def test_quaternion_columns_drive_the_block_when_present(self):
+        # A run whose rows carry the block's orientation quaternion (here
+        # written in: a yaw of 0.4 rad about +z on top of the recorded tilt)
+        # is drawn with it rather than with block_angle_rad.
+        run = fresh("run_quaternion")
+        status, err = tethersim("run", "--quiet", "--set", "duration_s=0.3", "--out", run)
+        self.assertEqual(status, 0, err)
+        path = os.path.join(run, "timeseries.csv")
+        with open(path) as f:
+            lines = f.read().splitlines()
+        head = lines[0].split(",")
+        a_col = head.index("block_angle_rad")
+        yaw = 0.4
+        out = [lines[0] + ",block_qw,block_qx,block_qy,block_qz"]
+        for line in lines[1:]:
+            a = float(line.split(",")[a_col])
+            # q = q_z(yaw) * q_y(a)
+            cz, sz, cy, sy = math.cos(yaw / 2), math.sin(yaw / 2), math.cos(a / 2), math.sin(a / 2)
+            q = (cz * cy, -sz * sy, cz * sy, sz * cy)
+            out.append(line + ",%.9f,%.9f,%.9f,%.9f" % q)
+        with open(path, "w") as f:
+            f.write("\n".join(out) + "\n")
+        self.assertEqual(tethersim("view", run)[0], 0)
+        with Browser() as d:
+            self.assertTrue(open_page(d, os.path.join(run, "replay.html"), "replay"))
+            self.assertEqual(console_errors(d), [])
+            d.find_element(By.ID, "slider").send_keys(Keys.END)
+            pose = d.execute_script("return replay.blockPose()")
+            for got, want in zip(pose["q_wxyz"], q):
+                self.assertAlmostEqual(got, want, delta=1e-6)
+
+
 class Sweep(unittest.TestCase):
     def test_sweep_index_lists_sorts_and_links(self):
         d = fresh("sweep")
