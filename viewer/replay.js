@@ -117,17 +117,18 @@
     return { name: r.name, group: g, x: r.name + '_x_m', y: r.name + '_y_m', heading: r.name + '_heading_rad' };
   });
 
-  // Tethers: one cylinder per link, all coloured by the tether's tension.
+  // Tethers: one cylinder per link, coloured by the tension, from the
+  // block-end sensor's reading to the far end's along the chain when the run
+  // has both, else by the tether's mean tension.
   const linkGeo = new THREE.CylinderBufferGeometry(1, 1, 1, 8);
   const tethers = scene.tethers.map((t) => {
     const g = new THREE.Group();
     g.name = 'tether:' + t.name;
-    const mat = new THREE.MeshBasicMaterial({ color: 0x999999 });   // unlit: the colour is the tension
     const n = links ? t.links : 1;
     const r = Math.max(t.radius_m, 0.004);
     const segs = [];
     for (let k = 0; k < n; ++k) {
-      const m = new THREE.Mesh(linkGeo, mat);
+      const m = new THREE.Mesh(linkGeo, new THREE.MeshBasicMaterial({ color: 0x999999 }));  // unlit: the colour is data
       m.scale.set(r, 1, r);
       g.add(m);
       segs.push(m);
@@ -137,8 +138,10 @@
     if (links) {
       for (let k = 0; k <= t.links; ++k) cols.push(linkIndex[t.name + '_p' + k + '_x_m']);
     }
-    return { spec: t, group: g, mat: mat, segs: segs, linkCols: cols, tension: t.name + '_tension_N',
-             desired: t.name + '_desired_N', drawn: true };
+    const ends = has(t.name + '_block_end_N') && has(t.name + '_far_end_N');
+    return { spec: t, group: g, segs: segs, linkCols: cols, tension: t.name + '_tension_N',
+             blockEnd: ends ? t.name + '_block_end_N' : null, farEnd: ends ? t.name + '_far_end_N' : null,
+             desired: t.name + '_desired_N', drawn: true, reversed: false };
   });
 
   const maxTension = Math.max(1e-6, ...run.summary.tethers.map((t) => t.max_tension_N || 0));
@@ -187,8 +190,16 @@
       r.group.updateMatrixWorld(true);
     }
     for (const t of tethers) {
-      tensionColor(has(t.tension) ? val(frame, t.tension) : 0, tmpColor);
-      t.mat.color.copy(tmpColor);
+      const mean = has(t.tension) ? val(frame, t.tension) : 0;
+      const nSeg = t.segs.length;
+      for (let k = 0; k < nSeg; ++k) {
+        let tN = mean;
+        if (t.blockEnd) {
+          const s = nSeg > 1 ? k / (nSeg - 1) : 0.5;   // 0 at the block end
+          tN = (1 - s) * val(frame, t.blockEnd) + s * val(frame, t.farEnd);
+        }
+        t.segs[t.reversed ? nSeg - 1 - k : k].material.color.copy(tensionColor(tN, tmpColor));
+      }
       if (links) {
         const base = frame * nLinkCols;
         for (let k = 0; k < t.segs.length; ++k) {
@@ -350,6 +361,20 @@
       ' tethers, ' + robots.length + ' robots; frames at ' + run.frame_rate_hz.toFixed(0) + ' Hz (from ' +
       run.source_rate_hz.toFixed(0) + ' Hz)';
   document.getElementById('notice').textContent = notices.join(' ');
+
+  // Which end of each recorded chain is at the block (the writer's order, checked).
+  if (links) {
+    block.position.set(val(0, 'block_x_m'), val(0, 'block_y_m'), val(0, 'block_z_m'));
+    block.quaternion.copy(blockQuat(0, q));
+    block.updateMatrixWorld(true);
+    for (const t of tethers) {
+      pa.fromArray(t.spec.block_point_m).applyMatrix4(block.matrixWorld);
+      const c0 = t.linkCols[0], cn = t.linkCols[t.linkCols.length - 1];
+      const d0 = pa.distanceTo(pb.set(links[c0], links[c0 + 1], links[c0 + 2]));
+      const dn = pa.distanceTo(pb.set(links[cn], links[cn + 1], links[cn + 2]));
+      t.reversed = dn < d0;
+    }
+  }
 
   resize();
   setView('side');
