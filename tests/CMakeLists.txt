@@ -20,6 +20,7 @@ add_dependencies(cli_test tethersim)
 tethersim_test(grasp_map_test LABEL unit LIBS tethersim_math)
 tethersim_test(friction_allocation_test LABEL unit LIBS tethersim_math)
 tethersim_test(controller_test LABEL unit LIBS tethersim_control)
+tethersim_test(scene_json_test LABEL unit LIBS tethersim_app nlohmann_json::nlohmann_json)
 
 # The paper scenarios: the targets met are label `paper`; the strict
 # targets not met yet are label `known_failing`, left out of scripts/test.sh.
