@@ -179,33 +179,43 @@
   let dirty = true;
   const q = new THREE.Quaternion();
   const tmpColor = new THREE.Color();
-  function showFrame(f) {
+  // Frame f, or while playing, the way from frame f to f + 1 at fraction u
+  // (positions and tensions linear, the block's orientation by slerp).
+  const q1 = new THREE.Quaternion();
+  function showFrame(f, u) {
     frame = Math.max(0, Math.min(nFrames - 1, f | 0));
-    block.position.set(val(frame, 'block_x_m'), val(frame, 'block_y_m'), val(frame, 'block_z_m'));
+    const g = frame + 1 < nFrames && u > 0 ? frame + 1 : frame;
+    const w = g === frame ? 0 : u;
+    const at = (name) => val(frame, name) + w * (val(g, name) - val(frame, name));
+    const tNow = times[frame] + w * (times[g] - times[frame]);
+    block.position.set(at('block_x_m'), at('block_y_m'), at('block_z_m'));
     block.quaternion.copy(blockQuat(frame, q));
+    if (w > 0) block.quaternion.slerp(blockQuat(g, q1), w);
     block.updateMatrixWorld(true);
     for (const r of robots) {
-      r.group.position.set(val(frame, r.x), val(frame, r.y), rm.chassis_z_m);
-      r.group.rotation.set(0, 0, val(frame, r.heading));
+      const h0 = val(frame, r.heading), dh = Math.atan2(Math.sin(val(g, r.heading) - h0), Math.cos(val(g, r.heading) - h0));
+      r.group.position.set(at(r.x), at(r.y), rm.chassis_z_m);
+      r.group.rotation.set(0, 0, h0 + w * dh);
       r.group.updateMatrixWorld(true);
     }
     for (const t of tethers) {
-      const mean = has(t.tension) ? val(frame, t.tension) : 0;
+      const mean = has(t.tension) ? at(t.tension) : 0;
       const nSeg = t.segs.length;
       for (let k = 0; k < nSeg; ++k) {
         let tN = mean;
         if (t.blockEnd) {
           const s = nSeg > 1 ? k / (nSeg - 1) : 0.5;   // 0 at the block end
-          tN = (1 - s) * val(frame, t.blockEnd) + s * val(frame, t.farEnd);
+          tN = (1 - s) * at(t.blockEnd) + s * at(t.farEnd);
         }
         t.segs[t.reversed ? nSeg - 1 - k : k].material.color.copy(tensionColor(tN, tmpColor));
       }
       if (links) {
-        const base = frame * nLinkCols;
+        const b0 = frame * nLinkCols, b1 = g * nLinkCols;
+        const lk = (c) => links[b0 + c] + w * (links[b1 + c] - links[b0 + c]);
         for (let k = 0; k < t.segs.length; ++k) {
           const c0 = t.linkCols[k], c1 = t.linkCols[k + 1];
-          pa.set(links[base + c0], links[base + c0 + 1], links[base + c0 + 2]);
-          pb.set(links[base + c1], links[base + c1 + 1], links[base + c1 + 2]);
+          pa.set(lk(c0), lk(c0 + 1), lk(c0 + 2));
+          pb.set(lk(c1), lk(c1 + 1), lk(c1 + 2));
           placeSegment(t.segs[k], pa, pb);
         }
         continue;
@@ -215,14 +225,14 @@
       t.drawn = true;
       if (e.type === 'robot') pb.fromArray(rm.hitch_m).applyMatrix4(robots[e.robot_index].group.matrixWorld);
       else if (e.type === 'fixed') pb.fromArray(e.point_m);
-      else if (e.type === 'path') pathPoint(e.path_t_s_xyz_m, times[frame], pb);
+      else if (e.type === 'path') pathPoint(e.path_t_s_xyz_m, tNow, pb);
       else t.drawn = false;   // a force end: its position is not recorded
       t.group.visible = t.drawn;
       if (t.drawn) placeSegment(t.segs[0], pa, pb);
     }
     slider.value = String(frame);
-    timeLabel.textContent = 't = ' + times[frame].toFixed(2) + ' / ' + times[nFrames - 1].toFixed(2) + ' s';
-    moveCursors(times[frame]);
+    timeLabel.textContent = 't = ' + tNow.toFixed(2) + ' / ' + times[nFrames - 1].toFixed(2) + ' s';
+    moveCursors(tNow);
     dirty = true;
   }
 
@@ -320,6 +330,7 @@
     return lo;
   }
   function setPlaying(on) {
+    if (playing && !on) showFrame(frame);   // paused: on a recorded frame
     playing = on;
     if (on && frame >= nFrames - 1) showFrame(0);
     playTime = times[frame];
@@ -342,7 +353,10 @@
       playTime += (now - lastWall) / 1000 * Number(speedSelect.value);
       lastWall = now;
       if (playTime >= times[nFrames - 1]) { showFrame(nFrames - 1); setPlaying(false); }
-      else { const f = frameAt(playTime); if (f !== frame) showFrame(f); }
+      else {
+        const f = frameAt(playTime);
+        showFrame(f, f + 1 < nFrames ? (playTime - times[f]) / (times[f + 1] - times[f]) : 0);
+      }
     }
     if (dirty) { renderer.render(world, camera); dirty = false; }
     requestAnimationFrame(tick);
