@@ -34,7 +34,7 @@ SOURCE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SHOTS = os.environ.get("TETHERSIM_SCREENSHOTS", "")
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
          "--disable-background-networking", "--disable-component-update", "--disable-sync",
-         "--enable-unsafe-swiftshader", "--window-size=1400,900", "--hide-scrollbars"]
+         "--enable-unsafe-swiftshader", "--disable-dev-shm-usage", "--window-size=1400,900", "--hide-scrollbars"]
 
 
 def tethersim(*args):
@@ -226,6 +226,7 @@ class Sweep(unittest.TestCase):
         with Browser() as b:
             self.assertTrue(open_page(b, os.path.join(out, "index.html"), "sweepIndex"))
             self.assertEqual(console_errors(b), [])
+            self.assertEqual(b.find_element(By.ID, "title").text, "viewer_sweep")
             rows = b.find_elements(By.CSS_SELECTOR, "#runs tbody tr")
             self.assertEqual(len(rows), 3)
             heads = [h.text for h in b.find_elements(By.CSS_SELECTOR, "#runs th")]

@@ -42,16 +42,24 @@ std::vector<std::string> CsvRecord(const std::string& text, std::size_t* pos) {
 
 }  // namespace
 
-SweepTable ReadSweepTable(const std::filesystem::path& results_csv) {
+SweepTable ReadSweepTable(const std::filesystem::path& sweep_dir) {
+  const std::filesystem::path results_csv = sweep_dir / "results.csv";
   const std::string text = ReadText(results_csv);
   std::size_t pos = 0;
   std::vector<std::string> head = CsvRecord(text, &pos);
   if (head.empty() || head.front() != "run_id") throw ViewError(results_csv.string() + ": the first column is not run_id");
   SweepTable t;
+  t.name = std::filesystem::absolute(sweep_dir).lexically_normal().filename().string();
   t.columns.assign(head.begin() + 1, head.end());
   for (const std::string& c : t.columns) {
     if (c == "status") break;   // the metrics begin here
     t.parameters.push_back(c);
+  }
+  if (std::filesystem::exists(sweep_dir / "plan.json")) {
+    const Json plan = Json::parse(ReadText(sweep_dir / "plan.json"));
+    t.name = plan.value("name", t.name);
+    t.scenario = plan.value("scenario", "");
+    if (plan.contains("set")) t.fixed = plan["set"].get<std::vector<std::string>>();
   }
   while (pos < text.size()) {
     std::vector<std::string> row = CsvRecord(text, &pos);
@@ -64,16 +72,18 @@ SweepTable ReadSweepTable(const std::filesystem::path& results_csv) {
   return t;
 }
 
-std::string SweepIndexPage(const std::string& name, const SweepTable& table, const std::vector<std::string>& replay_links) {
+std::string SweepIndexPage(const SweepTable& table, const std::vector<std::string>& replay_links) {
   Json data;
-  data["name"] = name;
+  data["name"] = table.name;
+  data["scenario"] = table.scenario;
+  data["set"] = table.fixed;
   data["columns"] = table.columns;
   data["parameters"] = table.parameters;
   Json rows = Json::array();
   for (std::size_t i = 0; i < table.ids.size(); ++i)
     rows.push_back({{"id", table.ids[i]}, {"cells", table.cells[i]}, {"replay", replay_links[i]}});
   data["rows"] = rows;
-  return FillTemplate("viewer/sweep_index.html", {{"TITLE", HtmlEscape(name)}, {"DATA", ScriptSafe(data.dump())}});
+  return FillTemplate("viewer/sweep_index.html", {{"TITLE", HtmlEscape(table.name)}, {"DATA", ScriptSafe(data.dump())}});
 }
 
 }  // namespace tethersim

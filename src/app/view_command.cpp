@@ -34,7 +34,7 @@ std::string Library(const std::string& js_root, const std::string& rel, const ch
 }
 
 int WriteSweep(const fs::path& dir, const PageLibraries& libs, double rate_hz) {
-  const SweepTable table = ReadSweepTable(dir / "results.csv");
+  const SweepTable table = ReadSweepTable(dir);
   std::vector<std::string> links;
   int written = 0;
   for (const std::string& id : table.ids) {
@@ -50,7 +50,7 @@ int WriteSweep(const fs::path& dir, const PageLibraries& libs, double rate_hz) {
     ++written;
   }
   const fs::path index = dir / "index.html";
-  WriteFileAtomic(index.string(), SweepIndexPage(fs::absolute(dir).lexically_normal().filename().string(), table, links));
+  WriteFileAtomic(index.string(), SweepIndexPage(table, links));
   spdlog::info("{}: {} runs, {} replays", index.string(), table.ids.size(), written);
   return 0;
 }

@@ -40,15 +40,20 @@ std::string ScriptSafe(const std::string& json);
 // summary.json, and tether_links.csv when present).
 std::string ReplayPage(const std::filesystem::path& run_dir, const PageLibraries& libs, double frame_rate_hz);
 
-// The index page of a sweep folder; replay_links[k] is the page of the k-th
-// row of results.csv relative to the folder ("" for a run without data).
+// A sweep folder's results.csv (and plan.json, when there, for the name, the
+// base scenario and the fixed overrides).
 struct SweepTable {
+  std::string name;                                 // the sweep's name, else the folder's
+  std::string scenario;                             // the base scenario file
+  std::vector<std::string> fixed;                   // the sweep's fixed overrides
   std::vector<std::string> columns;                 // results.csv's header after run_id
   std::vector<std::string> parameters;              // the varied keys among them
   std::vector<std::string> ids;                     // run_id per row
   std::vector<std::vector<std::string>> cells;      // the rest of each row
 };
-SweepTable ReadSweepTable(const std::filesystem::path& results_csv);
-std::string SweepIndexPage(const std::string& name, const SweepTable& table, const std::vector<std::string>& replay_links);
+SweepTable ReadSweepTable(const std::filesystem::path& sweep_dir);
+// The index page; replay_links[k] is the replay of the k-th row relative to
+// the folder ("" for a run without data).
+std::string SweepIndexPage(const SweepTable& table, const std::vector<std::string>& replay_links);
 
 }  // namespace tethersim
