@@ -292,7 +292,13 @@
   }
   const angleCol = has('block_angle_rad') ? 'block_angle_rad' : null;
   function angleAt(f) { return angleCol ? val(f, angleCol) : tiltAboutY(blockQuat(f, q)); }
-  if (scene.control) {
+  // Pose errors: the run's own error columns when it records them, else
+  // computed here from the planar target (angle about +y and x).
+  const errorCols = run.columns.filter((c) => /_error_(rad|m)$/.test(c));
+  if (scene.control && errorCols.length) {
+    addPlot('pose errors (' + errorCols.join(', ') + ')', ['t'].concat(errorCols),
+            (f) => [times[f]].concat(errorCols.map((c) => val(f, c))), '');
+  } else if (scene.control) {
     const c = scene.control;
     const refCol = c.x_reference === 'pivot' && has('pivot_x_m') ? 'pivot_x_m' : 'block_x_m';
     const xTarget = val(0, refCol) + c.target_dx_m;
