@@ -15,13 +15,14 @@ endfunction()
 
 tethersim_test(statics_test LABEL physics LIBS tethersim_app)
 tethersim_test(scenario_loader_test LABEL unit LIBS tethersim_scenario)
-tethersim_test(cli_test LABEL cli LIBS)
+tethersim_test(cli_test LABEL cli LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_test tethersim)
 tethersim_test(grasp_map_test LABEL unit LIBS tethersim_math)
 tethersim_test(spatial_grasp_map_test LABEL unit LIBS tethersim_math)
 tethersim_test(wrench_allocation_test LABEL unit LIBS tethersim_math)
 tethersim_test(controller_test LABEL unit LIBS tethersim_control)
 tethersim_test(wrench_law_test LABEL unit LIBS tethersim_control)
+tethersim_test(scene_json_test LABEL unit LIBS tethersim_app nlohmann_json::nlohmann_json)
 
 # The paper scenarios: the targets met are label `paper`; the strict
 # targets not met yet are label `known_failing`, left out of scripts/test.sh.
@@ -39,3 +40,11 @@ tethersim_test(sweep_test LABEL cli LIBS)
 add_dependencies(sweep_test tethersim)
 tethersim_test(plots_test LABEL cli LIBS)
 add_dependencies(plots_test tethersim)
+
+# The replay and sweep pages in a real headless Chromium (Debian's chromium,
+# chromium-driver and python3-selenium under Debian's /usr/bin/python3).
+foreach(case Replay Sweep BadInput)
+  add_test(NAME Viewer.${case} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/replay_browser_test.py ${case})
+  set_tests_properties(Viewer.${case} PROPERTIES LABELS viewer TIMEOUT 300
+    ENVIRONMENT "TETHERSIM_BINARY=$<TARGET_FILE:tethersim>;TETHERSIM_WORK=${CMAKE_CURRENT_BINARY_DIR}/viewer_${case}")
+endforeach()

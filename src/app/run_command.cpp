@@ -10,11 +10,12 @@
 #include <nlohmann/json.hpp>
 
 #include "tethersim/app/atomic_file.h"
+#include "tethersim/app/scene_json.h"
 #include "tethersim/app/simulation.h"
 #include "tethersim/app/timeseries_writer.h"
-#include "tethersim/control/pose_target.h"
 #include "tethersim/control/task_feasibility.h"
 #include "tethersim/scenario/initial_pose.h"
+#include "tethersim/app/view_command.h"
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/scenario_loader.h"
 
@@ -28,9 +29,7 @@ Json Num(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
 // The final target's base corners in x-y, for plots.
 Json TargetFootprint(const Scenario& s) {
-  const Eigen::Vector3d ref0 = InitialBlockPose(s) * ReferencePoint_B(s);
-  const TargetPose t = ControlTargets(s.control, s.block.yaw_rad, ref0.head<2>()).back();
-  const Eigen::Isometry3d X = TargetPlacement(t, ReferencePoint_B(s), PivotPoint_B(s));
+  const Eigen::Isometry3d X = TargetBlockPose(s);
   const Eigen::Vector3d h = 0.5 * s.block.size_m;
   Json out = Json::array();
   for (const auto& [sx, sy] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
@@ -203,6 +202,7 @@ int RunCommand(const RunOptions& opt) {
       out.Commit();
       if (links) links->Commit();
     }
+    WriteFileAtomic((fs::path(dir) / "scene.json").string(), SceneJson(s));
     WriteFileAtomic(summary, SummaryJson(s, opt, r, wall, feasibility).dump(2) + "\n");
     if (r.fault) {
       std::fprintf(stderr, "tethersim: %s: %s\n", s.name.c_str(), r.fault->ToString().c_str());
@@ -210,7 +210,7 @@ int RunCommand(const RunOptions& opt) {
     }
     spdlog::info("{}: {} steps, {:.2f} s simulated in {:.2f} s ({:.1f}x real time) -> {}", s.name, r.steps, r.sim_s,
                  wall, wall > 0 ? r.sim_s / wall : 0.0, dir);
-    return 0;
+    return opt.view ? ViewCommand({dir}) : 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tethersim: %s\n", e.what());
     return 1;

@@ -1,0 +1,20 @@
+// scene.json: the geometry a replay needs (block, robots, tethers, target
+// pose), written beside summary.json so that a viewer needs no YAML.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <string>
+
+#include "tethersim/scenario/scenario.h"
+
+namespace tethersim {
+
+// The block pose the controller aims at last (the final waypoint): its
+// orientation, its reference point over the target's ground position, its
+// pivot edge on the ground (control/pose_target.h, TargetPlacement).
+Eigen::Isometry3d TargetBlockPose(const Scenario& s);
+
+// The text of scene.json for a scenario (pretty JSON, ends with a newline).
+std::string SceneJson(const Scenario& s);
+
+}  // namespace tethersim
