@@ -65,6 +65,7 @@ target_link_libraries(tethersim_math PUBLIC Eigen3::Eigen)
 add_library(tethersim_scenario STATIC
   src/scenario/input_error.cpp
   src/scenario/input_file.cpp
+  src/scenario/name_rule.cpp
   src/scenario/schema.cpp
   src/scenario/yaml_layers.cpp
   src/scenario/scenario_loader.cpp
@@ -99,6 +100,7 @@ add_library(tethersim_app STATIC
   src/app/run_metrics.cpp
   src/app/simulation.cpp
   src/app/run_command.cpp
+  src/app/sweep_folder.cpp
   src/app/sweep_command.cpp)
 target_include_directories(tethersim_app PUBLIC include)
 target_link_libraries(tethersim_app PUBLIC tethersim_world tethersim_control

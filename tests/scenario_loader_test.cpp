@@ -93,7 +93,8 @@ TEST(ScenarioLoader, TetherToMissingRobot) {
 
 TEST(ScenarioLoader, GeometryThatCannotBeBuilt) {
   EXPECT_EQ(ErrorOf(kTwoRobots, {"tethers.1.length_m=0.3"}),
-            "--set tethers.1.length_m=0.3: tethers[1].length_m: is 0.3 m, but its ends start 0.5505678886 m apart");
+            "--set tethers.1.length_m=0.3: tethers[1].length_m: is 0.3 m, but its ends start 0.5505678886 m apart "
+            "(placed by block.*, its block_point_m and its end)");
   EXPECT_EQ(ErrorOf(kTwoRobots, {"tethers.0.block_point_m=[0,0,1]"}),
             "--set tethers.0.block_point_m=[0,0,1]: tethers[0].block_point_m: lies outside the block (half size 0.15, 0.15, 0.25 m)");
   EXPECT_EQ(ErrorOf(kTwoRobots, {"tethers.5.length_m=1"}),

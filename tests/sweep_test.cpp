@@ -133,21 +133,31 @@ TEST(Sweep, ShardsMergeToTheSingleMachineResults) {
 
 TEST(Sweep, FailedRunsAreRowsAndFoldersAreNotReused) {
   const fs::path work = Temp("fail");
-  const fs::path spec = WriteSweep(work, R"(
+  const char* runs = R"(
 name: failing
 set: ["duration_s=0.3", "output.rate_hz=5", "robots.0.drive.wheel_speed_rad_s=8"]
 parameters:
   - key: block.mass_kg
-    values: [0.1, -1]
+    values: [0.1, MASS]
   - key: solver.time_step_s
     values: [0.001, 0.1]
-)");
+)";
+  auto with_mass = [&](const std::string& mass) {
+    std::string text = runs;
+    text.replace(text.find("MASS"), 4, mass);
+    return text;
+  };
+  const fs::path spec = WriteSweep(work, with_mass("0.12"));
   ASSERT_EQ(Tethersim({"sweep", spec.string(), "--out", (work / "out").string()}), 0);
   const std::string csv = Slurp(work / "out" / "results.csv");
   EXPECT_NE(csv.find("run_0000,0.1,0.001,ok"), std::string::npos) << csv;
   EXPECT_NE(csv.find("run_0001,0.1,0.1,failed,simulation stopped"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("run_0002,-1,0.001,error"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("block.mass_kg: must be > 0"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("run_0002,0.12,0.001,ok"), std::string::npos) << csv;
+  // A run whose input the scenario loader rejects stops the whole sweep
+  // before it starts: only failures while simulating are rows.
+  const fs::path rejected = WriteSweep(work / "rejected", with_mass("-1"));
+  EXPECT_EQ(Tethersim({"sweep", rejected.string(), "--out", (work / "rejected_out").string()}), 2);
+  EXPECT_FALSE(fs::exists(work / "rejected_out"));
   // Another sweep into the same folder is refused.
   const fs::path other = WriteSweep(work / "other", kSweep);
   EXPECT_EQ(Tethersim({"sweep", other.string(), "--out", (work / "out").string()}), 2);

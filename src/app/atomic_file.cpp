@@ -6,6 +6,8 @@
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace tethersim {
 namespace {
@@ -26,24 +28,44 @@ AtomicFile::AtomicFile(std::string final_path) : final_path_(std::move(final_pat
 }
 
 AtomicFile::~AtomicFile() {
-  if (f_) {
-    std::fclose(f_);
-    std::remove(temp_path_.c_str());
-  }
+  if (f_) std::fclose(f_);
+  if (!committed_) std::remove(temp_path_.c_str());
 }
 
 void AtomicFile::Write(const char* data, std::size_t n) {
   if (std::fwrite(data, 1, n, f_) != n) Fail("cannot write", temp_path_);
 }
 
+void AtomicFile::Flush() {
+  if (!f_) return;
+  const bool ok = std::fflush(f_) == 0 && ::fsync(::fileno(f_)) == 0;
+  const int err = errno;
+  std::fclose(f_);
+  f_ = nullptr;
+  errno = err;
+  if (!ok) Fail("cannot write", temp_path_);
+}
+
 void AtomicFile::Commit() { CommitAs(final_path_); }
 
 void AtomicFile::CommitAs(const std::string& path) {
-  if (std::fflush(f_) != 0) Fail("cannot write", temp_path_);
-  ::fsync(::fileno(f_));
-  std::fclose(f_);
-  f_ = nullptr;
+  Flush();
   if (std::rename(temp_path_.c_str(), path.c_str()) != 0) Fail("cannot rename to", path);
+  committed_ = true;
+}
+
+void CommitTogether(const std::vector<std::pair<AtomicFile*, std::string>>& files) {
+  for (const auto& [f, path] : files) f->Flush();
+  std::vector<std::string> done;
+  try {
+    for (const auto& [f, path] : files) {
+      f->CommitAs(path);
+      done.push_back(path);
+    }
+  } catch (...) {
+    for (const std::string& p : done) std::remove(p.c_str());
+    throw;
+  }
 }
 
 void WriteFileAtomic(const std::string& path, const std::string& text) {

@@ -5,12 +5,29 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <exception>
 
 #include "tethersim/app/run_command.h"
 #include "tethersim/app/sweep_command.h"
+#include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/schema.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+// Prints the one line of a failure: "tethersim: <what>".
+int Fail(const std::string& what, int status) {
+  std::fprintf(stderr, "tethersim: %s\n", tethersim::ShowValue(what, 800).c_str());
+  return status;
+}
+
+// An option given as `--out ''`: an empty folder name is refused, not read as
+// "the default".
+void RejectEmpty(const CLI::Option* opt, const std::string& value) {
+  if (opt->count() > 0 && value.empty())
+    throw tethersim::InputError(tethersim::Origin{opt->get_name() + " ''", 0, 0}, "", "names no folder");
+}
+
+int Main(int argc, char** argv) {
   CLI::App app{"tethersim: small wheeled robots manipulating a block through tethers (Bullet, headless)"};
   app.require_subcommand(1);
   spdlog::set_pattern("%v");
@@ -19,8 +36,10 @@ int main(int argc, char** argv) {
   bool quiet = false;
   auto* run_cmd = app.add_subcommand("run", "run a scenario headless; with no file, the embedded default");
   run_cmd->add_option("scenario", run.scenario_path, "scenario YAML file");
-  run_cmd->add_option("--set", run.overrides, "override a key, e.g. --set block.mass_kg=0.2 (repeatable)");
-  run_cmd->add_option("--out", run.out_dir, "output folder (default: out/<scenario name>)");
+  // One value per --set, so that a scenario file after it stays the positional.
+  run_cmd->add_option("--set", run.overrides, "override a key, e.g. --set block.mass_kg=0.2 (repeatable)")
+      ->allow_extra_args(false);
+  auto* run_out = run_cmd->add_option("--out", run.out_dir, "output folder (default: out/<scenario name>)");
   run_cmd->add_flag("--quiet", quiet, "no progress and no closing line");
 
   auto* schema_cmd = app.add_subcommand("schema", "print every scenario key as a Markdown table");
@@ -29,8 +48,9 @@ int main(int argc, char** argv) {
   std::string shard;
   auto* sweep_cmd = app.add_subcommand("sweep", "run every combination of a sweep file, in parallel, resumable");
   sweep_cmd->add_option("sweep", sweep.sweep_path, "sweep YAML file")->required();
-  sweep_cmd->add_option("--jobs,-j", sweep.jobs, "runs at once (default: all cores)")->check(CLI::NonNegativeNumber);
-  sweep_cmd->add_option("--out", sweep.out_dir, "sweep folder (default: out/sweeps/<name>)");
+  sweep_cmd->add_option("--jobs,-j", sweep.jobs, "runs at once, 1 to 4096 (default: all cores)")
+      ->check(CLI::Range(0, 4096));
+  auto* sweep_out = sweep_cmd->add_option("--out", sweep.out_dir, "sweep folder (default: out/sweeps/<name>)");
   sweep_cmd->add_option("--shard", shard, "K/N: run only the K-th of N disjoint slices");
 
   std::vector<std::string> merge_dirs;
@@ -42,29 +62,42 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    return Fail(std::string(e.what()) + " (see --help)", 2);
   }
   if (*schema_cmd) {
     std::fputs(tethersim::SchemaMarkdown().c_str(), stdout);
     return 0;
   }
   if (*sweep_cmd) {
-    if (!shard.empty()) {
-      if (std::sscanf(shard.c_str(), "%d/%d", &sweep.shard_k, &sweep.shard_n) != 2) {
-        std::fprintf(stderr, "tethersim: --shard %s: expected K/N, e.g. 2/4\n", shard.c_str());
-        return 2;
-      }
-    }
+    RejectEmpty(sweep_out, sweep.out_dir);
+    if (sweep_cmd->count("--shard") > 0) tethersim::ParseShard(shard, &sweep.shard_k, &sweep.shard_n);
     char self[4096];
     const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
     sweep.self_exe = n > 0 ? std::string(self, static_cast<std::size_t>(n)) : std::string(argv[0]);
     return tethersim::SweepCommand(sweep);
   }
   if (*merge_cmd) return tethersim::SweepMergeCommand(merge_dirs, merge_out);
+  RejectEmpty(run_out, run.out_dir);
   if (quiet) {
     run.progress = false;
     spdlog::set_level(spdlog::level::warn);
   }
   return tethersim::RunCommand(run);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Bad input is exit 2; anything else that escapes is a one-line internal
+  // error, exit 1 (outputs are committed only at the end, so none looks complete).
+  try {
+    return Main(argc, argv);
+  } catch (const tethersim::InputError& e) {
+    return Fail(e.what(), 2);
+  } catch (const std::exception& e) {
+    return Fail(std::string("internal error: ") + e.what(), 1);
+  } catch (...) {
+    return Fail("internal error: an unknown exception", 1);
+  }
 }

@@ -80,20 +80,12 @@ Json SummaryJson(const Scenario& s, const RunOptions& opt, const RunResult& r, d
 }  // namespace
 
 int RunCommand(const RunOptions& opt) {
-  Scenario s;
-  try {
-    s = LoadScenario(opt.scenario_path, opt.overrides);
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "tethersim: %s\n", e.what());
-    return 2;
-  }
+  const Scenario s = LoadScenario(opt.scenario_path, opt.overrides);
   const std::string dir = opt.out_dir.empty() ? (fs::path("out") / s.name).string() : opt.out_dir;
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) {
-    std::fprintf(stderr, "tethersim: --out %s: cannot create the folder: %s\n", dir.c_str(), ec.message().c_str());
-    return 2;
-  }
+  if (ec || !fs::is_directory(dir))
+    throw InputError(Origin{"--out " + dir, 0, 0}, "", "cannot create the folder: " + (ec ? ec.message() : "exists and is not a folder"));
   const std::string csv = (fs::path(dir) / "timeseries.csv").string();
   const std::string partial = (fs::path(dir) / "timeseries.partial.csv").string();
   const std::string links_csv = (fs::path(dir) / "tether_links.csv").string();
@@ -127,14 +119,14 @@ int RunCommand(const RunOptions& opt) {
     if (show) std::fprintf(stderr, "\n");
     fs::remove(csv, ec);
     fs::remove(partial, ec);
-    if (r.fault) {
-      out.CommitAs(partial);
-      if (links) links->CommitAs((fs::path(dir) / "tether_links.partial.csv").string());
-    } else {
-      out.Commit();
-      if (links) links->Commit();
-    }
-    WriteFileAtomic(summary, SummaryJson(s, opt, r, wall).dump(2) + "\n");
+    // The tables and the summary appear together or not at all.
+    AtomicFile summary_file(summary);
+    summary_file.Write(SummaryJson(s, opt, r, wall).dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
+    std::vector<std::pair<AtomicFile*, std::string>> files = {{&out.file(), r.fault ? partial : csv}};
+    if (links)
+      files.push_back({&links->file(), (fs::path(dir) / (r.fault ? "tether_links.partial.csv" : "tether_links.csv")).string()});
+    files.push_back({&summary_file, summary});
+    CommitTogether(files);
     if (r.fault) {
       std::fprintf(stderr, "tethersim: %s: %s\n", s.name.c_str(), r.fault->ToString().c_str());
       return 3;
@@ -143,7 +135,7 @@ int RunCommand(const RunOptions& opt) {
                  wall, wall > 0 ? r.sim_s / wall : 0.0, dir);
     return 0;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "tethersim: %s\n", e.what());
+    std::fprintf(stderr, "tethersim: %s\n", ShowValue(e.what(), 800).c_str());
     return 1;
   }
 }

@@ -21,7 +21,9 @@
 #include <thread>
 
 #include "tethersim/app/atomic_file.h"
+#include "tethersim/app/sweep_folder.h"
 #include "tethersim/scenario/input_error.h"
+#include "tethersim/scenario/input_file.h"
 #include "tethersim/scenario/sweep_spec.h"
 
 namespace tethersim {
@@ -39,90 +41,29 @@ Json PlanJson(const SweepSpec& s) {
   return {{"name", s.name}, {"scenario", s.scenario}, {"set", s.fixed}, {"keys", s.keys}, {"runs", runs}};
 }
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream b;
-  b << in.rdbuf();
-  return b.str();
-}
-
 std::string CsvField(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string q = "\"";
   for (char c : s) {
     if (c == '"') q += '"';
-    q += c == '\n' ? ' ' : c;
+    q += c == '\n' || c == '\r' ? ' ' : c;
   }
   return q + "\"";
 }
 
-std::string Num(const Json& v) {
-  if (v.is_null()) return "";
-  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
-  if (v.is_number_integer()) return std::to_string(v.get<long long>());
-  if (v.is_number()) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.9g", v.get<double>());
-    return buf;
-  }
-  return v.is_string() ? v.get<std::string>() : v.dump();
-}
-
-const std::vector<std::string> kMetricColumns = {
-    "status", "error", "converged", "settle_time_s", "final_angle_error_rad", "final_x_error_m",
-    "angle_overshoot_rad", "x_overshoot_m", "tension_rms_error_N", "max_tension_N", "max_stretch", "infeasible_steps",
-    "simulated_s", "wall_s", "real_time_factor"};
-
-bool RunDone(const fs::path& dir) { return fs::exists(dir / "summary.json") || fs::exists(dir / "error.json"); }
-
-// One results.csv row from a run folder.
-std::vector<std::string> ResultRow(const fs::path& dir) {
-  std::map<std::string, std::string> m;
-  if (fs::exists(dir / "summary.json")) {
-    const Json s = Json::parse(Slurp(dir / "summary.json"));
-    const bool complete = s.value("complete", false);
-    m["status"] = complete ? "ok" : "failed";
-    if (!complete) m["error"] = s["failure"].value("message", "");
-    if (s.contains("control")) {
-      const Json& c = s["control"];
-      for (const char* k : {"converged", "settle_time_s", "final_angle_error_rad", "final_x_error_m",
-                            "angle_overshoot_rad", "x_overshoot_m", "infeasible_steps"})
-        m[k] = Num(c[k]);
-    }
-    double rms = 0, mx = 0, st = 0;
-    for (const Json& t : s["tethers"]) {
-      if (t.contains("tracking_rms_error_N") && t["tracking_rms_error_N"].is_number())
-        rms = std::max(rms, t["tracking_rms_error_N"].get<double>());
-      if (t["max_tension_N"].is_number()) mx = std::max(mx, t["max_tension_N"].get<double>());
-      if (t["max_stretch"].is_number()) st = std::max(st, t["max_stretch"].get<double>());
-    }
-    if (s.contains("control")) m["tension_rms_error_N"] = Num(rms);
-    m["max_tension_N"] = Num(mx);
-    m["max_stretch"] = Num(st);
-    for (const char* k : {"simulated_s", "wall_s", "real_time_factor"}) m[k] = Num(s[k]);
-  } else if (fs::exists(dir / "error.json")) {
-    const Json e = Json::parse(Slurp(dir / "error.json"));
-    m["status"] = "error";
-    m["error"] = e.value("error", "");
-  } else {
-    m["status"] = "missing";
-  }
-  std::vector<std::string> row;
-  for (const std::string& c : kMetricColumns) row.push_back(m.count(c) ? m[c] : "");
-  return row;
-}
-
-void WriteResults(const Json& plan, const std::vector<fs::path>& run_dirs_by_index, const std::vector<int>& indices,
+// results.csv: a header and one row per run of `indices`, read from the run
+// folders (every folder read before anything is written).
+void WriteResults(const SweepPlan& plan, const std::vector<fs::path>& run_dirs_by_index, const std::vector<int>& indices,
                   const fs::path& out) {
   std::string text = "run_id";
-  for (const auto& k : plan["keys"]) text += "," + CsvField(k.get<std::string>());
-  for (const std::string& c : kMetricColumns) text += "," + c;
+  for (const auto& k : plan.keys) text += "," + CsvField(k);
+  for (const std::string& c : ResultColumns()) text += "," + c;
   text += "\n";
   for (int i : indices) {
-    const Json& run = plan["runs"][static_cast<std::size_t>(i)];
-    text += run["id"].get<std::string>();
-    for (const auto& v : run["values"]) text += "," + CsvField(v.get<std::string>());
-    for (const std::string& f : ResultRow(run_dirs_by_index[static_cast<std::size_t>(i)])) text += "," + CsvField(f);
+    const SweepPlan::Run& run = plan.runs[static_cast<std::size_t>(i)];
+    text += run.id;
+    for (const auto& v : run.values) text += "," + CsvField(v);
+    for (const std::string& f : ReadRunResult(run_dirs_by_index[static_cast<std::size_t>(i)])) text += "," + CsvField(f);
     text += "\n";
   }
   WriteFileAtomic((out / "results.csv").string(), text);
@@ -168,45 +109,38 @@ std::string Duration(double s) {
 
 }  // namespace
 
+void ParseShard(const std::string& text, int* k, int* n) {
+  const Origin where{"--shard " + text, 0, 0};
+  const auto slash = text.find('/');
+  auto whole = [&](const std::string& s) {
+    if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos)
+      throw InputError(where, "", "expected K/N with 1 <= K <= N <= 999999, e.g. 2/4");
+    return std::stoi(s);
+  };
+  if (slash == std::string::npos) whole("");
+  *k = whole(text.substr(0, slash));
+  *n = whole(text.substr(slash + 1));
+  if (*n < 1 || *k < 1 || *k > *n) throw InputError(where, "", "K must be between 1 and N");
+}
+
 int SweepCommand(const SweepOptions& opt) {
-  SweepSpec spec;
-  try {
-    spec = LoadSweep(opt.sweep_path);
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "tethersim: %s\n", e.what());
-    return 2;
-  }
-  if (opt.shard_n < 1 || opt.shard_k < 1 || opt.shard_k > opt.shard_n) {
-    std::fprintf(stderr, "tethersim: --shard %d/%d: K must be between 1 and N\n", opt.shard_k, opt.shard_n);
-    return 2;
-  }
+  if (opt.shard_n < 1 || opt.shard_k < 1 || opt.shard_k > opt.shard_n)
+    throw InputError(Origin{"--shard " + std::to_string(opt.shard_k) + "/" + std::to_string(opt.shard_n), 0, 0}, "",
+                     "K must be between 1 and N");
+  const SweepSpec spec = LoadSweep(opt.sweep_path);
   const fs::path dir = opt.out_dir.empty() ? fs::path("out") / "sweeps" / spec.name : fs::path(opt.out_dir);
-  const Json plan = PlanJson(spec);
+  const Origin out_origin{"--out " + dir.string(), 0, 0};
+  const Json plan_json = PlanJson(spec);
+  const std::string plan_text = plan_json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+  const SweepPlan plan = ParsePlan(plan_text, "the sweep's plan");
   std::error_code ec;
-  if (fs::exists(dir / "plan.json")) {
-    if (Json::parse(Slurp(dir / "plan.json")) != plan) {
-      std::fprintf(stderr, "tethersim: --out %s holds another sweep (its plan.json differs); choose another folder\n",
-                   dir.string().c_str());
-      return 2;
-    }
-  } else if (fs::exists(dir) && !fs::is_empty(dir, ec)) {
-    std::fprintf(stderr, "tethersim: --out %s exists and is not a sweep folder; choose another folder\n",
-                 dir.string().c_str());
-    return 2;
+  const bool resuming = fs::exists(dir / "plan.json");
+  if (resuming) {
+    if (ReadPlan(dir / "plan.json").canonical != plan.canonical)
+      throw InputError(out_origin, "", "holds another sweep (its plan.json differs); choose another folder");
+  } else if (fs::exists(dir) && (!fs::is_directory(dir) || !fs::is_empty(dir, ec))) {
+    throw InputError(out_origin, "", "exists and is not an empty folder or a sweep folder; choose another folder");
   }
-  fs::create_directories(dir / "runs", ec);
-  if (ec) {
-    std::fprintf(stderr, "tethersim: --out %s: %s\n", dir.string().c_str(), ec.message().c_str());
-    return 2;
-  }
-  if (!fs::exists(dir / "plan.json")) {
-    // Snapshots: every run reads the base scenario from the sweep folder, so
-    // that its command.txt re-runs exactly what it ran.
-    if (!spec.scenario.empty()) fs::copy_file(spec.scenario, dir / "base_scenario.yaml", fs::copy_options::overwrite_existing, ec);
-    fs::copy_file(opt.sweep_path, dir / "sweep.yaml", fs::copy_options::overwrite_existing, ec);
-    WriteFileAtomic((dir / "plan.json").string(), plan.dump(2) + "\n");
-  }
-  const std::string base = spec.scenario.empty() ? "" : fs::absolute(dir / "base_scenario.yaml").string();
 
   std::vector<fs::path> run_dirs;
   std::vector<int> mine, todo;
@@ -214,8 +148,22 @@ int SweepCommand(const SweepOptions& opt) {
     run_dirs.push_back(dir / "runs" / r.id);
     if (r.index % opt.shard_n != opt.shard_k - 1) continue;
     mine.push_back(r.index);
-    if (!RunDone(run_dirs.back())) todo.push_back(r.index);
+    if (!RunDone(run_dirs.back())) {
+      todo.push_back(r.index);
+    } else {
+      ReadRunResult(run_dirs.back());  // a damaged result stops the sweep now, not after the runs
+    }
   }
+  fs::create_directories(dir / "runs", ec);
+  if (ec) throw InputError(out_origin, "", "cannot create the folder: " + ec.message());
+  if (!resuming) {
+    // Snapshots: every run reads the base scenario from the sweep folder, so
+    // that its command.txt re-runs exactly what it ran.
+    if (!spec.scenario.empty()) fs::copy_file(spec.scenario, dir / "base_scenario.yaml", fs::copy_options::overwrite_existing);
+    fs::copy_file(opt.sweep_path, dir / "sweep.yaml", fs::copy_options::overwrite_existing);
+    WriteFileAtomic((dir / "plan.json").string(), plan_text);
+  }
+  const std::string base = spec.scenario.empty() ? "" : fs::absolute(dir / "base_scenario.yaml").string();
   const bool tty = opt.progress && ::isatty(STDERR_FILENO);
   if (todo.empty()) {
     std::fprintf(stderr, "%s: all %zu runs are done already; nothing to do\n", spec.name.c_str(), mine.size());
@@ -283,7 +231,7 @@ int SweepCommand(const SweepOptions& opt) {
                                   : (WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
                                                          : "exit status " + std::to_string(code) + ": " + FirstLine(rd / "stderr.txt"));
       if (g_interrupted) continue;
-      WriteFileAtomic((rd / "error.json").string(), Json({{"error", why}, {"exit_status", code}}).dump(2) + "\n");
+      WriteFileAtomic((rd / "error.json").string(), Json({{"error", why}, {"exit_status", code}}).dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
     }
     ++done;
     if (code != 0) ++failed;
@@ -311,39 +259,42 @@ int SweepCommand(const SweepOptions& opt) {
 }
 
 int SweepMergeCommand(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
-  if (shard_dirs.empty()) {
-    std::fprintf(stderr, "tethersim: sweep-merge needs at least one shard folder\n");
-    return 2;
-  }
-  Json plan;
+  if (shard_dirs.empty()) throw InputError(Origin{"sweep-merge", 0, 0}, "", "needs at least one shard folder");
+  if (out_dir.empty()) throw InputError(Origin{"--out ''", 0, 0}, "", "names no folder");
+  SweepPlan plan;
+  std::string plan_text;
   for (const std::string& d : shard_dirs) {
     const fs::path p = fs::path(d) / "plan.json";
-    if (!fs::exists(p)) {
-      std::fprintf(stderr, "tethersim: %s: not a sweep folder (no plan.json)\n", d.c_str());
-      return 2;
-    }
-    const Json pj = Json::parse(Slurp(p));
-    if (plan.is_null()) {
+    if (!fs::is_directory(d)) throw InputError(Origin{d, 0, 0}, "", "is not a folder (a shard sweep folder expected)");
+    if (!fs::exists(p)) throw InputError(Origin{d, 0, 0}, "", "is not a sweep folder (no plan.json)");
+    const std::string text = ReadInputFile(p.string(), "a sweep plan");
+    const SweepPlan pj = ParsePlan(text, p.string());
+    if (plan_text.empty()) {
       plan = pj;
-    } else if (pj != plan) {
-      std::fprintf(stderr, "tethersim: %s: a different sweep from %s (plan.json differs)\n", d.c_str(),
-                   shard_dirs.front().c_str());
-      return 2;
+      plan_text = text;
+    } else if (pj.canonical != plan.canonical) {
+      throw InputError(Origin{d, 0, 0}, "", "a different sweep from " + ShowValue(shard_dirs.front()) +
+                                                " (plan.json differs)");
     }
   }
   std::vector<fs::path> run_dirs;
   std::vector<int> all;
-  for (std::size_t i = 0; i < plan["runs"].size(); ++i) {
-    const std::string id = plan["runs"][i]["id"].get<std::string>();
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+    const std::string& id = plan.runs[i].id;
     fs::path found = fs::path(shard_dirs.front()) / "runs" / id;
     for (const std::string& d : shard_dirs)
       if (RunDone(fs::path(d) / "runs" / id)) found = fs::path(d) / "runs" / id;
+    ReadRunResult(found);  // every result read before anything is written
     run_dirs.push_back(found);
     all.push_back(static_cast<int>(i));
   }
+  const Origin out_origin{"--out " + out_dir, 0, 0};
   std::error_code ec;
+  if (fs::exists(out_dir) && !fs::is_directory(out_dir))
+    throw InputError(out_origin, "", "exists and is not a folder");
   fs::create_directories(out_dir, ec);
-  WriteFileAtomic((fs::path(out_dir) / "plan.json").string(), plan.dump(2) + "\n");
+  if (ec) throw InputError(out_origin, "", "cannot create the folder: " + ec.message());
+  WriteFileAtomic((fs::path(out_dir) / "plan.json").string(), plan_text);
   WriteResults(plan, run_dirs, all, out_dir);
   std::fprintf(stderr, "merged %zu shard folders, %zu runs -> %s\n", shard_dirs.size(), all.size(),
                (fs::path(out_dir) / "results.csv").string().c_str());

@@ -11,6 +11,7 @@
 #include "tethersim/scenario/embedded_config.h"
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/input_file.h"
+#include "tethersim/scenario/name_rule.h"
 
 namespace tethersim {
 namespace {
@@ -222,6 +223,7 @@ Scenario Build(const ScenarioSource& src) {
   Reader r(src);
   Scenario s;
   s.name = r.String(P({"name"}));
+  if (const std::string why = NameProblem(s.name); !why.empty()) r.FailAt(P({"name"}), why);
   s.source = src.file();
   s.duration_s = r.Number(P({"duration_s"}));
   s.seed = r.Unsigned(P({"seed"}));
@@ -278,7 +280,7 @@ Scenario Build(const ScenarioSource& src) {
   for (std::size_t i = 0; i < r.ListSize(P({"robots"})); ++i) {
     RobotSpec rs;
     rs.name = r.String(Item("robots", i, {"name"}));
-    if (rs.name.empty()) r.FailAt(Item("robots", i, {"name"}), "must not be empty");
+    if (const std::string why = NameProblem(rs.name); !why.empty()) r.FailAt(Item("robots", i, {"name"}), why);
     if (!robot_index.emplace(rs.name, static_cast<int>(i)).second)
       r.FailAt(Item("robots", i, {"name"}), "duplicate robot name '" + rs.name + "'");
     rs.x_m = r.Number(Item("robots", i, {"x_m"}));
@@ -297,8 +299,7 @@ Scenario Build(const ScenarioSource& src) {
   for (std::size_t i = 0; i < r.ListSize(P({"tethers"})); ++i) {
     TetherSpec ts;
     ts.name = r.String(Item("tethers", i, {"name"}));
-    if (ts.name.empty() || ts.name.find_first_of(", \"\t\n") != std::string::npos)
-      r.FailAt(Item("tethers", i, {"name"}), "must be a non-empty name without spaces, commas or quotes");
+    if (const std::string why = NameProblem(ts.name); !why.empty()) r.FailAt(Item("tethers", i, {"name"}), why);
     if (!tether_names.insert(ts.name).second)
       r.FailAt(Item("tethers", i, {"name"}), "duplicate tether name '" + ts.name + "'");
     ts.length_m = r.Number(Item("tethers", i, {"length_m"}));
@@ -414,7 +415,8 @@ Scenario Build(const ScenarioSource& src) {
     const double gap = (InitialFarAttachment(s, static_cast<int>(i)) - InitialBlockAttachment(s, static_cast<int>(i))).norm();
     if (gap > chain * (1.0 + 1e-9))
       r.FailAt(Item("tethers", i, {"length_m"}), "is " + Fmt(s.tethers[i].length_m) + " m, but its ends start " +
-                                                   Fmt(gap + s.tethers[i].length_m - chain) + " m apart");
+                                                   Fmt(gap + s.tethers[i].length_m - chain) +
+                                                   " m apart (placed by block.*, its block_point_m and its end)");
   }
   return s;
 }
@@ -422,19 +424,20 @@ Scenario Build(const ScenarioSource& src) {
 }  // namespace
 
 Scenario LoadScenarioText(const std::string& text, const std::string& source,
-                          const std::vector<std::string>& overrides) {
+                          const std::vector<std::string>& overrides, const std::vector<std::string>& origins) {
   ScenarioSource src(text, source);
-  for (const std::string& o : overrides) src.ApplySet(o);
+  for (std::size_t i = 0; i < overrides.size(); ++i) src.ApplySet(overrides[i], i < origins.size() ? origins[i] : "");
   Scenario s = Build(src);
   return s;
 }
 
-Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides,
+                      const std::vector<std::string>& origins) {
   if (path.empty()) {
-    return LoadScenarioText(std::string(EmbeddedFile(kDefaultScenarioPath)), "<embedded default>", overrides);
+    return LoadScenarioText(std::string(EmbeddedFile(kDefaultScenarioPath)), "<embedded default>", overrides, origins);
   }
-  Scenario s = LoadScenarioText(ReadInputFile(path, "a scenario file"), path, overrides);
-  if (s.name == "unnamed") s.name = std::filesystem::path(path).stem().string();
+  Scenario s = LoadScenarioText(ReadInputFile(path, "a scenario file"), path, overrides, origins);
+  if (s.name == "unnamed") s.name = NameFrom(std::filesystem::path(path).stem().string());
   return s;
 }
 

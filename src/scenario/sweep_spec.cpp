@@ -10,9 +10,11 @@
 #include <set>
 #include <sstream>
 
+#include "scenario/yaml_layers.h"
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/input_file.h"
-#include "scenario/yaml_layers.h"
+#include "tethersim/scenario/name_rule.h"
+#include "tethersim/scenario/scenario_loader.h"
 #include "tethersim/scenario/schema.h"
 
 namespace tethersim {
@@ -23,48 +25,76 @@ namespace fs = std::filesystem;
 // A block of varied values: rows x keys.
 struct Block {
   std::vector<std::string> keys;
+  std::vector<std::string> origins;  // per key
   std::vector<std::vector<std::string>> rows;
 };
 
+// Every read of the sweep file's YAML goes through these accessors, so that a
+// value of the wrong shape is an InputError at its line and column, never a
+// yaml-cpp conversion error.
 class SweepParser {
  public:
   explicit SweepParser(std::string file) : file_(std::move(file)) {}
 
-  [[noreturn]] void Fail(const YAML::Node& n, const std::string& key, const std::string& what) const {
+  Origin At(const YAML::Node& n) const {
     Origin o{file_, 0, 0};
     if (n.IsDefined() && n.Mark().line >= 0) {
       o.line = n.Mark().line + 1;
       o.column = n.Mark().column + 1;
     }
-    throw InputError(o, key, what);
+    return o;
   }
 
+  [[noreturn]] void Fail(const YAML::Node& n, const std::string& key, const std::string& what) const {
+    throw InputError(At(n), key, what);
+  }
+
+  // A map whose keys are plain names from `allowed`, each once.
   void Keys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& where) const {
     if (!map.IsMap()) Fail(map, where, "must be a map of keys");
+    std::set<std::string> seen;
     for (auto it = map.begin(); it != map.end(); ++it) {
-      const std::string k = it->first.as<std::string>();
-      if (!allowed.count(k)) Fail(it->first, where.empty() ? k : where + "." + k, "unknown key");
+      if (!it->first.IsScalar()) Fail(it->first, where, "keys must be plain names");
+      const std::string k = it->first.Scalar();
+      const std::string shown = where.empty() ? k : where + "." + k;
+      if (!allowed.count(k)) Fail(it->first, shown, "unknown key");
+      if (!seen.insert(k).second) Fail(it->first, shown, "duplicate key");
     }
   }
 
+  // The text of a scalar; anything else (a list, a map, nothing) is an error.
+  std::string Str(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsDefined() || !n.IsScalar()) Fail(n, key, "must be a string (got " + Text(n) + ")");
+    return n.Scalar();
+  }
+
   static std::string Text(const YAML::Node& n) {
+    if (!n.IsDefined()) return "nothing";
     if (n.IsScalar()) return n.Scalar();
     YAML::Emitter e;
     e.SetSeqFormat(YAML::Flow);
     e.SetMapFormat(YAML::Flow);
     e << n;
-    return e.c_str();
+    return ShowValue(e.c_str(), 60);
   }
 
   double Number(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsDefined() || !n.IsScalar()) Fail(n, key, "must be a number");
+    if (!n.IsDefined() || !n.IsScalar()) Fail(n, key, "must be a number (got " + Text(n) + ")");
+    double v = 0;
     try {
-      const double v = n.as<double>();
-      if (!std::isfinite(v)) Fail(n, key, "must be finite");
-      return v;
+      v = n.as<double>();
     } catch (const YAML::Exception&) {
-      Fail(n, key, "must be a number (got '" + n.Scalar() + "')");
+      Fail(n, key, "must be a number (got '" + ShowValue(n.Scalar(), 60) + "')");
     }
+    if (!std::isfinite(v)) Fail(n, key, "must be finite (got '" + ShowValue(n.Scalar(), 60) + "')");
+    return v;
+  }
+
+  double Whole(const YAML::Node& n, const std::string& key, double lo, double hi) const {
+    const double v = Number(n, key);
+    if (v < lo || v > hi || v != std::floor(v))
+      Fail(n, key, "must be a whole number from " + Fmt(lo) + " to " + Fmt(hi) + " (got " + Fmt(v) + ")");
+    return v;
   }
 
   static std::string Fmt(double v) {
@@ -73,10 +103,14 @@ class SweepParser {
     return buf;
   }
 
+  // A varied key: a scenario key path.
   std::string Key(const YAML::Node& entry, const std::string& where) const {
     const YAML::Node k = entry["key"];
-    if (!k.IsDefined() || !k.IsScalar() || k.Scalar().empty()) Fail(entry, where + ".key", "is required");
-    return k.Scalar();
+    if (!k.IsDefined()) Fail(entry, where + ".key", "is required");
+    const std::string key = Str(k, where + ".key");
+    if (key.empty() || !IsKnownPath(PatternPath(SplitPath(key))))
+      Fail(k, where + ".key", "'" + ShowValue(key, 60) + "' is not a scenario key");
+    return key;
   }
 
   // One {key, values} or {key, range} entry.
@@ -84,6 +118,7 @@ class SweepParser {
     Keys(e, {"key", "values", "range"}, where);
     Block b;
     b.keys.push_back(Key(e, where));
+    b.origins.push_back(At(e["key"]).ToString());
     const YAML::Node values = e["values"], range = e["range"];
     if (values.IsDefined() == range.IsDefined()) Fail(e, where, "needs exactly one of values or range");
     if (values.IsDefined()) {
@@ -94,15 +129,15 @@ class SweepParser {
     Keys(range, {"start", "stop", "count", "scale"}, where + ".range");
     const double a = Number(range["start"], where + ".range.start");
     const double z = Number(range["stop"], where + ".range.stop");
-    const double c = Number(range["count"], where + ".range.count");
-    if (c < 1 || c != std::floor(c) || c > 100000) Fail(range["count"], where + ".range.count", "must be a whole number from 1 to 100000");
-    const std::string scale = range["scale"].IsDefined() ? range["scale"].as<std::string>() : "linear";
-    if (scale != "linear" && scale != "log") Fail(range["scale"], where + ".range.scale", "must be linear or log");
+    const int n = static_cast<int>(Whole(range["count"], where + ".range.count", 1, 100000));
+    const std::string scale = range["scale"].IsDefined() ? Str(range["scale"], where + ".range.scale") : "linear";
+    if (scale != "linear" && scale != "log")
+      Fail(range["scale"], where + ".range.scale", "must be linear or log (got '" + ShowValue(scale, 60) + "')");
     if (scale == "log" && (a <= 0 || z <= 0)) Fail(range, where + ".range", "a log range needs start and stop > 0");
-    const int n = static_cast<int>(c);
     for (int i = 0; i < n; ++i) {
       const double f = n == 1 ? 0.0 : static_cast<double>(i) / (n - 1);
       const double v = scale == "log" ? std::exp(std::log(a) + f * (std::log(z) - std::log(a))) : a + f * (z - a);
+      if (!std::isfinite(v)) Fail(range, where + ".range", "gives a value that is not finite");
       b.rows.push_back({Fmt(v)});
     }
     return b;
@@ -122,6 +157,7 @@ class SweepParser {
                "has " + std::to_string(b.rows.size()) + " values; zip needs " + std::to_string(out.rows.size()));
         if (i == 0) out.rows.resize(b.rows.size());
         out.keys.push_back(b.keys[0]);
+        out.origins.push_back(b.origins[0]);
         for (std::size_t r = 0; r < b.rows.size(); ++r) out.rows[r].push_back(b.rows[r][0]);
       }
       return out;
@@ -130,11 +166,11 @@ class SweepParser {
       Keys(e, {"random"}, where);
       const YAML::Node r = e["random"];
       Keys(r, {"count", "seed", "keys"}, where + ".random");
-      const double c = Number(r["count"], where + ".random.count");
-      if (c < 1 || c != std::floor(c) || c > 100000) Fail(r["count"], where + ".random.count", "must be a whole number from 1 to 100000");
-      const double seed = r["seed"].IsDefined() ? Number(r["seed"], where + ".random.seed") : 0.0;
+      const int count = static_cast<int>(Whole(r["count"], where + ".random.count", 1, 100000));
+      const double seed = r["seed"].IsDefined() ? Whole(r["seed"], where + ".random.seed", 0, 9007199254740992.0) : 0;
       const YAML::Node ks = r["keys"];
-      if (!ks.IsSequence() || ks.size() == 0) Fail(ks, where + ".random.keys", "must be a non-empty list of {key, low, high, scale}");
+      if (!ks.IsSequence() || ks.size() == 0)
+        Fail(ks.IsDefined() ? ks : r, where + ".random.keys", "must be a non-empty list of {key, low, high, scale}");
       Block out;
       std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
       std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -144,14 +180,16 @@ class SweepParser {
         const std::string w = where + ".random.keys[" + std::to_string(i) + "]";
         Keys(ks[i], {"key", "low", "high", "scale"}, w);
         out.keys.push_back(Key(ks[i], w));
+        out.origins.push_back(At(ks[i]["key"]).ToString());
         const double lo = Number(ks[i]["low"], w + ".low"), hi = Number(ks[i]["high"], w + ".high");
-        if (!(hi > lo)) Fail(ks[i], w, "needs high > low");
-        const std::string scale = ks[i]["scale"].IsDefined() ? ks[i]["scale"].as<std::string>() : "uniform";
-        if (scale != "uniform" && scale != "log") Fail(ks[i]["scale"], w + ".scale", "must be uniform or log");
+        if (!(hi > lo) || !std::isfinite(hi - lo)) Fail(ks[i], w, "needs high > low, a finite span apart");
+        const std::string scale = ks[i]["scale"].IsDefined() ? Str(ks[i]["scale"], w + ".scale") : "uniform";
+        if (scale != "uniform" && scale != "log")
+          Fail(ks[i]["scale"], w + ".scale", "must be uniform or log (got '" + ShowValue(scale, 60) + "')");
         if (scale == "log" && lo <= 0) Fail(ks[i], w, "log-uniform needs low > 0");
         d.push_back({lo, hi, scale == "log"});
       }
-      for (int n = 0; n < static_cast<int>(c); ++n) {
+      for (int n = 0; n < count; ++n) {
         std::vector<std::string> row;
         for (const Dist& x : d) {
           const double f = u(rng);
@@ -176,57 +214,108 @@ std::vector<std::string> SweepSpec::Overrides(const SweepRunSpec& run) const {
   return o;
 }
 
-SweepSpec LoadSweep(const std::string& path) {
-  const std::string text = ReadInputFile(path, "a sweep file");
+std::vector<std::string> SweepSpec::OverrideOrigins() const {
+  std::vector<std::string> o = fixed_origins;
+  o.insert(o.end(), key_origins.begin(), key_origins.end());
+  return o;
+}
+
+SweepSpec ParseSweepText(const std::string& text, const std::string& path) {
   SweepParser p(path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(Origin{path, e.mark.line + 1, e.mark.column + 1}, "", "invalid YAML: " + e.msg);
-  }
-  if (!root.IsMap()) throw InputError(Origin{path, 0, 0}, "", "a sweep file must be a map of keys");
+  YAML::Node root = LoadOneDocument(text, path, "a sweep file");
+  if (!root.IsMap()) throw InputError(p.At(root), "", "a sweep file must be a map of keys");
   p.Keys(root, {"name", "description", "scenario", "set", "parameters"}, "");
   SweepSpec s;
   s.source = path;
-  s.name = root["name"].IsDefined() ? root["name"].as<std::string>() : fs::path(path).stem().string();
+  if (root["name"].IsDefined()) {
+    s.name = p.Str(root["name"], "name");
+    if (const std::string why = NameProblem(s.name); !why.empty()) p.Fail(root["name"], "name", why);
+  } else {
+    s.name = NameFrom(fs::path(path).stem().string());
+  }
+  if (root["description"].IsDefined() && !root["description"].IsNull()) p.Str(root["description"], "description");
   if (root["scenario"].IsDefined()) {
-    const std::string sc = root["scenario"].as<std::string>();
+    const std::string sc = p.Str(root["scenario"], "scenario");
+    if (sc.empty()) p.Fail(root["scenario"], "scenario", "must name a scenario file");
     s.scenario = fs::path(sc).is_absolute() ? sc : (fs::path(path).parent_path() / sc).lexically_normal().string();
   }
   if (root["set"].IsDefined()) {
-    if (!root["set"].IsSequence()) p.Fail(root["set"], "set", "must be a list of key=value");
-    for (const YAML::Node& v : root["set"]) s.fixed.push_back(v.as<std::string>());
+    const YAML::Node set = root["set"];
+    if (!set.IsSequence()) p.Fail(set, "set", "must be a list of key=value");
+    for (std::size_t i = 0; i < set.size(); ++i) {
+      s.fixed.push_back(p.Str(set[i], "set[" + std::to_string(i) + "]"));
+      s.fixed_origins.push_back(p.At(set[i]).ToString());
+    }
   }
   const YAML::Node params = root["parameters"];
   if (!params.IsDefined() || !params.IsSequence() || params.size() == 0)
     p.Fail(params.IsDefined() ? params : root, "parameters", "must be a non-empty list");
-  // The Cartesian product of the entries.
-  std::vector<std::vector<std::string>> rows = {{}};
+  std::vector<Block> blocks;
+  std::size_t runs = 1;
   for (std::size_t i = 0; i < params.size(); ++i) {
-    const Block b = p.Entry(params[i], "parameters[" + std::to_string(i) + "]");
-    for (const std::string& k : b.keys) {
-      if (std::find(s.keys.begin(), s.keys.end(), k) != s.keys.end())
-        p.Fail(params[i], "parameters[" + std::to_string(i) + "]", "varies " + k + " twice");
-      if (!IsKnownPath(PatternPath(SplitPath(k))))
-        p.Fail(params[i], "parameters[" + std::to_string(i) + "]", "varies " + k + ", which is not a scenario key");
-      s.keys.push_back(k);
+    const std::string where = "parameters[" + std::to_string(i) + "]";
+    blocks.push_back(p.Entry(params[i], where));
+    const Block& b = blocks.back();
+    for (std::size_t k = 0; k < b.keys.size(); ++k) {
+      if (std::find(s.keys.begin(), s.keys.end(), b.keys[k]) != s.keys.end())
+        p.Fail(params[i], where, "varies " + b.keys[k] + " twice");
+      s.keys.push_back(b.keys[k]);
+      s.key_origins.push_back(b.origins[k]);
     }
-    std::vector<std::vector<std::string>> next;
-    for (const auto& r : rows)
-      for (const auto& add : b.rows) {
-        auto row = r;
-        row.insert(row.end(), add.begin(), add.end());
-        next.push_back(row);
-      }
-    rows.swap(next);
-    if (rows.size() > 1000000) p.Fail(params[i], "parameters", "expands to more than 1,000,000 runs");
+    // The run count, before the product is built.
+    if (b.rows.size() > kMaxSweepRuns / runs)
+      p.Fail(params[i], "parameters", "expands to more than " + std::to_string(kMaxSweepRuns) + " runs");
+    runs *= b.rows.size();
   }
-  for (std::size_t i = 0; i < rows.size(); ++i) {
+  // The Cartesian product of the entries, the last varying fastest.
+  s.runs.reserve(runs);
+  std::vector<std::size_t> at(blocks.size(), 0);
+  for (std::size_t i = 0; i < runs; ++i) {
+    std::vector<std::string> row;
+    row.reserve(s.keys.size());
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+      const auto& add = blocks[b].rows[at[b]];
+      row.insert(row.end(), add.begin(), add.end());
+    }
+    for (std::size_t b = blocks.size(); b-- > 0;) {
+      if (++at[b] < blocks[b].rows.size()) break;
+      at[b] = 0;
+    }
     char id[32];
     std::snprintf(id, sizeof id, "run_%04zu", i);
-    s.runs.push_back({static_cast<int>(i), id, rows[i]});
+    s.runs.push_back({static_cast<int>(i), id, std::move(row)});
   }
+  return s;
+}
+
+void ValidateSweep(const SweepSpec& spec) {
+  const std::string text =
+      spec.scenario.empty() ? std::string() : ReadInputFile(spec.scenario, "a scenario file");
+  auto load = [&](const std::vector<std::string>& overrides, const std::vector<std::string>& origins) {
+    if (spec.scenario.empty()) {
+      LoadScenario("", overrides, origins);
+    } else {
+      LoadScenarioText(text, spec.scenario, overrides, origins);
+    }
+  };
+  load({}, {});
+  load(spec.fixed, spec.fixed_origins);
+  const std::vector<std::string> origins = spec.OverrideOrigins();
+  for (const SweepRunSpec& r : spec.runs) {
+    try {
+      load(spec.Overrides(r), origins);
+    } catch (const InputError& e) {
+      std::string values;
+      for (std::size_t k = 0; k < spec.keys.size(); ++k)
+        values += (k ? ", " : "") + spec.keys[k] + "=" + r.values[k];
+      throw InputError(Origin{}, "", std::string(e.what()) + " (in " + r.id + ": " + ShowValue(values, 120) + ")");
+    }
+  }
+}
+
+SweepSpec LoadSweep(const std::string& path) {
+  SweepSpec s = ParseSweepText(ReadInputFile(path, "a sweep file"), path);
+  ValidateSweep(s);
   return s;
 }
 

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "tethersim/scenario/embedded_config.h"
+#include "tethersim/scenario/input_file.h"
 
 namespace tethersim {
 namespace {
@@ -126,19 +127,70 @@ std::string ConfigDefaultText(const std::string& dotted) {
   return std::string("`") + e.c_str() + "`";
 }
 
-ScenarioSource::ScenarioSource(const std::string& text, const std::string& file) : file_(file) {
+YAML::Node LoadOneDocument(const std::string& text, const std::string& source, const char* what) {
+  CheckUtf8(text, source);
+  std::vector<YAML::Node> docs;
   try {
-    root_ = YAML::Load(text);
+    docs = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(MarkOrigin(file, e.mark), "", "invalid YAML: " + e.msg);
+    throw InputError(MarkOrigin(source, e.mark), "", "invalid YAML: " + e.msg);
   }
+  if (docs.size() > 1)
+    throw InputError(MarkOrigin(source, docs[1].Mark()), "",
+                     std::string("holds a second YAML document ('---'); ") + what + " is one document");
+  YAML::Node root = docs.empty() ? YAML::Node(YAML::NodeType::Null) : docs[0];
+  CheckQuotesClosed(root, text, source);
+  return root;
+}
+
+void CheckQuotesClosed(const YAML::Node& root, const std::string& text, const std::string& source) {
+  std::set<int> seen;  // mark positions visited: an alias is walked once
+  std::vector<YAML::Node> todo = {root};
+  while (!todo.empty()) {
+    const YAML::Node n = todo.back();
+    todo.pop_back();
+    if (!n.IsDefined()) continue;
+    const int pos = n.Mark().pos;
+    if (pos >= 0 && !seen.insert(pos).second && !n.IsScalar()) continue;
+    if (n.IsScalar()) {
+      const std::size_t at = static_cast<std::size_t>(pos);
+      if (n.Tag() != "!" || pos < 0 || at >= text.size() || (text[at] != '"' && text[at] != '\'')) continue;
+      const char q = text[at];
+      bool closed = false;
+      for (std::size_t i = at + 1; i < text.size(); ++i) {
+        if (q == '"' && text[i] == '\\') {
+          ++i;
+        } else if (text[i] == q) {
+          if (q == '\'' && i + 1 < text.size() && text[i + 1] == '\'') {
+            ++i;
+          } else {
+            closed = true;
+            break;
+          }
+        }
+      }
+      if (!closed) throw InputError(MarkOrigin(source, n.Mark()), "", "a quoted string is not closed");
+    } else if (n.IsMap()) {
+      for (auto it = n.begin(); it != n.end(); ++it) {
+        todo.push_back(it->first);
+        todo.push_back(it->second);
+      }
+    } else if (n.IsSequence()) {
+      for (auto it = n.begin(); it != n.end(); ++it) todo.push_back(*it);
+    }
+  }
+}
+
+ScenarioSource::ScenarioSource(const std::string& text, const std::string& file) : file_(file) {
+  root_ = LoadOneDocument(text, file, "a scenario");
   if (root_.IsNull() || !root_.IsDefined()) root_ = YAML::Node(YAML::NodeType::Map);
   if (!root_.IsMap())
     throw InputError(MarkOrigin(file, root_.Mark()), "", "a scenario must be a map of keys");
 }
 
-void ScenarioSource::ApplySet(const std::string& assignment) {
-  const Origin origin{"--set " + assignment, 0, 0};
+void ScenarioSource::ApplySet(const std::string& assignment, const std::string& from) {
+  const Origin origin{from.empty() ? "--set " + assignment : from, 0, 0};
+  if (Utf8PrefixLength(assignment) != assignment.size()) throw InputError(origin, "", "is not UTF-8 text");
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError(origin, "", "expected key.path=value");
@@ -148,9 +200,10 @@ void ScenarioSource::ApplySet(const std::string& assignment) {
     throw InputError(origin, shown, "unknown key");
   YAML::Node value;
   try {
-    value = YAML::Load(assignment.substr(eq + 1));
-  } catch (const YAML::Exception& e) {
-    throw InputError(origin, shown, "cannot parse the value: " + e.msg);
+    value = LoadOneDocument(assignment.substr(eq + 1), "", "a value");
+  } catch (const InputError& e) {
+    const std::string why = e.what();  // ":line:col: what", the place in the value
+    throw InputError(origin, shown, "cannot parse the value: " + (why.rfind(':', 0) == 0 ? "at " + why.substr(1) : why));
   }
   YAML::Node cur = root_;
   for (std::size_t i = 0; i < path.size(); ++i) {
@@ -199,6 +252,8 @@ void ScenarioSource::CheckKeys() const { CheckNode(root_, {}); }
 void ScenarioSource::CheckNode(const YAML::Node& node, const KeyPath& path) const {
   const std::string pattern = PatternPath(path);
   const KeyInfo* info = path.empty() ? nullptr : FindKey(pattern);
+  if (info && info->kind == ValueKind::kString && !node.IsNull() && !node.IsScalar())
+    throw InputError(OriginOf(node, path), DisplayPath(path), "must be a string");
   if (info && info->kind != ValueKind::kList) return;  // a leaf: its value is checked when read
   if (info && info->kind == ValueKind::kList) {
     if (node.IsNull()) return;
@@ -225,6 +280,9 @@ void ScenarioSource::CheckNode(const YAML::Node& node, const KeyPath& path) cons
     child.push_back(key);
     if (!seen.insert(key).second)
       throw InputError(OriginOf(it->first, child), DisplayPath(child), "duplicate key");
+    if (key.find_first_of(".[]") != std::string::npos)
+      throw InputError(OriginOf(it->first, child), ShowValue(key, 60),
+                       "a key in a file is one name; write the path as nested sections");
     if (IsIndex(key) || !IsKnownPath(PatternPath(child)))
       throw InputError(OriginOf(it->first, child), DisplayPath(child), "unknown key");
     CheckNode(it->second, child);

@@ -23,6 +23,14 @@ KeyPath SplitPath(const std::string& dotted);  // "robots.0.x_m" or "robots[0].x
 // The value of a key of config/*.yaml as YAML text, for the schema table.
 std::string ConfigDefaultText(const std::string& dotted);
 
+// Parses text as one YAML document (UTF-8, quoted strings closed); `what`
+// names the thing for the second-document message ("a scenario").
+YAML::Node LoadOneDocument(const std::string& text, const std::string& source, const char* what);
+
+// Throws InputError for a quoted scalar of text whose closing quote is
+// missing (yaml-cpp ends it at the end of the text).
+void CheckQuotesClosed(const YAML::Node& root, const std::string& text, const std::string& source);
+
 struct Located {
   YAML::Node node;     // undefined if the key is absent everywhere
   Origin origin;
@@ -34,7 +42,8 @@ class ScenarioSource {
   ScenarioSource(const std::string& text, const std::string& file);
 
   // Applies one "key.path=value" override; the value is parsed as YAML.
-  void ApplySet(const std::string& assignment);
+  // `from` names it in errors (default: "--set key.path=value").
+  void ApplySet(const std::string& assignment, const std::string& from = "");
 
   // Throws InputError for a key the schema does not know, a duplicate key, or
   // a section that is not a map.

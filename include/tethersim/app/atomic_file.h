@@ -4,6 +4,8 @@
 
 #include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace tethersim {
 
@@ -25,12 +27,20 @@ class AtomicFile {
   // ".partial" file for a run that stopped early).
   void Commit();
   void CommitAs(const std::string& path);
+  // Flushes, syncs and closes the temporary file; Commit then only renames.
+  void Flush();
   const std::string& final_path() const { return final_path_; }
 
  private:
   std::string final_path_;
   std::string temp_path_;
   std::FILE* f_ = nullptr;
+  bool committed_ = false;
 };
+
+// Commits files that belong together (a run's CSV and its summary): all are
+// written out first, then renamed in order; if a rename fails, the ones
+// already renamed are removed, so no half of the set looks complete.
+void CommitTogether(const std::vector<std::pair<AtomicFile*, std::string>>& files);
 
 }  // namespace tethersim

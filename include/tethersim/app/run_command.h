@@ -14,8 +14,9 @@ struct RunOptions {
   bool progress = true;               // shown only when stderr is a terminal
 };
 
-// Exit status: 0 done, 2 bad input (nothing written), 3 the simulation broke a
-// limit (partial CSV kept as timeseries.partial.csv, summary says why), 1 I/O.
+// Exit status: 0 done, 3 the simulation broke a limit (partial CSV kept as
+// timeseries.partial.csv, summary says why), 1 I/O. Bad input throws
+// InputError (exit 2) before anything is written.
 int RunCommand(const RunOptions& opt);
 
 }  // namespace tethersim

@@ -17,12 +17,19 @@ struct SweepOptions {
   std::string self_exe;    // the tethersim binary that runs each run
 };
 
+// "K/N" for --shard, strictly (digits, one slash, nothing else, 1 <= K <= N);
+// throws InputError otherwise.
+void ParseShard(const std::string& text, int* k, int* n);
+
 // Exit status: 0 all runs done (failed runs are rows with their error),
-// 2 bad sweep file or options (nothing written), 130 interrupted.
+// 130 interrupted. Bad input (the sweep file, the base scenario, any run's
+// overrides, the options, a damaged sweep folder) throws InputError before
+// anything is written.
 int SweepCommand(const SweepOptions& opt);
 
 // Merges the run folders of shard sweeps (the same sweep file) into
-// out_dir/results.csv, identical to a single-machine sweep's.
+// out_dir/results.csv, identical to a single-machine sweep's. A damaged or
+// foreign folder throws InputError before anything is written.
 int SweepMergeCommand(const std::vector<std::string>& shard_dirs, const std::string& out_dir);
 
 }  // namespace tethersim

@@ -16,6 +16,7 @@ class TimeseriesWriter {
   long rows() const { return rows_; }
   void Commit() { file_.Commit(); }
   void CommitAs(const std::string& path) { file_.CommitAs(path); }
+  AtomicFile& file() { return file_; }
 
  private:
   AtomicFile file_;

@@ -1,6 +1,7 @@
 // The one error type for bad input: a message that names where and what.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -16,10 +17,20 @@ struct Origin {
 };
 
 // Thrown for any input the user must fix. what() is one line:
-// "<origin>: <key>: <problem>".
+// "<origin>: <key>: <problem>", each part passed through ShowValue.
 class InputError : public std::runtime_error {
  public:
   InputError(const Origin& origin, const std::string& key, const std::string& problem);
 };
+
+// Text from the user made safe to print in a one-line message: control bytes
+// and bytes that are not UTF-8 escaped (\n, \t, \x1b), and text longer than
+// max_chars cut to its start followed by "... (N bytes)". Every message that
+// echoes input uses it.
+std::string ShowValue(const std::string& text, std::size_t max_chars = 80);
+
+// The length of the longest prefix of text that is valid UTF-8 (text.size()
+// if all of it is).
+std::size_t Utf8PrefixLength(const std::string& text);
 
 }  // namespace tethersim

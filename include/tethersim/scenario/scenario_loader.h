@@ -10,11 +10,15 @@
 namespace tethersim {
 
 // Loads the scenario at path (empty: the embedded default scenario) and applies
-// the overrides, each "key.path=value", in order.
-Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+// the overrides, each "key.path=value", in order. origins[i], if given and not
+// empty, names override i in errors (a sweep file's "sweep.yaml:4:9"); else
+// it reads "--set key.path=value".
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {},
+                      const std::vector<std::string>& origins = {});
 
 // The same from YAML text, named `source` in errors (for tests and tools).
 Scenario LoadScenarioText(const std::string& text, const std::string& source,
-                          const std::vector<std::string>& overrides = {});
+                          const std::vector<std::string>& overrides = {},
+                          const std::vector<std::string>& origins = {});
 
 }  // namespace tethersim
