@@ -413,10 +413,19 @@ Scenario Build(const ScenarioSource& src) {
   for (std::size_t i = 0; i < s.tethers.size(); ++i) {
     const double chain = s.tethers[i].length_m - (t.spring.enabled ? t.spring.rest_length_m : 0.0);
     const double gap = (InitialFarAttachment(s, static_cast<int>(i)) - InitialBlockAttachment(s, static_cast<int>(i))).norm();
-    if (gap > chain * (1.0 + 1e-9))
-      r.FailAt(Item("tethers", i, {"length_m"}), "is " + Fmt(s.tethers[i].length_m) + " m, but its ends start " +
-                                                   Fmt(gap + s.tethers[i].length_m - chain) +
-                                                   " m apart (placed by block.*, its block_point_m and its end)");
+    if (gap > chain * (1.0 + 1e-9)) {
+      // Blamed on the tether's length, unless an override moved an end.
+      KeyPath blame = Item("tethers", i, {"length_m"});
+      for (const KeyPath& p : {P({"block", "size_m"}), P({"block", "x_m"}), P({"block", "z_m"}), P({"block", "angle_rad"}),
+                               Item("tethers", i, {"block_point_m"})})
+        if (!src.Overridden(blame) && src.Overridden(p)) blame = p;
+      const std::string apart = Fmt(gap + s.tethers[i].length_m - chain) + " m apart";
+      if (blame.back() == "length_m")
+        r.FailAt(blame, "is " + Fmt(s.tethers[i].length_m) + " m, but its ends start " + apart +
+                            " (placed by block.*, its block_point_m and its end)");
+      r.FailAt(blame, "starts the ends of tether '" + s.tethers[i].name + "' " + apart + ", more than its length " +
+                          Fmt(s.tethers[i].length_m) + " m");
+    }
   }
   return s;
 }

@@ -298,6 +298,12 @@ Origin ScenarioSource::OriginOf(const YAML::Node& node, const KeyPath& path) con
   return MarkOrigin(file_, node.Mark());
 }
 
+bool ScenarioSource::Overridden(const KeyPath& path) const {
+  for (std::size_t n = path.size(); n > 0; --n)
+    if (set_origin_.count(DisplayPath(KeyPath(path.begin(), path.begin() + static_cast<long>(n))))) return true;
+  return false;
+}
+
 Located ScenarioSource::Own(const KeyPath& path) const {
   Located l{Walk(root_, path), Origin{}};
   if (l.node.IsDefined()) {

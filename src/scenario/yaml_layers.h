@@ -56,6 +56,9 @@ class ScenarioSource {
   // The scenario's own node at path (undefined if absent) and its origin.
   Located Own(const KeyPath& path) const;
 
+  // True if an override set the key at path or a section above it.
+  bool Overridden(const KeyPath& path) const;
+
   const std::string& file() const { return file_; }
 
  private:

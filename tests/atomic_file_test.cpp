@@ -1,0 +1,42 @@
+// Files committed together: a run's tables and its summary appear as a set
+// or not at all.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "tethersim/app/atomic_file.h"
+#include "test_files.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(AtomicFile, CommitTogetherLeavesNoHalfOfTheSet) {
+  const fs::path dir = tethersim::testing::FreshTempDir("atomic", "set");
+  fs::create_directories(dir);
+  {
+    tethersim::AtomicFile csv((dir / "timeseries.csv").string());
+    tethersim::AtomicFile summary((dir / "summary.json").string());
+    csv.Write("time_s\n0\n");
+    summary.Write("{}\n");
+    // The summary's rename fails (its folder does not exist): the CSV,
+    // renamed first, must not stay behind looking complete.
+    EXPECT_THROW(tethersim::CommitTogether({{&csv, (dir / "timeseries.csv").string()},
+                                            {&summary, (dir / "missing" / "summary.json").string()}}),
+                 std::runtime_error);
+  }
+  EXPECT_TRUE(fs::is_empty(dir)) << "a file or a temporary file stayed behind";
+  {
+    tethersim::AtomicFile csv((dir / "timeseries.csv").string());
+    tethersim::AtomicFile summary((dir / "summary.json").string());
+    csv.Write("time_s\n0\n");
+    summary.Write("{}\n");
+    tethersim::CommitTogether({{&csv, (dir / "timeseries.csv").string()}, {&summary, (dir / "summary.json").string()}});
+  }
+  EXPECT_EQ(tethersim::testing::Slurp(dir / "timeseries.csv"), "time_s\n0\n");
+  EXPECT_EQ(tethersim::testing::Slurp(dir / "summary.json"), "{}\n");
+  fs::remove_all(dir);
+}
+
+}  // namespace

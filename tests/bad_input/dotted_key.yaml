@@ -1,0 +1,1 @@
+block.mass_kg: -5

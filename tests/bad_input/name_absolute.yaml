@@ -1,0 +1,1 @@
+name: /tmp/tethersim_escaped

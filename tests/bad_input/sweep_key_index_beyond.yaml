@@ -1,0 +1,3 @@
+parameters:
+  - key: robots.5.x_m
+    values: [1]

@@ -1,0 +1,3 @@
+parameters:
+  - key: block
+    values: [1]

@@ -1,0 +1,4 @@
+name: {first: a}
+parameters:
+  - key: block.mass_kg
+    values: [0.1]

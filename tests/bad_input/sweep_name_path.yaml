@@ -1,0 +1,4 @@
+name: ../escaped_sweep
+parameters:
+  - key: block.mass_kg
+    values: [0.1]

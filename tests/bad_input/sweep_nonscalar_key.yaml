@@ -1,0 +1,5 @@
+? [a, b]
+: 1
+parameters:
+  - key: block.mass_kg
+    values: [0.1]

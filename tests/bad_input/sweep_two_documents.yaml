@@ -1,0 +1,5 @@
+parameters:
+  - key: block.mass_kg
+    values: [0.1]
+---
+parameters: []

@@ -1,0 +1,3 @@
+parameters:
+  - key: block.mass_kg
+    values: [0.1, heavy]

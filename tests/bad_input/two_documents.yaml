@@ -1,0 +1,3 @@
+name: first
+---
+block: {mass_kg: -5}

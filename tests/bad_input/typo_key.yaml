@@ -1,0 +1,2 @@
+block:
+  mass_kgg: 1

@@ -1,0 +1,2 @@
+name: "unterminated
+block: {mass_kg: -5}

@@ -1,0 +1,226 @@
+// The bad-input corpus (tests/bad_input/): every kind of input tethersim
+// reads, malformed in every way seen so far. Each case must exit 2 with one
+// line starting "tethersim:" that names the key or file, and write nothing.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "test_files.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using tethersim::testing::Slurp;
+
+struct Case {
+  const char* name;
+  std::vector<std::string> args;  // @IN: the corpus, @GEN: made here, @OUT: a fresh folder, @WORK: the cwd
+  const char* expect;             // a part of the message: the key or the file and what is wrong
+  const char* seed = nullptr;     // a corpus folder copied to @OUT first (a sweep folder to resume)
+};
+
+const std::string kLongKey(100000, 'k');
+
+// Every input class of issue 11, and every kind of input the program reads.
+const std::vector<Case>& Cases() {
+  static const std::vector<Case> cases = {
+      // Sweep files whose values have the wrong YAML shape (were aborts).
+      {"sweep_scale_list", {"sweep", "@IN/sweep_scale_list.yaml", "--out", "@OUT"},
+       "sweep_scale_list.yaml:3:53: parameters[0].range.scale: must be a string (got [log])"},
+      {"sweep_name_map", {"sweep", "@IN/sweep_name_map.yaml", "--out", "@OUT"}, "sweep_name_map.yaml:1:7: name: must be a string"},
+      {"sweep_scenario_list", {"sweep", "@IN/sweep_scenario_list.yaml", "--out", "@OUT"},
+       "sweep_scenario_list.yaml:1:11: scenario: must be a string"},
+      {"sweep_set_list_item", {"sweep", "@IN/sweep_set_list_item.yaml", "--out", "@OUT"},
+       "sweep_set_list_item.yaml:1:7: set[0]: must be a string"},
+      {"sweep_nonscalar_key", {"sweep", "@IN/sweep_nonscalar_key.yaml", "--out", "@OUT"},
+       "sweep_nonscalar_key.yaml:1:3: keys must be plain names"},
+      {"sweep_huge_product", {"sweep", "@IN/sweep_huge_product.yaml", "--out", "@OUT"},
+       "sweep_huge_product.yaml:4:5: parameters: expands to more than 1000000 runs"},
+      {"sweep_random_seed", {"sweep", "@IN/sweep_random_seed.yaml", "--out", "@OUT"},
+       "parameters[0].random.seed: must be a whole number from 0"},
+      {"sweep_two_documents", {"sweep", "@IN/sweep_two_documents.yaml", "--out", "@OUT"}, "second YAML document"},
+      {"sweep_duplicate_key", {"sweep", "@IN/sweep_duplicate_key.yaml", "--out", "@OUT"},
+       "sweep_duplicate_key.yaml:2:1: name: duplicate key"},
+      {"sweep_not_utf8", {"sweep", "@GEN/sweep_not_utf8.yaml", "--out", "@OUT"}, "sweep_not_utf8.yaml:5:3: is not UTF-8"},
+      {"sweep_missing_file", {"sweep", "@IN/no_such_sweep.yaml", "--out", "@OUT"}, "no_such_sweep.yaml: cannot open"},
+      // Sweeps whose runs could not run: the plan is validated before a run starts.
+      {"sweep_base_missing", {"sweep", "@IN/sweep_base_missing.yaml", "--out", "@OUT"}, "no_such_scenario.yaml: cannot open"},
+      {"sweep_base_folder", {"sweep", "@IN/sweep_base_folder.yaml", "--out", "@OUT"}, "folder_ok: is a folder, not a scenario file"},
+      {"sweep_base_typo", {"sweep", "@IN/sweep_base_typo.yaml", "--out", "@OUT"}, "typo_key.yaml:2:3: block.mass_kgg: unknown key"},
+      {"sweep_set_unknown_key", {"sweep", "@IN/sweep_set_unknown_key.yaml", "--out", "@OUT"},
+       "sweep_set_unknown_key.yaml:1:26: block.mass_kgg: unknown key"},
+      {"sweep_set_out_of_range", {"sweep", "@IN/sweep_set_out_of_range.yaml", "--out", "@OUT"},
+       "sweep_set_out_of_range.yaml:1:7: block.mass_kg: must be > 0 (got -1)"},
+      {"sweep_key_section", {"sweep", "@IN/sweep_key_section.yaml", "--out", "@OUT"},
+       "block: must be a section (a map of keys) (in run_0000: block=1)"},
+      {"sweep_key_index_beyond", {"sweep", "@IN/sweep_key_index_beyond.yaml", "--out", "@OUT"}, "robots[5].x_m: index 5 is out of range"},
+      {"sweep_value_type", {"sweep", "@IN/sweep_value_type.yaml", "--out", "@OUT"},
+       "block.mass_kg: must be a number (got 'heavy') (in run_0001: block.mass_kg=heavy)"},
+      {"sweep_value_range", {"sweep", "@IN/sweep_value_range.yaml", "--out", "@OUT"},
+       "sweep_value_range.yaml:2:10: block.mass_kg: must be > 0 (got -1) (in run_0001"},
+      // Sweep and shard folders, and the files inside them.
+      {"sweep_resume_bad_plan", {"sweep", "@IN/sweep_ok.yaml", "--out", "@OUT"}, "plan.json:3:1: invalid JSON", "folder_bad_json"},
+      {"sweep_resume_bad_summary", {"sweep", "@IN/sweep_ok.yaml", "--out", "@OUT"},
+       "run_0000/summary.json:1:32: invalid JSON", "folder_bad_summary"},
+      {"sweep_out_not_a_folder", {"sweep", "@IN/sweep_ok.yaml", "--out", "@IN/regular_file.txt"},
+       "regular_file.txt: exists and is not an empty folder or a sweep folder"},
+      {"merge_bad_plan_json", {"sweep-merge", "@IN/folder_bad_json", "--out", "@OUT"}, "folder_bad_json/plan.json:3:1: invalid JSON"},
+      {"merge_plan_types", {"sweep-merge", "@IN/folder_plan_types", "--out", "@OUT"},
+       "folder_plan_types/plan.json: is not a sweep plan: [json.exception.type_error.302] type must be string"},
+      {"merge_plan_run_id", {"sweep-merge", "@IN/folder_plan_id", "--out", "@OUT"},
+       "folder_plan_id/plan.json: is not a sweep plan: run id '../../etc' is not run_<number>"},
+      {"merge_bad_summary", {"sweep-merge", "@IN/folder_bad_summary", "--out", "@OUT"},
+       "folder_bad_summary/runs/run_0000/summary.json:1:32: invalid JSON"},
+      {"merge_summary_types", {"sweep-merge", "@IN/folder_summary_types", "--out", "@OUT"},
+       "run_0000/summary.json: is not a run summary: [json.exception.type_error.302] type must be boolean"},
+      {"merge_different_sweeps", {"sweep-merge", "@IN/folder_ok", "@IN/folder_other_sweep", "--out", "@OUT"},
+       "folder_other_sweep: a different sweep from"},
+      {"merge_not_a_sweep_folder", {"sweep-merge", "@IN", "--out", "@OUT"}, "bad_input: is not a sweep folder (no plan.json)"},
+      {"merge_shard_is_a_file", {"sweep-merge", "@IN/regular_file.txt", "--out", "@OUT"}, "regular_file.txt: is not a folder"},
+      {"merge_out_under_a_file", {"sweep-merge", "@IN/folder_ok", "--out", "@IN/regular_file.txt/merged"},
+       "regular_file.txt/merged: cannot create the folder"},
+      // Scenario input that was silently ignored.
+      {"dotted_key", {"run", "@IN/dotted_key.yaml", "--out", "@OUT"}, "dotted_key.yaml:1:1: block.mass_kg: a key in a file is one name"},
+      {"two_documents", {"run", "@IN/two_documents.yaml", "--out", "@OUT"}, "two_documents.yaml:3:1: holds a second YAML document"},
+      {"description_map", {"run", "@IN/description_map.yaml", "--out", "@OUT"}, "description_map.yaml:1:14: description: must be a string"},
+      {"robot_name_comma", {"run", "@IN/robot_name_comma.yaml", "--out", "@OUT"}, "robots[0].name: must be a name of"},
+      {"robot_name_newline", {"run", "@IN/robot_name_newline.yaml", "--out", "@OUT"}, "(got 'robot\\n1')"},
+      {"unterminated_quote", {"run", "@IN/unterminated_quote.yaml", "--out", "@OUT"},
+       "unterminated_quote.yaml:1:7: a quoted string is not closed"},
+      {"unreadable_special_file", {"run", "/proc/self/mem", "--out", "@OUT"}, "/proc/self/mem: cannot read: Input/output error"},
+      {"endless_special_file", {"run", "/dev/zero", "--out", "@OUT"}, "/dev/zero: is larger than 16 MiB"},
+      {"scenario_is_a_folder", {"run", "@IN", "--out", "@OUT"}, "bad_input: is a folder, not a scenario file"},
+      {"scenario_typo_key", {"run", "@IN/typo_key.yaml", "--out", "@OUT"}, "typo_key.yaml:2:3: block.mass_kgg: unknown key"},
+      // Text that is not UTF-8.
+      {"name_not_utf8", {"run", "@GEN/name_not_utf8.yaml", "--out", "@OUT"}, "name_not_utf8.yaml:1:10: is not UTF-8 text (byte 0xe9)"},
+      {"description_not_utf8", {"run", "@GEN/description_not_utf8.yaml", "--out", "@OUT"}, "description_not_utf8.yaml:1:15: is not UTF-8"},
+      {"set_not_utf8", {"run", "--set", "name=caf\xe9", "--out", "@OUT"}, "--set name=caf\\xe9: is not UTF-8 text"},
+      // Names that end up in paths and CSV headers.
+      {"name_dotdot", {"run", "@IN/name_dotdot.yaml"}, "name_dotdot.yaml:1:7: name: must be a name of"},
+      {"name_absolute", {"run", "@IN/name_absolute.yaml"}, "name_absolute.yaml:1:7: name: must be a name of"},
+      {"set_name_path", {"run", "--set", "name=../../x"}, "--set name=../../x: name: must be a name of"},
+      {"tether_name_path", {"run", "@IN/tether_name_path.yaml", "--out", "@OUT"}, "tethers[0].name: must be a name of"},
+      {"sweep_name_path", {"sweep", "@IN/sweep_name_path.yaml"}, "sweep_name_path.yaml:1:7: name: must be a name of"},
+      {"run_out_empty", {"run", "--out", ""}, "--out '': names no folder"},
+      {"sweep_out_empty", {"sweep", "@IN/sweep_ok.yaml", "--out", ""}, "--out '': names no folder"},
+      {"merge_out_empty", {"sweep-merge", "@IN/folder_ok", "--out", ""}, "--out '': names no folder"},
+      // Command-line options and messages.
+      {"jobs_negative", {"sweep", "@IN/sweep_ok.yaml", "--jobs", "-1", "--out", "@OUT"}, "--jobs: Value -1 not in range 0 to 4096"},
+      {"jobs_not_a_number", {"sweep", "@IN/sweep_ok.yaml", "--jobs", "many", "--out", "@OUT"}, "--jobs"},
+      {"shard_trailing_text", {"sweep", "@IN/sweep_ok.yaml", "--shard", "2/3x", "--out", "@OUT"}, "--shard 2/3x: expected K/N"},
+      {"shard_three_parts", {"sweep", "@IN/sweep_ok.yaml", "--shard", "1/3/5", "--out", "@OUT"}, "--shard 1/3/5: expected K/N"},
+      {"shard_k_beyond_n", {"sweep", "@IN/sweep_ok.yaml", "--shard", "4/3", "--out", "@OUT"}, "--shard 4/3: K must be between 1 and N"},
+      {"set_then_positional", {"run", "--set", "duration_s=0.01", "@IN/typo_key.yaml", "--out", "@OUT"},
+       "typo_key.yaml:2:3: block.mass_kgg: unknown key"},
+      {"set_without_value", {"run", "--set", "block.mass_kg", "--out", "@OUT"}, "--set block.mass_kg: expected key.path=value"},
+      {"set_unknown_key", {"run", "--set", "tether.linkz=3", "--out", "@OUT"}, "--set tether.linkz=3: tether.linkz: unknown key"},
+      {"set_unclosed_quote", {"run", "--set", "name=\"abc", "--out", "@OUT"}, "name: cannot parse the value: at 1:5: invalid YAML: illegal EOF"},
+      {"set_huge_size_blamed_on_it", {"run", "--set", "block.size_m=[1e300,1,1]", "--out", "@OUT"},
+       "--set block.size_m=[1e300,1,1]: block.size_m: starts the ends of tether"},
+      {"set_long_key_shortened", {"run", "--set", kLongKey + "=1", "--out", "@OUT"}, "... (100000 bytes): unknown key"},
+      {"set_control_bytes_escaped", {"run", "--set", "name=a\x1b[31mred", "--out", "@OUT"}, "(got 'a\\x1b[31mred')"},
+      {"file_name_control_bytes", {"run", "@WORK/no\asuch.yaml", "--out", "@OUT"}, "no\\x07such.yaml: cannot open"},
+      {"unknown_flag", {"run", "--no-such-flag"}, "--no-such-flag"},
+  };
+  return cases;
+}
+
+std::string Replace(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t p = 0; (p = s.find(from, p)) != std::string::npos; p += to.size()) s.replace(p, from.size(), to);
+  return s;
+}
+
+// Every path under dir with its size and bytes: what "nothing written" compares.
+std::map<std::string, std::string> Tree(const fs::path& dir) {
+  std::map<std::string, std::string> t;
+  if (!fs::exists(dir)) return t;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    t[e.path().string()] = e.is_regular_file() ? Slurp(e.path()) : std::string("<dir>");
+  return t;
+}
+
+struct Outcome {
+  int status;
+  std::string err;
+};
+
+Outcome Tethersim(const std::vector<std::string>& args, const fs::path& cwd, const fs::path& err_file) {
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(TETHERSIM_BINARY));
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::chdir(cwd.c_str()) != 0) ::_exit(126);
+    const int out = ::open("/dev/null", O_WRONLY);
+    const int err = ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(out, STDOUT_FILENO);
+    ::dup2(err, STDERR_FILENO);
+    ::execv(TETHERSIM_BINARY, argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  Outcome o{WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), Slurp(err_file)};
+  fs::remove(err_file);
+  return o;
+}
+
+void WriteFile(const fs::path& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
+
+TEST(BadInput, EveryCaseExitsTwoWithOneNamingLineAndWritesNothing) {
+  const fs::path in = fs::path(TETHERSIM_SOURCE_DIR) / "tests" / "bad_input";
+  const fs::path root = tethersim::testing::FreshTempDir("bad_input", "corpus");
+  const fs::path gen = root / "gen";
+  fs::create_directories(gen);
+  WriteFile(gen / "name_not_utf8.yaml", "name: caf\xe9\n");
+  WriteFile(gen / "description_not_utf8.yaml", "description: \"\xff\xfe\"\n");
+  WriteFile(gen / "sweep_not_utf8.yaml", "name: ok\nparameters:\n  - key: block.mass_kg\n    values: [0.1]\n# \xc3\x28\n");
+  const auto corpus_before = Tree(in);
+  for (const Case& c : Cases()) {
+    SCOPED_TRACE(c.name);
+    const fs::path work = root / c.name, out = work / "out_dir", err = root / "stderr.txt";
+    fs::create_directories(work);
+    if (c.seed) fs::copy(in / c.seed, out, fs::copy_options::recursive);
+    std::vector<std::string> args;
+    for (const std::string& a : c.args)
+      args.push_back(Replace(Replace(Replace(Replace(a, "@IN", in.string()), "@GEN", gen.string()), "@OUT", out.string()),
+                             "@WORK", work.string()));
+    const auto before = Tree(root);
+    const Outcome o = Tethersim(args, work, err);
+    EXPECT_EQ(o.status, 2) << o.err;
+    EXPECT_EQ(o.err.rfind("tethersim: ", 0), 0u) << o.err;
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << "not one line: " << o.err;
+    EXPECT_NE(o.err.find(c.expect), std::string::npos) << "expected '" << c.expect << "' in: " << o.err;
+    EXPECT_LT(o.err.size(), 1200u) << "too long a message";
+    for (std::size_t i = 0; i + 1 < o.err.size(); ++i)
+      EXPECT_GE(static_cast<unsigned char>(o.err[i]), 0x20u) << "a raw control byte at " << i << ": " << o.err;
+    EXPECT_EQ(Tree(root), before) << "output written";
+  }
+  EXPECT_EQ(Tree(in), corpus_before) << "a case wrote into the corpus";
+  EXPECT_FALSE(fs::exists("/tmp/tethersim_escaped"));
+  fs::remove_all(root);
+}
+
+// The last-resort handler: an I/O failure no check foresaw is one line, exit 1.
+TEST(BadInput, UnforeseenFailureIsOneLineExitOne) {
+  const fs::path in = fs::path(TETHERSIM_SOURCE_DIR) / "tests" / "bad_input";
+  const fs::path root = tethersim::testing::FreshTempDir("bad_input", "last_resort");
+  fs::create_directories(root);
+  // /proc/self/ is a folder in which no file can be created.
+  const Outcome o = Tethersim({"sweep-merge", (in / "folder_ok").string(), "--out", "/proc/self"}, root, root / "err.txt");
+  EXPECT_EQ(o.status, 1) << o.err;
+  EXPECT_EQ(o.err.rfind("tethersim: ", 0), 0u) << o.err;
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+  EXPECT_NE(o.err.find("cannot create"), std::string::npos) << o.err;
+  fs::remove_all(root);
+}
+
+}  // namespace
