@@ -1,17 +1,34 @@
-// libFuzzer target over the scenario loader and the --set override parser.
-// Input: scenario YAML, then optionally a NUL byte and newline-separated
-// "key=value" overrides. Bad input must end in InputError and nothing else:
-// any other exception, crash, hang or sanitizer report is a bug.
+// libFuzzer target over every reader of user input: the scenario loader and
+// the --set override parser, the sweep loader, and sweep-merge's readers of
+// a sweep folder's plan.json, summary.json and error.json. The first line
+// picks the reader: "#sweep", "#plan", "#summary" or "#error" (the rest is
+// that file); anything else is scenario YAML, then optionally a NUL byte and
+// newline-separated "key=value" overrides. Bad input must end in InputError
+// and nothing else: any other exception, crash, hang or sanitizer report is
+// a bug.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "tethersim/app/sweep_folder.h"
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/scenario_loader.h"
+#include "tethersim/scenario/sweep_spec.h"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string input(reinterpret_cast<const char*>(data), size);
+namespace {
+
+// A sweep small enough to validate in a fuzz iteration is validated; one
+// that names a base scenario file is only parsed (the fuzzer reads no files).
+constexpr std::size_t kMaxValidatedRuns = 4;
+
+bool Take(std::string& input, const std::string& prefix) {
+  if (input.rfind(prefix, 0) != 0) return false;
+  input.erase(0, prefix.size());
+  return true;
+}
+
+void Scenario(const std::string& input) {
   const auto nul = input.find('\0');
   const std::string yaml = input.substr(0, nul);
   std::vector<std::string> sets;
@@ -28,8 +45,26 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!line.empty()) sets.push_back(line);
     if (sets.size() > 8) sets.resize(8);
   }
+  tethersim::LoadScenarioText(yaml, "fuzz.yaml", sets);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  std::string input(reinterpret_cast<const char*>(data), size);
   try {
-    tethersim::LoadScenarioText(yaml, "fuzz.yaml", sets);
+    if (Take(input, "#sweep\n")) {
+      const tethersim::SweepSpec s = tethersim::ParseSweepText(input, "fuzz_sweep.yaml");
+      if (s.scenario.empty() && s.runs.size() <= kMaxValidatedRuns) tethersim::ValidateSweep(s);
+    } else if (Take(input, "#plan\n")) {
+      tethersim::ParsePlan(input, "plan.json");
+    } else if (Take(input, "#summary\n")) {
+      tethersim::ParseRunResult(input, false, "summary.json");
+    } else if (Take(input, "#error\n")) {
+      tethersim::ParseRunResult(input, true, "error.json");
+    } else {
+      Scenario(input);
+    }
   } catch (const tethersim::InputError&) {
   }
   return 0;

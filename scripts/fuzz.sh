@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer target over the scenario loader and --set parser
-# (clang, with ASan and UBSan) and runs it for SECONDS (default 600) from the
-# seed corpus in fuzz/corpus. A crash, hang or sanitizer report fails the run
+# Builds the libFuzzer target over every input reader (the scenario loader and
+# --set parser, the sweep loader, sweep-merge's readers of plan.json,
+# summary.json and error.json; see fuzz/scenario_fuzzer.cpp) with clang, ASan
+# and UBSan, and runs it for SECONDS (default 600) from the seed corpus in
+# fuzz/corpus. A crash, hang or sanitizer report fails the run
 # and leaves the input in build-fuzz/artifacts/.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -88,7 +88,7 @@ const std::vector<Case>& Cases() {
        "regular_file.txt/merged: cannot create the folder"},
       // Scenario input that was silently ignored.
       {"dotted_key", {"run", "@IN/dotted_key.yaml", "--out", "@OUT"}, "dotted_key.yaml:1:1: block.mass_kg: a key in a file is one name"},
-      {"two_documents", {"run", "@IN/two_documents.yaml", "--out", "@OUT"}, "two_documents.yaml:3:1: holds a second YAML document"},
+      {"two_documents", {"run", "@IN/two_documents.yaml", "--out", "@OUT"}, "two_documents.yaml:2:1: holds a second YAML document"},
       {"description_map", {"run", "@IN/description_map.yaml", "--out", "@OUT"}, "description_map.yaml:1:14: description: must be a string"},
       {"robot_name_comma", {"run", "@IN/robot_name_comma.yaml", "--out", "@OUT"}, "robots[0].name: must be a name of"},
       {"robot_name_newline", {"run", "@IN/robot_name_newline.yaml", "--out", "@OUT"}, "(got 'robot\\n1')"},

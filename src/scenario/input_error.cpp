@@ -46,7 +46,7 @@ std::size_t Utf8Length(const std::string& s, std::size_t i) {
 std::string Compose(const Origin& origin, const std::string& key, const std::string& problem) {
   std::string msg;
   const std::pair<std::string, std::size_t> parts[] = {
-      {origin.ToString(), 240}, {key, 120}, {problem, 480}};
+      {origin.ToString(), 240}, {key, 120}, {problem, 640}};
   for (const auto& [part, limit] : parts) {
     if (part.empty()) continue;
     if (!msg.empty()) msg.append(": ");

@@ -18,10 +18,8 @@ std::string ReadInputFile(const std::string& path, const std::string& what) {
   if (path.empty()) throw InputError(Origin{"''", 0, 0}, "", "an empty path names no file");
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(where, "", "is a folder, not " + what);
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw InputError(where, "", std::string("cannot open: ") + std::strerror(errno));
-  // Opened without blocking (a FIFO with no writer would hang), read blocking.
-  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
   std::string text;
   char buf[65536];
   for (;;) {

@@ -308,7 +308,7 @@ void ValidateSweep(const SweepSpec& spec) {
       std::string values;
       for (std::size_t k = 0; k < spec.keys.size(); ++k)
         values += (k ? ", " : "") + spec.keys[k] + "=" + r.values[k];
-      throw InputError(Origin{}, "", std::string(e.what()) + " (in " + r.id + ": " + ShowValue(values, 120) + ")");
+      throw InputError(Origin{}, "", ShowValue(e.what(), 480) + " (in " + r.id + ": " + ShowValue(values, 120) + ")");
     }
   }
 }

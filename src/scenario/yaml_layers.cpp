@@ -127,18 +127,53 @@ std::string ConfigDefaultText(const std::string& dotted) {
   return std::string("`") + e.c_str() + "`";
 }
 
+namespace {
+
+// The 1-based line at which a second YAML document starts in text, or 0.
+// Found from the document markers ("---" and "..." at the start of a line)
+// rather than by YAML::LoadAll, which never returns on some malformed input.
+int SecondDocumentLine(const std::string& text) {
+  bool content = false, ended = false;
+  int line = 0;
+  for (std::size_t at = 0; at < text.size();) {
+    std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) end = text.size();
+    const std::string l = text.substr(at, end - at);
+    at = end + 1;
+    ++line;
+    auto marker = [&](const char* m) {
+      return l.rfind(m, 0) == 0 && (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
+    };
+    auto has_content = [](const std::string& t) {
+      const std::size_t p = t.find_first_not_of(" \t\r");
+      return p != std::string::npos && t[p] != '#';
+    };
+    if (marker("---")) {
+      if (content || ended) return line;
+      content = has_content(l.substr(3));
+    } else if (marker("...")) {
+      ended = true;
+    } else if (has_content(l) && l[0] != '%') {
+      if (ended) return line;
+      content = true;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
 YAML::Node LoadOneDocument(const std::string& text, const std::string& source, const char* what) {
   CheckUtf8(text, source);
-  std::vector<YAML::Node> docs;
+  if (const int line = SecondDocumentLine(text); line > 0)
+    throw InputError(Origin{source, line, 1}, "",
+                     std::string("holds a second YAML document ('---'); ") + what + " is one document");
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(MarkOrigin(source, e.mark), "", "invalid YAML: " + e.msg);
   }
-  if (docs.size() > 1)
-    throw InputError(MarkOrigin(source, docs[1].Mark()), "",
-                     std::string("holds a second YAML document ('---'); ") + what + " is one document");
-  YAML::Node root = docs.empty() ? YAML::Node(YAML::NodeType::Null) : docs[0];
   CheckQuotesClosed(root, text, source);
   return root;
 }
