@@ -97,6 +97,8 @@ const std::vector<Case>& Cases() {
       {"unreadable_special_file", {"run", "/proc/self/mem", "--out", "@OUT"}, "/proc/self/mem: cannot read: Input/output error"},
       {"endless_special_file", {"run", "/dev/zero", "--out", "@OUT"}, "/dev/zero: is larger than 16 MiB"},
       {"scenario_is_a_folder", {"run", "@IN", "--out", "@OUT"}, "bad_input: is a folder, not a scenario file"},
+      {"loadall_never_returns", {"run", "@IN/loadall_never_returns.yaml", "--out", "@OUT"},
+       "loadall_never_returns.yaml:2:5: a scenario must be a map of keys"},
       {"scenario_typo_key", {"run", "@IN/typo_key.yaml", "--out", "@OUT"}, "typo_key.yaml:2:3: block.mass_kgg: unknown key"},
       // Text that is not UTF-8.
       {"name_not_utf8", {"run", "@GEN/name_not_utf8.yaml", "--out", "@OUT"}, "name_not_utf8.yaml:1:10: is not UTF-8 text (byte 0xe9)"},

@@ -168,4 +168,14 @@ parameters:
   fs::remove_all(work);
 }
 
+TEST(Sweep, LongValuesReachTheRunsWhole) {
+  const fs::path work = Temp("long");
+  const std::string size = "[0.300000000000000000001, 0.300000000000000000001, 0.500000000000000000001]";
+  const fs::path spec = WriteSweep(work, "name: long\nset: [\"duration_s=0.01\"]\nparameters:\n  - key: block.size_m\n    values: [" +
+                                             size + "]\n");
+  ASSERT_EQ(Tethersim({"sweep", spec.string(), "--out", (work / "out").string()}), 0);
+  EXPECT_NE(Slurp(work / "out" / "runs" / "run_0000" / "command.txt").find("block.size_m=" + size), std::string::npos);
+  fs::remove_all(work);
+}
+
 }  // namespace

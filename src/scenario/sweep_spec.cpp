@@ -68,14 +68,20 @@ class SweepParser {
     return n.Scalar();
   }
 
-  static std::string Text(const YAML::Node& n) {
-    if (!n.IsDefined()) return "nothing";
+  // A value as YAML text, whole (a run's override) ...
+  static std::string Emit(const YAML::Node& n) {
     if (n.IsScalar()) return n.Scalar();
     YAML::Emitter e;
     e.SetSeqFormat(YAML::Flow);
     e.SetMapFormat(YAML::Flow);
     e << n;
-    return ShowValue(e.c_str(), 60);
+    return e.c_str();
+  }
+
+  // ... and shortened, for a message.
+  static std::string Text(const YAML::Node& n) {
+    if (!n.IsDefined()) return "nothing";
+    return ShowValue(Emit(n), 60);
   }
 
   double Number(const YAML::Node& n, const std::string& key) const {
@@ -123,7 +129,7 @@ class SweepParser {
     if (values.IsDefined() == range.IsDefined()) Fail(e, where, "needs exactly one of values or range");
     if (values.IsDefined()) {
       if (!values.IsSequence() || values.size() == 0) Fail(values, where + ".values", "must be a non-empty list");
-      for (const YAML::Node& v : values) b.rows.push_back({Text(v)});
+      for (const YAML::Node& v : values) b.rows.push_back({Emit(v)});
       return b;
     }
     Keys(range, {"start", "stop", "count", "scale"}, where + ".range");
