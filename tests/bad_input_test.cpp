@@ -80,6 +80,8 @@ const std::vector<Case>& Cases() {
        "folder_bad_summary/runs/run_0000/summary.json:1:32: invalid JSON"},
       {"merge_summary_types", {"sweep-merge", "@IN/folder_summary_types", "--out", "@OUT"},
        "run_0000/summary.json: is not a run summary: [json.exception.type_error.302] type must be boolean"},
+      {"merge_summary_number_overflow", {"sweep-merge", "@IN/folder_summary_number_overflow", "--out", "@OUT"},
+       "run_0000/summary.json: invalid JSON: [json.exception.out_of_range.406] number overflow"},
       {"merge_different_sweeps", {"sweep-merge", "@IN/folder_ok", "@IN/folder_other_sweep", "--out", "@OUT"},
        "folder_other_sweep: a different sweep from"},
       {"merge_not_a_sweep_folder", {"sweep-merge", "@IN", "--out", "@OUT"}, "bad_input: is not a sweep folder (no plan.json)"},

@@ -56,14 +56,14 @@ std::string CsvField(const std::string& s) {
 void WriteResults(const SweepPlan& plan, const std::vector<fs::path>& run_dirs_by_index, const std::vector<int>& indices,
                   const fs::path& out) {
   std::string text = "run_id";
-  for (const auto& k : plan.keys) text += "," + CsvField(k);
-  for (const std::string& c : ResultColumns()) text += "," + c;
+  for (const auto& k : plan.keys) text.append(",").append(CsvField(k));
+  for (const std::string& c : ResultColumns()) text.append(",").append(c);
   text += "\n";
   for (int i : indices) {
     const SweepPlan::Run& run = plan.runs[static_cast<std::size_t>(i)];
     text += run.id;
-    for (const auto& v : run.values) text += "," + CsvField(v);
-    for (const std::string& f : ReadRunResult(run_dirs_by_index[static_cast<std::size_t>(i)])) text += "," + CsvField(f);
+    for (const auto& v : run.values) text.append(",").append(CsvField(v));
+    for (const std::string& f : ReadRunResult(run_dirs_by_index[static_cast<std::size_t>(i)])) text.append(",").append(CsvField(f));
     text += "\n";
   }
   WriteFileAtomic((out / "results.csv").string(), text);

@@ -23,10 +23,9 @@ std::string NameFrom(const std::string& text) {
   std::string s;
   for (char c : text) {
     if (s.size() == kMaxName) break;
-    s += Allowed(c) ? c : '_';
+    if (s.empty() && !Alnum(c)) continue;
+    s.push_back(!Allowed(c) || (c == '.' && s.back() == '.') ? '_' : c);
   }
-  while (!s.empty() && !Alnum(s[0])) s.erase(0, 1);
-  for (std::size_t p; (p = s.find("..")) != std::string::npos;) s.replace(p, 2, "_");
   return s.empty() ? "unnamed" : s;
 }
 
