@@ -82,6 +82,7 @@ target_link_libraries(tethersim_math PUBLIC Eigen3::Eigen PRIVATE PkgConfig::CLP
 add_library(tethersim_scenario STATIC
   src/scenario/input_error.cpp
   src/scenario/input_file.cpp
+  src/scenario/name_rule.cpp
   src/scenario/schema.cpp
   src/scenario/yaml_layers.cpp
   src/scenario/scenario_loader.cpp
@@ -126,6 +127,7 @@ add_library(tethersim_app STATIC
   src/app/scene_json.cpp
   src/app/run_command.cpp
   src/app/analyze_command.cpp
+  src/app/sweep_folder.cpp
   src/app/sweep_command.cpp
   src/app/view_command.cpp
   src/app/replay_page.cpp
@@ -144,7 +146,7 @@ if(TETHERSIM_BUILD_TESTS)
 endif()
 if(TETHERSIM_FUZZ)
   add_executable(scenario_fuzzer fuzz/scenario_fuzzer.cpp)
-  target_link_libraries(scenario_fuzzer PRIVATE tethersim_scenario)
+  target_link_libraries(scenario_fuzzer PRIVATE tethersim_app)
   target_link_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()
 if(TETHERSIM_BUILD_BENCHMARKS)

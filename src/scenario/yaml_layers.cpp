@@ -5,6 +5,7 @@
 #include <set>
 
 #include "tethersim/scenario/embedded_config.h"
+#include "tethersim/scenario/input_file.h"
 
 namespace tethersim {
 namespace {
@@ -126,19 +127,105 @@ std::string ConfigDefaultText(const std::string& dotted) {
   return std::string("`") + e.c_str() + "`";
 }
 
-ScenarioSource::ScenarioSource(const std::string& text, const std::string& file) : file_(file) {
-  try {
-    root_ = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(MarkOrigin(file, e.mark), "", "invalid YAML: " + e.msg);
+namespace {
+
+// The 1-based line at which a second YAML document starts in text, or 0.
+// Found from the document markers ("---" and "..." at the start of a line)
+// rather than by YAML::LoadAll, which never returns on some malformed input.
+int SecondDocumentLine(const std::string& text) {
+  bool content = false, ended = false;
+  int line = 0;
+  for (std::size_t at = 0; at < text.size();) {
+    std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) end = text.size();
+    const std::string l = text.substr(at, end - at);
+    at = end + 1;
+    ++line;
+    auto marker = [&](const char* m) {
+      return l.rfind(m, 0) == 0 && (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
+    };
+    auto has_content = [](const std::string& t) {
+      const std::size_t p = t.find_first_not_of(" \t\r");
+      return p != std::string::npos && t[p] != '#';
+    };
+    if (marker("---")) {
+      if (content || ended) return line;
+      content = has_content(l.substr(3));
+    } else if (marker("...")) {
+      ended = true;
+    } else if (has_content(l) && l[0] != '%') {
+      if (ended) return line;
+      content = true;
+    }
   }
+  return 0;
+}
+
+}  // namespace
+
+YAML::Node LoadOneDocument(const std::string& text, const std::string& source, const char* what) {
+  CheckUtf8(text, source);
+  if (const int line = SecondDocumentLine(text); line > 0)
+    throw InputError(Origin{source, line, 1}, "",
+                     std::string("holds a second YAML document ('---'); ") + what + " is one document");
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(MarkOrigin(source, e.mark), "", "invalid YAML: " + e.msg);
+  }
+  CheckQuotesClosed(root, text, source);
+  return root;
+}
+
+void CheckQuotesClosed(const YAML::Node& root, const std::string& text, const std::string& source) {
+  std::set<int> seen;  // mark positions visited: an alias is walked once
+  std::vector<YAML::Node> todo = {root};
+  while (!todo.empty()) {
+    const YAML::Node n = todo.back();
+    todo.pop_back();
+    if (!n.IsDefined()) continue;
+    const int pos = n.Mark().pos;
+    if (pos >= 0 && !seen.insert(pos).second && !n.IsScalar()) continue;
+    if (n.IsScalar()) {
+      const std::size_t at = static_cast<std::size_t>(pos);
+      if (n.Tag() != "!" || pos < 0 || at >= text.size() || (text[at] != '"' && text[at] != '\'')) continue;
+      const char q = text[at];
+      bool closed = false;
+      for (std::size_t i = at + 1; i < text.size(); ++i) {
+        if (q == '"' && text[i] == '\\') {
+          ++i;
+        } else if (text[i] == q) {
+          if (q == '\'' && i + 1 < text.size() && text[i + 1] == '\'') {
+            ++i;
+          } else {
+            closed = true;
+            break;
+          }
+        }
+      }
+      if (!closed) throw InputError(MarkOrigin(source, n.Mark()), "", "a quoted string is not closed");
+    } else if (n.IsMap()) {
+      for (auto it = n.begin(); it != n.end(); ++it) {
+        todo.push_back(it->first);
+        todo.push_back(it->second);
+      }
+    } else if (n.IsSequence()) {
+      for (auto it = n.begin(); it != n.end(); ++it) todo.push_back(*it);
+    }
+  }
+}
+
+ScenarioSource::ScenarioSource(const std::string& text, const std::string& file) : file_(file) {
+  root_ = LoadOneDocument(text, file, "a scenario");
   if (root_.IsNull() || !root_.IsDefined()) root_ = YAML::Node(YAML::NodeType::Map);
   if (!root_.IsMap())
     throw InputError(MarkOrigin(file, root_.Mark()), "", "a scenario must be a map of keys");
 }
 
-void ScenarioSource::ApplySet(const std::string& assignment) {
-  const Origin origin{"--set " + assignment, 0, 0};
+void ScenarioSource::ApplySet(const std::string& assignment, const std::string& from) {
+  const Origin origin{from.empty() ? "--set " + assignment : from, 0, 0};
+  if (Utf8PrefixLength(assignment) != assignment.size()) throw InputError(origin, "", "is not UTF-8 text");
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError(origin, "", "expected key.path=value");
@@ -148,9 +235,10 @@ void ScenarioSource::ApplySet(const std::string& assignment) {
     throw InputError(origin, shown, "unknown key");
   YAML::Node value;
   try {
-    value = YAML::Load(assignment.substr(eq + 1));
-  } catch (const YAML::Exception& e) {
-    throw InputError(origin, shown, "cannot parse the value: " + e.msg);
+    value = LoadOneDocument(assignment.substr(eq + 1), "", "a value");
+  } catch (const InputError& e) {
+    const std::string why = e.what();  // ":line:col: what", the place in the value
+    throw InputError(origin, shown, "cannot parse the value: " + (why.rfind(':', 0) == 0 ? "at " + why.substr(1) : why));
   }
   YAML::Node cur = root_;
   for (std::size_t i = 0; i < path.size(); ++i) {
@@ -199,6 +287,8 @@ void ScenarioSource::CheckKeys() const { CheckNode(root_, {}); }
 void ScenarioSource::CheckNode(const YAML::Node& node, const KeyPath& path) const {
   const std::string pattern = PatternPath(path);
   const KeyInfo* info = path.empty() ? nullptr : FindKey(pattern);
+  if (info && info->kind == ValueKind::kString && !node.IsNull() && !node.IsScalar())
+    throw InputError(OriginOf(node, path), DisplayPath(path), "must be a string");
   if (info && info->kind != ValueKind::kList) return;  // a leaf: its value is checked when read
   if (info && info->kind == ValueKind::kList) {
     if (node.IsNull()) return;
@@ -225,6 +315,9 @@ void ScenarioSource::CheckNode(const YAML::Node& node, const KeyPath& path) cons
     child.push_back(key);
     if (!seen.insert(key).second)
       throw InputError(OriginOf(it->first, child), DisplayPath(child), "duplicate key");
+    if (key.find_first_of(".[]") != std::string::npos)
+      throw InputError(OriginOf(it->first, child), ShowValue(key, 60),
+                       "a key in a file is one name; write the path as nested sections");
     if (IsIndex(key) || !IsKnownPath(PatternPath(child)))
       throw InputError(OriginOf(it->first, child), DisplayPath(child), "unknown key");
     CheckNode(it->second, child);
@@ -238,6 +331,12 @@ Origin ScenarioSource::OriginOf(const YAML::Node& node, const KeyPath& path) con
     if (it != set_origin_.end()) return Origin{it->second, 0, 0};
   }
   return MarkOrigin(file_, node.Mark());
+}
+
+bool ScenarioSource::Overridden(const KeyPath& path) const {
+  for (std::size_t n = path.size(); n > 0; --n)
+    if (set_origin_.count(DisplayPath(KeyPath(path.begin(), path.begin() + static_cast<long>(n))))) return true;
+  return false;
 }
 
 Located ScenarioSource::Own(const KeyPath& path) const {
