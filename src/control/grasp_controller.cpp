@@ -121,10 +121,7 @@ GraspCommand GraspController::Update(double t_s, const BlockState& block, const 
   bool stiffness = true;
   const TargetPose sp = Setpoint(target, est, &stiffness);
   const PoseError e_rule = ComputePoseError(sp, est.R_WB, est.p_ref_W, cfg_.tilt_axis);
-  // Conditional integration (anti-windup): the integrals grow only while the
-  // last wrench asked could be met, so an axis the tethers cannot act on
-  // does not wind up and make the allocation give way on the others.
-  cmd.wrench = law_.Update(est, e_rule, stiffness, m.engaged && stiffness && last_status_ == AllocationStatus::kOk);
+  cmd.wrench = law_.Update(est, e_rule, stiffness, m.engaged && stiffness);
 
   const WrenchAllocation a = AllocateWrench(Problem(est, cmd));
   cmd.status = a.status;
@@ -132,7 +129,6 @@ GraspCommand GraspController::Update(double t_s, const BlockState& block, const 
   cmd.residual_N_m = a.moment_residual_N_m;
   cmd.ground_contacts = static_cast<int>(est.support.p_W.size());
   cmd.desired_N = a.tension_N;
-  last_status_ = a.status;
   if (a.status != AllocationStatus::kFailed) last_N_ = a.tension_N;
   // Take-up: a slack tether transmits nothing, so pulling on the others alone
   // would drag the block. Ask each for the pretension until all are taut.

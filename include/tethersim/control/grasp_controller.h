@@ -66,7 +66,6 @@ class GraspController {
   WrenchLaw law_;
   ProgressMonitor progress_;
   Eigen::VectorXd last_N_;
-  AllocationStatus last_status_ = AllocationStatus::kOk;
   bool was_holding_ = false;
   TargetPose hold_pose_;           // where holding began (control.hold: entry)
 };
