@@ -1,12 +1,15 @@
 // Speed of the physics loop (Google Benchmark). Each iteration simulates
 // kSimulated_s of a scene through Simulation::Run, the code path of `run`.
-// Counters: steps_per_s, real_time_factor, ns_per_link_step.
+// Counters: steps_per_s, real_time_factor, ns_per_link_step (and
+// max_stretch_pct for the peers' scene).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <string>
+#include <vector>
+#include <algorithm>
 
 #include "tethersim/app/simulation.h"
 #include "tethersim/app/timeseries_writer.h"
@@ -29,15 +32,20 @@ void Report(benchmark::State& state, const Scenario& s, long steps_per_iter) {
       steps * std::max(links, 1) / 1e9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void RunScene(benchmark::State& state, const Scenario& s) {
+// Returns the largest stretch of any tether over the last run (at the output rate).
+double RunScene(benchmark::State& state, const Scenario& s) {
   long steps = 0;
+  double stretch = 0.0;
   for (auto _ : state) {
     Simulation sim(s);
     const RunResult r = sim.Run({}, {}, {});
     if (r.fault) state.SkipWithError(r.fault->ToString().c_str());
     steps = r.steps;
+    stretch = 0.0;
+    for (const TetherMetrics& t : r.metrics.tethers) stretch = std::max(stretch, t.stretch.max());
   }
   Report(state, s, steps);
+  return stretch;
 }
 
 // The thesis scene: 2 robots, 2 tethers, block, ground, controller on.
@@ -69,6 +77,17 @@ tethers:
   RunScene(state, s);
 }
 BENCHMARK(BM_TetherOnly)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMillisecond);
+
+// The peers' scene of issue 10 (bench/peer_scene.yaml): 60 s, tether-ground
+// contact on. Argument: solver iterations (0: the default).
+void BM_PeerScene(benchmark::State& state) {
+  std::vector<std::string> set;
+  if (state.range(0) > 0) set.push_back("solver.iterations=" + std::to_string(state.range(0)));
+  const Scenario s = LoadScenario(std::string(TETHERSIM_SOURCE_DIR) + "/bench/peer_scene.yaml", set);
+  const double stretch = RunScene(state, s);
+  state.counters["max_stretch_pct"] = 100.0 * stretch;
+}
+BENCHMARK(BM_PeerScene)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // 1, 2, 4, 8 tethers from fixed anchors on a circle above the hanging block.
 void BM_FixedAnchors(benchmark::State& state) {

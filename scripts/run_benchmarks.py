@@ -2,7 +2,8 @@
 """Runs bench/world_benchmark (built with -DTETHERSIM_BUILD_BENCHMARKS=ON, which
 scripts/setup.sh does) and prints a Markdown table: steps per second,
 real-time factor (simulated seconds per wall second) and nanoseconds per link
-per step, for each scene. Extra arguments go to the benchmark binary, e.g.
+per step, for each scene, and the largest tether stretch where a case reports
+it (the peers' scene). Extra arguments go to the benchmark binary, e.g.
 --benchmark_filter=TetherOnly. One process, so ratios between rows are fair.
 """
 import json
@@ -19,13 +20,14 @@ def main():
     print(f"commit-independent context: {data['context'].get('num_cpus')} CPUs, "
           f"{data['context'].get('mhz_per_cpu')} MHz, build {data['context'].get('library_build_type')}")
     print()
-    print("| benchmark | steps/s | real-time factor | ns per link per step |")
-    print("|---|---|---|---|")
+    print("| benchmark | steps/s | real-time factor | ns per link per step | max stretch |")
+    print("|---|---|---|---|---|")
     for b in data["benchmarks"]:
         if b.get("error_occurred"):
-            print(f"| {b['name']} | error: {b.get('error_message')} | | |")
+            print(f"| {b['name']} | error: {b.get('error_message')} | | | |")
             continue
-        print(f"| {b['name']} | {b['steps_per_s']:.0f} | {b['real_time_factor']:.1f} | {b['ns_per_link_step']:.0f} |")
+        stretch = f"{b['max_stretch_pct']:.3f} %" if "max_stretch_pct" in b else ""
+        print(f"| {b['name']} | {b['steps_per_s']:.0f} | {b['real_time_factor']:.1f} | {b['ns_per_link_step']:.0f} | {stretch} |")
 
 
 if __name__ == "__main__":

@@ -245,8 +245,10 @@ Scenario Build(const ScenarioSource& src) {
   s.block.damping_1_s = r.Number(P({"block", "damping_1_s"}));
 
   auto& t = s.tether;
-  t.construction = r.Choice(P({"tether", "construction"})) == "rigid_chain" ? TetherConstruction::kRigidChain
-                                                                           : TetherConstruction::kMultibody;
+  const std::string construction = r.Choice(P({"tether", "construction"}));
+  t.construction = construction == "rigid_chain" ? TetherConstruction::kRigidChain
+                   : construction == "tree"      ? TetherConstruction::kTree
+                                                 : TetherConstruction::kMultibody;
   t.links = r.Integer(P({"tether", "links"}));
   t.mass_kg = r.Number(P({"tether", "mass_kg"}));
   t.radius_m = r.Number(P({"tether", "radius_m"}));
@@ -407,7 +409,7 @@ Scenario Build(const ScenarioSource& src) {
       r.FailAt(Item("tethers", i, {"block_point_m"}), "lies outside the block (half size " + Fmt(half.x()) +
                                                           ", " + Fmt(half.y()) + ", " + Fmt(half.z()) + " m)");
   }
-  if (s.tether.construction == TetherConstruction::kMultibody && s.solver.type == SolverType::kNncg)
+  if (s.tether.construction != TetherConstruction::kRigidChain && s.solver.type == SolverType::kNncg)
     r.FailAt(P({"solver", "type"}), "nncg does not solve btMultiBody chains; use tether.construction rigid_chain or another solver");
   for (std::size_t i = 0; i < s.tethers.size(); ++i) {
     const double chain = s.tethers[i].length_m - (t.spring.enabled ? t.spring.rest_length_m : 0.0);
@@ -450,7 +452,12 @@ const char* ToString(SolverType t) {
 }
 
 const char* ToString(TetherConstruction c) {
-  return c == TetherConstruction::kMultibody ? "multibody" : "rigid_chain";
+  switch (c) {
+    case TetherConstruction::kMultibody: return "multibody";
+    case TetherConstruction::kRigidChain: return "rigid_chain";
+    case TetherConstruction::kTree: return "tree";
+  }
+  return "?";
 }
 
 }  // namespace tethersim

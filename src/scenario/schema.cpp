@@ -78,9 +78,10 @@ std::vector<KeyInfo> BuildSchema() {
           "initial tilt about world +y (negative tips the top toward -x), resting on the bottom edge"),
 
       Num("block.damping_1_s", "1/s", 0.0, 1.0e3, "drag on the block, linear and angular (0: none)"),
-      Choice("tether.construction", {"multibody", "rigid_chain"},
-             "multibody: Featherstone chain of spherical joints; rigid_chain: rigid bodies joined by "
-             "point-to-point constraints"),
+      Choice("tether.construction", {"multibody", "rigid_chain", "tree"},
+             "multibody: Featherstone chain of spherical joints per tether, pinned at both ends; rigid_chain: "
+             "rigid bodies joined by point-to-point constraints; tree: one Featherstone tree rooted at the block, "
+             "each tether a branch, pinned at its far end only"),
       Int("tether.links", 1, 1000, "rigid links per tether"),
       Pos("tether.mass_kg", "kg", "mass of one whole tether"),
       Pos("tether.radius_m", "m", "collision radius of a link"),

@@ -1,8 +1,10 @@
 #include "world/bullet_scene.h"
 
 #include <BulletDynamics/ConstraintSolver/btNNCGConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
 #include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>
 #include <BulletDynamics/MLCPSolvers/btLemkeSolver.h>
@@ -35,7 +37,7 @@ BulletScene::BulletScene(const Scenario& s) : scenario(s), dt_s(s.solver.time_st
   dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   mlcp_ = MakeMlcp(s.solver.type);
-  if (s.tether.construction == TetherConstruction::kMultibody) {
+  if (s.tether.construction != TetherConstruction::kRigidChain) {
     btMultiBodyConstraintSolver* solver = nullptr;
     if (mlcp_) {
       solver = new btMultiBodyMLCPConstraintSolver(mlcp_.get());
@@ -85,28 +87,26 @@ BulletScene::BulletScene(const Scenario& s) : scenario(s), dt_s(s.solver.time_st
   block_shape_ = std::move(box);
   btVector3 inertia;
   block_shape_->calculateLocalInertia(s.block.mass_kg, inertia);
-  block_state_ = std::make_unique<btDefaultMotionState>(ToBt(InitialBlockPose(s)));
-  btRigidBody::btRigidBodyConstructionInfo bi(s.block.mass_kg, block_state_.get(), block_shape_.get(), inertia);
-  bi.m_friction = s.block.ground_mu;
-  bi.m_restitution = 0.0;
-  block_ = std::make_unique<btRigidBody>(bi);
-  block_->setActivationState(DISABLE_DEACTIVATION);
-  // Bullet scales velocities by (1 - d)^dt each step: d = 1 - exp(-rate).
-  const double d = 1.0 - std::exp(-s.block.damping_1_s);
-  block_->setDamping(d, d);
-  world_->addRigidBody(block_.get(), kBlockGroup, kGroundGroup | kRobotGroup);
-
+  block_damping_1_s_ = s.block.damping_1_s;
   for (int i = 0; i < static_cast<int>(s.robots.size()); ++i)
     robots.push_back(std::make_unique<RobotBody>(world_.get(), s, i));
-  for (int i = 0; i < static_cast<int>(s.tethers.size()); ++i) {
-    const TetherEnd& e = s.tethers[static_cast<std::size_t>(i)].end;
-    btRigidBody* far = nullptr;
-    btVector3 pivot(0, 0, 0);
-    if (e.type == TetherEndType::kRobot) {
-      RobotBody& r = *robots[static_cast<std::size_t>(e.robot_index)];
-      far = r.chassis();
-      pivot = r.hitch_local();
-    }
+  if (s.tether.construction == TetherConstruction::kTree) {
+    BuildTree(s, inertia);
+  } else {
+    block_state_ = std::make_unique<btDefaultMotionState>(ToBt(InitialBlockPose(s)));
+    btRigidBody::btRigidBodyConstructionInfo bi(s.block.mass_kg, block_state_.get(), block_shape_.get(), inertia);
+    bi.m_friction = s.block.ground_mu;
+    bi.m_restitution = 0.0;
+    block_ = std::make_unique<btRigidBody>(bi);
+    block_->setActivationState(DISABLE_DEACTIVATION);
+    // Bullet scales velocities by (1 - d)^dt each step: d = 1 - exp(-rate).
+    const double d = 1.0 - std::exp(-s.block.damping_1_s);
+    block_->setDamping(d, d);
+    world_->addRigidBody(block_.get(), kBlockGroup, kGroundGroup | kRobotGroup);
+  }
+  for (int i = 0; !tree_ && i < static_cast<int>(s.tethers.size()); ++i) {
+    btVector3 pivot;
+    btRigidBody* far = FarBody(s, i, &pivot);
     tethers.push_back(std::make_unique<TetherChain>(world_.get(), mb_world_, s, i, block_.get(), far, pivot));
   }
   // Geometry read-outs before the first step; the forces are zero until then.
@@ -118,9 +118,70 @@ BulletScene::BulletScene(const Scenario& s) : scenario(s), dt_s(s.solver.time_st
   }
 }
 
+btRigidBody* BulletScene::FarBody(const Scenario& s, int i, btVector3* pivot) {
+  const TetherEnd& e = s.tethers[static_cast<std::size_t>(i)].end;
+  pivot->setZero();
+  if (e.type != TetherEndType::kRobot) return nullptr;
+  RobotBody& r = *robots[static_cast<std::size_t>(e.robot_index)];
+  *pivot = r.hitch_local();
+  return r.chassis();
+}
+
+void BulletScene::BuildTree(const Scenario& s, const btVector3& inertia) {
+  // Tethers without a spring are branches: count their links first.
+  int links = 0;
+  if (!s.tether.spring.enabled) links = s.tether.links * static_cast<int>(s.tethers.size());
+  tree_ = std::make_unique<btMultiBody>(links, s.block.mass_kg, inertia, false, false);
+  const btTransform X = ToBt(InitialBlockPose(s));
+  tree_->setBasePos(X.getOrigin());
+  tree_->setWorldToBaseRot(X.getRotation().inverse());
+  int first = 0;
+  for (int i = 0; i < static_cast<int>(s.tethers.size()); ++i) {
+    btVector3 pivot;
+    btRigidBody* far = FarBody(s, i, &pivot);
+    tethers.push_back(
+        std::make_unique<TetherChain>(world_.get(), mb_world_, s, i, nullptr, far, pivot, tree_.get(), first));
+    if (tethers.back()->is_branch()) first += tethers.back()->num_links();
+  }
+  tree_->finalizeMultiDof();
+  // Drag is applied as explicit forces (block: Step; links: TetherChain::PreStep).
+  tree_->setLinearDamping(0.0);
+  tree_->setAngularDamping(0.0);
+  tree_->setHasSelfCollision(false);
+  tree_->setUseGyroTerm(true);
+  tree_->setMaxCoordinateVelocity(1e3);
+  mb_world_->addMultiBody(tree_.get());
+  block_collider_ = std::make_unique<btMultiBodyLinkCollider>(tree_.get(), -1);
+  block_collider_->setCollisionShape(block_shape_.get());
+  block_collider_->setFriction(s.block.ground_mu);
+  block_collider_->setRestitution(0.0);
+  block_collider_->setWorldTransform(X);
+  mb_world_->addCollisionObject(block_collider_.get(), kBlockGroup, kGroundGroup | kRobotGroup);
+  tree_->setBaseCollider(block_collider_.get());
+  for (auto& t : tethers)
+    if (t->is_branch()) t->AttachBranch();
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_v;
+  tree_->forwardKinematics(scratch_q, scratch_v);
+  tree_->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
+}
+
+btTransform BulletScene::BlockTransform() const {
+  return tree_ ? tree_->getBaseWorldTransform() : block_->getCenterOfMassTransform();
+}
+btVector3 BulletScene::BlockVelocity() const { return tree_ ? tree_->getBaseVel() : block_->getLinearVelocity(); }
+btVector3 BulletScene::BlockOmega() const { return tree_ ? tree_->getBaseOmega() : block_->getAngularVelocity(); }
+const btCollisionObject* BulletScene::block_object() const {
+  return tree_ ? static_cast<const btCollisionObject*>(block_collider_.get()) : block_.get();
+}
+
 BulletScene::~BulletScene() {
   tethers.clear();
   robots.clear();
+  if (tree_) {
+    mb_world_->removeCollisionObject(block_collider_.get());
+    mb_world_->removeMultiBody(tree_.get());
+  }
   if (block_) world_->removeRigidBody(block_.get());
   if (ground_) world_->removeRigidBody(ground_.get());
   world_.reset();
@@ -130,9 +191,16 @@ BulletScene::~BulletScene() {
 void BulletScene::Step() {
   for (auto& r : robots) r->PreStep(dt_s);
   for (auto& t : tethers) t->PreStep(t_s, dt_s);
+  if (tree_ && block_damping_1_s_ > 0) {
+    const btMatrix3x3 R = BlockTransform().getBasis();
+    const btVector3 I = tree_->getBaseInertia();
+    tree_->addBaseForce(-block_damping_1_s_ * tree_->getBaseMass() * BlockVelocity());
+    tree_->addBaseTorque(R * (-block_damping_1_s_ * I * (R.transpose() * BlockOmega())));
+  }
   world_->stepSimulation(dt_s, 0, dt_s);
   ++steps;
   t_s = steps * dt_s;
+  for (auto& t : tethers) t->PostStep(dt_s);
   for (std::size_t i = 0; i < tethers.size(); ++i)
     tethers[i]->Read(dt_s, scenario.sensor.noise_std_N, rng_, &readings[i]);
   if (!fault) fault = Check();
@@ -140,13 +208,13 @@ void BulletScene::Step() {
 
 BlockState BulletScene::Block() const {
   BlockState b;
-  const btTransform& X = block_->getCenterOfMassTransform();
+  const btTransform X = BlockTransform();
   b.p_WB_m = ToEigen(X.getOrigin());
   b.R_WB = ToEigen(X.getRotation());
   const btVector3 x_axis = X.getBasis().getColumn(0);
   b.angle_rad = std::atan2(-x_axis.z(), x_axis.x());
-  b.v_WB_m_s = ToEigen(block_->getLinearVelocity());
-  b.w_WB_rad_s = ToEigen(block_->getAngularVelocity());
+  b.v_WB_m_s = ToEigen(BlockVelocity());
+  b.w_WB_rad_s = ToEigen(BlockOmega());
   const Eigen::Vector3d h = 0.5 * scenario.block.size_m;
   b.p_pivot_m = ToEigen(X * btVector3(-h.x(), 0, -h.z()));
   return b;
@@ -154,10 +222,10 @@ BlockState BulletScene::Block() const {
 
 std::optional<Fault> BulletScene::Check() const {
   const LimitsConfig& lim = scenario.limits;
-  const btVector3 p = block_->getCenterOfMassPosition();
-  const btVector3 v = block_->getLinearVelocity();
+  const btVector3 p = BlockTransform().getOrigin();
+  const btVector3 v = BlockVelocity();
   if (!Finite(p)) return Fault{t_s, "block", "position", std::nan("")};
-  if (!Finite(v) || !Finite(block_->getAngularVelocity())) return Fault{t_s, "block", "velocity", std::nan("")};
+  if (!Finite(v) || !Finite(BlockOmega())) return Fault{t_s, "block", "velocity", std::nan("")};
   if (v.length() > lim.max_speed_m_s) return Fault{t_s, "block", "speed_m_s", v.length()};
   if (p.length() > lim.max_distance_m) return Fault{t_s, "block", "distance_m", p.length()};
   for (const auto& r : robots)

@@ -14,7 +14,9 @@
 #include "world/robot_body.h"
 #include "world/tether_chain.h"
 
+class btMultiBody;
 class btMultiBodyDynamicsWorld;
+class btMultiBodyLinkCollider;
 class btMLCPSolverInterface;
 
 namespace tethersim {
@@ -27,6 +29,8 @@ class BulletScene {
   void Step();
   BlockState Block() const;
   std::optional<Fault> Check() const;
+  // The block's collision object (a rigid body, or the tree's base collider).
+  const btCollisionObject* block_object() const;
 
   const Scenario scenario;
   double dt_s;
@@ -50,7 +54,18 @@ class BulletScene {
   std::unique_ptr<btRigidBody> ground_;
   std::unique_ptr<btCollisionShape> block_shape_;
   std::unique_ptr<btDefaultMotionState> block_state_;
-  std::unique_ptr<btRigidBody> block_;
+  std::unique_ptr<btRigidBody> block_;   // null in the tree construction
+  // tree construction: the block as the floating base, tethers as branches
+  std::unique_ptr<btMultiBody> tree_;
+  std::unique_ptr<btMultiBodyLinkCollider> block_collider_;
+  double block_damping_1_s_ = 0.0;
+
+  btTransform BlockTransform() const;
+  btVector3 BlockVelocity() const;
+  btVector3 BlockOmega() const;
+  // The robot chassis a tether's far end is pinned to (and the hitch in its frame), or null.
+  btRigidBody* FarBody(const Scenario& s, int i, btVector3* pivot);
+  void BuildTree(const Scenario& s, const btVector3& inertia);
   std::mt19937_64 rng_;
 };
 

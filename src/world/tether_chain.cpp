@@ -24,8 +24,15 @@ bool Finite(const btVector3& v) { return std::isfinite(v.x()) && std::isfinite(v
 }  // namespace
 
 TetherChain::TetherChain(btDiscreteDynamicsWorld* world, btMultiBodyDynamicsWorld* mb_world, const Scenario& s,
-                         int index, btRigidBody* block, btRigidBody* far_body, const btVector3& far_pivot_local)
-    : world_(world), mb_world_(mb_world), block_(block), far_body_(far_body), far_pivot_(far_pivot_local) {
+                         int index, btRigidBody* block, btRigidBody* far_body, const btVector3& far_pivot_local,
+                         btMultiBody* tree, int first_link)
+    : world_(world),
+      mb_world_(mb_world),
+      block_(block),
+      tree_(tree),
+      first_link_(first_link),
+      far_body_(far_body),
+      far_pivot_(far_pivot_local) {
   const TetherSpec& spec = s.tethers.at(static_cast<std::size_t>(index));
   name_ = spec.name;
   end_ = spec.end;
@@ -43,7 +50,7 @@ TetherChain::TetherChain(btDiscreteDynamicsWorld* world, btMultiBodyDynamicsWorl
   // The block attachment, in the block's centre-of-mass frame.
   const Eigen::Vector3d a = InitialBlockAttachment(s, index);
   const Eigen::Vector3d b = InitialFarAttachment(s, index);
-  block_pivot_ = block_->getCenterOfMassTransform().inverse() * ToBt(a);
+  block_pivot_ = BlockTransform().inverse() * ToBt(a);
   Eigen::Vector3d chain_start = a;
   if (spring_.enabled) {
     const Eigen::Vector3d dir = (b - a).norm() > 1e-12 ? Eigen::Vector3d((b - a).normalized())
@@ -58,16 +65,68 @@ TetherChain::TetherChain(btDiscreteDynamicsWorld* world, btMultiBodyDynamicsWorl
 
   const double len = std::max(link_len_ - 2.0 * radius_, 1e-4);
   link_shape_ = std::make_unique<btCapsuleShapeX>(radius_, len);
-  if (s.tether.construction == TetherConstruction::kMultibody) {
+  branch_ = tree_ != nullptr && !spring_.enabled;
+  if (branch_) {
+    SetupBranch(pts);
+  } else if (tree_ || s.tether.construction == TetherConstruction::kMultibody) {
     BuildMultibody(pts);
   } else {
     BuildRigid(pts);
   }
 }
 
+btTransform TetherChain::BlockTransform() const {
+  return tree_ ? tree_->getBaseWorldTransform() : block_->getCenterOfMassTransform();
+}
+
+void TetherChain::ApplyBlockForce(const btVector3& f, const btVector3& at) {
+  if (tree_) {
+    tree_->addBaseForce(f);
+    tree_->addBaseTorque((at - tree_->getBasePos()).cross(f));
+  } else {
+    block_->applyForce(f, at - block_->getCenterOfMassPosition());
+  }
+}
+
+void TetherChain::SetupBranch(const std::vector<Eigen::Vector3d>& pts) {
+  mb_ = tree_;
+  const btVector3 inertia = RodInertia(link_mass_, link_len_, radius_);
+  const btVector3 half(0.5 * link_len_, 0, 0);
+  btQuaternion parent_q = BlockTransform().getRotation();
+  for (int i = 0; i < n_; ++i) {
+    const btQuaternion q = FrameAlongX(pts[i + 1] - pts[i]);
+    const int parent = i == 0 ? -1 : MbLink(i - 1);
+    // The first link hangs from the block attachment (block frame), the others from their parent's end.
+    mb_->setupSpherical(MbLink(i), link_mass_, inertia, parent, q.inverse() * parent_q, i == 0 ? block_pivot_ : half,
+                        half, true);
+    initial_X_.emplace_back(q, ToBt(0.5 * (pts[i] + pts[i + 1])));
+    parent_q = q;
+  }
+}
+
+void TetherChain::AttachBranch() {
+  const int mask = collide_ ? kGroundGroup : 0;
+  for (int i = 0; i < n_; ++i) {
+    auto col = std::make_unique<btMultiBodyLinkCollider>(mb_, MbLink(i));
+    col->setCollisionShape(link_shape_.get());
+    col->setFriction(ground_mu_);
+    col->setRestitution(0);
+    col->setWorldTransform(initial_X_[static_cast<std::size_t>(i)]);
+    mb_world_->addCollisionObject(col.get(), kTetherGroup, mask);
+    mb_->getLink(MbLink(i)).m_collider = col.get();
+    colliders_.push_back(std::move(col));
+  }
+  if (far_body_ || world_anchor_) {
+    const btVector3 half(0.5 * link_len_, 0, 0);
+    mb_far_c_ = std::make_unique<btMultiBodyPoint2Point>(mb_, MbLink(n_ - 1), far_body_, half, far_pivot_);
+    mb_world_->addMultiBodyConstraint(mb_far_c_.get());
+  }
+}
+
 void TetherChain::BuildMultibody(const std::vector<Eigen::Vector3d>& pts) {
   const btVector3 inertia = RodInertia(link_mass_, link_len_, radius_);
-  mb_ = std::make_unique<btMultiBody>(n_ - 1, link_mass_, inertia, false, false);
+  own_mb_ = std::make_unique<btMultiBody>(n_ - 1, link_mass_, inertia, false, false);
+  mb_ = own_mb_.get();
   std::vector<btQuaternion> q(static_cast<std::size_t>(n_));
   for (int i = 0; i < n_; ++i) q[static_cast<std::size_t>(i)] = FrameAlongX(pts[i + 1] - pts[i]);
   const btVector3 half(0.5 * link_len_, 0, 0);
@@ -83,11 +142,11 @@ void TetherChain::BuildMultibody(const std::vector<Eigen::Vector3d>& pts) {
   mb_->setHasSelfCollision(false);
   mb_->setUseGyroTerm(true);
   mb_->setMaxCoordinateVelocity(1e3);
-  mb_world_->addMultiBody(mb_.get());
+  mb_world_->addMultiBody(mb_);
 
   const int mask = collide_ ? kGroundGroup : 0;
   for (int i = 0; i < n_; ++i) {
-    auto col = std::make_unique<btMultiBodyLinkCollider>(mb_.get(), i - 1);
+    auto col = std::make_unique<btMultiBodyLinkCollider>(mb_, i - 1);
     col->setCollisionShape(link_shape_.get());
     col->setFriction(ground_mu_);
     col->setRestitution(0);
@@ -107,12 +166,12 @@ void TetherChain::BuildMultibody(const std::vector<Eigen::Vector3d>& pts) {
   mb_->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
 
   if (!spring_.enabled) {
-    mb_block_c_ = std::make_unique<btMultiBodyPoint2Point>(mb_.get(), -1, block_, -half, block_pivot_);
+    mb_block_c_ = std::make_unique<btMultiBodyPoint2Point>(mb_, -1, block_, -half, block_pivot_);
     mb_world_->addMultiBodyConstraint(mb_block_c_.get());
   }
   if (far_body_ || world_anchor_) {
     // A null body B pins the link to the world point far_pivot_.
-    mb_far_c_ = std::make_unique<btMultiBodyPoint2Point>(mb_.get(), n_ - 2, far_body_, half, far_pivot_);
+    mb_far_c_ = std::make_unique<btMultiBodyPoint2Point>(mb_, n_ - 2, far_body_, half, far_pivot_);
     mb_world_->addMultiBodyConstraint(mb_far_c_.get());
   }
 }
@@ -162,7 +221,7 @@ TetherChain::~TetherChain() {
     if (mb_far_c_) mb_world_->removeMultiBodyConstraint(mb_far_c_.get());
     if (mb_block_c_) mb_world_->removeMultiBodyConstraint(mb_block_c_.get());
     for (auto& c : colliders_) mb_world_->removeCollisionObject(c.get());
-    mb_world_->removeMultiBody(mb_.get());
+    if (own_mb_) mb_world_->removeMultiBody(mb_);
   }
   if (rb_far_c_) world_->removeConstraint(rb_far_c_.get());
   if (rb_block_c_) world_->removeConstraint(rb_block_c_.get());
@@ -187,12 +246,12 @@ btVector3 TetherChain::LinkVelocity(int i) const {
 void TetherChain::ApplyForce(int i, const btVector3& f, const btVector3& at) {
   const btVector3 torque = (at - LinkCom(i)).cross(f);
   if (mb_) {
-    if (i == 0) {
+    if (MbLink(i) < 0) {
       mb_->addBaseForce(f);
       mb_->addBaseTorque(torque);
     } else {
-      mb_->addLinkForce(i - 1, f);
-      mb_->addLinkTorque(i - 1, torque);
+      mb_->addLinkForce(MbLink(i), f);
+      mb_->addLinkTorque(MbLink(i), torque);
     }
   } else {
     links_[static_cast<std::size_t>(i)]->applyForce(f, at - LinkCom(i));
@@ -227,8 +286,26 @@ void TetherChain::PreStep(double t_s, double dt_s) {
     applied_end_force_ = ForceAt(t_s);
     ApplyForce(n_ - 1, applied_end_force_, LinkPoint(n_ - 1, 1.0));
   }
+  if (branch_) {
+    // Drag as explicit forces (the tree's own damping is off): known exactly
+    // for the momentum balance of PostStep.
+    const int nl = mb_->getNumLinks();
+    scratch_w_.resize(nl + 1);
+    scratch_v_.resize(nl + 1);
+    mb_->compTreeLinkVelocities(&scratch_w_[0], &scratch_v_[0]);
+    const btVector3 inertia = RodInertia(link_mass_, link_len_, radius_);
+    drag_N_.setZero();
+    for (int i = 0; i < n_; ++i) {
+      const int l = MbLink(i);
+      const btMatrix3x3& R = colliders_[static_cast<std::size_t>(i)]->getWorldTransform().getBasis();
+      const btVector3 f = -damping_ * link_mass_ * (R * scratch_v_[l + 1]);
+      mb_->addLinkForce(l, f);
+      mb_->addLinkTorque(l, R * (-damping_ * inertia * scratch_w_[l + 1]));
+      drag_N_ += f;
+    }
+  }
   if (spring_.enabled) {
-    const btVector3 pa = block_->getCenterOfMassTransform() * block_pivot_;
+    const btVector3 pa = BlockTransform() * block_pivot_;
     const btVector3 pb = LinkPoint(0, -1.0);
     const btVector3 d = pb - pa;
     const double len = d.length();
@@ -240,13 +317,59 @@ void TetherChain::PreStep(double t_s, double dt_s) {
     last_spring_force_ = f;
     if (len > 1e-12) {
       const btVector3 u = d / len;
-      block_->applyForce(f * u, pa - block_->getCenterOfMassPosition());
+      ApplyBlockForce(f * u, pa);
       ApplyForce(0, -f * u, pb);
     }
   }
 }
 
+btVector3 TetherChain::BranchMomentum() const {
+  const int nl = mb_->getNumLinks();
+  scratch_w_.resize(nl + 1);
+  scratch_v_.resize(nl + 1);
+  mb_->compTreeLinkVelocities(&scratch_w_[0], &scratch_v_[0]);
+  btVector3 p(0, 0, 0);
+  for (int i = 0; i < n_; ++i)
+    p += colliders_[static_cast<std::size_t>(i)]->getWorldTransform().getBasis() * scratch_v_[MbLink(i) + 1];
+  return link_mass_ * p;
+}
+
+btVector3 TetherChain::BranchContactForce(double dt) const {
+  btVector3 f(0, 0, 0);
+  if (!collide_) return f;
+  auto link_of = [this](const btCollisionObject* o) {
+    const btMultiBodyLinkCollider* c = btMultiBodyLinkCollider::upcast(o);
+    return c && c->m_multiBody == mb_ && c->m_link >= first_link_ && c->m_link < first_link_ + n_;
+  };
+  btDispatcher* d = world_->getDispatcher();
+  for (int k = 0; k < d->getNumManifolds(); ++k) {
+    const btPersistentManifold* m = d->getManifoldByIndexInternal(k);
+    const double sign = link_of(m->getBody0()) ? 1.0 : link_of(m->getBody1()) ? -1.0 : 0.0;
+    if (sign == 0.0) continue;
+    for (int j = 0; j < m->getNumContacts(); ++j) {
+      const btManifoldPoint& p = m->getContactPoint(j);
+      // Body 0 receives +impulse along the normal and the friction directions.
+      f += sign * (p.m_normalWorldOnB * p.m_appliedImpulse + p.m_lateralFrictionDir1 * p.m_appliedImpulseLateral1 +
+                   p.m_lateralFrictionDir2 * p.m_appliedImpulseLateral2);
+    }
+  }
+  return f / dt;
+}
+
+void TetherChain::PostStep(double dt_s) {
+  if (!branch_) return;
+  // The block's force on the branch from the branch's momentum balance over
+  // the step: dP/dt = weight + drag + far-end force + contacts + block force.
+  // Bullet's multibody joint-force read-outs are not used (bullet3 issue 4451).
+  const btVector3 p = BranchMomentum();
+  const btVector3 weight = n_ * link_mass_ * world_->getGravity();
+  block_force_on_link_ =
+      (p - momentum_) / dt_s - weight - drag_N_ - FarEndForceOnLink(dt_s) - BranchContactForce(dt_s);
+  momentum_ = p;
+}
+
 btVector3 TetherChain::BlockEndForceOnLink(double dt) const {
+  if (branch_) return block_force_on_link_;
   if (mb_block_c_)
     return -btVector3(mb_block_c_->getAppliedImpulse(0), mb_block_c_->getAppliedImpulse(1),
                       mb_block_c_->getAppliedImpulse(2)) / dt;
@@ -263,7 +386,7 @@ btVector3 TetherChain::FarEndForceOnLink(double dt) const {
 }
 
 void TetherChain::Read(double dt_s, double noise_std_N, std::mt19937_64& rng, TetherReading* out) const {
-  const btVector3 pa = block_->getCenterOfMassTransform() * block_pivot_;
+  const btVector3 pa = BlockTransform() * block_pivot_;
   const btVector3 start = LinkPoint(0, -1.0);
   btVector3 f_block;
   if (spring_.enabled) {
@@ -318,17 +441,20 @@ std::optional<Fault> TetherChain::Check(double t_s, double max_speed_m_s, double
     if (p.length() > max_distance_m) return Fault{t_s, body, "distance_m", p.length()};
   }
   if (mb_) {
-    for (int k = 0; k < mb_->getNumDofs() + 6; ++k) {
-      const double v = mb_->getVelocityVector()[k];
-      if (!std::isfinite(v)) return Fault{t_s, name_, "velocity", v};
+    if (!branch_) {
+      for (int k = 0; k < mb_->getNumDofs() + 6; ++k) {
+        const double v = mb_->getVelocityVector()[k];
+        if (!std::isfinite(v)) return Fault{t_s, name_, "velocity", v};
+      }
+      const double v = mb_->getBaseVel().length();
+      if (v > max_speed_m_s) return Fault{t_s, name_ + " link 0", "speed_m_s", v};
     }
-    const double v = mb_->getBaseVel().length();
-    if (v > max_speed_m_s) return Fault{t_s, name_ + " link 0", "speed_m_s", v};
     // Link speeds: finite differences are not kept; bound joint rates instead.
-    for (int l = 0; l < n_ - 1; ++l) {
-      const btScalar* w = mb_->getJointVelMultiDof(l);
+    for (int i = branch_ ? 0 : 1; i < n_; ++i) {
+      const btScalar* w = mb_->getJointVelMultiDof(MbLink(i));
       const double rate = btVector3(w[0], w[1], w[2]).length() * link_len_;
-      if (rate > max_speed_m_s) return Fault{t_s, name_ + " link " + std::to_string(l + 1), "speed_m_s", rate};
+      if (!std::isfinite(rate)) return Fault{t_s, name_ + " link " + std::to_string(i), "velocity", rate};
+      if (rate > max_speed_m_s) return Fault{t_s, name_ + " link " + std::to_string(i), "speed_m_s", rate};
     }
   } else {
     for (int i = 0; i < n_; ++i) {

@@ -1,7 +1,8 @@
 // One tether in Bullet: a chain of equal links joined by spherical joints,
 // pinned to the block and to its far end, with a force sensor at each end.
-// Built either as a Featherstone btMultiBody or as rigid bodies with
-// point-to-point constraints (scenario key tether.construction). Internal.
+// Built as its own Featherstone btMultiBody, as rigid bodies with
+// point-to-point constraints, or as a branch of the block's Featherstone tree
+// (scenario key tether.construction). Internal.
 #pragma once
 
 #include <btBulletDynamicsCommon.h>
@@ -26,8 +27,14 @@ class TetherChain {
  public:
   // far_body: the robot chassis for a robot end (pivot in its frame), null
   // otherwise; fixed and path ends are pinned to world points.
+  // tree: the block's multibody (the block is its base; block is then null).
+  // A tether without a spring becomes the tree's links first_link ..
+  // first_link + links - 1 (set up here, before the tree is finalised; then
+  // AttachBranch); one with a spring is its own multibody, its spring pulling
+  // on the tree's base.
   TetherChain(btDiscreteDynamicsWorld* world, btMultiBodyDynamicsWorld* mb_world, const Scenario& s, int index,
-              btRigidBody* block, btRigidBody* far_body, const btVector3& far_pivot_local);
+              btRigidBody* block, btRigidBody* far_body, const btVector3& far_pivot_local,
+              btMultiBody* tree = nullptr, int first_link = 0);
   ~TetherChain();
   TetherChain(const TetherChain&) = delete;
   TetherChain& operator=(const TetherChain&) = delete;
@@ -35,6 +42,12 @@ class TetherChain {
   // Before a step at time t_s: forces of a force end, the spring, joint
   // damping; the position of a path anchor.
   void PreStep(double t_s, double dt_s);
+  // A branch, after the tree is finalised and added to the world: colliders and the far pin.
+  void AttachBranch();
+  bool is_branch() const { return branch_; }
+  int num_links() const { return n_; }
+  // After a step, before Read: a branch's block-end force from its momentum balance.
+  void PostStep(double dt_s);
   // After a step: the end sensors and the geometry.
   void Read(double dt_s, double noise_std_N, std::mt19937_64& rng, TetherReading* out) const;
   // Joint points from the block end to the far end (links + 1 of them).
@@ -55,6 +68,12 @@ class TetherChain {
   btVector3 ForceAt(double t_s) const;
   void BuildMultibody(const std::vector<Eigen::Vector3d>& pts);
   void BuildRigid(const std::vector<Eigen::Vector3d>& pts);
+  void SetupBranch(const std::vector<Eigen::Vector3d>& pts);
+  int MbLink(int i) const { return branch_ ? first_link_ + i : i - 1; }   // -1: the base
+  btTransform BlockTransform() const;
+  void ApplyBlockForce(const btVector3& f, const btVector3& at);
+  btVector3 BranchMomentum() const;
+  btVector3 BranchContactForce(double dt) const;
 
   std::string name_;
   TetherEnd end_;
@@ -70,7 +89,10 @@ class TetherChain {
 
   btDiscreteDynamicsWorld* world_;
   btMultiBodyDynamicsWorld* mb_world_;
-  btRigidBody* block_;
+  btRigidBody* block_;      // null when the block is tree_'s base
+  btMultiBody* tree_;       // the block's tree, or null
+  bool branch_ = false;     // this tether's links are tree_'s links
+  int first_link_ = 0;
   btVector3 block_pivot_;   // in the block's centre-of-mass frame
   btRigidBody* far_body_;
   btVector3 far_pivot_;     // in far_body's frame, or the world point of a fixed or path end
@@ -81,8 +103,17 @@ class TetherChain {
 
   std::unique_ptr<btCollisionShape> link_shape_;
 
-  // multibody construction
-  std::unique_ptr<btMultiBody> mb_;
+  // branch: initial link frames, the drag applied before the step, the
+  // momentum after the last step, and the block-end force it gives
+  std::vector<btTransform> initial_X_;
+  btVector3 drag_N_{0, 0, 0};
+  btVector3 momentum_{0, 0, 0};
+  btVector3 block_force_on_link_{0, 0, 0};
+  mutable btAlignedObjectArray<btVector3> scratch_w_, scratch_v_;
+
+  // multibody construction (own_mb_), or the tree (mb_ == tree_)
+  std::unique_ptr<btMultiBody> own_mb_;
+  btMultiBody* mb_ = nullptr;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;
   std::unique_ptr<btMultiBodyPoint2Point> mb_block_c_;
   std::unique_ptr<btMultiBodyPoint2Point> mb_far_c_;

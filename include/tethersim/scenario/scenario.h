@@ -10,7 +10,8 @@
 namespace tethersim {
 
 enum class SolverType { kSequentialImpulse, kNncg, kDantzig, kLemke, kPgs };
-enum class TetherConstruction { kMultibody, kRigidChain };
+// kTree: one btMultiBody rooted at the block with each tether a branch.
+enum class TetherConstruction { kMultibody, kRigidChain, kTree };
 enum class TetherEndType { kRobot, kFixed, kPath, kForce };
 enum class DriveMode { kVelocity, kTorque };
 enum class TrackerType { kVelocity, kTorque };
