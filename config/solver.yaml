@@ -7,3 +7,5 @@ solver:
   split_impulse: true         # position correction that adds no energy
   erp: 0.2                    # error reduction parameter for joints and contacts
   contact_erp: 0.2            # error reduction for penetrating contacts
+  warmstarting_factor: 0.85   # share of last step's impulse a contact starts from (Bullet's default)
+  articulated_warmstarting: false  # warm-start multibody rows too (docs/tether-construction.md: static friction)

@@ -14,10 +14,36 @@ using testing::RunAndRecord;
 using testing::StatOf;
 
 constexpr double kG = 9.81;
-constexpr double kTensionTol = 0.02;     // 2 %: measured against the statics answer
-constexpr double kNoiseTol = 0.02;       // std/mean over the last 5 s
-constexpr double kStretchTol = 0.005;    // 0.5 % of the length
+// Default construction (multibody, 50 iterations), measured on the symmetric
+// block: -0.08 % tension, 0.47 % noise, 0.115 % stretch (docs/tether-construction.md).
+constexpr double kTensionTol = 0.003;    // 0.3 %: against the statics answer
+constexpr double kNoiseTol = 0.01;       // std/mean over the last 5 s
+constexpr double kStretchTol = 0.002;    // 0.2 % of the length
 constexpr double kSettle_s = 1.0;        // samples before this are the release transient
+// The 3x2 system leaves the tethers' weight out: measured 0.46 % off (asymmetric block).
+constexpr double kMasslessModelTol = 0.01;
+
+// The exact heavy-chain (catenary) tension at the block end of one tether of
+// the symmetric suspended block: each tether carries half the block's weight
+// at its lower end, its own weight along it, and spans span_x horizontally
+// (fixed by symmetry). Bisection on the horizontal tension H in
+// span_x = (H / w) (asinh(V1 / H) - asinh(V0 / H)), w the weight per length.
+double HeavyChainBlockEnd_N(double block_kg, double tether_kg, double length_m, double span_x_m) {
+  const double w = tether_kg * kG / length_m, v0 = 0.5 * block_kg * kG, v1 = v0 + tether_kg * kG;
+  auto span = [&](double h) { return h / w * (std::asinh(v1 / h) - std::asinh(v0 / h)); };
+  double lo = 1e-9, hi = 1e3;
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (span(mid) > span_x_m ? hi : lo) = mid;
+  }
+  return std::hypot(0.5 * (lo + hi), v0);
+}
+
+double SymmetricExact_N(const Scenario& s) {
+  const TetherSpec& t = s.tethers[0];
+  return HeavyChainBlockEnd_N(s.block.mass_kg, s.tether.mass_kg, t.length_m,
+                              std::abs(t.end.point_m.x() - t.block_point_m.x()));
+}
 
 // The 3x2 system of Example 1 in the world frame about the block's centre:
 // G t = (0, M g, 0), G's columns from the measured tether directions at the
@@ -36,10 +62,11 @@ Eigen::VectorXd Example1Tensions(const testing::Sample& s, double mass_kg) {
 TEST(Example1, SymmetricMatchesHeavyChainClosedForm) {
   const auto r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml");
   ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
-  // Heavy-chain (catenary) answer at the block end, 0.01 kg tethers: 0.5808 N.
+  // Heavy-chain (catenary) answer at the block end, 0.01 kg tethers: 0.58077 N.
+  const double exact = SymmetricExact_N(r.scenario);
   for (int i = 0; i < 2; ++i) {
     const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].block_end_N; });
-    EXPECT_NEAR(st.mean, 0.5808, kTensionTol * 0.5808) << "tether " << i;
+    EXPECT_NEAR(st.mean, exact, kTensionTol * exact) << "tether " << i;
   }
 }
 
@@ -51,7 +78,7 @@ TEST(Example1, SymmetricAndAsymmetricMatchThe3x2System) {
     const Eigen::VectorXd t = Example1Tensions(last, r.scenario.block.mass_kg);
     for (int i = 0; i < 2; ++i) {
       const auto st = StatOf(r, r.scenario.duration_s - 2.0, [i](const auto& s) { return s.tethers[i].block_end_N; });
-      EXPECT_NEAR(st.mean, t(i), kTensionTol * t(i)) << file << " tether " << i;
+      EXPECT_NEAR(st.mean, t(i), kMasslessModelTol * t(i)) << file << " tether " << i;
     }
   }
 }
@@ -109,6 +136,51 @@ TEST(Example2, SlidesOnlyAboveMuTimesNormalForce) {
       ASSERT_LT(std::abs(s.block.p_WB_m.x() - x0), 2e-4) << "crept at t = " << s.t_s;
   }
 }
+
+// The tree construction (the block as the base of one multibody, each tether
+// a branch pinned at its far end only), at the iterative solver's default
+// iterations and with a direct (Dantzig) solve of the pins. Measured on the
+// symmetric block: -0.036 % and 0.057 % stretch; Dantzig +0.007 % and
+// 0.0001 % stretch; noise 0.46 % and 0.44 % (the block's swing).
+struct TreeCase {
+  const char* solver;
+  double tension_tol, stretch_tol;
+};
+
+class TreeConstruction : public ::testing::TestWithParam<TreeCase> {};
+
+TEST_P(TreeConstruction, SymmetricBlockEndAndStretch) {
+  const TreeCase& c = GetParam();
+  const auto r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml",
+                              {"tether.construction=tree", std::string("solver.type=") + c.solver});
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  const double exact = SymmetricExact_N(r.scenario);
+  for (int i = 0; i < 2; ++i) {
+    const auto be = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].block_end_N; });
+    EXPECT_NEAR(be.mean, exact, c.tension_tol * exact) << "tether " << i;
+    const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].stretch; });
+    EXPECT_LT(st.max, c.stretch_tol) << "tether " << i;
+    const auto n = StatOf(r, r.scenario.duration_s - 5.0, [i](const auto& s) { return s.tethers[i].tension_N; });
+    EXPECT_LT(n.rel_std, kNoiseTol) << "tether " << i;
+  }
+}
+
+TEST_P(TreeConstruction, HangingTopReadsTetherPlusLoadBottomLoad) {
+  const TreeCase& c = GetParam();
+  const auto r = RunAndRecord("scenarios/statics/hanging.yaml",
+                              {"tether.construction=tree", std::string("solver.type=") + c.solver});
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  const double M = r.scenario.block.mass_kg, m = r.scenario.tether.mass_kg;
+  const auto top = StatOf(r, kSettle_s, [](const auto& s) { return s.tethers[0].far_end_N; });
+  const auto bottom = StatOf(r, kSettle_s, [](const auto& s) { return s.tethers[0].block_end_N; });
+  EXPECT_NEAR(top.mean, (M + m) * kG, c.tension_tol * (M + m) * kG);
+  EXPECT_NEAR(bottom.mean, M * kG, c.tension_tol * M * kG);
+}
+
+INSTANTIATE_TEST_SUITE_P(Solvers, TreeConstruction,
+                         ::testing::Values(TreeCase{"sequential_impulse", 0.001, 0.001},
+                                           TreeCase{"dantzig", 0.0003, 1e-5}),
+                         [](const auto& info) { return std::string(info.param.solver); });
 
 }  // namespace
 }  // namespace tethersim

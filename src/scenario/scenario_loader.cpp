@@ -233,6 +233,8 @@ Scenario Build(const ScenarioSource& src) {
   s.solver.residual_threshold = r.Number(P({"solver", "residual_threshold"}));
   s.solver.type = ParseSolver(r.Choice(P({"solver", "type"})));
   s.solver.split_impulse = r.Bool(P({"solver", "split_impulse"}));
+  s.solver.warmstarting_factor = r.Number(P({"solver", "warmstarting_factor"}));
+  s.solver.articulated_warmstarting = r.Bool(P({"solver", "articulated_warmstarting"}));
   s.solver.erp = r.Number(P({"solver", "erp"}));
   s.solver.contact_erp = r.Number(P({"solver", "contact_erp"}));
 

@@ -66,6 +66,11 @@ std::vector<KeyInfo> BuildSchema() {
       Choice("solver.type", {"sequential_impulse", "nncg", "dantzig", "lemke", "pgs"},
              "Bullet constraint solver; dantzig, lemke, pgs are the MLCP solvers"),
       Bool("solver.split_impulse", "split-impulse position correction"),
+      Num("solver.warmstarting_factor", "", 0.0, 1.0,
+          "share of the last step's impulse each contact starts from (Bullet's default 0.85)", false),
+      Bool("solver.articulated_warmstarting",
+           "multibody rows (tether pins, multibody contacts) start from the last step's impulses too, at "
+           "warmstarting_factor"),
       Num("solver.erp", "", 0.0, 1.0, "joint error reduction parameter", true),
       Num("solver.contact_erp", "", 0.0, 1.0, "contact error reduction parameter", true),
 

@@ -29,6 +29,8 @@ struct SolverConfig {
   bool split_impulse;
   double erp;           // joint error reduction (0..1]
   double contact_erp;   // contact error reduction (0..1]
+  double warmstarting_factor;     // share of last step's impulses a contact starts from [0, 1]
+  bool articulated_warmstarting;  // multibody rows (pins, multibody contacts) start from last step's impulses too
 };
 
 struct BlockConfig {
