@@ -14,6 +14,7 @@ function(tethersim_test name)
 endfunction()
 
 tethersim_test(statics_test LABEL physics LIBS tethersim_app)
+tethersim_test(friction_creep_test LABEL physics LIBS tethersim_app)
 tethersim_test(scenario_loader_test LABEL unit LIBS tethersim_scenario)
 tethersim_test(cli_test LABEL cli LIBS)
 add_dependencies(cli_test tethersim)
