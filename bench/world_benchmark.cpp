@@ -20,6 +20,10 @@ namespace {
 
 constexpr double kSimulated_s = 1.0;
 
+// Benchmark arguments naming a construction and a solver, for side-by-side rows.
+std::string Construction(int64_t c) { return c == 1 ? "tree" : "multibody"; }
+std::string Solver(int64_t v) { return v == 1 ? "dantzig" : "sequential_impulse"; }
+
 void Report(benchmark::State& state, const Scenario& s, long steps_per_iter) {
   const double steps = static_cast<double>(steps_per_iter) * static_cast<double>(state.iterations());
   int links = 0;
@@ -49,13 +53,17 @@ double RunScene(benchmark::State& state, const Scenario& s) {
 }
 
 // The thesis scene: 2 robots, 2 tethers, block, ground, controller on.
+// Arguments: links per tether, construction (0 multibody, 1 tree).
 void BM_ThesisScene(benchmark::State& state) {
   const Scenario s = LoadScenario("", {"control.enabled=true", "control.target_angle_rad=-0.5",
                                        "tether.links=" + std::to_string(state.range(0)),
+                                       "tether.construction=" + Construction(state.range(1)),
                                        "duration_s=" + std::to_string(kSimulated_s)});
   RunScene(state, s);
 }
-BENCHMARK(BM_ThesisScene)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ThesisScene)
+    ->ArgsProduct({{10, 20, 40, 80}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
 
 // The tether-only scene: the block tipped by two 20-link tethers whose far
 // ends move along prescribed paths.
@@ -79,15 +87,16 @@ tethers:
 BENCHMARK(BM_TetherOnly)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMillisecond);
 
 // The peers' scene of issue 10 (bench/peer_scene.yaml): 60 s, tether-ground
-// contact on. Argument: solver iterations (0: the default).
+// contact on. Arguments: construction (0 multibody, 1 tree), solver (0
+// sequential impulse, 1 Dantzig).
 void BM_PeerScene(benchmark::State& state) {
-  std::vector<std::string> set;
-  if (state.range(0) > 0) set.push_back("solver.iterations=" + std::to_string(state.range(0)));
-  const Scenario s = LoadScenario(std::string(TETHERSIM_SOURCE_DIR) + "/bench/peer_scene.yaml", set);
+  const Scenario s = LoadScenario(std::string(TETHERSIM_SOURCE_DIR) + "/bench/peer_scene.yaml",
+                                  {"tether.construction=" + Construction(state.range(0)),
+                                   "solver.type=" + Solver(state.range(1))});
   const double stretch = RunScene(state, s);
   state.counters["max_stretch_pct"] = 100.0 * stretch;
 }
-BENCHMARK(BM_PeerScene)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_PeerScene)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // 1, 2, 4, 8 tethers from fixed anchors on a circle above the hanging block.
 void BM_FixedAnchors(benchmark::State& state) {

@@ -2,7 +2,7 @@
 """Measures tether constructions on the suspended-block scene (thesis Example 1:
 a 0.1 kg block hung from two 20-link, 0.5 m tethers at 30 degrees) and prints a
 Markdown table: block-end tension error against the exact heavy-chain answer
-(0.5808 N), stretch, noise (std/mean of the mean tension over the last 5 s),
+(0.58077 N, the catenary that tests/statics_test.cpp computes), stretch, noise (std/mean of the mean tension over the last 5 s),
 and speed. Uses only the standard library.
 
     scripts/measure_tethers.py [--binary build/tethersim]
@@ -16,20 +16,23 @@ import subprocess
 import sys
 import tempfile
 
-EXACT_N = 0.5808
+EXACT_N = 0.580770
 SCENARIO = "scenarios/statics/suspended_symmetric.yaml"
+SI, DZ = "sequential_impulse", "dantzig"
 CASES = [
-    ("multibody", 10, True), ("multibody", 20, True), ("multibody", 50, True), ("multibody", 100, True),
-    ("multibody", 50, False),
-    ("rigid_chain", 10, True), ("rigid_chain", 20, True), ("rigid_chain", 50, True), ("rigid_chain", 100, True),
-    ("rigid_chain", 50, False),
+    ("multibody", SI, 10, True), ("multibody", SI, 20, True), ("multibody", SI, 50, True),
+    ("multibody", SI, 100, True), ("multibody", DZ, 50, True),
+    ("tree", SI, 10, True), ("tree", SI, 20, True), ("tree", SI, 50, True), ("tree", SI, 100, True),
+    ("tree", DZ, 50, True),
+    ("rigid_chain", SI, 10, True), ("rigid_chain", SI, 20, True), ("rigid_chain", SI, 50, True),
+    ("rigid_chain", SI, 100, True),
 ]
 
 
-def run(binary, construction, iterations, split):
+def run(binary, construction, solver, iterations, split):
     with tempfile.TemporaryDirectory() as out:
         cmd = [binary, "run", SCENARIO, "--quiet", "--out", out, "--set", f"tether.construction={construction}",
-               "--set", f"solver.iterations={iterations}", "--set", f"solver.split_impulse={'true' if split else 'false'}",
+               "--set", f"solver.type={solver}", "--set", f"solver.iterations={iterations}", "--set", f"solver.split_impulse={'true' if split else 'false'}",
                "--set", "output.rate_hz=1000"]
         rc = subprocess.run(cmd, capture_output=True, text=True).returncode
         summary = json.load(open(os.path.join(out, "summary.json")))
@@ -51,14 +54,15 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--binary", default="build/tethersim")
     args = ap.parse_args()
-    print("| construction | iterations | split impulse | block-end N | error vs 0.5808 N | max stretch | noise (std/mean, 5 s) | steps/s |")
-    print("|---|---|---|---|---|---|---|---|")
-    for c, it, split in CASES:
-        m = run(args.binary, c, it, split)
+    print(f"| construction | solver | iterations | split impulse | block-end N | error vs {EXACT_N} N | max stretch | "
+          "noise (std/mean, 5 s) | steps/s |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for c, solver, it, split in CASES:
+        m = run(args.binary, c, solver, it, split)
         if "failed" in m:
-            print(f"| {c} | {it} | {split} | failed: {m['failed']} | | | | |")
+            print(f"| {c} | {solver} | {it} | {split} | failed: {m['failed']} | | | | |")
         else:
-            print(f"| {c} | {it} | {split} | {m['block']:.4f} | {m['err']:+.2f} % | {m['stretch']:.3f} % | "
+            print(f"| {c} | {solver} | {it} | {split} | {m['block']:.4f} | {m['err']:+.3f} % | {m['stretch']:.4f} % | "
                   f"{m['noise']:.3f} % | {m['sps']:.0f} |")
         sys.stdout.flush()
 
