@@ -15,6 +15,7 @@ endfunction()
 
 tethersim_test(statics_test LABEL physics LIBS tethersim_app)
 tethersim_test(friction_creep_test LABEL physics LIBS tethersim_app)
+tethersim_test(tether_limits_test LABEL physics LIBS tethersim_app)
 tethersim_test(light_tether_test LABEL known_failing LIBS tethersim_app)
 tethersim_test(scenario_loader_test LABEL unit LIBS tethersim_scenario)
 tethersim_test(cli_test LABEL cli LIBS)

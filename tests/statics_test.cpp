@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "sim_fixture.h"
 #include "tethersim/math/grasp_map.h"
@@ -176,6 +177,34 @@ TEST_P(TreeConstruction, HangingTopReadsTetherPlusLoadBottomLoad) {
   EXPECT_NEAR(top.mean, (M + m) * kG, c.tension_tol * (M + m) * kG);
   EXPECT_NEAR(bottom.mean, M * kG, c.tension_tol * M * kG);
 }
+
+// Light tethers (1 g; 0.2 g, a fishing line) on the symmetric block: the tree
+// with the direct solve at a 0.25 ms step. At 1 ms they tear with every
+// construction and solver (the explicit integration of the light links is
+// unstable there: 1 g runs at 0.5 ms, 0.2 g needs 0.25 ms). Measured: block
+// end within 0.001 % of the catenary, stretch below 1e-7, noise 0.05 % (1 g)
+// and 0.01 % (0.2 g).
+class LightTether : public ::testing::TestWithParam<double> {};
+
+TEST_P(LightTether, SymmetricBlockEndMatchesCatenaryAtQuarterMillisecondStep) {
+  const auto r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml",
+                              {"tether.construction=tree", "solver.type=dantzig", "solver.time_step_s=0.00025",
+                               "tether.mass_kg=" + std::to_string(GetParam())});
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  const double exact = SymmetricExact_N(r.scenario);
+  for (int i = 0; i < 2; ++i) {
+    const auto be = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].block_end_N; });
+    EXPECT_NEAR(be.mean, exact, 2e-4 * exact) << "tether " << i;
+    const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].stretch; });
+    EXPECT_LT(st.max, 1e-5) << "tether " << i;
+    const auto n = StatOf(r, r.scenario.duration_s - 5.0, [i](const auto& s) { return s.tethers[i].tension_N; });
+    EXPECT_LT(n.rel_std, 0.002) << "tether " << i;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Masses, LightTether, ::testing::Values(0.001, 0.0002), [](const auto& info) {
+  return info.param > 0.0005 ? std::string("OneGram") : std::string("FifthOfAGram");
+});
 
 INSTANTIATE_TEST_SUITE_P(Solvers, TreeConstruction,
                          ::testing::Values(TreeCase{"sequential_impulse", 0.001, 0.001},
