@@ -179,16 +179,16 @@ TEST_P(TreeConstruction, HangingTopReadsTetherPlusLoadBottomLoad) {
 }
 
 // Light tethers (1 g; 0.2 g, a fishing line) on the symmetric block: the tree
-// with the direct solve at a 0.25 ms step. At 1 ms they tear with every
-// construction and solver (the explicit integration of the light links is
-// unstable there: 1 g runs at 0.5 ms, 0.2 g needs 0.25 ms). Measured: block
-// end within 0.001 % of the catenary, stretch below 1e-7, noise 0.05 % (1 g)
-// and 0.01 % (0.2 g).
+// with the direct solve, each link's rotational inertia scaled by 20. With
+// the links' own inertia they tear at 1 ms with every construction and
+// solver (the explicit integration of the light links is unstable there;
+// docs/tether-construction.md). Measured: block end within 0.001 % of the
+// catenary, stretch below 1e-7, noise 0.05 % (1 g) and 0.01 % (0.2 g).
 class LightTether : public ::testing::TestWithParam<double> {};
 
-TEST_P(LightTether, SymmetricBlockEndMatchesCatenaryAtQuarterMillisecondStep) {
+TEST_P(LightTether, SymmetricBlockEndMatchesCatenary) {
   const auto r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml",
-                              {"tether.construction=tree", "solver.type=dantzig", "solver.time_step_s=0.00025",
+                              {"tether.construction=tree", "solver.type=dantzig", "tether.link_inertia_scale=20",
                                "tether.mass_kg=" + std::to_string(GetParam())});
   ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
   const double exact = SymmetricExact_N(r.scenario);

@@ -1,10 +1,10 @@
 // Long and light tethers in the thesis scene (2 robots, controller on): 80
-// links per tether, and a 1 g tether. Both tear at the default 1 ms step:
-// the explicit integration of the light links is unstable there, whatever
-// the construction or solver (docs/tether-construction.md). They run at a
-// smaller step: 80 links at 0.5 ms (largest stretch over the run, the
-// release included: 0.124 % multibody), 1 g with the tree and the direct
-// solve at 0.25 ms (0.034 % after the first second).
+// links per tether, and a 1 g tether. With the links' own rotational
+// inertia both tear at the default 1 ms step (the explicit integration of
+// the light links is unstable there, whatever the construction or solver;
+// docs/tether-construction.md). With it scaled by 16 they run at 1 ms:
+// 80 links, stretch after the first second 0.047 % (multibody) and
+// 0.025 % (tree); 1 g with the tree and the direct solve 0.088 %.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -29,17 +29,18 @@ RunResult RunThesis(const std::vector<std::string>& extra) {
   return sim.Run({}, {}, {});
 }
 
-TEST(LongChain, ThesisSceneRunsWithEightyLinksAtHalfMillisecondStep) {
+TEST(LongChain, ThesisSceneRunsWithEightyLinks) {
   for (const char* c : {"multibody", "tree"}) {
-    const RunResult r = RunThesis({"tether.links=80", "solver.time_step_s=0.0005", std::string("tether.construction=") + c});
+    const RunResult r =
+        RunThesis({"tether.links=80", "tether.link_inertia_scale=16", std::string("tether.construction=") + c});
     ASSERT_FALSE(r.fault) << c << ": " << r.fault->ToString();
     EXPECT_LT(MaxStretch(r), 0.002) << c;
   }
 }
 
-TEST(LightTether, ThesisSceneRunsWithOneGramTetherAtQuarterMillisecondStep) {
+TEST(LightTether, ThesisSceneRunsWithOneGramTether) {
   const RunResult r = RunThesis({"tether.mass_kg=0.001", "tether.construction=tree", "solver.type=dantzig",
-                                 "solver.time_step_s=0.00025"});
+                                 "tether.link_inertia_scale=16"});
   ASSERT_FALSE(r.fault) << r.fault->ToString();
   EXPECT_LT(MaxStretch(r), 0.001);
 }

@@ -257,6 +257,7 @@ Scenario Build(const ScenarioSource& src) {
   t.ground_mu = r.Number(P({"tether", "ground_mu"}));
   t.collide_with_ground = r.Bool(P({"tether", "collide_with_ground"}));
   t.damping_1_s = r.Number(P({"tether", "damping_1_s"}));
+  t.link_inertia_scale = r.Number(P({"tether", "link_inertia_scale"}));
   t.spring.enabled = r.Bool(P({"tether", "spring", "enabled"}));
   t.spring.stiffness_N_m = r.Number(P({"tether", "spring", "stiffness_N_m"}));
   t.spring.damping_N_s_m = r.Number(P({"tether", "spring", "damping_N_s_m"}));

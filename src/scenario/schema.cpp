@@ -93,6 +93,9 @@ std::vector<KeyInfo> BuildSchema() {
       NonNeg("tether.ground_mu", "", "effective tether-ground friction coefficient"),
       Bool("tether.collide_with_ground", "tether links collide with the ground"),
       Num("tether.damping_1_s", "1/s", 0.0, 1.0e3, "mass-proportional drag on each link (air and internal losses)"),
+      Num("tether.link_inertia_scale", "", 1.0, 1.0e6,
+          "multiplies each link's rotational inertia, not its mass: light tethers need it to be stable at a "
+          "1 ms step (docs/tether-construction.md); statics are unchanged"),
       Bool("tether.spring.enabled", "a stiff spring in series at the block end (thesis set-up 2)"),
       Pos("tether.spring.stiffness_N_m", "N/m", "spring stiffness"),
       NonNeg("tether.spring.damping_N_s_m", "N s/m", "spring damping"),

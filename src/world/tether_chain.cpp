@@ -13,10 +13,12 @@
 namespace tethersim {
 namespace {
 
-btVector3 RodInertia(double m, double len, double r) {
+// A rod's rotational inertia about its centre (x along the rod), times
+// scale (tether.link_inertia_scale; the mass is not scaled).
+btVector3 RodInertia(double m, double len, double r, double scale) {
   const double axial = 0.5 * m * r * r;
   const double lateral = m * (3.0 * r * r + len * len) / 12.0;
-  return btVector3(axial, lateral, lateral);
+  return scale * btVector3(axial, lateral, lateral);
 }
 
 bool Finite(const btVector3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
@@ -41,6 +43,7 @@ TetherChain::TetherChain(btDiscreteDynamicsWorld* world, btMultiBodyDynamicsWorl
   radius_ = s.tether.radius_m;
   ground_mu_ = s.tether.ground_mu;
   damping_ = s.tether.damping_1_s;
+  inertia_scale_ = s.tether.link_inertia_scale;
   collide_ = s.tether.collide_with_ground && s.ground_enabled;
   nominal_length_ = spec.length_m;
   const double chain_len = spec.length_m - (spring_.enabled ? spring_.rest_length_m : 0.0);
@@ -90,7 +93,7 @@ void TetherChain::ApplyBlockForce(const btVector3& f, const btVector3& at) {
 
 void TetherChain::SetupBranch(const std::vector<Eigen::Vector3d>& pts) {
   mb_ = tree_;
-  const btVector3 inertia = RodInertia(link_mass_, link_len_, radius_);
+  const btVector3 inertia = RodInertia(link_mass_, link_len_, radius_, inertia_scale_);
   const btVector3 half(0.5 * link_len_, 0, 0);
   btQuaternion parent_q = BlockTransform().getRotation();
   for (int i = 0; i < n_; ++i) {
@@ -124,7 +127,7 @@ void TetherChain::AttachBranch() {
 }
 
 void TetherChain::BuildMultibody(const std::vector<Eigen::Vector3d>& pts) {
-  const btVector3 inertia = RodInertia(link_mass_, link_len_, radius_);
+  const btVector3 inertia = RodInertia(link_mass_, link_len_, radius_, inertia_scale_);
   own_mb_ = std::make_unique<btMultiBody>(n_ - 1, link_mass_, inertia, false, false);
   mb_ = own_mb_.get();
   std::vector<btQuaternion> q(static_cast<std::size_t>(n_));
@@ -177,7 +180,7 @@ void TetherChain::BuildMultibody(const std::vector<Eigen::Vector3d>& pts) {
 }
 
 void TetherChain::BuildRigid(const std::vector<Eigen::Vector3d>& pts) {
-  const btVector3 inertia = RodInertia(link_mass_, link_len_, radius_);
+  const btVector3 inertia = RodInertia(link_mass_, link_len_, radius_, inertia_scale_);
   const int mask = collide_ ? kGroundGroup : 0;
   const btVector3 half(0.5 * link_len_, 0, 0);
   for (int i = 0; i < n_; ++i) {
@@ -293,7 +296,7 @@ void TetherChain::PreStep(double t_s, double dt_s) {
     scratch_w_.resize(nl + 1);
     scratch_v_.resize(nl + 1);
     mb_->compTreeLinkVelocities(&scratch_w_[0], &scratch_v_[0]);
-    const btVector3 inertia = RodInertia(link_mass_, link_len_, radius_);
+    const btVector3 inertia = RodInertia(link_mass_, link_len_, radius_, inertia_scale_);
     drag_N_.setZero();
     for (int i = 0; i < n_; ++i) {
       const int l = MbLink(i);

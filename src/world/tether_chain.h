@@ -84,6 +84,7 @@ class TetherChain {
   double radius_;
   double ground_mu_;
   double damping_;   // mass-proportional drag on each link [1/s]
+  double inertia_scale_;   // multiplies each link's rotational inertia
   double nominal_length_;   // chain + spring rest length
   bool collide_;
 

@@ -58,6 +58,7 @@ struct TetherModel {
   double ground_mu;
   bool collide_with_ground;
   double damping_1_s;          // mass-proportional drag on each link
+  double link_inertia_scale;   // multiplies each link's rotational inertia (not its mass)
   SpringConfig spring;
 };
 
