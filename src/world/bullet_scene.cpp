@@ -91,9 +91,9 @@ BulletScene::BulletScene(const Scenario& s) : scenario(s), dt_s(s.solver.time_st
   btVector3 inertia;
   block_shape_->calculateLocalInertia(s.block.mass_kg, inertia);
   block_damping_1_s_ = s.block.damping_1_s;
-  for (int i = 0; i < static_cast<int>(s.robots.size()); ++i)
-    robots.push_back(std::make_unique<RobotBody>(world_.get(), s, i));
   if (s.tether.construction == TetherConstruction::kTree) {
+    // The robots first: the tree's far pins need their chassis.
+    AddRobots(s);
     BuildTree(s, inertia);
   } else {
     block_state_ = std::make_unique<btDefaultMotionState>(ToBt(InitialBlockPose(s)));
@@ -106,6 +106,7 @@ BulletScene::BulletScene(const Scenario& s) : scenario(s), dt_s(s.solver.time_st
     const double d = 1.0 - std::exp(-s.block.damping_1_s);
     block_->setDamping(d, d);
     world_->addRigidBody(block_.get(), kBlockGroup, kGroundGroup | kRobotGroup);
+    AddRobots(s);
   }
   for (int i = 0; !tree_ && i < static_cast<int>(s.tethers.size()); ++i) {
     btVector3 pivot;
@@ -119,6 +120,11 @@ BulletScene::BulletScene(const Scenario& s) : scenario(s), dt_s(s.solver.time_st
     readings[i].block_end_N = readings[i].far_end_N = readings[i].tension_N = 0.0;
     readings[i].f_block_N.setZero();
   }
+}
+
+void BulletScene::AddRobots(const Scenario& s) {
+  for (int i = 0; i < static_cast<int>(s.robots.size()); ++i)
+    robots.push_back(std::make_unique<RobotBody>(world_.get(), s, i));
 }
 
 btRigidBody* BulletScene::FarBody(const Scenario& s, int i, btVector3* pivot) {

@@ -63,6 +63,7 @@ class BulletScene {
   btTransform BlockTransform() const;
   btVector3 BlockVelocity() const;
   btVector3 BlockOmega() const;
+  void AddRobots(const Scenario& s);
   // The robot chassis a tether's far end is pinned to (and the hitch in its frame), or null.
   btRigidBody* FarBody(const Scenario& s, int i, btVector3* pivot);
   void BuildTree(const Scenario& s, const btVector3& inertia);
