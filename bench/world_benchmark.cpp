@@ -1,12 +1,15 @@
 // Speed of the physics loop (Google Benchmark). Each iteration simulates
 // kSimulated_s of a scene through Simulation::Run, the code path of `run`.
-// Counters: steps_per_s, real_time_factor, ns_per_link_step.
+// Counters: steps_per_s, real_time_factor, ns_per_link_step (and
+// max_stretch_pct for the peers' scene).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <string>
+#include <vector>
+#include <algorithm>
 
 #include "tethersim/app/simulation.h"
 #include "tethersim/app/timeseries_writer.h"
@@ -18,6 +21,10 @@ namespace {
 constexpr double kSimulated_s = 1.0;
 // The thesis's set-up without control, which the cases switch on with their own targets.
 const std::string kPassive = std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/passive.yaml";
+
+// Benchmark arguments naming a construction and a solver, for side-by-side rows.
+std::string Construction(int64_t c) { return c == 1 ? "tree" : "multibody"; }
+std::string Solver(int64_t v) { return v == 1 ? "dantzig" : "sequential_impulse"; }
 
 void Report(benchmark::State& state, const Scenario& s, long steps_per_iter) {
   const double steps = static_cast<double>(steps_per_iter) * static_cast<double>(state.iterations());
@@ -31,25 +38,34 @@ void Report(benchmark::State& state, const Scenario& s, long steps_per_iter) {
       steps * std::max(links, 1) / 1e9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void RunScene(benchmark::State& state, const Scenario& s) {
+// Returns the largest stretch of any tether over the last run (at the output rate).
+double RunScene(benchmark::State& state, const Scenario& s) {
   long steps = 0;
+  double stretch = 0.0;
   for (auto _ : state) {
     Simulation sim(s);
     const RunResult r = sim.Run({}, {}, {});
     if (r.fault) state.SkipWithError(r.fault->ToString().c_str());
     steps = r.steps;
+    stretch = 0.0;
+    for (const TetherMetrics& t : r.metrics.tethers) stretch = std::max(stretch, t.stretch.max());
   }
   Report(state, s, steps);
+  return stretch;
 }
 
 // The thesis scene: 2 robots, 2 tethers, block, ground, controller on.
+// Arguments: links per tether, construction (0 multibody, 1 tree).
 void BM_ThesisScene(benchmark::State& state) {
   const Scenario s = LoadScenario(kPassive, {"control.enabled=true", "control.target_angle_rad=-0.5",
                                        "tether.links=" + std::to_string(state.range(0)),
+                                       "tether.construction=" + Construction(state.range(1)),
                                        "duration_s=" + std::to_string(kSimulated_s)});
   RunScene(state, s);
 }
-BENCHMARK(BM_ThesisScene)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ThesisScene)
+    ->ArgsProduct({{10, 20, 40, 80}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
 
 // The tether-only scene: the block tipped by two 20-link tethers whose far
 // ends move along prescribed paths.
@@ -71,6 +87,18 @@ tethers:
   RunScene(state, s);
 }
 BENCHMARK(BM_TetherOnly)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMillisecond);
+
+// The peers' scene of issue 10 (bench/peer_scene.yaml): 60 s, tether-ground
+// contact on. Arguments: construction (0 multibody, 1 tree), solver (0
+// sequential impulse, 1 Dantzig).
+void BM_PeerScene(benchmark::State& state) {
+  const Scenario s = LoadScenario(std::string(TETHERSIM_SOURCE_DIR) + "/bench/peer_scene.yaml",
+                                  {"tether.construction=" + Construction(state.range(0)),
+                                   "solver.type=" + Solver(state.range(1))});
+  const double stretch = RunScene(state, s);
+  state.counters["max_stretch_pct"] = 100.0 * stretch;
+}
+BENCHMARK(BM_PeerScene)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // 1, 2, 4, 8 tethers from fixed anchors on a circle above the hanging block.
 void BM_FixedAnchors(benchmark::State& state) {

@@ -238,6 +238,8 @@ Scenario Build(const ScenarioSource& src) {
   s.solver.residual_threshold = r.Number(P({"solver", "residual_threshold"}));
   s.solver.type = ParseSolver(r.Choice(P({"solver", "type"})));
   s.solver.split_impulse = r.Bool(P({"solver", "split_impulse"}));
+  s.solver.warmstarting_factor = r.Number(P({"solver", "warmstarting_factor"}));
+  s.solver.articulated_warmstarting = r.Bool(P({"solver", "articulated_warmstarting"}));
   s.solver.erp = r.Number(P({"solver", "erp"}));
   s.solver.contact_erp = r.Number(P({"solver", "contact_erp"}));
 
@@ -252,14 +254,17 @@ Scenario Build(const ScenarioSource& src) {
   s.block.damping_1_s = r.Number(P({"block", "damping_1_s"}));
 
   auto& t = s.tether;
-  t.construction = r.Choice(P({"tether", "construction"})) == "rigid_chain" ? TetherConstruction::kRigidChain
-                                                                           : TetherConstruction::kMultibody;
+  const std::string construction = r.Choice(P({"tether", "construction"}));
+  t.construction = construction == "rigid_chain" ? TetherConstruction::kRigidChain
+                   : construction == "tree"      ? TetherConstruction::kTree
+                                                 : TetherConstruction::kMultibody;
   t.links = r.Integer(P({"tether", "links"}));
   t.mass_kg = r.Number(P({"tether", "mass_kg"}));
   t.radius_m = r.Number(P({"tether", "radius_m"}));
   t.ground_mu = r.Number(P({"tether", "ground_mu"}));
   t.collide_with_ground = r.Bool(P({"tether", "collide_with_ground"}));
   t.damping_1_s = r.Number(P({"tether", "damping_1_s"}));
+  t.link_inertia_scale = r.Number(P({"tether", "link_inertia_scale"}));
   t.spring.enabled = r.Bool(P({"tether", "spring", "enabled"}));
   t.spring.stiffness_N_m = r.Number(P({"tether", "spring", "stiffness_N_m"}));
   t.spring.damping_N_s_m = r.Number(P({"tether", "spring", "damping_N_s_m"}));
@@ -435,7 +440,7 @@ Scenario Build(const ScenarioSource& src) {
       r.FailAt(Item("tethers", i, {"block_point_m"}), "lies outside the block (half size " + Fmt(half.x()) +
                                                           ", " + Fmt(half.y()) + ", " + Fmt(half.z()) + " m)");
   }
-  if (s.tether.construction == TetherConstruction::kMultibody && s.solver.type == SolverType::kNncg)
+  if (s.tether.construction != TetherConstruction::kRigidChain && s.solver.type == SolverType::kNncg)
     r.FailAt(P({"solver", "type"}), "nncg does not solve btMultiBody chains; use tether.construction rigid_chain or another solver");
   for (std::size_t i = 0; i < s.tethers.size(); ++i) {
     const double chain = s.tethers[i].length_m - (t.spring.enabled ? t.spring.rest_length_m : 0.0);
@@ -489,7 +494,12 @@ const char* ToString(SolverType t) {
 }
 
 const char* ToString(TetherConstruction c) {
-  return c == TetherConstruction::kMultibody ? "multibody" : "rigid_chain";
+  switch (c) {
+    case TetherConstruction::kMultibody: return "multibody";
+    case TetherConstruction::kRigidChain: return "rigid_chain";
+    case TetherConstruction::kTree: return "tree";
+  }
+  return "?";
 }
 
 }  // namespace tethersim

@@ -66,6 +66,11 @@ std::vector<KeyInfo> BuildSchema() {
       Choice("solver.type", {"sequential_impulse", "nncg", "dantzig", "lemke", "pgs"},
              "Bullet constraint solver; dantzig, lemke, pgs are the MLCP solvers"),
       Bool("solver.split_impulse", "split-impulse position correction"),
+      Num("solver.warmstarting_factor", "", 0.0, 1.0,
+          "share of the last step's impulse each contact starts from (Bullet's default 0.85)", false),
+      Bool("solver.articulated_warmstarting",
+           "multibody rows (tether pins, multibody contacts) start from the last step's impulses too, at "
+           "warmstarting_factor"),
       Num("solver.erp", "", 0.0, 1.0, "joint error reduction parameter", true),
       Num("solver.contact_erp", "", 0.0, 1.0, "contact error reduction parameter", true),
 
@@ -80,15 +85,19 @@ std::vector<KeyInfo> BuildSchema() {
           "initial tilt about the body y axis after the yaw (negative tips the top toward -x), resting on the bottom edge"),
 
       Num("block.damping_1_s", "1/s", 0.0, 1.0e3, "drag on the block, linear and angular (0: none)"),
-      Choice("tether.construction", {"multibody", "rigid_chain"},
-             "multibody: Featherstone chain of spherical joints; rigid_chain: rigid bodies joined by "
-             "point-to-point constraints"),
+      Choice("tether.construction", {"multibody", "rigid_chain", "tree"},
+             "multibody: Featherstone chain of spherical joints per tether, pinned at both ends; rigid_chain: "
+             "rigid bodies joined by point-to-point constraints; tree: one Featherstone tree rooted at the block, "
+             "each tether a branch, pinned at its far end only"),
       Int("tether.links", 1, 1000, "rigid links per tether"),
       Pos("tether.mass_kg", "kg", "mass of one whole tether"),
       Pos("tether.radius_m", "m", "collision radius of a link"),
       NonNeg("tether.ground_mu", "", "effective tether-ground friction coefficient"),
       Bool("tether.collide_with_ground", "tether links collide with the ground"),
       Num("tether.damping_1_s", "1/s", 0.0, 1.0e3, "mass-proportional drag on each link (air and internal losses)"),
+      Num("tether.link_inertia_scale", "", 1.0, 1.0e6,
+          "multiplies each link's rotational inertia, not its mass: light tethers need it to be stable at a "
+          "1 ms step (docs/tether-construction.md); statics are unchanged"),
       Bool("tether.spring.enabled", "a stiff spring in series at the block end (thesis set-up 2)"),
       Pos("tether.spring.stiffness_N_m", "N/m", "spring stiffness"),
       NonNeg("tether.spring.damping_N_s_m", "N s/m", "spring damping"),

@@ -10,7 +10,8 @@
 namespace tethersim {
 
 enum class SolverType { kSequentialImpulse, kNncg, kDantzig, kLemke, kPgs };
-enum class TetherConstruction { kMultibody, kRigidChain };
+// kTree: one btMultiBody rooted at the block with each tether a branch.
+enum class TetherConstruction { kMultibody, kRigidChain, kTree };
 enum class TetherEndType { kRobot, kFixed, kPath, kForce };
 enum class DriveMode { kVelocity, kTorque };
 enum class TrackerType { kVelocity, kTorque };
@@ -33,6 +34,8 @@ struct SolverConfig {
   bool split_impulse;
   double erp;           // joint error reduction (0..1]
   double contact_erp;   // contact error reduction (0..1]
+  double warmstarting_factor;     // share of last step's impulses a contact starts from [0, 1]
+  bool articulated_warmstarting;  // multibody rows (pins, multibody contacts) start from last step's impulses too
 };
 
 struct BlockConfig {
@@ -62,6 +65,7 @@ struct TetherModel {
   double ground_mu;
   bool collide_with_ground;
   double damping_1_s;          // mass-proportional drag on each link
+  double link_inertia_scale;   // multiplies each link's rotational inertia (not its mass)
   SpringConfig spring;
 };
 
