@@ -15,6 +15,7 @@ import glob
 import json
 import os
 import subprocess
+import time
 import sys
 
 CASES = [("rotate", "-0.5 rad"), ("translate", "0.3 m (with -0.08 rad)"), ("rotate_translate_05", "-0.5 rad, 0.3 m"),
@@ -49,8 +50,10 @@ def main():
     files = sorted(glob.glob(os.path.join(args.scenarios, "*.yaml")))
     if not files:
         sys.exit(f"no scenarios in {args.scenarios}")
+    t0 = time.monotonic()
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as ex:
         results = dict(ex.map(lambda f: run_one(args.binary, f, args.out, args.sets), files))
+    wall_s = time.monotonic() - t0
 
     print("| case | controller | converged | settle time (s) | final angle error (rad) | final x error (m) | "
           "angle overshoot (rad) | x overshoot (m) | tension RMS error t1 / t2 (N) | infeasible steps | real-time factor |")
@@ -72,6 +75,7 @@ def main():
             print(f"| {label} | {ctl} | {'yes' if c['converged'] else 'no'} | {fmt(c['settle_time_s'], '.1f')} | "
                   f"{c['final_angle_error_rad']:+.3f} | {c['final_x_error_m']:+.3f} | {c['angle_overshoot_rad']:.3f} | "
                   f"{c['x_overshoot_m']:.3f} | {rms} | {c['infeasible_steps']} | {s['real_time_factor']:.1f} |")
+    print(f"\n{len(files)} runs in {wall_s:.0f} s of wall time with {args.jobs} jobs")
     sys.exit(1 if failures else 0)
 
 

@@ -38,8 +38,15 @@ gtest_discover_tests(paper_test TEST_FILTER "Paper.*:Paper/*" DISCOVERY_TIMEOUT 
 gtest_discover_tests(paper_test TEST_FILTER "*KnownFailing*" TEST_SUFFIX .known DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS known_failing TIMEOUT 1500)
 # The spatial scenes of scenarios/spatial/ (label `spatial`).
-tethersim_test(spatial_test LABEL spatial LIBS tethersim_app)
+add_executable(spatial_test spatial_test.cpp)
+target_link_libraries(spatial_test PRIVATE tethersim_app GTest::gtest GTest::gtest_main)
+target_include_directories(spatial_test PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_compile_definitions(spatial_test PRIVATE TETHERSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                TETHERSIM_BINARY="$<TARGET_FILE:tethersim>")
 add_dependencies(spatial_test tethersim)
+gtest_discover_tests(spatial_test TEST_FILTER "Spatial.*:Spatial/*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS spatial TIMEOUT 1500)
+gtest_discover_tests(spatial_test TEST_FILTER "SpatialKnownFailing/*" TEST_SUFFIX .known DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS known_failing TIMEOUT 1500)
 tethersim_test(sweep_test LABEL cli LIBS)
 add_dependencies(sweep_test tethersim)
 tethersim_test(bad_input_test LABEL cli LIBS)

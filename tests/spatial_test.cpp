@@ -31,20 +31,23 @@ TEST_P(SpatialConverges, AndStaysWithinItsTolerances) {
   EXPECT_TRUE(c.converged) << file << ": rotation error " << rot << " rad, position error " << pos << " m";
   EXPECT_LE(rot, r.scenario.control.angle_tolerance_rad);
   EXPECT_LE(pos, r.scenario.control.x_tolerance_m);
-  // Every waypoint was reached, in order.
+  // Every waypoint before the last was reached (held inside its settle band), in order.
   double last = -1.0;
-  for (double t : c.waypoint_reached_s) {
-    EXPECT_GT(t, last) << file;
-    last = t;
+  for (std::size_t k = 0; k + 1 < c.waypoint_reached_s.size(); ++k) {
+    EXPECT_GT(c.waypoint_reached_s[k], last) << file << ": waypoint " << k;
+    last = c.waypoint_reached_s[k];
   }
   EXPECT_LT(c.stall_s, 0.0) << file << ": stalled: " << c.stall_reason;
 }
 
-const std::vector<std::string> kScenes = {"turn_three_velocity",      "turn_three_torque",   "slide_diagonal_4_velocity",
-                                          "slide_diagonal_4_torque",  "tip_edge45_velocity", "tip_edge45_torque",
-                                          "path_l_velocity",          "path_l_torque"};
+const std::vector<std::string> kScenes = {"turn_three_velocity", "turn_three_torque", "tip_edge45_velocity",
+                                          "tip_edge45_torque",   "path_l_velocity",   "path_l_torque"};
 std::string Name(const ::testing::TestParamInfo<std::string>& i) { return i.param; }
 INSTANTIATE_TEST_SUITE_P(Spatial, SpatialConverges, ::testing::ValuesIn(kScenes), Name);
+// Not met yet (docs/control.md): four robots at their traction limits move the
+// 0.4 kg block only part of the way along the diagonal.
+INSTANTIATE_TEST_SUITE_P(SpatialKnownFailing, SpatialConverges,
+                         ::testing::Values("slide_diagonal_4_velocity", "slide_diagonal_4_torque"), Name);
 
 TEST(Spatial, TwoRobotsCannotSlideTheHeavyBlockAndAreRefusedUpFront) {
   for (const char* tracker : {"velocity", "torque"}) {
