@@ -92,5 +92,25 @@ TEST(WrenchLaw, CapsDampsAndIntegrates) {
   EXPECT_NEAR(law.Update(At(0.0), Error(-0.1, 0.0), false, false)(4), -M * g * r - 0.05 * 0.1 * 0.01, 1e-12);
 }
 
+TEST(WrenchLaw, IntegratesOnlyAboutTheTiltAxisAndYawWhenTheBlockCanTurn) {
+  WrenchLawParams p = Params(0.5);
+  p.angle_integral_N_m_rad_s = 1.0;
+  p.integral_window_rad = 1.0;
+  p.integral_torque_limit_N_m = 1.0;
+  PoseError e;
+  e.rotation_W = Eigen::Vector3d(0.1, -0.2, 0.3);   // roll, tilt and yaw errors
+  p.integrate_yaw = false;
+  WrenchLaw planar(p, 0.01);
+  planar.Update(At(0.0), e, true, true);
+  EXPECT_NEAR(planar.integral_torque_N_m().x(), 0.0, kTol);   // no authority about x: no windup
+  EXPECT_NEAR(planar.integral_torque_N_m().y(), -0.2 * 0.01, kTol);
+  EXPECT_NEAR(planar.integral_torque_N_m().z(), 0.0, kTol);
+  p.integrate_yaw = true;
+  WrenchLaw turning(p, 0.01);
+  turning.Update(At(0.0), e, true, true);
+  EXPECT_NEAR(turning.integral_torque_N_m().z(), 0.3 * 0.01, kTol);
+  EXPECT_NEAR(turning.integral_torque_N_m().x(), 0.0, kTol);
+}
+
 }  // namespace
 }  // namespace tethersim

@@ -5,10 +5,25 @@
 
 #include "tethersim/control/ground_contacts.h"
 #include "tethersim/control/robot_limits.h"
+#include "tethersim/control/task_feasibility.h"
 #include "tethersim/math/spatial_grasp_map.h"
 #include "tethersim/scenario/initial_pose.h"
 
 namespace tethersim {
+
+namespace {
+
+// The rule's parameters, the yaw integral only where the tethers can turn the
+// block from its start (tethersim analyze).
+WrenchLawParams LawFor(const Scenario& s) {
+  WrenchLawParams p = WrenchLawFromScenario(s);
+  p.integrate_yaw = false;
+  for (const MotionMargin& m : AnalyzeTask(s).motions)
+    if ((m.motion == "turn +z" || m.motion == "turn -z") && m.feasible) p.integrate_yaw = true;
+  return p;
+}
+
+}  // namespace
 
 GraspController::GraspController(const Scenario& s, std::vector<int> tethers, double control_dt_s)
     : s_(s),
@@ -16,7 +31,7 @@ GraspController::GraspController(const Scenario& s, std::vector<int> tethers, do
       tethers_(std::move(tethers)),
       estimator_(PivotPoint_B(s), ReferencePoint_B(s), s.control.state_filter_s, control_dt_s, s.control.contact_gap_m),
       mode_(s.control, std::max<int>(1, static_cast<int>(s.control.path.size()))),
-      law_(WrenchLawFromScenario(s), control_dt_s),
+      law_(LawFor(s), control_dt_s),
       progress_(s.control.stall_window_s, s.control.stall_progress) {
   const int n = static_cast<int>(tethers_.size());
   upper_N_ = Eigen::VectorXd::Constant(n, cfg_.max_tension_N);

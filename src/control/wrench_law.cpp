@@ -52,6 +52,7 @@ WrenchLawParams WrenchLawFromScenario(const Scenario& s) {
   p.integral_window_m = c.integral_window_m;
   p.integral_torque_limit_N_m = c.integral_torque_limit_N_m;
   p.integral_force_limit_N = c.integral_force_limit_N;
+  p.tilt_axis_B = c.tilt_axis == TiltAxis::kX ? Eigen::Vector3d(0, 1, 0) : Eigen::Vector3d(-1, 0, 0);
   return p;
 }
 
@@ -72,9 +73,13 @@ Wrench WrenchLaw::Update(const ObjectEstimate& est, const PoseError& e, bool sti
   W(2) = p_.mass_kg * p_.gravity_m_s2;
   W.tail<3>() -= r.cross(p_.mass_kg * g);
   if (grow_integral) {
-    if (e.rotation_W.norm() <= p_.integral_window_rad)
-      integral_tau_ = ClampNorm(Eigen::Vector3d(integral_tau_ + p_.angle_integral_N_m_rad_s * e.rotation_W * dt_s_),
+    if (e.rotation_W.norm() <= p_.integral_window_rad) {
+      const Eigen::Vector3d a = est.R_WB * p_.tilt_axis_B;
+      Eigen::Vector3d grow = e.rotation_W.dot(a) * a;
+      if (p_.integrate_yaw) grow.z() += e.rotation_W.z() - grow.z();
+      integral_tau_ = ClampNorm(Eigen::Vector3d(integral_tau_ + p_.angle_integral_N_m_rad_s * grow * dt_s_),
                                 p_.integral_torque_limit_N_m);
+    }
     if (e.position_xy.norm() <= p_.integral_window_m)
       integral_f_ = ClampNorm(Eigen::Vector2d(integral_f_ + p_.x_integral_N_m_s * e.position_xy * dt_s_),
                               p_.integral_force_limit_N);

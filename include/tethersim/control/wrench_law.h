@@ -32,6 +32,11 @@ struct WrenchLawParams {
   double integral_window_m = 0.0;
   double integral_torque_limit_N_m = 0.0;
   double integral_force_limit_N = 0.0;
+  // The angle integral acts about the pivot edge's axis (body frame, the
+  // tilt's axis) and, when the tethers can turn the block, about world z; an
+  // axis they cannot act on would only wind up.
+  Eigen::Vector3d tilt_axis_B = Eigen::Vector3d::UnitY();
+  bool integrate_yaw = true;
 };
 
 // The parameters from a scenario.
