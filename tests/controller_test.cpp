@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "tethersim/control/grasp_controller.h"
+#include "tethersim/control/progress_monitor.h"
 #include "tethersim/control/robot_limits.h"
 #include "tethersim/control/tension_tracker.h"
 #include "tethersim/scenario/scenario_loader.h"
@@ -208,6 +209,26 @@ TEST(GraspController, PathWaypointsAdvanceAfterTheirHold) {
   const GraspCommand next = step(0.02);   // held 0.02 s: on to the next
   EXPECT_EQ(next.waypoint, 1);
   EXPECT_NEAR(next.error.tilt_rad, 0.2, 1e-12);
+}
+
+TEST(ProgressMonitor, ReportsAStallAndWhatBinds) {
+  ProgressMonitor m(10.0, 0.05);
+  StepLimits at_traction;
+  at_traction.tether_at_limit = 1;
+  at_traction.at_traction = true;
+  // Falling by 10 % per 10 s: progress; then flat: a stall once the error
+  // 10 s back is within 5 % of today's (4.5 / 0.95 = 4.737, reached at 5.26 s).
+  for (int k = 0; k <= 100; ++k) m.Update(0.1 * k, 5.0 - 0.005 * k, false, at_traction, {"tether1", "tether2"});
+  EXPECT_FALSE(m.stalled());
+  for (int k = 101; k <= 300; ++k) m.Update(0.1 * k, 4.5, false, at_traction, {"tether1", "tether2"});
+  EXPECT_TRUE(m.stalled());
+  EXPECT_NEAR(m.first_stall_s(), 15.3, 0.06);
+  EXPECT_NE(m.reason().find("tether2 at its robot's traction limit"), std::string::npos) << m.reason();
+  // Holding clears it; inside the tolerance (error <= 1) there is no stall.
+  m.Update(30.1, 0.5, true, {}, {"tether1", "tether2"});
+  EXPECT_FALSE(m.stalled());
+  for (int k = 302; k <= 500; ++k) m.Update(0.1 * k, 0.9, false, {}, {"tether1", "tether2"});
+  EXPECT_FALSE(m.stalled());
 }
 
 TrackerInput In(double desired, double measured, double speed = 0.0, double heading_error = 0.0, double yaw_rate = 0.0) {

@@ -156,8 +156,11 @@ GraspCommand GraspController::Update(double t_s, const BlockState& block, const 
     lim.tether_at_limit = a.at_max.front();
     lim.at_traction = traction_bound_[static_cast<std::size_t>(lim.tether_at_limit)];
   }
-  const double scaled = std::max(cmd.error.rotation_W.norm() / cfg_.angle_tolerance_rad,
-                                 cmd.error.position_xy.norm() / cfg_.x_tolerance_m);
+  // Progress toward what the rule steers to now (the sliding tilt while
+  // translating first), not the final pose, whose rotation error stays put
+  // while the block slides.
+  const double scaled = std::max(e_rule.rotation_W.norm() / cfg_.angle_tolerance_rad,
+                                 e_rule.position_xy.norm() / cfg_.x_tolerance_m);
   progress_.Update(t_s, scaled, m.holding || !m.engaged, lim, names_);
   cmd.stalled = progress_.stalled();
   return cmd;
