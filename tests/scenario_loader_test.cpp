@@ -116,6 +116,17 @@ TEST(ScenarioLoader, GeometryThatCannotBeBuilt) {
             "--set tethers.5.length_m=1: tethers[5].length_m: index 5 is out of range (the list has 2 items)");
 }
 
+TEST(ScenarioLoader, InitialTiltMustRestOnThePivotEdge) {
+  // The start pose puts the pivot edge on the ground; a tilt the other way would sink the other edge.
+  EXPECT_EQ(ErrorOf(kTwoRobots + "block: {angle_rad: 0.2}\ncontrol: {enabled: true, target_angle_rad: -0.5}\n"),
+            "test.yaml:8:20: block.angle_rad: rests the block on the other bottom edge than the one the control target tilts about");
+  EXPECT_EQ(ErrorOf(kTwoRobots + "block: {angle_rad: -0.2}\ncontrol: {enabled: true, target_angle_rad: -0.5, tilt_axis: y}\n"),
+            "test.yaml:8:20: block.angle_rad: tilts about the body y axis, but control.tilt_axis is y; start upright or use tilt_axis x");
+  EXPECT_EQ(ErrorOf(kTwoRobots + "block: {angle_rad: -0.2}\ncontrol: {enabled: true, target_angle_rad: -0.5}\n",
+                    {"tethers.1.length_m=0.6"}),
+            "");
+}
+
 TEST(ScenarioLoader, DuplicatesAndMissingRequiredKeys) {
   EXPECT_EQ(ErrorOf(kTwoRobots + "block: {mass_kg: 1, mass_kg: 2}\n"), "test.yaml:8:21: block.mass_kg: duplicate key");
   EXPECT_EQ(ErrorOf("robots:\n  - {x_m: 1}\n"), "test.yaml:2:5: robots[0].name: is required");

@@ -41,7 +41,8 @@ WrenchLawParams WrenchLawFromScenario(const Scenario& s) {
   p.accel_time_s = c.accel_time_s;
   // The caps use the inertia about the pivot edge, as the planar rule did.
   const Eigen::Vector3d h = 0.5 * s.block.size_m;
-  const double tip_inertia = s.block.mass_kg * 4.0 * (h.x() * h.x() + h.z() * h.z()) / 3.0;
+  const double lever = c.tilt_axis == TiltAxis::kX ? h.x() : h.y();   // the pivot edge's distance from the centre line
+  const double tip_inertia = s.block.mass_kg * 4.0 * (lever * lever + h.z() * h.z()) / 3.0;
   p.max_rotation_rad = ErrorCapForRate(tip_inertia, c.accel_time_s, c.angle_damping_N_m_s_rad, c.max_angle_rate_rad_s);
   p.max_position_m = ErrorCapForRate(s.block.mass_kg, c.accel_time_s, c.x_damping_N_s_m, c.max_x_speed_m_s);
   p.angle_damping_N_m_s_rad = c.angle_damping_N_m_s_rad;

@@ -440,6 +440,11 @@ Scenario Build(const ScenarioSource& src) {
       r.FailAt(Item("tethers", i, {"block_point_m"}), "lies outside the block (half size " + Fmt(half.x()) +
                                                           ", " + Fmt(half.y()) + ", " + Fmt(half.z()) + " m)");
   }
+  // The initial tilt turns the block about its body y axis onto the pivot edge.
+  if (s.block.angle_rad != 0.0 && c.enabled && c.tilt_axis == TiltAxis::kY)
+    r.FailAt(P({"block", "angle_rad"}), "tilts about the body y axis, but control.tilt_axis is y; start upright or use tilt_axis x");
+  if (s.block.angle_rad != 0.0 && (s.block.angle_rad < 0) != (PivotSide(s) < 0))
+    r.FailAt(P({"block", "angle_rad"}), "rests the block on the other bottom edge than the one the control target tilts about");
   if (s.tether.construction != TetherConstruction::kRigidChain && s.solver.type == SolverType::kNncg)
     r.FailAt(P({"solver", "type"}), "nncg does not solve btMultiBody chains; use tether.construction rigid_chain or another solver");
   for (std::size_t i = 0; i < s.tethers.size(); ++i) {

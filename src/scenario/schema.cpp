@@ -225,7 +225,7 @@ std::vector<KeyInfo> BuildSchema() {
       Num("control.traction_use", "", 0.0, 1.0,
           "a robot's tether is asked for at most this fraction of what its wheels can pull (wheel-ground mu x robot weight, and the motors' torque over the wheel radius)", true),
       Int("control.friction_facets", 3, 64, "generators of the linearised friction cone at each ground contact"),
-      NonNeg("control.contact_gap_m", "m", "ground contact points up to this gap count as the block's support"),
+      Pos("control.contact_gap_m", "m", "ground contact points up to this gap count as the block's support; points closer than this are one"),
       NonNeg("control.smooth_weight", "", "allocation objective: weight of the sum of |t - t_last| against the total tension (0: least total tension alone)"),
       Pos("control.residual_force_weight", "1/N", "allocation objective: weight of an unmet force against the total tension"),
       Pos("control.residual_moment_weight", "1/(N m)", "allocation objective: weight of an unmet moment against the total tension"),

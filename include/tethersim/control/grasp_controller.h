@@ -32,7 +32,7 @@ struct GraspCommand {
   double residual_N = 0.0;          // the allocation's unmet force
   double residual_N_m = 0.0;        // and moment
   PoseError error;                  // toward the current waypoint
-  int ground_contacts = 0;          // support points the allocation used
+  int ground_contacts = 0;          // support points from the physics (before the lift-off modes)
   bool stalled = false;
 };
 

@@ -12,7 +12,7 @@ enum class SupportType { kNone = 0, kVertex = 1, kEdge = 2, kFace = 3 };
 
 struct SupportSet {
   SupportType type = SupportType::kNone;
-  std::vector<Eigen::Vector3d> p_W;   // the support's points: 1 (vertex), the 2 ends (edge), the corners (face)
+  std::vector<Eigen::Vector3d> p_W;   // the support's points: 1 (vertex), the 2 ends (edge), every merged point (face)
   Eigen::Vector3d centroid_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d axis_W = Eigen::Vector3d::Zero();  // kEdge: unit direction from p_W[0] to p_W[1]
 };

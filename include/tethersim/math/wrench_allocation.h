@@ -51,8 +51,9 @@ WrenchAllocation AllocateWrench(const AllocationProblem& p);
 const char* ToString(AllocationStatus s);
 
 // The largest s such that tensions within their bounds and contact forces
-// apply p.wrench + s * direction (p's objective weights and smoothing are not
-// used). A cable robot's wrench-feasibility along one direction: s > 0 means
+// apply p.wrench + s * direction (smoothing is not used; p's residual weights
+// price the round-off slack, and a residual above p.residual_tolerance means
+// the other axes cannot be balanced). A cable robot's wrench-feasibility along one direction: s > 0 means
 // the tethers can push the object that way beyond what holds it.
 struct WrenchMargin {
   bool solved = false;         // false: no tensions balance the other axes at all (s is then -infinity)
