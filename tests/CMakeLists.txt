@@ -47,6 +47,14 @@ add_dependencies(spatial_test tethersim)
 gtest_discover_tests(spatial_test TEST_FILTER "Spatial.*:Spatial/*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS spatial TIMEOUT 1500)
 gtest_discover_tests(spatial_test TEST_FILTER "SpatialKnownFailing/*" TEST_SUFFIX .known DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS known_failing TIMEOUT 1500)
+# The headline task under perturbed parameters (label `robustness`).
+add_executable(robustness_test robustness_test.cpp)
+target_link_libraries(robustness_test PRIVATE tethersim_app GTest::gtest GTest::gtest_main)
+target_include_directories(robustness_test PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_compile_definitions(robustness_test PRIVATE TETHERSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(robustness_test TEST_FILTER "Perturbed/*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS robustness TIMEOUT 1500)
+gtest_discover_tests(robustness_test TEST_FILTER "PerturbedKnownFailing/*" TEST_SUFFIX .known DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS known_failing TIMEOUT 1500)
 tethersim_test(sweep_test LABEL cli LIBS)
 add_dependencies(sweep_test tethersim)
 tethersim_test(bad_input_test LABEL cli LIBS)

@@ -231,6 +231,21 @@ TEST(ProgressMonitor, ReportsAStallAndWhatBinds) {
   EXPECT_FALSE(m.stalled());
 }
 
+TEST(ProgressMonitor, NamesTheMotorsWhenTheyBindBeforeTraction) {
+  const Scenario grip = Thesis();
+  EXPECT_STREQ(PullLimitName(grip.robot, grip.gravity_m_s2), "traction");
+  // Motors that give 4 x 0.001 / r N, below mu m g.
+  const Scenario weak = Thesis({"robot.max_wheel_torque_N_m=0.001"});
+  EXPECT_LT(MotorLimit_N(weak.robot), TractionLimit_N(weak.robot, weak.gravity_m_s2));
+  EXPECT_STREQ(PullLimitName(weak.robot, weak.gravity_m_s2), "motor torque");
+  ProgressMonitor m(10.0, 0.05, PullLimitName(weak.robot, weak.gravity_m_s2));
+  StepLimits at_limit;
+  at_limit.tether_at_limit = 0;
+  at_limit.at_traction = true;
+  for (int k = 0; k <= 200; ++k) m.Update(0.1 * k, 3.0, false, at_limit, {"tether1"});
+  EXPECT_NE(m.reason().find("tether1 at its robot's motor torque limit"), std::string::npos) << m.reason();
+}
+
 TrackerInput In(double desired, double measured, double speed = 0.0, double heading_error = 0.0, double yaw_rate = 0.0) {
   TrackerInput in;
   in.desired_N = desired;

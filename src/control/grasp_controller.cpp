@@ -32,7 +32,7 @@ GraspController::GraspController(const Scenario& s, std::vector<int> tethers, do
       estimator_(PivotPoint_B(s), ReferencePoint_B(s), s.control.state_filter_s, control_dt_s, s.control.contact_gap_m),
       mode_(s.control, std::max<int>(1, static_cast<int>(s.control.path.size()))),
       law_(LawFor(s), control_dt_s),
-      progress_(s.control.stall_window_s, s.control.stall_progress) {
+      progress_(s.control.stall_window_s, s.control.stall_progress, PullLimitName(s.robot, s.gravity_m_s2)) {
   const int n = static_cast<int>(tethers_.size());
   upper_N_ = Eigen::VectorXd::Constant(n, cfg_.max_tension_N);
   traction_bound_.assign(static_cast<std::size_t>(n), false);

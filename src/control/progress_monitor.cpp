@@ -37,7 +37,8 @@ void ProgressMonitor::Update(double t_s, double scaled_error, bool holding, cons
   first_s_ = t_s;
   char buf[256];
   if (traction_steps_ * 2 > steps_) {
-    std::snprintf(buf, sizeof buf, "%s at its robot's traction limit in %ld of %ld steps", last_limit_.c_str(), traction_steps_, steps_);
+    std::snprintf(buf, sizeof buf, "%s at its robot's %s limit in %ld of %ld steps", last_limit_.c_str(), pull_limit_.c_str(),
+                  traction_steps_, steps_);
   } else if (limit_steps_ * 2 > steps_) {
     std::snprintf(buf, sizeof buf, "%s at control.max_tension_N in %ld of %ld steps", last_limit_.c_str(), limit_steps_, steps_);
   } else if (infeasible_ * 2 > steps_) {

@@ -14,4 +14,8 @@ double MaxPull_N(const RobotModel& robot, double gravity_m_s2) {
   return std::min(TractionLimit_N(robot, gravity_m_s2), MotorLimit_N(robot));
 }
 
+const char* PullLimitName(const RobotModel& robot, double gravity_m_s2) {
+  return TractionLimit_N(robot, gravity_m_s2) <= MotorLimit_N(robot) ? "traction" : "motor torque";
+}
+
 }  // namespace tethersim

@@ -82,9 +82,12 @@ std::string Limit(const Scenario& s, const Start& st, const std::vector<int>& at
   for (int k : at_max) out += (out.empty() ? "" : ", ") + s.tethers[static_cast<std::size_t>(st.tethers[static_cast<std::size_t>(k)])].name;
   const double bound = st.max_N(at_max.front());
   char buf[160];
-  if (bound < s.control.max_tension_N) {
+  if (bound < s.control.max_tension_N && std::string(PullLimitName(s.robot, s.gravity_m_s2)) == "traction") {
     std::snprintf(buf, sizeof buf, " at the robots' pull limit (%.3g N: %.2f x wheel-ground mu %.2f x the robot's weight)",
                   bound, s.control.traction_use, s.robot.wheel_ground_mu);
+  } else if (bound < s.control.max_tension_N) {
+    std::snprintf(buf, sizeof buf, " at the robots' pull limit (%.3g N: %.2f x the motors' torque %.3g N m over the wheel radius, x4)",
+                  bound, s.control.traction_use, s.robot.max_wheel_torque_N_m);
   } else {
     std::snprintf(buf, sizeof buf, " at control.max_tension_N (%.3g N)", bound);
   }

@@ -20,7 +20,9 @@ struct StepLimits {
 
 class ProgressMonitor {
  public:
-  ProgressMonitor(double window_s, double progress) : window_s_(window_s), progress_(progress) {}
+  // pull_limit names what bounds a robot's pull in the reason ("traction", "motor torque").
+  ProgressMonitor(double window_s, double progress, std::string pull_limit = "traction")
+      : window_s_(window_s), progress_(progress), pull_limit_(std::move(pull_limit)) {}
 
   // names: the controlled tethers' names, for the reason.
   void Update(double t_s, double scaled_error, bool holding, const StepLimits& limits,
@@ -33,6 +35,7 @@ class ProgressMonitor {
 
  private:
   double window_s_, progress_;
+  std::string pull_limit_;
   std::deque<std::pair<double, double>> history_;   // (t, scaled error)
   long steps_ = 0, infeasible_ = 0, limit_steps_ = 0, traction_steps_ = 0;
   std::string last_limit_;

@@ -10,5 +10,7 @@ namespace tethersim {
 double TractionLimit_N(const RobotModel& robot, double gravity_m_s2);
 double MotorLimit_N(const RobotModel& robot);
 double MaxPull_N(const RobotModel& robot, double gravity_m_s2);
+// Which of the two MaxPull_N is: "traction" or "motor torque".
+const char* PullLimitName(const RobotModel& robot, double gravity_m_s2);
 
 }  // namespace tethersim

@@ -1,0 +1,73 @@
+// Issue 9, item 8: the report's headline task (-0.5 rad, 0.3 m) under
+// perturbed parameters, with both trackers. Each case must either be refused
+// up front (AnalyzeTask says why) or converge at the thesis's tolerances:
+// enter them and stay to the end of the run. Label `robustness`; the
+// measured table is in docs/control.md.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "sim_fixture.h"
+#include "tethersim/control/task_feasibility.h"
+
+namespace tethersim {
+namespace {
+
+using testing::RunAndRecord;
+
+struct Perturbation {
+  std::string name;
+  std::vector<std::string> sets;   // scenario keys applied to the paper scenario
+};
+
+// Each perturbs one thing a user would (two of them the variations that used
+// to stall the torque trackers: 30 links with a 0.4 m target, wheels at 0.7 grip).
+const std::vector<Perturbation> kPerturbations = {
+    {"heavy_block", {"block.mass_kg=0.13"}},
+    {"light_block", {"block.mass_kg=0.07"}},
+    {"slippery_ground", {"block.ground_mu=0.35"}},
+    {"grippy_ground", {"block.ground_mu=0.65"}},
+    {"low_wheel_grip", {"robot.wheel_ground_mu=0.7"}},
+    {"long_links_far_target", {"tether.links=30", "control.target_dx_m=0.4"}},
+    {"noisy_sensors", {"sensor.noise_std_N=0.02", "seed=7"}},
+    {"other_target", {"control.target_angle_rad=-0.45", "control.target_dx_m=0.2"}},
+    {"slack_start", {"tethers.0.length_m=0.80", "tethers.1.length_m=0.60"}},
+};
+
+struct Case {
+  Perturbation p;
+  std::string tracker;
+};
+
+class Robustness : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Robustness, ConvergesOrIsRefusedUpFront) {
+  const Case& c = GetParam();
+  const std::string file = "scenarios/paper/rotate_translate_05_" + c.tracker + ".yaml";
+  const TaskFeasibility f = AnalyzeTask(LoadScenario(testing::SourcePath(file), c.p.sets));
+  if (!f.feasible) {
+    EXPECT_FALSE(f.reason.empty()) << "refused without a reason";
+    return;
+  }
+  const auto r = RunAndRecord(file, c.p.sets);
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  const ControlMetrics& m = r.result.metrics.control;
+  EXPECT_TRUE(m.converged) << c.p.name << " (" << c.tracker << "): final angle error " << m.final_angle_error_rad
+                           << " rad, x error " << m.final_x_error_m << " m; stall: " << m.stall_reason;
+  EXPECT_LE(std::abs(m.final_angle_error_rad), r.scenario.control.angle_tolerance_rad);
+  EXPECT_LE(std::abs(m.final_x_error_m), r.scenario.control.x_tolerance_m);
+}
+
+std::vector<Case> AllCases() {
+  std::vector<Case> out;
+  for (const Perturbation& p : kPerturbations)
+    for (const char* t : {"velocity", "torque"}) out.push_back({p, t});
+  return out;
+}
+std::string Name(const ::testing::TestParamInfo<Case>& i) { return i.param.p.name + "_" + i.param.tracker; }
+INSTANTIATE_TEST_SUITE_P(Perturbed, Robustness, ::testing::ValuesIn(AllCases()), Name);
+
+}  // namespace
+}  // namespace tethersim
