@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
-"""Renders a side view (x-z) animation of a run as a GIF: the block, the
-tethers (from tether_links.csv: run with --set output.tether_links=true), the
-robots, with the time and the tensions shown. Also writes the first frame
-and the last as PNGs.
+"""Renders an animation of a run as a GIF, with a side view (x-z) and a top
+view (x-y) side by side: the block (its 3-D pose from the block_qw..qz
+columns, or block_angle_rad about +y in older runs; its size from
+scene.json), the tethers link by link (from tether_links.csv: run with
+--set output.tether_links=true), the robots (in the top view with their
+headings), the target pose as a dashed outline, with the time and the
+tensions shown. Also writes the first frame and the last as PNGs.
 
-    python3 scripts/animate_run.py RUN_DIR [--out FILE.gif] [--fps 20] [--every 1]
+    python3 scripts/animate_run.py RUN_DIR [--out FILE.gif] [--fps 20] [--every N]
 """
 import argparse
 import json
@@ -16,7 +19,41 @@ import _mpl  # noqa: E402
 
 plt, np = _mpl.load()
 from matplotlib import animation  # noqa: E402
-from matplotlib.patches import Polygon, Rectangle  # noqa: E402
+from matplotlib.patches import Polygon  # noqa: E402
+
+# The box's 12 edges as pairs of corner indices (corner k has signs from its bits).
+EDGES = [(a, b) for a in range(8) for b in range(a + 1, 8) if bin(a ^ b).count("1") == 1]
+
+
+def rotation(q):
+    """Rotation matrix of a unit quaternion (w, x, y, z)."""
+    w, x, y, z = q
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+
+def box_corners(p, R, half):
+    signs = np.array([[(1 if k & 1 else -1), (1 if k & 2 else -1), (1 if k & 4 else -1)] for k in range(8)])
+    return (signs * half) @ R.T + p
+
+
+def hull(points):
+    """Convex hull of 2-D points (monotone chain), counter-clockwise."""
+    pts = sorted(map(tuple, points))
+    if len(pts) < 3:
+        return np.array(pts)
+
+    def half(seq):
+        out = []
+        for p in seq:
+            while len(out) >= 2 and ((out[-1][0] - out[-2][0]) * (p[1] - out[-2][1])
+                                     - (out[-1][1] - out[-2][1]) * (p[0] - out[-2][0])) <= 0:
+                out.pop()
+            out.append(p)
+        return out
+    lower, upper = half(pts), half(reversed(pts))
+    return np.array(lower[:-1] + upper[:-1])
 
 
 def main():
@@ -25,7 +62,6 @@ def main():
     ap.add_argument("--out")
     ap.add_argument("--fps", type=int, default=20)
     ap.add_argument("--every", type=int, default=0, help="use every N-th row (default: about fps rows per second)")
-    ap.add_argument("--block-size", nargs=2, type=float, default=[0.30, 0.50], metavar=("X_M", "Z_M"))
     args = ap.parse_args()
     links_path = os.path.join(args.run_dir, "tether_links.csv")
     if not os.path.exists(links_path):
@@ -33,49 +69,94 @@ def main():
     d = _mpl.read_csv(os.path.join(args.run_dir, "timeseries.csv"))
     links = _mpl.read_csv(links_path)
     summary = json.load(open(os.path.join(args.run_dir, "summary.json")))
+    scene_path = os.path.join(args.run_dir, "scene.json")
+    scene = json.load(open(scene_path)) if os.path.exists(scene_path) else {}
+    half = np.array(scene.get("block", {}).get("size_m", [0.3, 0.3, 0.5])) / 2
+    chassis = scene.get("robot", {}).get("chassis_size_m", [0.14, 0.1, 0.03])
     tethers = [c[: -len("_block_end_N")] for c in d if c.endswith("_block_end_N")]
     robots = [c[: -len("_heading_rad")] for c in d if c.endswith("_heading_rad")]
+    link_cols = {name: [[c for c in links if c.startswith(name + "_p") and c.endswith(ax)] for ax in ("_x_m", "_y_m", "_z_m")]
+                 for name in tethers}
     t = d["time_s"]
     n = len(t)
     dt = t[1] - t[0] if n > 1 else 1.0
     every = args.every or max(1, int(round(1.0 / (args.fps * dt))))
     frames = list(range(0, n, every))
-    hx, hz = args.block_size[0] / 2, args.block_size[1] / 2
+    has_q = "block_qw" in d
 
-    xs = np.concatenate([links[c] for c in links if c.endswith("_x_m")] + [d[r + "_x_m"] for r in robots])
-    zs = np.concatenate([links[c] for c in links if c.endswith("_z_m")])
-    x_lo, x_hi = np.nanmin(xs) - 0.15, np.nanmax(xs) + 0.15
-    z_hi = max(np.nanmax(zs), 2 * hz) + 0.15
-    fig, ax = plt.subplots(figsize=(8, 8 * (z_hi + 0.05) / (x_hi - x_lo) + 0.8))
-    ax.set_xlim(x_lo, x_hi)
-    ax.set_ylim(-0.05, z_hi)
-    ax.set_aspect("equal")
-    ax.axhline(0, color="0.3", lw=1)
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("z [m]")
-    block = Polygon(np.zeros((4, 2)), closed=True, fc="#c9a66b", ec="k")
-    ax.add_patch(block)
-    lines = {name: ax.plot([], [], "-o", ms=2, lw=1.5)[0] for name in tethers}
-    bots = {r: ax.add_patch(Rectangle((0, 0), 0.14, 0.05, fc="#4a78b5", ec="k")) for r in robots}
-    text = ax.text(0.02, 0.97, "", transform=ax.transAxes, va="top", family="monospace", fontsize=9)
-    ax.set_title(summary.get("scenario", ""))
+    def block_pose(i):
+        p = np.array([d["block_x_m"][i], d.get("block_y_m", np.zeros(n))[i], d["block_z_m"][i]])
+        if has_q:
+            R = rotation([d["block_qw"][i], d["block_qx"][i], d["block_qy"][i], d["block_qz"][i]])
+        else:
+            a = d["block_angle_rad"][i]
+            R = np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])
+        return p, R
+
+    # Extents over the whole run: links, robots, block corners.
+    pts = [np.column_stack([links[c] for c in cols]).reshape(-1) for name in tethers for cols in [link_cols[name][0]]]
+    xs = np.concatenate(pts + [d[r + "_x_m"] for r in robots])
+    ys = np.concatenate([links[c] for name in tethers for c in link_cols[name][1]] + [d[r + "_y_m"] for r in robots])
+    zs = np.concatenate([links[c] for name in tethers for c in link_cols[name][2]])
+    corners = np.concatenate([box_corners(*block_pose(i), half) for i in (0, n - 1)])
+    x_lo, x_hi = min(np.nanmin(xs), corners[:, 0].min()) - 0.15, max(np.nanmax(xs), corners[:, 0].max()) + 0.15
+    y_lo, y_hi = min(np.nanmin(ys), corners[:, 1].min()) - 0.15, max(np.nanmax(ys), corners[:, 1].max()) + 0.15
+    z_hi = max(np.nanmax(zs), corners[:, 2].max()) + 0.15
+
+    fig, (side, top) = plt.subplots(1, 2, figsize=(14, 7), gridspec_kw={"width_ratios": [1, 1]})
+    side.set_xlim(x_lo, x_hi)
+    side.set_ylim(-0.05, z_hi)
+    side.axhline(0, color="0.3", lw=1)
+    side.set_xlabel("x [m]")
+    side.set_ylabel("z [m]")
+    side.set_title("side (from -y)")
+    top.set_xlim(x_lo, x_hi)
+    top.set_ylim(y_lo, y_hi)
+    top.set_xlabel("x [m]")
+    top.set_ylabel("y [m]")
+    top.set_title("top")
+    for ax in (side, top):
+        ax.set_aspect("equal")
+    target = scene.get("control", {}).get("target")
+    if target:
+        tc = box_corners(np.array(target["p_m"]), rotation(target["q_wxyz"]), half)
+        for ax, (u, v) in ((side, (0, 2)), (top, (0, 1))):
+            ax.add_patch(Polygon(hull(tc[:, [u, v]]), closed=True, fill=False, ec="#3b6fd1", ls="--", lw=1))
+    blocks = {ax: ax.add_patch(Polygon(np.zeros((4, 2)), closed=True, fc="#c9a66b", ec="k", alpha=0.9)) for ax in (side, top)}
+    edges = {ax: [ax.plot([], [], "k-", lw=0.6)[0] for _ in EDGES] for ax in (side, top)}
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    lines = {ax: {name: ax.plot([], [], "-o", ms=2, lw=1.5, color=colours[k % len(colours)])[0]
+                  for k, name in enumerate(tethers)} for ax in (side, top)}
+    bots_side = {r: side.add_patch(Polygon(np.zeros((4, 2)), closed=True, fc="#4a78b5", ec="k")) for r in robots}
+    bots_top = {r: top.add_patch(Polygon(np.zeros((4, 2)), closed=True, fc="#4a78b5", ec="k")) for r in robots}
+    text = fig.text(0.01, 0.02, "", va="bottom", family="monospace", fontsize=9)
+    fig.suptitle(summary.get("scenario", ""))
 
     def draw(k):
         i = frames[k]
-        c = np.array([d["block_x_m"][i], d["block_z_m"][i]])
-        a = d["block_angle_rad"][i]  # about +y: x -> (cos a, -sin a) in (x, z)
-        R = np.array([[np.cos(a), np.sin(a)], [-np.sin(a), np.cos(a)]])
-        corners = np.array([[-hx, -hz], [hx, -hz], [hx, hz], [-hx, hz]]) @ R.T + c
-        block.set_xy(corners)
-        for name in tethers:
-            px = [links[col][i] for col in links if col.startswith(name + "_p") and col.endswith("_x_m")]
-            pz = [links[col][i] for col in links if col.startswith(name + "_p") and col.endswith("_z_m")]
-            lines[name].set_data(px, pz)
+        p, R = block_pose(i)
+        c = box_corners(p, R, half)
+        for ax, (u, v) in ((side, (0, 2)), (top, (0, 1))):
+            blocks[ax].set_xy(hull(c[:, [u, v]]))
+            for line, (a, b) in zip(edges[ax], EDGES):
+                line.set_data([c[a, u], c[b, u]], [c[a, v], c[b, v]])
+            for name in tethers:
+                cols = link_cols[name]
+                lines[ax][name].set_data([links[col][i] for col in cols[u]], [links[col][i] for col in cols[v]])
         for r in robots:
-            bots[r].set_xy((d[r + "_x_m"][i] - 0.07, 0.0))
+            x, y, h = d[r + "_x_m"][i], d[r + "_y_m"][i], d[r + "_heading_rad"][i]
+            lx, ly = chassis[0] / 2, chassis[1] / 2
+            fwd, left = np.array([np.cos(h), np.sin(h)]), np.array([-np.sin(h), np.cos(h)])
+            bots_top[r].set_xy([np.array([x, y]) + sx * lx * fwd + sy * ly * left
+                                for sx, sy in ((1, 1), (-1, 1), (-1, -1), (1, -1))])
+            ext = abs(lx * np.cos(h)) + abs(ly * np.sin(h))
+            bots_side[r].set_xy([(x - ext, 0.0), (x + ext, 0.0), (x + ext, 2 * chassis[2]), (x - ext, 2 * chassis[2])])
         tens = "  ".join(f"{name} {d[name + '_tension_N'][i]:.2f} N" for name in tethers)
-        text.set_text(f"t = {t[i]:6.2f} s   angle = {a:+.3f} rad\n{tens}")
-        return [block, text, *lines.values(), *bots.values()]
+        pose = f"x = {p[0]:+.3f}  y = {p[1]:+.3f} m"
+        if "block_yaw_rad" in d:
+            pose += f"  roll {d['block_roll_rad'][i]:+.3f}  pitch {d['block_pitch_rad'][i]:+.3f}  yaw {d['block_yaw_rad'][i]:+.3f} rad"
+        text.set_text(f"t = {t[i]:6.2f} s   {pose}\n{tens}")
+        return [text, *blocks.values()]
 
     out = args.out or os.path.join(args.run_dir, "animation.gif")
     base = os.path.splitext(out)[0]
