@@ -303,6 +303,7 @@ TrackerConfig TorqueTracker(const Scenario& s, double speed_damping_N_s_m) {
   cfg.type = TrackerType::kTorque;
   cfg.error_filter_s = 0;
   cfg.speed_damping_N_s_m = speed_damping_N_s_m;
+  cfg.ki_N_m_N_s = 0;
   return cfg;
 }
 
@@ -321,6 +322,27 @@ TEST(TensionTracker, TorqueLawIsPDWithFeedforward) {
   c = t.Update(In(0.8, 0.45));
   EXPECT_NEAR(c.value, 0.8 * r / 4 + cfg.kp_N_m_N * 0.35, kTol);
   EXPECT_EQ(t.Update(In(1e3, 0.45)).value, s.robot.max_wheel_torque_N_m);
+}
+
+TEST(TensionTracker, TorqueIntegralRemovesAStandingShortfallWithinItsLimit) {
+  const Scenario s = Thesis();
+  TrackerConfig cfg = TorqueTracker(s, 0.0);
+  cfg.kp_N_m_N = 0;
+  cfg.kd_N_m_s_N = 0;
+  cfg.ki_N_m_N_s = 0.005;
+  cfg.integral_limit_N = 0.3;
+  TensionTracker t(cfg, s.robot, 0.01);
+  const double r = s.robot.wheel_radius_m;
+  // 0.1 N short for 1 s: the integral adds ki x 0.1 N x 1 s.
+  WheelCommand c;
+  for (int k = 0; k < 100; ++k) c = t.Update(In(0.5, 0.4));
+  EXPECT_NEAR(c.value, 0.5 * r / 4 + 0.005 * 0.1 * 1.0, kTol);
+  // Inside the tolerance it holds its value.
+  const double held = t.Update(In(0.5, 0.5 - 0.5 * cfg.tension_tolerance_N)).value;
+  EXPECT_NEAR(held, 0.5 * r / 4 + 0.005 * 0.1 * 1.0, kTol);
+  // Short for long: its pull stops at the limit (0.3 N over four wheels).
+  for (int k = 0; k < 100000; ++k) c = t.Update(In(0.5, 0.4));
+  EXPECT_NEAR(c.value, (0.5 + 0.3) * r / 4, kTol);
 }
 
 TEST(TensionTracker, TorqueSpeedDampingReducesThePullWhileDrivingAway) {

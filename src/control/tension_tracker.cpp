@@ -45,7 +45,12 @@ WheelCommand TensionTracker::Update(const TrackerInput& in) {
   } else {
     const double hold = cfg_.feedforward * in.desired_N * wheel_radius_m_ / 4.0;
     const double damping = cfg_.speed_damping_N_s_m * in.speed_m_s * wheel_radius_m_ / 4.0;
-    const double tq = hold + (inside ? 0.0 : cfg_.kp_N_m_N * e) + cfg_.kd_N_m_s_N * de - damping;
+    // The integral grows outside the tolerance only, and its pull (4 ki I / r) stays within the limit.
+    if (!inside && cfg_.ki_N_m_N_s > 0) {
+      const double cap_N_s = cfg_.integral_limit_N * wheel_radius_m_ / (4.0 * cfg_.ki_N_m_N_s);
+      integral_N_s_ = std::clamp(integral_N_s_ + e * dt_s_, -cap_N_s, cap_N_s);
+    }
+    const double tq = hold + (inside ? 0.0 : cfg_.kp_N_m_N * e) + cfg_.ki_N_m_N_s * integral_N_s_ + cfg_.kd_N_m_s_N * de - damping;
     c.torque = true;
     c.value = std::clamp(tq, -max_torque_, max_torque_);
     steer = cfg_.steer_kp_N_m_rad * in.heading_error_rad - cfg_.steer_kd_N_m_s_rad * in.yaw_rate_rad_s;

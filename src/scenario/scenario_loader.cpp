@@ -211,6 +211,8 @@ TrackerConfig ReadTracker(const Reader& r, std::size_t i) {
   t.position_gain_1_s = r.Number(k("position_gain_1_s"));
   t.kp_N_m_N = r.Number(k("kp_N_m_N"));
   t.kd_N_m_s_N = r.Number(k("kd_N_m_s_N"));
+  t.ki_N_m_N_s = r.Number(k("ki_N_m_N_s"));
+  t.integral_limit_N = r.Number(k("integral_limit_N"));
   t.feedforward = r.Number(k("feedforward"));
   t.speed_damping_N_s_m = r.Number(k("speed_damping_N_s_m"));
   t.tension_tolerance_N = r.Number(k("tension_tolerance_N"));

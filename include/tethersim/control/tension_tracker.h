@@ -40,6 +40,7 @@ class TensionTracker {
   double dt_s_;
   bool started_ = false;
   double filtered_ = 0.0;
+  double integral_N_s_ = 0.0;   // torque tracker: integrated tension error
 };
 
 // The heading that points from the block attachment to the hitch, minus the
