@@ -5,7 +5,9 @@
 // measured table is in docs/control.md.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -22,8 +24,11 @@ struct Perturbation {
   std::vector<std::string> sets;   // scenario keys applied to the paper scenario
 };
 
-// Each perturbs one thing a user would (two of them the variations that used
-// to stall the torque trackers: 30 links with a 0.4 m target, wheels at 0.7 grip).
+// Each perturbs one thing a user would. Two of them are the variations that
+// used to stall the torque trackers (30 links with a 0.4 m target; here also
+// a grippier ground): they still stall with the default PD tracker (the
+// robot stands 0.07-0.1 N short of its tether's desired tension) and are
+// known_failing; with the tracker's integral on they converge.
 const std::vector<Perturbation> kPerturbations = {
     {"heavy_block", {"block.mass_kg=0.13"}},
     {"light_block", {"block.mass_kg=0.07"}},
@@ -35,11 +40,14 @@ const std::vector<Perturbation> kPerturbations = {
     {"other_target", {"control.target_angle_rad=-0.45", "control.target_dx_m=0.2"}},
     {"slack_start", {"tethers.0.length_m=0.80", "tethers.1.length_m=0.60"}},
 };
+const std::vector<std::string> kTorqueStalls = {"grippy_ground", "long_links_far_target"};
 
 struct Case {
   Perturbation p;
   std::string tracker;
 };
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.p.name << " (" << c.tracker << ")"; }
 
 class Robustness : public ::testing::TestWithParam<Case> {};
 
@@ -60,14 +68,29 @@ TEST_P(Robustness, ConvergesOrIsRefusedUpFront) {
   EXPECT_LE(std::abs(m.final_x_error_m), r.scenario.control.x_tolerance_m);
 }
 
-std::vector<Case> AllCases() {
+bool Stalls(const Case& c) {
+  return c.tracker == "torque" && std::find(kTorqueStalls.begin(), kTorqueStalls.end(), c.p.name) != kTorqueStalls.end();
+}
+
+std::vector<Case> Cases(bool stalling) {
   std::vector<Case> out;
   for (const Perturbation& p : kPerturbations)
-    for (const char* t : {"velocity", "torque"}) out.push_back({p, t});
+    for (const char* t : {"velocity", "torque"})
+      if (Stalls({p, t}) == stalling) out.push_back({p, t});
+  if (!stalling)
+    for (const std::string& name : kTorqueStalls)
+      for (const Perturbation& p : kPerturbations)
+        if (p.name == name) {
+          Perturbation with = p;
+          with.name += "_tracker_integral";
+          with.sets.push_back("control.tracker.ki_N_m_N_s=0.005");
+          out.push_back({with, "torque"});
+        }
   return out;
 }
 std::string Name(const ::testing::TestParamInfo<Case>& i) { return i.param.p.name + "_" + i.param.tracker; }
-INSTANTIATE_TEST_SUITE_P(Perturbed, Robustness, ::testing::ValuesIn(AllCases()), Name);
+INSTANTIATE_TEST_SUITE_P(Perturbed, Robustness, ::testing::ValuesIn(Cases(false)), Name);
+INSTANTIATE_TEST_SUITE_P(PerturbedKnownFailing, Robustness, ::testing::ValuesIn(Cases(true)), Name);
 
 }  // namespace
 }  // namespace tethersim
