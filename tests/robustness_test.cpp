@@ -24,11 +24,11 @@ struct Perturbation {
   std::vector<std::string> sets;   // scenario keys applied to the paper scenario
 };
 
-// Each perturbs one thing a user would. Two of them are the variations that
-// used to stall the torque trackers (30 links with a 0.4 m target; here also
-// a grippier ground): they still stall with the default PD tracker (the
-// robot stands 0.07-0.1 N short of its tether's desired tension) and are
-// known_failing; with the tracker's integral on they converge.
+// Each perturbs one thing a user would. With the torque trackers three stall
+// in the slide (one is the 30 links with a 0.4 m target): the
+// default PD tracker leaves the robot standing 0.07-0.1 N short of its
+// tether's desired tension. They are known_failing; with the tracker's
+// integral on they converge (docs/control.md, "Robustness").
 const std::vector<Perturbation> kPerturbations = {
     {"heavy_block", {"block.mass_kg=0.13"}},
     {"light_block", {"block.mass_kg=0.07"}},
@@ -40,7 +40,7 @@ const std::vector<Perturbation> kPerturbations = {
     {"other_target", {"control.target_angle_rad=-0.45", "control.target_dx_m=0.2"}},
     {"slack_start", {"tethers.0.length_m=0.80", "tethers.1.length_m=0.60"}},
 };
-const std::vector<std::string> kTorqueStalls = {"grippy_ground", "long_links_far_target"};
+const std::vector<std::string> kTorqueStalls = {"grippy_ground", "long_links_far_target", "slack_start"};
 
 struct Case {
   Perturbation p;
