@@ -98,7 +98,8 @@ add_library(tethersim_world STATIC
   src/world/world.cpp
   src/world/bullet_scene.cpp
   src/world/tether_chain.cpp
-  src/world/robot_body.cpp)
+  src/world/robot_body.cpp
+  src/world/bullet_info.cpp)
 target_include_directories(tethersim_world PUBLIC include PRIVATE src)
 target_link_libraries(tethersim_world PUBLIC tethersim_scenario Eigen3::Eigen PRIVATE PkgConfig::BULLET)
 
@@ -132,8 +133,17 @@ add_library(tethersim_app STATIC
   src/app/view_command.cpp
   src/app/replay_page.cpp
   src/app/sweep_index_page.cpp
+  src/app/build_info.cpp
   ${VIEWER_CPP})
-target_include_directories(tethersim_app PUBLIC include)
+# The sources' git commit, refreshed at every build (cmake/git_commit.cmake).
+add_custom_target(tethersim_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/tethersim_git_commit.h
+          -P ${CMAKE_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/tethersim_git_commit.h
+  COMMENT "" VERBATIM)
+add_dependencies(tethersim_app tethersim_git_commit)
+target_include_directories(tethersim_app PUBLIC include PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(tethersim_app PRIVATE TETHERSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tethersim_app PUBLIC tethersim_world tethersim_control
   PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog)
 

@@ -62,6 +62,8 @@ def main():
     ap.add_argument("--out")
     ap.add_argument("--fps", type=int, default=20)
     ap.add_argument("--every", type=int, default=0, help="use every N-th row (default: about fps rows per second)")
+    ap.add_argument("--block-size", nargs=3, type=float, metavar=("X_M", "Y_M", "Z_M"),
+                    help="the block's size when the run has no scene.json (default 0.3 0.3 0.5)")
     args = ap.parse_args()
     links_path = os.path.join(args.run_dir, "tether_links.csv")
     if not os.path.exists(links_path):
@@ -71,14 +73,21 @@ def main():
     summary = json.load(open(os.path.join(args.run_dir, "summary.json")))
     scene_path = os.path.join(args.run_dir, "scene.json")
     scene = json.load(open(scene_path)) if os.path.exists(scene_path) else {}
-    half = np.array(scene.get("block", {}).get("size_m", [0.3, 0.3, 0.5])) / 2
+    half = np.array(args.block_size or scene.get("block", {}).get("size_m", [0.3, 0.3, 0.5])) / 2
     chassis = scene.get("robot", {}).get("chassis_size_m", [0.14, 0.1, 0.03])
     tethers = [c[: -len("_block_end_N")] for c in d if c.endswith("_block_end_N")]
     robots = [c[: -len("_heading_rad")] for c in d if c.endswith("_heading_rad")]
-    link_cols = {name: [[c for c in links if c.startswith(name + "_p") and c.endswith(ax)] for ax in ("_x_m", "_y_m", "_z_m")]
-                 for name in tethers}
     t = d["time_s"]
     n = len(t)
+    # Older runs: no y columns (planar) are zeros.
+    for r in robots:
+        d.setdefault(r + "_y_m", np.zeros(n))
+    d.setdefault("block_y_m", np.zeros(n))
+    for name in tethers:
+        for c in [c for c in links if c.startswith(name + "_p") and c.endswith("_x_m")]:
+            links.setdefault(c[: -len("_x_m")] + "_y_m", np.zeros(len(links[c])))
+    link_cols = {name: [[c for c in links if c.startswith(name + "_p") and c.endswith(ax)] for ax in ("_x_m", "_y_m", "_z_m")]
+                 for name in tethers}
     dt = t[1] - t[0] if n > 1 else 1.0
     every = args.every or max(1, int(round(1.0 / (args.fps * dt))))
     frames = list(range(0, n, every))
@@ -99,9 +108,9 @@ def main():
     ys = np.concatenate([links[c] for name in tethers for c in link_cols[name][1]] + [d[r + "_y_m"] for r in robots])
     zs = np.concatenate([links[c] for name in tethers for c in link_cols[name][2]])
     corners = np.concatenate([box_corners(*block_pose(i), half) for i in (0, n - 1)])
-    x_lo, x_hi = min(np.nanmin(xs), corners[:, 0].min()) - 0.15, max(np.nanmax(xs), corners[:, 0].max()) + 0.15
-    y_lo, y_hi = min(np.nanmin(ys), corners[:, 1].min()) - 0.15, max(np.nanmax(ys), corners[:, 1].max()) + 0.15
-    z_hi = max(np.nanmax(zs), corners[:, 2].max()) + 0.15
+    x_lo, x_hi = min(np.nanmin(xs), np.nanmin(corners[:, 0])) - 0.15, max(np.nanmax(xs), np.nanmax(corners[:, 0])) + 0.15
+    y_lo, y_hi = min(np.nanmin(ys), np.nanmin(corners[:, 1])) - 0.15, max(np.nanmax(ys), np.nanmax(corners[:, 1])) + 0.15
+    z_hi = max(np.nanmax(zs), np.nanmax(corners[:, 2])) + 0.15
 
     fig, (side, top) = plt.subplots(1, 2, figsize=(14, 7), gridspec_kw={"width_ratios": [1, 1]})
     side.set_xlim(x_lo, x_hi)

@@ -78,6 +78,30 @@ TEST(Cli, SameScenarioGivesIdenticalBytes) {
   for (const auto& d : {a, b, c}) fs::remove_all(d);
 }
 
+TEST(Cli, VersionAndTheSummaryNameWhatBuiltThem) {
+  const fs::path out = FreshDir("version");
+  fs::create_directories(out);
+  const std::string line_file = (out / "version.txt").string();
+  ASSERT_EQ(std::system((std::string(TETHERSIM_BINARY) + " --version >" + line_file).c_str()), 0);
+  const std::string line = Slurp(line_file);
+  EXPECT_EQ(line.rfind("tethersim ", 0), 0u) << line;
+  EXPECT_NE(line.find("Bullet 3."), std::string::npos) << line;
+  ASSERT_EQ(Tethersim("run --set duration_s=0.05 --quiet --out " + (out / "run").string()).status, 0);
+  const nlohmann::json b = nlohmann::json::parse(Slurp(out / "run" / "summary.json")).at("build");
+  // The summary says the same as --version.
+  EXPECT_NE(line.find("tethersim " + b.at("tethersim").get<std::string>() + " "), std::string::npos) << line;
+  EXPECT_NE(line.find("Bullet " + b.at("bullet").get<std::string>() + " " + b.at("bullet_precision").get<std::string>()),
+            std::string::npos) << line;
+  EXPECT_NE(line.find(b.at("compiler").get<std::string>()), std::string::npos) << line;
+  const std::string commit = b.at("commit").get<std::string>();
+  if (!commit.empty()) {   // built from a git checkout: the 40-hex commit, "+" if the tree had changes
+    EXPECT_GE(commit.size(), 40u) << commit;
+    EXPECT_EQ(commit.find_first_not_of("0123456789abcdef+"), std::string::npos) << commit;
+    EXPECT_NE(line.find(commit), std::string::npos) << line;
+  }
+  fs::remove_all(out);
+}
+
 TEST(Cli, BlowUpStopsWithStatusThreeAndKeepsAPartialCsv) {
   const fs::path out = FreshDir("blowup");
   // An absurd pull on a tether's free end: the chain is torn past the stretch limit.

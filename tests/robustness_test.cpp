@@ -1,8 +1,9 @@
 // Issue 9, item 8: the report's headline task (-0.5 rad, 0.3 m) under
-// perturbed parameters, with both trackers. Each case must either be refused
-// up front (AnalyzeTask says why) or converge at the thesis's tolerances:
-// enter them and stay to the end of the run. Label `robustness`; the
-// measured table is in docs/control.md.
+// perturbed parameters, with both trackers. A task the robots cannot do is
+// refused up front (AnalyzeTask says why); none of these is, so each must be
+// accepted and converge at the thesis's tolerances: enter them and stay to
+// the end of the run. Label `robustness`; the measured table is in
+// docs/control.md.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -55,10 +56,9 @@ TEST_P(Robustness, ConvergesOrIsRefusedUpFront) {
   const Case& c = GetParam();
   const std::string file = "scenarios/paper/rotate_translate_05_" + c.tracker + ".yaml";
   const TaskFeasibility f = AnalyzeTask(LoadScenario(testing::SourcePath(file), c.p.sets));
-  if (!f.feasible) {
-    EXPECT_FALSE(f.reason.empty()) << "refused without a reason";
-    return;
-  }
+  // None of these perturbations makes the task infeasible (docs/control.md): a
+  // refusal here would be a wrong refusal, not a pass.
+  ASSERT_TRUE(f.feasible) << "refused: " << f.reason;
   const auto r = RunAndRecord(file, c.p.sets);
   ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
   const ControlMetrics& m = r.result.metrics.control;

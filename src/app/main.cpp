@@ -8,6 +8,7 @@
 #include <exception>
 
 #include "tethersim/app/analyze_command.h"
+#include "tethersim/app/build_info.h"
 #include "tethersim/app/run_command.h"
 #include "tethersim/app/sweep_command.h"
 #include "tethersim/app/view_command.h"
@@ -32,6 +33,7 @@ void RejectEmpty(const CLI::Option* opt, const std::string& value) {
 int Main(int argc, char** argv) {
   CLI::App app{"tethersim: small wheeled robots manipulating a block through tethers (Bullet, headless)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", tethersim::VersionLine(), "print tethersim's version, commit, Bullet's version and the compiler");
   spdlog::set_pattern("%v");
 
   tethersim::RunOptions run;

@@ -1,3 +1,4 @@
+#include "tethersim/app/build_info.h"
 #include "tethersim/app/run_command.h"
 
 #include <spdlog/spdlog.h>
@@ -64,6 +65,9 @@ Json SummaryJson(const Scenario& s, const RunOptions& opt, const RunResult& r, d
   j["wall_s"] = wall_s;
   j["real_time_factor"] = wall_s > 0 ? r.sim_s / wall_s : 0.0;
   j["block"] = {{"size_m", {s.block.size_m.x(), s.block.size_m.y(), s.block.size_m.z()}}, {"mass_kg", s.block.mass_kg}};
+  const BuildInfo& build = GetBuildInfo();
+  j["build"] = {{"tethersim", build.version}, {"commit", build.commit}, {"bullet", build.bullet_version},
+                {"bullet_precision", build.bullet_precision}, {"compiler", build.compiler}};
   j["tether_construction"] = ToString(s.tether.construction);
   j["solver"] = ToString(s.solver.type);
   const BlockState& b = r.final_block;
