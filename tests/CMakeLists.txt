@@ -28,33 +28,29 @@ tethersim_test(controller_test LABEL unit LIBS tethersim_control)
 tethersim_test(wrench_law_test LABEL unit LIBS tethersim_control)
 tethersim_test(scene_json_test LABEL unit LIBS tethersim_app nlohmann_json::nlohmann_json)
 
-# The paper scenarios: the targets met are label `paper`; the strict
-# targets not met yet are label `known_failing`, left out of scripts/test.sh.
-add_executable(paper_test paper_test.cpp)
-target_link_libraries(paper_test PRIVATE tethersim_app GTest::gtest GTest::gtest_main)
-target_include_directories(paper_test PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_compile_definitions(paper_test PRIVATE TETHERSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(paper_test TEST_FILTER "Paper.*:Paper/*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS paper TIMEOUT 1500)
-gtest_discover_tests(paper_test TEST_FILTER "*KnownFailing*" TEST_SUFFIX .known DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS known_failing TIMEOUT 1500)
-# The spatial scenes of scenarios/spatial/ (label `spatial`).
-add_executable(spatial_test spatial_test.cpp)
-target_link_libraries(spatial_test PRIVATE tethersim_app GTest::gtest GTest::gtest_main)
-target_include_directories(spatial_test PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_compile_definitions(spatial_test PRIVATE TETHERSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                                                TETHERSIM_BINARY="$<TARGET_FILE:tethersim>")
-add_dependencies(spatial_test tethersim)
-gtest_discover_tests(spatial_test TEST_FILTER "Spatial.*:Spatial/*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS spatial TIMEOUT 1500)
-gtest_discover_tests(spatial_test TEST_FILTER "SpatialKnownFailing/*" TEST_SUFFIX .known DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS known_failing TIMEOUT 1500)
-# The headline task under perturbed parameters (label `robustness`).
-add_executable(robustness_test robustness_test.cpp)
-target_link_libraries(robustness_test PRIVATE tethersim_app GTest::gtest GTest::gtest_main)
-target_include_directories(robustness_test PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_compile_definitions(robustness_test PRIVATE TETHERSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(robustness_test TEST_FILTER "Perturbed/*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS robustness TIMEOUT 1500)
-gtest_discover_tests(robustness_test TEST_FILTER "PerturbedKnownFailing/*" TEST_SUFFIX .known DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS known_failing TIMEOUT 1500)
+# tethersim_scene_test(name LABEL label FILTER pattern KNOWN pattern): a
+# binary of whole scenario runs; the cases matching FILTER carry the label,
+# those matching KNOWN the label `known_failing` (strict targets not met yet,
+# left out of scripts/test.sh).
+function(tethersim_scene_test name)
+  cmake_parse_arguments(T "" "LABEL;FILTER;KNOWN" "" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE tethersim_app GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE TETHERSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                             TETHERSIM_BINARY="$<TARGET_FILE:tethersim>")
+  add_dependencies(${name} tethersim)
+  gtest_discover_tests(${name} TEST_FILTER "${T_FILTER}" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${T_LABEL} TIMEOUT 1500)
+  gtest_discover_tests(${name} TEST_FILTER "${T_KNOWN}" TEST_SUFFIX .known DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS known_failing TIMEOUT 1500)
+endfunction()
+
+# The paper scenarios (label `paper`), the spatial scenes of
+# scenarios/spatial/ (`spatial`), the headline task under perturbed
+# parameters (`robustness`).
+tethersim_scene_test(paper_test LABEL paper FILTER "Paper.*:Paper/*" KNOWN "*KnownFailing*")
+tethersim_scene_test(spatial_test LABEL spatial FILTER "Spatial.*:Spatial/*" KNOWN "SpatialKnownFailing/*")
+tethersim_scene_test(robustness_test LABEL robustness FILTER "Perturbed/*" KNOWN "PerturbedKnownFailing/*")
 tethersim_test(sweep_test LABEL cli LIBS)
 add_dependencies(sweep_test tethersim)
 tethersim_test(bad_input_test LABEL cli LIBS)

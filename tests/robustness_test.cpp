@@ -52,7 +52,7 @@ void PrintTo(const Case& c, std::ostream* os) { *os << c.p.name << " (" << c.tra
 
 class Robustness : public ::testing::TestWithParam<Case> {};
 
-TEST_P(Robustness, ConvergesOrIsRefusedUpFront) {
+TEST_P(Robustness, IsAcceptedAndConvergesAndStays) {
   const Case& c = GetParam();
   const std::string file = "scenarios/paper/rotate_translate_05_" + c.tracker + ".yaml";
   const TaskFeasibility f = AnalyzeTask(LoadScenario(testing::SourcePath(file), c.p.sets));

@@ -1,4 +1,3 @@
-#include "tethersim/app/build_info.h"
 #include "tethersim/app/run_command.h"
 
 #include <spdlog/spdlog.h>
@@ -11,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tethersim/app/atomic_file.h"
+#include "tethersim/app/build_info.h"
 #include "tethersim/app/scene_json.h"
 #include "tethersim/app/simulation.h"
 #include "tethersim/app/timeseries_writer.h"
