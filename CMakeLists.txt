@@ -85,7 +85,9 @@ add_library(tethersim_scenario STATIC
   src/scenario/name_rule.cpp
   src/scenario/schema.cpp
   src/scenario/yaml_layers.cpp
+  src/scenario/scenario_fields.cpp
   src/scenario/scenario_loader.cpp
+  src/scenario/resolved_scenario.cpp
   src/scenario/embedded_config.cpp
   src/scenario/initial_pose.cpp
   src/scenario/sweep_spec.cpp

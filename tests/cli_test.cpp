@@ -78,6 +78,42 @@ TEST(Cli, SameScenarioGivesIdenticalBytes) {
   for (const auto& d : {a, b, c}) fs::remove_all(d);
 }
 
+// Each run folder holds resolved_scenario.yaml; running it repeats the run's
+// timeseries.csv byte for byte (here a scene with every kind of tether end,
+// overrides, noise and a waypoint path, so that no key is left at a default
+// the resolved file would silently depend on).
+TEST(Cli, ResolvedScenarioRepeatsTheRunByteForByte) {
+  const fs::path a = FreshDir("resolved_a"), b = FreshDir("resolved_b"), c = FreshDir("resolved_c");
+  const std::string scene = std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/spatial/path_l_torque.yaml";
+  const std::string sets = " --set duration_s=1.2 --set sensor.noise_std_N=0.013 --set seed=7 --set block.mass_kg=0.1234567"
+                           " --set control.tracker.kp_N_m_N=0.0061 --set robots.0.tracker.kd_N_m_s_N=0.00071 --quiet --out ";
+  ASSERT_EQ(Tethersim("run " + scene + sets + a.string()).status, 0);
+  ASSERT_TRUE(fs::exists(a / "resolved_scenario.yaml"));
+  ASSERT_EQ(Tethersim("run " + (a / "resolved_scenario.yaml").string() + " --quiet --out " + b.string()).status, 0);
+  const std::string ta = Slurp(a / "timeseries.csv");
+  ASSERT_GT(ta.size(), 1000u);
+  EXPECT_EQ(ta, Slurp(b / "timeseries.csv"));
+  // Its own resolved scenario differs only in the comment naming its source.
+  const auto body = [](const std::string& t) { return t.substr(t.find("\nname:")); };
+  EXPECT_EQ(body(Slurp(a / "resolved_scenario.yaml")), body(Slurp(b / "resolved_scenario.yaml")));
+  // Without the overrides the run differs: the resolved file carried them.
+  ASSERT_EQ(Tethersim("run " + scene + " --set duration_s=1.2 --quiet --out " + c.string()).status, 0);
+  EXPECT_NE(ta, Slurp(c / "timeseries.csv"));
+  for (const auto& d : {a, b, c}) fs::remove_all(d);
+}
+
+TEST(Cli, AStoppedRunsResolvedScenarioStopsTheSameWay) {
+  const fs::path a = FreshDir("resolved_fault_a"), b = FreshDir("resolved_fault_b");
+  const std::string scenario = std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/statics/friction_onset.yaml";
+  const Result r = Tethersim("run " + scenario + " --set tethers.0.end.force_N=[1e6,0,0] --set tethers.0.end.ramp_s=0 --out " +
+                             a.string());
+  ASSERT_EQ(r.status, 3);
+  const Result again = Tethersim("run " + (a / "resolved_scenario.yaml").string() + " --out " + b.string());
+  EXPECT_EQ(again.status, 3);
+  EXPECT_EQ(Slurp(a / "timeseries.partial.csv"), Slurp(b / "timeseries.partial.csv"));
+  for (const auto& d : {a, b}) fs::remove_all(d);
+}
+
 TEST(Cli, VersionAndTheSummaryNameWhatBuiltThem) {
   const fs::path out = FreshDir("version");
   fs::create_directories(out);

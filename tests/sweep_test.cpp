@@ -114,6 +114,23 @@ TEST(Sweep, KilledSweepResumesToTheSameResults) {
   fs::remove_all(work);
 }
 
+// A sweep's run folder re-runs itself two ways: command.txt and its
+// resolved_scenario.yaml give the run's timeseries.csv byte for byte.
+TEST(Sweep, EachRunFolderRepeatsItsRun) {
+  const fs::path work = Temp("resolved");
+  const fs::path spec = WriteSweep(work, kSweep);
+  ASSERT_EQ(Tethersim({"sweep", spec.string(), "--out", (work / "sweep").string()}), 0);
+  const fs::path run = work / "sweep" / "runs" / "run_0005";
+  ASSERT_TRUE(fs::exists(run / "command.txt"));
+  ASSERT_TRUE(fs::exists(run / "resolved_scenario.yaml"));
+  const std::string resolved = Slurp(run / "resolved_scenario.yaml");
+  EXPECT_NE(resolved.find("mass_kg: 0.15  # kg"), std::string::npos);   // run 5: mass 0.15 kg, 12 links
+  EXPECT_NE(resolved.find("links: 12\n"), std::string::npos);
+  ASSERT_EQ(Tethersim({"run", (run / "resolved_scenario.yaml").string(), "--quiet", "--out", (work / "again").string()}), 0);
+  EXPECT_EQ(Slurp(run / "timeseries.csv"), Slurp(work / "again" / "timeseries.csv"));
+  fs::remove_all(work);
+}
+
 TEST(Sweep, ShardsMergeToTheSingleMachineResults) {
   const fs::path work = Temp("shard");
   const fs::path spec = WriteSweep(work, kSweep);

@@ -18,6 +18,7 @@
 #include "tethersim/scenario/initial_pose.h"
 #include "tethersim/app/view_command.h"
 #include "tethersim/scenario/input_error.h"
+#include "tethersim/scenario/resolved_scenario.h"
 #include "tethersim/scenario/scenario_loader.h"
 
 namespace tethersim {
@@ -198,6 +199,10 @@ int RunCommand(const RunOptions& opt) {
     if (links)
       files.push_back({&links->file(), (fs::path(dir) / (r.fault ? "tether_links.partial.csv" : "tether_links.csv")).string()});
     files.push_back({&scene_file, scene});
+    const std::string resolved = (fs::path(dir) / "resolved_scenario.yaml").string();
+    AtomicFile resolved_file(resolved);
+    resolved_file.Write(ResolvedScenarioYaml(s));
+    files.push_back({&resolved_file, resolved});
     files.push_back({&summary_file, summary});
     CommitTogether(files);
     if (r.fault) {

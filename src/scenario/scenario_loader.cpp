@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "scenario/scenario_fields.h"
 #include "scenario/yaml_layers.h"
 #include "tethersim/scenario/initial_pose.h"
 #include "tethersim/scenario/embedded_config.h"
@@ -194,142 +195,91 @@ KeyPath Item(const char* list, std::size_t i, std::initializer_list<std::string>
   return p;
 }
 
-SolverType ParseSolver(const std::string& s) {
-  if (s == "nncg") return SolverType::kNncg;
-  if (s == "dantzig") return SolverType::kDantzig;
-  if (s == "lemke") return SolverType::kLemke;
-  if (s == "pgs") return SolverType::kPgs;
-  return SolverType::kSequentialImpulse;
-}
+// Reads every declared key through the layered source into its field; a key
+// not in use (a tether end's keys of another end.type) is not read.
+class ReadVisitor : public FieldVisitor {
+ public:
+  explicit ReadVisitor(const Reader& r) : r_(r) {}
 
-TrackerConfig ReadTracker(const Reader& r, std::size_t i) {
-  auto k = [&](const char* key) { return Item("robots", i, {"tracker", key}); };
-  TrackerConfig t;
-  t.type = r.Choice(k("type")) == "torque" ? TrackerType::kTorque : TrackerType::kVelocity;
-  t.step_gain_m_N = r.Number(k("step_gain_m_N"));
-  t.overshoot_scale = r.Number(k("overshoot_scale"));
-  t.position_gain_1_s = r.Number(k("position_gain_1_s"));
-  t.kp_N_m_N = r.Number(k("kp_N_m_N"));
-  t.kd_N_m_s_N = r.Number(k("kd_N_m_s_N"));
-  t.ki_N_m_N_s = r.Number(k("ki_N_m_N_s"));
-  t.integral_limit_N = r.Number(k("integral_limit_N"));
-  t.feedforward = r.Number(k("feedforward"));
-  t.speed_damping_N_s_m = r.Number(k("speed_damping_N_s_m"));
-  t.tension_tolerance_N = r.Number(k("tension_tolerance_N"));
-  t.error_filter_s = r.Number(k("error_filter_s"));
-  t.steer_gain_1_s = r.Number(k("steer_gain_1_s"));
-  t.steer_kp_N_m_rad = r.Number(k("steer_kp_N_m_rad"));
-  t.steer_kd_N_m_s_rad = r.Number(k("steer_kd_N_m_s_rad"));
-  return t;
-}
-
-Scenario Build(const ScenarioSource& src) {
-  src.CheckKeys();
-  Reader r(src);
-  Scenario s;
-  s.name = r.String(P({"name"}));
-  if (const std::string why = NameProblem(s.name); !why.empty()) r.FailAt(P({"name"}), why);
-  s.source = src.file();
-  s.duration_s = r.Number(P({"duration_s"}));
-  s.seed = r.Unsigned(P({"seed"}));
-  s.gravity_m_s2 = r.Number(P({"gravity_m_s2"}));
-  s.ground_enabled = r.Bool(P({"ground", "enabled"}));
-
-  s.solver.time_step_s = r.Number(P({"solver", "time_step_s"}));
-  s.solver.iterations = r.Integer(P({"solver", "iterations"}));
-  s.solver.residual_threshold = r.Number(P({"solver", "residual_threshold"}));
-  s.solver.type = ParseSolver(r.Choice(P({"solver", "type"})));
-  s.solver.split_impulse = r.Bool(P({"solver", "split_impulse"}));
-  s.solver.warmstarting_factor = r.Number(P({"solver", "warmstarting_factor"}));
-  s.solver.articulated_warmstarting = r.Bool(P({"solver", "articulated_warmstarting"}));
-  s.solver.erp = r.Number(P({"solver", "erp"}));
-  s.solver.contact_erp = r.Number(P({"solver", "contact_erp"}));
-
-  s.block.size_m = r.Vec3(P({"block", "size_m"}), true);
-  s.block.mass_kg = r.Number(P({"block", "mass_kg"}));
-  s.block.ground_mu = r.Number(P({"block", "ground_mu"}));
-  s.block.x_m = r.Number(P({"block", "x_m"}));
-  s.block.y_m = r.Number(P({"block", "y_m"}));
-  s.block.yaw_rad = r.Number(P({"block", "yaw_rad"}));
-  s.block.z_m = r.Number(P({"block", "z_m"}));
-  s.block.angle_rad = r.Number(P({"block", "angle_rad"}));
-  s.block.damping_1_s = r.Number(P({"block", "damping_1_s"}));
-
-  auto& t = s.tether;
-  const std::string construction = r.Choice(P({"tether", "construction"}));
-  t.construction = construction == "rigid_chain" ? TetherConstruction::kRigidChain
-                   : construction == "tree"      ? TetherConstruction::kTree
-                                                 : TetherConstruction::kMultibody;
-  t.links = r.Integer(P({"tether", "links"}));
-  t.mass_kg = r.Number(P({"tether", "mass_kg"}));
-  t.radius_m = r.Number(P({"tether", "radius_m"}));
-  t.ground_mu = r.Number(P({"tether", "ground_mu"}));
-  t.collide_with_ground = r.Bool(P({"tether", "collide_with_ground"}));
-  t.damping_1_s = r.Number(P({"tether", "damping_1_s"}));
-  t.link_inertia_scale = r.Number(P({"tether", "link_inertia_scale"}));
-  t.spring.enabled = r.Bool(P({"tether", "spring", "enabled"}));
-  t.spring.stiffness_N_m = r.Number(P({"tether", "spring", "stiffness_N_m"}));
-  t.spring.damping_N_s_m = r.Number(P({"tether", "spring", "damping_N_s_m"}));
-  t.spring.rest_length_m = r.Number(P({"tether", "spring", "rest_length_m"}));
-
-  auto& m = s.robot;
-  m.chassis_size_m = r.Vec3(P({"robot", "chassis_size_m"}), true);
-  m.chassis_mass_kg = r.Number(P({"robot", "chassis_mass_kg"}));
-  m.wheel_mass_kg = r.Number(P({"robot", "wheel_mass_kg"}));
-  m.wheel_radius_m = r.Number(P({"robot", "wheel_radius_m"}));
-  m.wheel_width_m = r.Number(P({"robot", "wheel_width_m"}));
-  m.wheelbase_m = r.Number(P({"robot", "wheelbase_m"}));
-  m.track_m = r.Number(P({"robot", "track_m"}));
-  m.wheel_ground_mu = r.Number(P({"robot", "wheel_ground_mu"}));
-  m.hitch_m = r.Vec3(P({"robot", "hitch_m"}));
-  m.max_wheel_torque_N_m = r.Number(P({"robot", "max_wheel_torque_N_m"}));
-  m.max_wheel_speed_rad_s = r.Number(P({"robot", "max_wheel_speed_rad_s"}));
-  m.max_wheel_accel_rad_s2 = r.Number(P({"robot", "max_wheel_accel_rad_s2"}));
-  if (m.track_m <= m.wheel_width_m)
-    r.FailAt(P({"robot", "track_m"}), "must exceed robot.wheel_width_m so the wheels do not overlap");
-
-  std::map<std::string, int> robot_index;
-  for (std::size_t i = 0; i < r.ListSize(P({"robots"})); ++i) {
-    RobotSpec rs;
-    rs.name = r.String(Item("robots", i, {"name"}));
-    if (const std::string why = NameProblem(rs.name); !why.empty()) r.FailAt(Item("robots", i, {"name"}), why);
-    if (!robot_index.emplace(rs.name, static_cast<int>(i)).second)
-      r.FailAt(Item("robots", i, {"name"}), "duplicate robot name '" + rs.name + "'");
-    rs.x_m = r.Number(Item("robots", i, {"x_m"}));
-    rs.y_m = r.Number(Item("robots", i, {"y_m"}));
-    rs.heading_rad = r.Number(Item("robots", i, {"heading_rad"}));
-    rs.drive.mode = r.Choice(Item("robots", i, {"drive", "mode"})) == "torque" ? DriveMode::kTorque
-                                                                                : DriveMode::kVelocity;
-    rs.drive.wheel_speed_rad_s = r.Number(Item("robots", i, {"drive", "wheel_speed_rad_s"}));
-    rs.drive.wheel_torque_N_m = r.Number(Item("robots", i, {"drive", "wheel_torque_N_m"}));
-    rs.tracker = ReadTracker(r, i);
-    s.robots.push_back(rs);
+  void Number(const Field& f, double& v) override {
+    if (const KeyPath p = Path(f); Wanted(f, p)) v = r_.Number(p);
+  }
+  void Integer(const Field& f, int& v) override {
+    if (const KeyPath p = Path(f); Wanted(f, p)) v = r_.Integer(p);
+  }
+  void Unsigned(const Field& f, std::uint64_t& v) override {
+    if (const KeyPath p = Path(f); Wanted(f, p)) v = r_.Unsigned(p);
+  }
+  void Bool(const Field& f, bool& v) override {
+    if (const KeyPath p = Path(f); Wanted(f, p)) v = r_.Bool(p);
+  }
+  void String(const Field& f, std::string& v) override {
+    if (const KeyPath p = Path(f); Wanted(f, p)) v = r_.String(p);
+  }
+  void Choice(const Field& f, int& index) override {
+    const KeyPath p = Path(f);
+    if (!Wanted(f, p)) return;
+    const std::string c = r_.Choice(p);
+    for (std::size_t i = 0; i < f.info.choices.size(); ++i)
+      if (f.info.choices[i] == c) index = static_cast<int>(i);
+  }
+  void Vec3(const Field& f, Eigen::Vector3d& v) override {
+    if (const KeyPath p = Path(f); Wanted(f, p)) v = r_.Vec3(p, f.info.positive);
+  }
+  void Waypoints(const Field& f, std::vector<Waypoint>& v) override {
+    if (const KeyPath p = Path(f); Wanted(f, p)) v = r_.Waypoints(p);
+  }
+  void List(const Field& f, std::size_t& size, const std::function<void(std::size_t)>& item) override {
+    const KeyPath p = Path(f);
+    size = r_.ListSize(p);
+    const KeyPath outer = prefix_;
+    for (std::size_t i = 0; i < size; ++i) {
+      prefix_ = p;
+      prefix_.push_back(std::to_string(i));
+      item(i);
+    }
+    prefix_ = outer;
   }
 
+ private:
+  KeyPath Path(const Field& f) const {
+    KeyPath p = prefix_;
+    for (std::string& part : SplitPath(f.info.path)) p.push_back(std::move(part));
+    return p;
+  }
+  bool Wanted(const Field& f, const KeyPath& p) const {
+    if (!f.active) return false;
+    if (f.info.fallback.empty() && !r_.Has(p)) {
+      if (!f.required_for.empty()) r_.FailAt(p, "is required for " + f.required_for);
+      return false;
+    }
+    return true;
+  }
+
+  const Reader& r_;
+  KeyPath prefix_;
+};
+
+// Checks of one list item's names and references that the declaration's
+// ranges cannot express.
+void CheckNames(const Reader& r, Scenario& s) {
+  std::map<std::string, int> robot_index;
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    const std::string& name = s.robots[i].name;
+    if (const std::string why = NameProblem(name); !why.empty()) r.FailAt(Item("robots", i, {"name"}), why);
+    if (!robot_index.emplace(name, static_cast<int>(i)).second)
+      r.FailAt(Item("robots", i, {"name"}), "duplicate robot name '" + name + "'");
+  }
   std::set<std::string> tether_names;
   std::set<int> robots_used;
-  for (std::size_t i = 0; i < r.ListSize(P({"tethers"})); ++i) {
-    TetherSpec ts;
-    ts.name = r.String(Item("tethers", i, {"name"}));
+  for (std::size_t i = 0; i < s.tethers.size(); ++i) {
+    TetherSpec& ts = s.tethers[i];
     if (const std::string why = NameProblem(ts.name); !why.empty()) r.FailAt(Item("tethers", i, {"name"}), why);
     if (!tether_names.insert(ts.name).second)
       r.FailAt(Item("tethers", i, {"name"}), "duplicate tether name '" + ts.name + "'");
-    ts.length_m = r.Number(Item("tethers", i, {"length_m"}));
-    ts.block_point_m = r.Vec3(Item("tethers", i, {"block_point_m"}));
-    const std::string type = r.Choice(Item("tethers", i, {"end", "type"}));
     TetherEnd& e = ts.end;
-    e.point_m.setZero();
-    e.force_N.setZero();
-    e.ramp_s = r.Number(Item("tethers", i, {"end", "ramp_s"}));
-    auto need = [&](const char* key) {
-      KeyPath p = Item("tethers", i, {"end", key});
-      if (!r.Has(p)) r.FailAt(p, std::string("is required for end.type ") + type);
-      return p;
-    };
-    if (type == "robot") {
-      e.type = TetherEndType::kRobot;
-      KeyPath p = need("robot");
-      e.robot = r.String(p);
+    if (e.type == TetherEndType::kRobot) {
+      const KeyPath p = Item("tethers", i, {"end", "robot"});
       auto it = robot_index.find(e.robot);
       if (it == robot_index.end()) {
         std::string names;
@@ -339,85 +289,24 @@ Scenario Build(const ScenarioSource& src) {
       e.robot_index = it->second;
       if (!robots_used.insert(e.robot_index).second)
         r.FailAt(p, "robot '" + e.robot + "' already holds another tether (one tether per robot)");
-    } else if (type == "fixed") {
-      e.type = TetherEndType::kFixed;
-      e.point_m = r.Vec3(need("point_m"));
-    } else if (type == "path") {
-      e.type = TetherEndType::kPath;
-      e.path = r.Waypoints(need("path"));
-      e.point_m = e.path.front().p_m;
-    } else {
-      e.type = TetherEndType::kForce;
-      e.force_N = r.Vec3(need("force_N"));
-      e.point_m = r.Vec3(need("point_m"));
     }
-    s.tethers.push_back(ts);
+    if (e.type == TetherEndType::kPath) e.point_m = e.path.front().p_m;
   }
+}
 
-  s.sensor.noise_std_N = r.Number(P({"sensor", "noise_std_N"}));
-  s.output.rate_hz = r.Number(P({"output", "rate_hz"}));
-  s.output.tether_links = r.Bool(P({"output", "tether_links"}));
-  s.limits.max_speed_m_s = r.Number(P({"limits", "max_speed_m_s"}));
-  s.limits.max_stretch = r.Number(P({"limits", "max_stretch"}));
-  s.limits.max_distance_m = r.Number(P({"limits", "max_distance_m"}));
-
-  auto& c = s.control;
-  c.enabled = r.Bool(P({"control", "enabled"}));
-  c.rate_hz = r.Number(P({"control", "rate_hz"}));
-  c.target_angle_rad = r.Number(P({"control", "target_angle_rad"}));
-  c.target_dx_m = r.Number(P({"control", "target_dx_m"}));
-  c.target_dy_m = r.Number(P({"control", "target_dy_m"}));
-  c.target_yaw_rad = r.Number(P({"control", "target_yaw_rad"}));
-  c.tilt_axis = r.Choice(P({"control", "tilt_axis"})) == "y" ? TiltAxis::kY : TiltAxis::kX;
-  for (std::size_t i = 0; i < r.ListSize(P({"control", "path"})); ++i) {
-    auto k = [&](const char* key) { return KeyPath{"control", "path", std::to_string(i), key}; };
-    PoseTarget w;
-    w.dx_m = r.Number(k("dx_m"));
-    w.dy_m = r.Number(k("dy_m"));
-    w.yaw_rad = r.Number(k("yaw_rad"));
-    w.tilt_rad = r.Number(k("tilt_rad"));
-    w.hold_s = r.Number(k("hold_s"));
-    c.path.push_back(w);
-  }
-  c.x_reference = r.Choice(P({"control", "x_reference"})) == "centre" ? XReference::kCentre : XReference::kPivot;
-  c.accel_time_s = r.Number(P({"control", "accel_time_s"}));
-  c.angle_tolerance_rad = r.Number(P({"control", "angle_tolerance_rad"}));
-  c.x_tolerance_m = r.Number(P({"control", "x_tolerance_m"}));
-  c.min_tension_N = r.Number(P({"control", "min_tension_N"}));
-  c.pretension_N = r.Number(P({"control", "pretension_N"}));
-  {
-    const std::string h = r.Choice(P({"control", "hold"}));
-    c.hold = h == "gravity" ? HoldMode::kGravity : (h == "entry" ? HoldMode::kEntry : HoldMode::kTarget);
-  }
-  c.sequence = r.Choice(P({"control", "sequence"})) == "simultaneous" ? Sequence::kSimultaneous
-                                                                       : Sequence::kTranslateFirst;
-  c.translate_angle_rad = r.Number(P({"control", "translate_angle_rad"}));
-  c.settle_fraction = r.Number(P({"control", "settle_fraction"}));
-  c.stop_after_settled_s = r.Number(P({"control", "stop_after_settled_s"}));
-  c.pivot_friction_use = r.Number(P({"control", "pivot_friction_use"}));
-  c.state_filter_s = r.Number(P({"control", "state_filter_s"}));
-  c.max_angle_rate_rad_s = r.Number(P({"control", "max_angle_rate_rad_s"}));
-  c.max_x_speed_m_s = r.Number(P({"control", "max_x_speed_m_s"}));
-  c.integral_window_rad = r.Number(P({"control", "integral_window_rad"}));
-  c.integral_window_m = r.Number(P({"control", "integral_window_m"}));
-  c.track_block_end = r.Choice(P({"control", "measured_tension"})) == "block_end";
-  c.max_tension_N = r.Number(P({"control", "max_tension_N"}));
-  c.traction_use = r.Number(P({"control", "traction_use"}));
-  c.friction_facets = r.Integer(P({"control", "friction_facets"}));
-  c.contact_gap_m = r.Number(P({"control", "contact_gap_m"}));
-  c.smooth_weight = r.Number(P({"control", "smooth_weight"}));
-  c.residual_force_weight = r.Number(P({"control", "residual_force_weight"}));
-  c.residual_moment_weight = r.Number(P({"control", "residual_moment_weight"}));
-  c.stall_window_s = r.Number(P({"control", "stall_window_s"}));
-  c.stall_progress = r.Number(P({"control", "stall_progress"}));
-  c.refuse_infeasible = r.Bool(P({"control", "refuse_infeasible"}));
-  c.friction_feedforward = r.Number(P({"control", "friction_feedforward"}));
-  c.angle_damping_N_m_s_rad = r.Number(P({"control", "angle_damping_N_m_s_rad"}));
-  c.x_damping_N_s_m = r.Number(P({"control", "x_damping_N_s_m"}));
-  c.angle_integral_N_m_rad_s = r.Number(P({"control", "angle_integral_N_m_rad_s"}));
-  c.x_integral_N_m_s = r.Number(P({"control", "x_integral_N_m_s"}));
-  c.integral_torque_limit_N_m = r.Number(P({"control", "integral_torque_limit_N_m"}));
-  c.integral_force_limit_N = r.Number(P({"control", "integral_force_limit_N"}));
+Scenario Build(const ScenarioSource& src) {
+  src.CheckKeys();
+  Reader r(src);
+  Scenario s{};
+  ReadVisitor reader(r);
+  VisitScenario(reader, s);
+  s.source = src.file();
+  if (const std::string why = NameProblem(s.name); !why.empty()) r.FailAt(P({"name"}), why);
+  CheckNames(r, s);
+  const TetherModel& t = s.tether;
+  const ControlConfig& c = s.control;
+  if (s.robot.track_m <= s.robot.wheel_width_m)
+    r.FailAt(P({"robot", "track_m"}), "must exceed robot.wheel_width_m so the wheels do not overlap");
   if (c.max_tension_N <= c.min_tension_N)
     r.FailAt(P({"control", "max_tension_N"}), "must exceed control.min_tension_N");
 
@@ -490,22 +379,14 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 }
 
 const char* ToString(SolverType t) {
-  switch (t) {
-    case SolverType::kSequentialImpulse: return "sequential_impulse";
-    case SolverType::kNncg: return "nncg";
-    case SolverType::kDantzig: return "dantzig";
-    case SolverType::kLemke: return "lemke";
-    case SolverType::kPgs: return "pgs";
-  }
+  for (const auto& [name, value] : SolverTypeChoices())
+    if (value == t) return name;
   return "?";
 }
 
 const char* ToString(TetherConstruction c) {
-  switch (c) {
-    case TetherConstruction::kMultibody: return "multibody";
-    case TetherConstruction::kRigidChain: return "rigid_chain";
-    case TetherConstruction::kTree: return "tree";
-  }
+  for (const auto& [name, value] : TetherConstructionChoices())
+    if (value == c) return name;
   return "?";
 }
 

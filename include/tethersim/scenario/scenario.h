@@ -217,10 +217,12 @@ struct ControlConfig {
   double x_integral_N_m_s;          // integral gain on the x error, added to F_x (0: thesis rule)
   double integral_torque_limit_N_m; // anti-windup bound on the integral torque
   double integral_force_limit_N;    // anti-windup bound on the integral force
+  TrackerConfig tracker;            // the default tracker of every robot (robots[].tracker overrides it)
 };
 
 struct Scenario {
   std::string name;
+  std::string description;     // free text
   std::string source;          // file it came from, or "<embedded default>"
   double duration_s;
   std::uint64_t seed;

@@ -1,5 +1,7 @@
 // The scenario schema: every key a scenario may set, its type, unit, range and
-// meaning. The single source of docs/scenario-schema.md (`tethersim schema`).
+// meaning, collected from the one declaration of the keys (VisitScenario in
+// src/scenario/scenario_fields.cpp). The source of docs/scenario-schema.md
+// (`tethersim schema`).
 #pragma once
 
 #include <string>
@@ -22,6 +24,7 @@ struct KeyInfo {
   // "=<yaml>" (a literal), "required" or "" (no default; the key is optional).
   std::string fallback;
   std::string description;
+  bool positive = false;    // kVec3: each component must be > 0
 };
 
 const std::vector<KeyInfo>& Schema();

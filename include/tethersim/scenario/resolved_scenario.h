@@ -1,0 +1,15 @@
+// The resolved scenario: every key of the schema with the value a run used
+// (config/ defaults, the scenario file and the overrides applied), in the
+// schema's order, units in comments. Loading it gives the same Scenario, so
+// `tethersim run RUN_DIR/resolved_scenario.yaml` repeats the run.
+#pragma once
+
+#include <string>
+
+#include "tethersim/scenario/scenario.h"
+
+namespace tethersim {
+
+std::string ResolvedScenarioYaml(const Scenario& s);
+
+}  // namespace tethersim

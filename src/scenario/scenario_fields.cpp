@@ -1,0 +1,387 @@
+#include "scenario/scenario_fields.h"
+
+#include <limits>
+
+namespace tethersim {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Declares keys to a visitor. A fallback of "config" means the key of the same
+// path in config/*.yaml (the one source of defaults); "=<yaml>" a literal
+// (list items only: config/ has no items); "required"; or "" (optional).
+class Keys {
+ public:
+  explicit Keys(FieldVisitor& v) : v_(v) {}
+
+  // The next key is used only if `active`; when used and absent it is
+  // required "for " + why.
+  Keys& Only(bool active, std::string why) {
+    active_ = active;
+    why_ = std::move(why);
+    return *this;
+  }
+
+  void Num(double& x, std::string path, std::string unit, double min, double max, std::string desc,
+           bool min_open = false, std::string fallback = "config") {
+    KeyInfo k{std::move(path), ValueKind::kNumber, std::move(unit), min, max, min_open, false, {},
+              std::move(fallback), std::move(desc)};
+    v_.Number(Take(std::move(k)), x);
+  }
+  void Pos(double& x, std::string path, std::string unit, std::string desc, std::string fallback = "config") {
+    Num(x, std::move(path), std::move(unit), 0.0, kInf, std::move(desc), true, std::move(fallback));
+  }
+  void NonNeg(double& x, std::string path, std::string unit, std::string desc, std::string fallback = "config") {
+    Num(x, std::move(path), std::move(unit), 0.0, kInf, std::move(desc), false, std::move(fallback));
+  }
+  void Int(int& x, std::string path, double min, double max, std::string desc) {
+    v_.Integer(Take(IntInfo(std::move(path), min, max, std::move(desc))), x);
+  }
+  void Unsigned(std::uint64_t& x, std::string path, double min, double max, std::string desc) {
+    v_.Unsigned(Take(IntInfo(std::move(path), min, max, std::move(desc))), x);
+  }
+  void Bool(bool& x, std::string path, std::string desc) {
+    v_.Bool(Take(KeyInfo{std::move(path), ValueKind::kBool, "", 0, 0, false, false, {}, "config", std::move(desc)}), x);
+  }
+  void Str(std::string& x, std::string path, std::string desc, std::string fallback) {
+    v_.String(Take(KeyInfo{std::move(path), ValueKind::kString, "", 0, 0, false, false, {}, std::move(fallback),
+                           std::move(desc)}),
+              x);
+  }
+  template <class E>
+  void Choice(E& x, std::string path, const ChoiceTable<E>& table, std::string desc, std::string fallback = "config") {
+    KeyInfo k{std::move(path), ValueKind::kChoice, "", 0, 0, false, false, {}, std::move(fallback), std::move(desc)};
+    int index = 0;
+    for (std::size_t i = 0; i < table.size(); ++i) {
+      k.choices.emplace_back(table[i].first);
+      if (table[i].second == x) index = static_cast<int>(i);
+    }
+    v_.Choice(Take(std::move(k)), index);
+    x = table[static_cast<std::size_t>(index)].second;
+  }
+  void Vec3(Eigen::Vector3d& x, std::string path, std::string unit, std::string desc, std::string fallback = "config",
+            bool positive = false) {
+    KeyInfo k{std::move(path), ValueKind::kVec3, std::move(unit), -kInf, kInf, false, false, {}, std::move(fallback),
+              std::move(desc)};
+    k.positive = positive;
+    v_.Vec3(Take(std::move(k)), x);
+  }
+  void Waypoints(std::vector<Waypoint>& x, std::string path, std::string unit, std::string desc) {
+    v_.Waypoints(Take(KeyInfo{std::move(path), ValueKind::kWaypoints, std::move(unit), 0, 0, false, false, {}, "",
+                              std::move(desc)}),
+                 x);
+  }
+  template <class T, class F>
+  void List(std::vector<T>& items, std::string path, std::string desc, F visit_item) {
+    std::size_t n = items.size();
+    const Field f =
+        Take(KeyInfo{std::move(path), ValueKind::kList, "", 0, 0, false, false, {}, "=[]", std::move(desc)});
+    v_.List(f, n, [&](std::size_t i) {
+      if (items.size() <= i) items.resize(i + 1);
+      visit_item(items[i]);
+    });
+    items.resize(n);
+  }
+
+ private:
+  static KeyInfo IntInfo(std::string path, double min, double max, std::string desc) {
+    return KeyInfo{std::move(path), ValueKind::kInteger, "", min, max, false, false, {}, "config", std::move(desc)};
+  }
+  Field Take(KeyInfo k) {
+    Field f{std::move(k), active_, std::move(why_)};
+    active_ = true;
+    why_.clear();
+    return f;
+  }
+
+  FieldVisitor& v_;
+  bool active_ = true;
+  std::string why_;
+};
+
+const ChoiceTable<TrackerType>& TrackerTypes() {
+  static const ChoiceTable<TrackerType> t = {{"velocity", TrackerType::kVelocity}, {"torque", TrackerType::kTorque}};
+  return t;
+}
+
+// A tension tracker's gains: control.tracker (the default of every robot) or
+// robots[].tracker (fallback: the same key of control.tracker).
+void VisitTracker(Keys& k, TrackerConfig& t, const std::string& at, bool per_robot) {
+  auto fb = [&](const char* key) { return per_robot ? "config:control.tracker." + std::string(key) : "config"; };
+  auto path = [&](const char* key) { return at + key; };
+  k.Choice(t.type, path("type"), TrackerTypes(), "tension tracker: wheel speed steps (the thesis) or wheel torques",
+           fb("type"));
+  k.NonNeg(t.step_gain_m_N, path("step_gain_m_N"), "m/N", "velocity tracker: step = gain x tension error",
+           fb("step_gain_m_N"));
+  k.NonNeg(t.overshoot_scale, path("overshoot_scale"), "", "velocity tracker: step scale when tension is too high",
+           fb("overshoot_scale"));
+  k.NonNeg(t.position_gain_1_s, path("position_gain_1_s"), "1/s", "velocity tracker: speed = gain x step",
+           fb("position_gain_1_s"));
+  k.NonNeg(t.kp_N_m_N, path("kp_N_m_N"), "N m/N", "torque tracker: wheel torque per N of tension error", fb("kp_N_m_N"));
+  k.NonNeg(t.kd_N_m_s_N, path("kd_N_m_s_N"), "N m s/N", "torque tracker: wheel torque per N/s of error rate",
+           fb("kd_N_m_s_N"));
+  k.NonNeg(t.ki_N_m_N_s, path("ki_N_m_N_s"), "N m/(N s)",
+           "torque tracker: wheel torque per N s of tension error integrated outside the tolerance (removes the "
+           "steady-state shortfall the robot's own losses leave)",
+           fb("ki_N_m_N_s"));
+  k.NonNeg(t.integral_limit_N, path("integral_limit_N"), "N", "torque tracker: the integral term's pull stays within +- this",
+           fb("integral_limit_N"));
+  k.NonNeg(t.feedforward, path("feedforward"), "", "torque tracker: fraction of the holding torque t_des r / 4 fed forward",
+           fb("feedforward"));
+  k.NonNeg(t.speed_damping_N_s_m, path("speed_damping_N_s_m"), "N s/m",
+           "torque tracker: pull reduced by this x the robot's own forward speed (from its wheels)",
+           fb("speed_damping_N_s_m"));
+  k.NonNeg(t.tension_tolerance_N, path("tension_tolerance_N"), "N", "the robot stops adjusting inside this error",
+           fb("tension_tolerance_N"));
+  k.NonNeg(t.error_filter_s, path("error_filter_s"), "s", "time constant of the measured-tension low-pass filter",
+           fb("error_filter_s"));
+  k.NonNeg(t.steer_gain_1_s, path("steer_gain_1_s"), "1/s",
+           "velocity tracker: turn rate asked per rad of heading error, so the robot keeps its tether in line behind it",
+           fb("steer_gain_1_s"));
+  k.NonNeg(t.steer_kp_N_m_rad, path("steer_kp_N_m_rad"), "N m/rad",
+           "torque tracker: left-right wheel torque difference per rad of heading error", fb("steer_kp_N_m_rad"));
+  k.NonNeg(t.steer_kd_N_m_s_rad, path("steer_kd_N_m_s_rad"), "N m s/rad", "torque tracker: minus this x the robot's turning rate",
+           fb("steer_kd_N_m_s_rad"));
+}
+
+void VisitRobot(Keys& k, RobotSpec& r) {
+  static const ChoiceTable<DriveMode> drive_modes = {{"velocity", DriveMode::kVelocity}, {"torque", DriveMode::kTorque}};
+  k.Str(r.name, "name", "unique robot name", "required");
+  k.Num(r.x_m, "x_m", "m", -1e3, 1e3, "initial x of the chassis centre", false, "required");
+  k.Num(r.y_m, "y_m", "m", -1e3, 1e3, "initial y of the chassis centre", false, "=0");
+  k.Num(r.heading_rad, "heading_rad", "rad", -10, 10, "initial heading about +z; 0 faces +x", false, "=0");
+  k.Choice(r.drive.mode, "drive.mode", drive_modes, "open-loop drive when control is off: wheel speed targets or wheel torques",
+           "=velocity");
+  k.Num(r.drive.wheel_speed_rad_s, "drive.wheel_speed_rad_s", "rad/s", -1e3, 1e3,
+        "velocity mode: all wheels, forward positive", false, "=0");
+  k.Num(r.drive.wheel_torque_N_m, "drive.wheel_torque_N_m", "N m", -1e3, 1e3, "torque mode: all wheels, forward positive",
+        false, "=0");
+  VisitTracker(k, r.tracker, "tracker.", true);
+}
+
+void VisitTether(Keys& k, TetherSpec& t) {
+  static const ChoiceTable<TetherEndType> end_types = {{"robot", TetherEndType::kRobot},
+                                                       {"fixed", TetherEndType::kFixed},
+                                                       {"path", TetherEndType::kPath},
+                                                       {"force", TetherEndType::kForce}};
+  TetherEnd& e = t.end;
+  k.Str(t.name, "name", "unique tether name, used in CSV columns", "required");
+  k.Pos(t.length_m, "length_m", "m", "nominal length", "required");
+  k.Vec3(t.block_point_m, "block_point_m", "m", "attachment in the block frame, origin at the block centre", "required");
+  k.Choice(e.type, "end.type", end_types,
+           "far end: a robot's hitch, a fixed world point, a world point moved along a path, or a prescribed force",
+           "required");
+  std::string why = "end.type ";
+  for (const auto& [name, value] : end_types)
+    if (value == e.type) why += name;
+  k.Only(e.type == TetherEndType::kRobot, why).Str(e.robot, "end.robot", "end.type robot: the robot's name", "");
+  k.Only(e.type == TetherEndType::kFixed || e.type == TetherEndType::kForce, why)
+      .Vec3(e.point_m, "end.point_m", "m", "end.type fixed: world point; force: initial far-end position", "");
+  k.Only(e.type == TetherEndType::kPath, why)
+      .Waypoints(e.path, "end.path", "s, m", "end.type path: list of [t_s, x_m, y_m, z_m], linear between, held after the last");
+  k.Only(e.type == TetherEndType::kForce, why).Vec3(e.force_N, "end.force_N", "N", "end.type force: world force on the far end", "");
+  k.NonNeg(e.ramp_s, "end.ramp_s", "s", "end.type force: linear ramp from zero over this time", "=0");
+}
+
+void VisitWaypoint(Keys& k, PoseTarget& w) {
+  k.Num(w.dx_m, "dx_m", "m", -1e3, 1e3, "waypoint: translation of the reference point along world x", false, "=0");
+  k.Num(w.dy_m, "dy_m", "m", -1e3, 1e3, "waypoint: translation along world y", false, "=0");
+  k.Num(w.yaw_rad, "yaw_rad", "rad", -3.2, 3.2, "waypoint: turn about world +z from the start", false, "=0");
+  k.Num(w.tilt_rad, "tilt_rad", "rad", -1.5, 1.5, "waypoint: tilt about the pivot edge", false, "=0");
+  k.Num(w.hold_s, "hold_s", "s", 0.0, 1e6, "waypoint: held inside the tolerances this long before the next", false, "=0");
+}
+
+void VisitControl(Keys& k, ControlConfig& c) {
+  static const ChoiceTable<TiltAxis> tilt_axes = {{"x", TiltAxis::kX}, {"y", TiltAxis::kY}};
+  static const ChoiceTable<XReference> references = {{"pivot", XReference::kPivot}, {"centre", XReference::kCentre}};
+  static const ChoiceTable<HoldMode> holds = {{"target", HoldMode::kTarget}, {"entry", HoldMode::kEntry},
+                                              {"gravity", HoldMode::kGravity}};
+  static const ChoiceTable<Sequence> sequences = {{"translate_first", Sequence::kTranslateFirst},
+                                                  {"simultaneous", Sequence::kSimultaneous}};
+  static const ChoiceTable<bool> measured = {{"mean", false}, {"block_end", true}};
+  k.Bool(c.enabled, "control.enabled", "run the grasp controller; robots attached to tethers track its tensions");
+  k.Pos(c.rate_hz, "control.rate_hz", "Hz", "grasp controller rate");
+  k.Num(c.target_angle_rad, "control.target_angle_rad", "rad", -1.5, 1.5,
+        "target tilt about the pivot edge (control.tilt_axis; as block_angle_rad: negative tips the top toward -x or -y)");
+  k.Num(c.target_dx_m, "control.target_dx_m", "m", -1e3, 1e3, "target translation of the reference point along world x");
+  k.Num(c.target_dy_m, "control.target_dy_m", "m", -1e3, 1e3, "target translation of the reference point along world y");
+  k.Num(c.target_yaw_rad, "control.target_yaw_rad", "rad", -3.2, 3.2, "target turn of the block about world +z from its start");
+  k.Choice(c.tilt_axis, "control.tilt_axis", tilt_axes,
+           "the body axis a tilt turns the block in: x in the body x-z plane onto the -x or +x bottom edge (the thesis), y in "
+           "the y-z plane onto the -y or +y edge; the edge's sign is the tilt's (0: -x or -y)");
+  k.List(c.path, "control.path",
+         "waypoints, each a target relative to the start with the keys control.path[].*; the last is the final target "
+         "(empty: control.target_*)",
+         [&](PoseTarget& w) { VisitWaypoint(k, w); });
+  k.Choice(c.x_reference, "control.x_reference", references,
+           "the point whose x is controlled: the pivot edge or the block centre");
+  k.Pos(c.accel_time_s, "control.accel_time_s", "s", "T in alpha = 4 dtheta / T^2 and a = 4 dx / T^2");
+  k.Pos(c.angle_tolerance_rad, "control.angle_tolerance_rad", "rad", "goal tolerance on the angle");
+  k.Pos(c.x_tolerance_m, "control.x_tolerance_m", "m", "goal tolerance on x");
+  k.NonNeg(c.min_tension_N, "control.min_tension_N", "N", "tensions below this (pushing) are clamped to it");
+  k.NonNeg(c.pretension_N, "control.pretension_N", "N",
+           "take-up: until every tether has measured this once, each is asked for this only (0: off)");
+  k.Choice(c.hold, "control.hold", holds,
+           "inside the tolerance: target keeps the rule (stiffness, damping, integral) toward the target; entry the same "
+           "toward the pose where holding began; gravity only balances gravity (the thesis)");
+  k.Choice(c.sequence, "control.sequence", sequences,
+           "a rotation with a translation: translate_first slides the block at control.translate_angle_rad and rotates "
+           "once x is reached; simultaneous does both at once (the thesis)");
+  k.Num(c.translate_angle_rad, "control.translate_angle_rad", "rad", -1.5, 1.5,
+        "translate_first: the tilt held while sliding (as block_angle_rad; the thesis's -0.08 rad lifts the base onto its "
+        "pivot edge)");
+  k.NonNeg(c.state_filter_s, "control.state_filter_s", "s",
+           "time constant of the low-pass on the block's angular rate and x speed (the damping terms) and on the tethers' "
+           "measured directions (0: none)");
+  k.Num(c.pivot_friction_use, "control.pivot_friction_use", "", 0.0, 1.0,
+        "not sliding: the allocation may rely on this fraction of block.ground_mu at the pivot and asks for the least total "
+        "tension (0: the frictionless pivot of Example 4, the thesis)");
+  k.NonNeg(c.stop_after_settled_s, "control.stop_after_settled_s", "s",
+           "end the run once the block has been inside both tolerances for this long (converged and held; 0: run to "
+           "duration_s)");
+  k.Num(c.settle_fraction, "control.settle_fraction", "", 0.01, 1.0,
+        "holding begins once both errors are within this fraction of their tolerances, and ends when either leaves its "
+        "tolerance (1: no hysteresis, the thesis)");
+  k.NonNeg(c.max_angle_rate_rad_s, "control.max_angle_rate_rad_s", "rad/s",
+           "caps the angle error the rule sees at the value whose stiffness torque equals angle damping x this rate (0: no "
+           "cap, the thesis)");
+  k.NonNeg(c.max_x_speed_m_s, "control.max_x_speed_m_s", "m/s", "the same cap for x, with the x damping (0: no cap)");
+  k.NonNeg(c.integral_window_rad, "control.integral_window_rad", "rad", "the integrals grow only while the angle error is within this");
+  k.NonNeg(c.integral_window_m, "control.integral_window_m", "m", "and the x error within this");
+  k.Choice(c.track_block_end, "control.measured_tension", measured,
+           "what the trackers compare with the desired tension: the mean of the two end sensors (the thesis) or the "
+           "block-end sensor");
+  k.Pos(c.max_tension_N, "control.max_tension_N", "N", "tensions above this are clamped to it");
+  k.Num(c.traction_use, "control.traction_use", "", 0.0, 1.0,
+        "a robot's tether is asked for at most this fraction of what its wheels can pull (wheel-ground mu x robot weight, "
+        "and the motors' torque over the wheel radius)",
+        true);
+  k.Int(c.friction_facets, "control.friction_facets", 3, 64, "generators of the linearised friction cone at each ground contact");
+  k.Pos(c.contact_gap_m, "control.contact_gap_m", "m",
+        "ground contact points up to this gap count as the block's support; points closer than this are one");
+  k.NonNeg(c.smooth_weight, "control.smooth_weight", "",
+           "allocation objective: weight of the sum of |t - t_last| against the total tension (0: least total tension alone)");
+  k.Pos(c.residual_force_weight, "control.residual_force_weight", "1/N", "allocation objective: weight of an unmet force against the total tension");
+  k.Pos(c.residual_moment_weight, "control.residual_moment_weight", "1/(N m)",
+        "allocation objective: weight of an unmet moment against the total tension");
+  k.NonNeg(c.stall_window_s, "control.stall_window_s", "s",
+           "a pose error (in tolerances) that has not fallen over this window while not holding is reported as a stall (0: off)");
+  k.Num(c.stall_progress, "control.stall_progress", "", 0.0, 1.0,
+        "the fraction the scaled pose error must fall by over the stall window", true);
+  k.Bool(c.refuse_infeasible, "control.refuse_infeasible",
+         "refuse a run up front (exit 2) when the tethers cannot produce the target's motion from the start (tethersim analyze)");
+  k.NonNeg(c.friction_feedforward, "control.friction_feedforward", "",
+           "while translating, model the pivot as sliding with friction this x block.ground_mu (0: frictionless, the thesis)");
+  k.NonNeg(c.angle_damping_N_m_s_rad, "control.angle_damping_N_m_s_rad", "N m s/rad",
+           "tau -= this x the block's angular rate (0: the thesis's rule)");
+  k.NonNeg(c.x_damping_N_s_m, "control.x_damping_N_s_m", "N s/m",
+           "F_x -= this x the reference point's x velocity (0: the thesis's rule)");
+  k.NonNeg(c.angle_integral_N_m_rad_s, "control.angle_integral_N_m_rad_s", "N m/(rad s)",
+           "integral of the angle error added to tau, grown inside the integral windows (0: the thesis's rule alone)");
+  k.NonNeg(c.x_integral_N_m_s, "control.x_integral_N_m_s", "N/(m s)",
+           "integral of the x error added to F_x, grown inside the integral windows (0: the thesis's rule)");
+  k.NonNeg(c.integral_torque_limit_N_m, "control.integral_torque_limit_N_m", "N m", "bound on the integral torque (anti-windup)");
+  k.NonNeg(c.integral_force_limit_N, "control.integral_force_limit_N", "N", "bound on the integral force (anti-windup)");
+  VisitTracker(k, c.tracker, "control.tracker.", false);
+}
+
+}  // namespace
+
+const ChoiceTable<SolverType>& SolverTypeChoices() {
+  static const ChoiceTable<SolverType> t = {{"sequential_impulse", SolverType::kSequentialImpulse},
+                                            {"nncg", SolverType::kNncg},
+                                            {"dantzig", SolverType::kDantzig},
+                                            {"lemke", SolverType::kLemke},
+                                            {"pgs", SolverType::kPgs}};
+  return t;
+}
+
+const ChoiceTable<TetherConstruction>& TetherConstructionChoices() {
+  static const ChoiceTable<TetherConstruction> t = {{"multibody", TetherConstruction::kMultibody},
+                                                    {"rigid_chain", TetherConstruction::kRigidChain},
+                                                    {"tree", TetherConstruction::kTree}};
+  return t;
+}
+
+void VisitScenario(FieldVisitor& v, Scenario& s) {
+  Keys k(v);
+  k.Str(s.name, "name", "scenario name, written to summary.json", "=unnamed");
+  k.Str(s.description, "description", "free text", "=''");
+  k.Pos(s.duration_s, "duration_s", "s", "simulated time of a run");
+  k.Unsigned(s.seed, "seed", 0, 9.007199254740992e15, "seed of the sensor noise generator");
+  k.Pos(s.gravity_m_s2, "gravity_m_s2", "m/s^2", "gravity along world -z");
+  k.Bool(s.ground_enabled, "ground.enabled", "an infinite ground plane at z = 0");
+
+  SolverConfig& so = s.solver;
+  k.Num(so.time_step_s, "solver.time_step_s", "s", 1e-6, 0.1, "fixed physics time step");
+  k.Int(so.iterations, "solver.iterations", 1, 10000, "constraint solver iterations per step");
+  k.NonNeg(so.residual_threshold, "solver.residual_threshold", "(m/s)^2",
+           "the solver stops early once its squared velocity residual is below this (0: always all iterations)");
+  k.Choice(so.type, "solver.type", SolverTypeChoices(), "Bullet constraint solver; dantzig, lemke, pgs are the MLCP solvers");
+  k.Bool(so.split_impulse, "solver.split_impulse", "split-impulse position correction");
+  k.Num(so.warmstarting_factor, "solver.warmstarting_factor", "", 0.0, 1.0,
+        "share of the last step's impulse each contact starts from (Bullet's default 0.85)");
+  k.Bool(so.articulated_warmstarting, "solver.articulated_warmstarting",
+         "multibody rows (tether pins, multibody contacts) start from the last step's impulses too, at warmstarting_factor");
+  k.Num(so.erp, "solver.erp", "", 0.0, 1.0, "joint error reduction parameter", true);
+  k.Num(so.contact_erp, "solver.contact_erp", "", 0.0, 1.0, "contact error reduction parameter", true);
+
+  BlockConfig& b = s.block;
+  k.Vec3(b.size_m, "block.size_m", "m", "block extents x (pulling direction), y (depth), z (height); each > 0", "config", true);
+  k.Pos(b.mass_kg, "block.mass_kg", "kg", "block mass");
+  k.NonNeg(b.ground_mu, "block.ground_mu", "", "effective block-ground friction coefficient");
+  k.Num(b.x_m, "block.x_m", "m", -1e3, 1e3, "initial x of the block's centre");
+  k.Num(b.y_m, "block.y_m", "m", -1e3, 1e3, "initial y of the block's centre");
+  k.Num(b.yaw_rad, "block.yaw_rad", "rad", -3.2, 3.2, "initial heading of the block about world +z");
+  k.Num(b.z_m, "block.z_m", "m", 0.0, 1e3, "initial height of the resting bottom edge (0: on the ground)");
+  k.Num(b.angle_rad, "block.angle_rad", "rad", -1.5707963267948966, 1.5707963267948966,
+        "initial tilt about the body y axis after the yaw (negative tips the top toward -x), resting on the bottom edge");
+  k.Num(b.damping_1_s, "block.damping_1_s", "1/s", 0.0, 1.0e3, "drag on the block, linear and angular (0: none)");
+
+  TetherModel& t = s.tether;
+  k.Choice(t.construction, "tether.construction", TetherConstructionChoices(),
+           "multibody: Featherstone chain of spherical joints per tether, pinned at both ends; rigid_chain: rigid bodies "
+           "joined by point-to-point constraints; tree: one Featherstone tree rooted at the block, each tether a branch, "
+           "pinned at its far end only");
+  k.Int(t.links, "tether.links", 1, 1000, "rigid links per tether");
+  k.Pos(t.mass_kg, "tether.mass_kg", "kg", "mass of one whole tether");
+  k.Pos(t.radius_m, "tether.radius_m", "m", "collision radius of a link");
+  k.NonNeg(t.ground_mu, "tether.ground_mu", "", "effective tether-ground friction coefficient");
+  k.Bool(t.collide_with_ground, "tether.collide_with_ground", "tether links collide with the ground");
+  k.Num(t.damping_1_s, "tether.damping_1_s", "1/s", 0.0, 1.0e3, "mass-proportional drag on each link (air and internal losses)");
+  k.Num(t.link_inertia_scale, "tether.link_inertia_scale", "", 1.0, 1.0e6,
+        "multiplies each link's rotational inertia, not its mass: light tethers need it to be stable at a 1 ms step "
+        "(docs/tether-construction.md); statics are unchanged");
+  k.Bool(t.spring.enabled, "tether.spring.enabled", "a stiff spring in series at the block end (thesis set-up 2)");
+  k.Pos(t.spring.stiffness_N_m, "tether.spring.stiffness_N_m", "N/m", "spring stiffness");
+  k.NonNeg(t.spring.damping_N_s_m, "tether.spring.damping_N_s_m", "N s/m", "spring damping");
+  k.Pos(t.spring.rest_length_m, "tether.spring.rest_length_m", "m", "spring rest length, taken from the tether's length");
+
+  RobotModel& m = s.robot;
+  k.Vec3(m.chassis_size_m, "robot.chassis_size_m", "m", "chassis length (forward), width, height; each > 0", "config", true);
+  k.Pos(m.chassis_mass_kg, "robot.chassis_mass_kg", "kg", "chassis mass");
+  k.Pos(m.wheel_mass_kg, "robot.wheel_mass_kg", "kg", "mass of each of the four wheels");
+  k.Pos(m.wheel_radius_m, "robot.wheel_radius_m", "m", "wheel radius");
+  k.Pos(m.wheel_width_m, "robot.wheel_width_m", "m", "wheel width");
+  k.Pos(m.wheelbase_m, "robot.wheelbase_m", "m", "front to rear axle distance");
+  k.Pos(m.track_m, "robot.track_m", "m", "left to right wheel centre distance");
+  k.NonNeg(m.wheel_ground_mu, "robot.wheel_ground_mu", "", "effective wheel-ground friction coefficient");
+  k.Vec3(m.hitch_m, "robot.hitch_m", "m", "tether attachment in the robot frame (x forward, z up) from the chassis centre");
+  k.Pos(m.max_wheel_torque_N_m, "robot.max_wheel_torque_N_m", "N m", "torque limit of each wheel motor");
+  k.Pos(m.max_wheel_speed_rad_s, "robot.max_wheel_speed_rad_s", "rad/s", "speed limit of each wheel");
+  k.Pos(m.max_wheel_accel_rad_s2, "robot.max_wheel_accel_rad_s2", "rad/s^2", "wheel speed targets change no faster than this");
+
+  k.List(s.robots, "robots", "the robots; each item has the keys robots[].*", [&](RobotSpec& r) { VisitRobot(k, r); });
+  k.List(s.tethers, "tethers", "the tethers; each item has the keys tethers[].*", [&](TetherSpec& ts) { VisitTether(k, ts); });
+
+  k.NonNeg(s.sensor.noise_std_N, "sensor.noise_std_N", "N", "Gaussian noise added to each end sensor reading");
+  k.Pos(s.output.rate_hz, "output.rate_hz", "Hz", "timeseries.csv rows per simulated second");
+  k.Bool(s.output.tether_links, "output.tether_links", "also write tether_links.csv with link joint positions");
+  k.Pos(s.limits.max_speed_m_s, "limits.max_speed_m_s", "m/s", "a body faster than this stops the run (exit 3)");
+  k.Pos(s.limits.max_stretch, "limits.max_stretch", "", "a tether stretched past this fraction stops the run (exit 3)");
+  k.Pos(s.limits.max_distance_m, "limits.max_distance_m", "m", "a body farther than this from the origin stops the run (exit 3)");
+
+  VisitControl(k, s.control);
+}
+
+}  // namespace tethersim
