@@ -5,7 +5,7 @@
 #include <charconv>
 #include <sstream>
 
-#include "scenario/scenario_fields.h"
+#include "tethersim/scenario/scenario_fields.h"
 #include "scenario/yaml_layers.h"
 
 namespace tethersim {

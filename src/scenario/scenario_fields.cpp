@@ -1,4 +1,4 @@
-#include "scenario/scenario_fields.h"
+#include "tethersim/scenario/scenario_fields.h"
 
 #include <limits>
 

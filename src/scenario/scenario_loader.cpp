@@ -6,7 +6,7 @@
 #include <set>
 #include <sstream>
 
-#include "scenario/scenario_fields.h"
+#include "tethersim/scenario/scenario_fields.h"
 #include "scenario/yaml_layers.h"
 #include "tethersim/scenario/initial_pose.h"
 #include "tethersim/scenario/embedded_config.h"

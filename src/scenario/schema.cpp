@@ -3,7 +3,7 @@
 #include <limits>
 #include <sstream>
 
-#include "scenario/scenario_fields.h"
+#include "tethersim/scenario/scenario_fields.h"
 #include "scenario/yaml_layers.h"
 
 namespace tethersim {

@@ -1,7 +1,8 @@
 // The one declaration of every scenario key: VisitScenario() names each key
 // once with its unit, range, choices, default and meaning, bound to its field
 // of Scenario. The schema table, the loader and the resolved-scenario writer
-// are visitors over it. Internal to the scenario library.
+// are visitors over it; so is anything else that needs every key (the
+// Python module's dictionaries).
 #pragma once
 
 #include <Eigen/Core>
