@@ -50,8 +50,9 @@ control:
     position_gain_1_s: 30.0   # velocity: chassis speed = gain x step
     kp_N_m_N: 0.005           # torque: wheel torque per N of tension error
     kd_N_m_s_N: 0.0005        # torque: wheel torque per N/s of the measured tension's rate (minus)
-    ki_N_m_N_s: 0.0           # torque: wheel torque per N s of integrated tension error, outside the tolerance (0: the PD tracker; docs/control.md)
+    ki_N_m_N_s: 0.005         # torque: wheel torque per N s of integrated tension error, outside the tolerance (0: the PD tracker; docs/control.md)
     integral_limit_N: 0.3     # torque: the integral's pull stays within +- this
+    integral_speed_m_s: 0.005 # torque: the integral grows only while the robot is slower than this (0: at any speed)
     feedforward: 1.0          # torque: fraction of t_des x wheel radius / 4 fed forward per wheel
     speed_damping_N_s_m: 3.0  # torque: pull reduced by this x the robot's own forward speed
     tension_tolerance_N: 0.02 # no adjustment inside this error (the thesis: 0.05 N)

@@ -345,6 +345,30 @@ TEST(TensionTracker, TorqueIntegralRemovesAStandingShortfallWithinItsLimit) {
   EXPECT_NEAR(c.value, (0.5 + 0.3) * r / 4, kTol);
 }
 
+TEST(TensionTracker, TorqueIntegralGrowsOnlyWhileTheRobotStands) {
+  const Scenario s = Thesis();
+  TrackerConfig cfg = TorqueTracker(s, 0.0);
+  cfg.kp_N_m_N = 0;
+  cfg.kd_N_m_s_N = 0;
+  cfg.ki_N_m_N_s = 0.005;
+  cfg.integral_speed_m_s = 0.005;
+  const double r = s.robot.wheel_radius_m;
+  const double hold = 0.5 * r / 4;
+  // 0.1 N short while driving at 0.01 m/s, above the gate: no integral.
+  TensionTracker moving(cfg, s.robot, 0.01);
+  WheelCommand c;
+  for (int k = 0; k < 100; ++k) c = moving.Update(In(0.5, 0.4, 0.01));
+  EXPECT_NEAR(c.value, hold, kTol);
+  // The same shortfall standing (0.004 m/s, below the gate): it grows, 1 s of it.
+  for (int k = 0; k < 100; ++k) c = moving.Update(In(0.5, 0.4, -0.004));
+  EXPECT_NEAR(c.value, hold + 0.005 * 0.1 * 1.0, kTol);
+  // Without the gate it grows at any speed.
+  cfg.integral_speed_m_s = 0;
+  TensionTracker ungated(cfg, s.robot, 0.01);
+  for (int k = 0; k < 100; ++k) c = ungated.Update(In(0.5, 0.4, 0.01));
+  EXPECT_NEAR(c.value, hold + 0.005 * 0.1 * 1.0, kTol);
+}
+
 TEST(TensionTracker, TorqueSpeedDampingReducesThePullWhileDrivingAway) {
   const Scenario s = Thesis();
   TensionTracker t(TorqueTracker(s, 3.0), s.robot, 0.01);

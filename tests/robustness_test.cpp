@@ -25,11 +25,11 @@ struct Perturbation {
   std::vector<std::string> sets;   // scenario keys applied to the paper scenario
 };
 
-// Each perturbs one thing a user would. With the torque trackers three stall
-// in the slide (one is the 30 links with a 0.4 m target): the
-// default PD tracker leaves the robot standing 0.07-0.1 N short of its
-// tether's desired tension. They are known_failing; with the tracker's
-// integral on they converge (docs/control.md, "Robustness").
+// Each perturbs one thing a user would. Without its integral the torque
+// tracker stalls on three of them in the slide (one is the 30 links
+// with a 0.4 m target), the robot standing 0.07-0.1 N short of its tether's
+// desired tension; the integral, growing while the robot stands, makes them
+// converge (docs/control.md, "Robustness").
 const std::vector<Perturbation> kPerturbations = {
     {"heavy_block", {"block.mass_kg=0.13"}},
     {"light_block", {"block.mass_kg=0.07"}},
@@ -68,24 +68,22 @@ TEST_P(Robustness, IsAcceptedAndConvergesAndStays) {
   EXPECT_LE(std::abs(m.final_x_error_m), r.scenario.control.x_tolerance_m);
 }
 
-bool Stalls(const Case& c) {
-  return c.tracker == "torque" && std::find(kTorqueStalls.begin(), kTorqueStalls.end(), c.p.name) != kTorqueStalls.end();
-}
-
-std::vector<Case> Cases(bool stalling) {
+// Every perturbation with both trackers at their defaults; and, as known
+// failures, the torque tracker without its integral (the PD tracker of
+// control.tracker.ki_N_m_N_s: 0) on the three slides where it stalls.
+std::vector<Case> Cases(bool pd_stalls) {
   std::vector<Case> out;
-  for (const Perturbation& p : kPerturbations)
-    for (const char* t : {"velocity", "torque"})
-      if (Stalls({p, t}) == stalling) out.push_back({p, t});
-  if (!stalling)
-    for (const std::string& name : kTorqueStalls)
-      for (const Perturbation& p : kPerturbations)
-        if (p.name == name) {
-          Perturbation with = p;
-          with.name += "_tracker_integral";
-          with.sets.push_back("control.tracker.ki_N_m_N_s=0.005");
-          out.push_back({with, "torque"});
-        }
+  for (const Perturbation& p : kPerturbations) {
+    const bool stalls = std::find(kTorqueStalls.begin(), kTorqueStalls.end(), p.name) != kTorqueStalls.end();
+    if (!pd_stalls) {
+      for (const char* t : {"velocity", "torque"}) out.push_back({p, t});
+    } else if (stalls) {
+      Perturbation pd = p;
+      pd.name += "_pd_tracker";
+      pd.sets.push_back("control.tracker.ki_N_m_N_s=0");
+      out.push_back({pd, "torque"});
+    }
+  }
   return out;
 }
 std::string Name(const ::testing::TestParamInfo<Case>& i) { return i.param.p.name + "_" + i.param.tracker; }

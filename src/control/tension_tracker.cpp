@@ -45,8 +45,10 @@ WheelCommand TensionTracker::Update(const TrackerInput& in) {
   } else {
     const double hold = cfg_.feedforward * in.desired_N * wheel_radius_m_ / 4.0;
     const double damping = cfg_.speed_damping_N_s_m * in.speed_m_s * wheel_radius_m_ / 4.0;
-    // The integral grows outside the tolerance only, and its pull (4 ki I / r) stays within the limit.
-    if (!inside && cfg_.ki_N_m_N_s > 0) {
+    // The integral grows outside the tolerance only (and, with a speed gate,
+    // only while the robot all but stands), and its pull (4 ki I / r) stays within the limit.
+    const bool still = cfg_.integral_speed_m_s <= 0 || std::abs(in.speed_m_s) < cfg_.integral_speed_m_s;
+    if (!inside && still && cfg_.ki_N_m_N_s > 0) {
       const double cap_N_s = cfg_.integral_limit_N * wheel_radius_m_ / (4.0 * cfg_.ki_N_m_N_s);
       integral_N_s_ = std::clamp(integral_N_s_ + e * dt_s_, -cap_N_s, cap_N_s);
     }

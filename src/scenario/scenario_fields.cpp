@@ -126,6 +126,10 @@ void VisitTracker(Keys& k, TrackerConfig& t, const std::string& at, bool per_rob
            fb("ki_N_m_N_s"));
   k.NonNeg(t.integral_limit_N, path("integral_limit_N"), "N", "torque tracker: the integral term's pull stays within +- this",
            fb("integral_limit_N"));
+  k.NonNeg(t.integral_speed_m_s, path("integral_speed_m_s"), "m/s",
+           "torque tracker: the integral grows only while the robot's forward speed is below this, so that it makes up "
+           "what a standing robot falls short by and does not wind up while the robot moves (0: at any speed)",
+           fb("integral_speed_m_s"));
   k.NonNeg(t.feedforward, path("feedforward"), "", "torque tracker: fraction of the holding torque t_des r / 4 fed forward",
            fb("feedforward"));
   k.NonNeg(t.speed_damping_N_s_m, path("speed_damping_N_s_m"), "N s/m",

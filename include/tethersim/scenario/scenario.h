@@ -105,6 +105,7 @@ struct TrackerConfig {
   double kd_N_m_s_N;
   double ki_N_m_N_s;           // torque tracker: wheel torque per N s of integrated tension error
   double integral_limit_N;     // torque tracker: the integral term's pull is kept within +- this
+  double integral_speed_m_s;   // torque tracker: the integral grows only while |forward speed| is below this (0: always)
   double feedforward;          // torque tracker: fraction of t_des r_wheel / 4 added per wheel
   double speed_damping_N_s_m;  // torque tracker: pull reduced by this x the robot's forward speed
   double tension_tolerance_N;  // inside it the robot stops adjusting
