@@ -4,6 +4,8 @@ project(tethersim VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# The static libraries are linked into the Python module too, a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -12,6 +14,9 @@ option(TETHERSIM_BUILD_TESTS "Build the test suite" ON)
 option(TETHERSIM_BUILD_BENCHMARKS "Build the Google Benchmark cases in bench/" OFF)
 option(TETHERSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TETHERSIM_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+# The Python module is built for Debian's interpreter (which has numpy), not
+# whichever python3 comes first on PATH.
+set(TETHERSIM_PYTHON /usr/bin/python3 CACHE FILEPATH "The Python the tethersim module is built for")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(TETHERSIM_SANITIZE)
@@ -126,6 +131,7 @@ add_library(tethersim_app STATIC
   src/app/run_metrics.cpp
   src/app/simulation.cpp
   src/app/scene_json.cpp
+  src/app/run_folder.cpp
   src/app/run_command.cpp
   src/app/analyze_command.cpp
   src/app/sweep_folder.cpp
@@ -149,6 +155,18 @@ target_link_libraries(tethersim_app PUBLIC tethersim_world tethersim_control
 
 add_executable(tethersim src/app/main.cpp)
 target_link_libraries(tethersim PRIVATE tethersim_app CLI11::CLI11 spdlog::spdlog)
+
+# The Python module `tethersim` (python/): on by default when pybind11 is found.
+set(PYTHON_EXECUTABLE ${TETHERSIM_PYTHON})
+find_package(pybind11 CONFIG QUIET)
+option(TETHERSIM_BUILD_PYTHON "Build the Python module (needs pybind11)" ${pybind11_FOUND})
+if(TETHERSIM_BUILD_PYTHON)
+  find_package(pybind11 CONFIG REQUIRED)
+  pybind11_add_module(tethersim_python python/tethersim_module.cpp)
+  set_target_properties(tethersim_python PROPERTIES OUTPUT_NAME tethersim
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+  target_link_libraries(tethersim_python PRIVATE tethersim_app)
+endif()
 
 if(TETHERSIM_BUILD_TESTS)
   enable_testing()

@@ -1,211 +1,36 @@
 #include "tethersim/app/run_command.h"
 
 #include <spdlog/spdlog.h>
-#include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <memory>
-#include <nlohmann/json.hpp>
 
-#include "tethersim/app/atomic_file.h"
-#include "tethersim/app/build_info.h"
-#include "tethersim/app/scene_json.h"
+#include "tethersim/app/run_folder.h"
 #include "tethersim/app/simulation.h"
-#include "tethersim/app/timeseries_writer.h"
-#include "tethersim/control/task_feasibility.h"
-#include "tethersim/scenario/initial_pose.h"
 #include "tethersim/app/view_command.h"
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/scenario_loader.h"
 
 namespace tethersim {
-namespace {
-
-namespace fs = std::filesystem;
-using Json = nlohmann::ordered_json;
-
-Json Num(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
-
-// The final target's base corners in x-y, for plots.
-Json TargetFootprint(const Scenario& s) {
-  const Eigen::Isometry3d X = TargetBlockPose(s);
-  const Eigen::Vector3d h = 0.5 * s.block.size_m;
-  Json out = Json::array();
-  for (const auto& [sx, sy] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
-    const Eigen::Vector3d c = X * Eigen::Vector3d(sx * h.x(), sy * h.y(), -h.z());
-    out.push_back({c.x(), c.y()});
-  }
-  return out;
-}
-
-Json FeasibilityJson(const TaskFeasibility& f) {
-  Json motions = Json::array();
-  for (const MotionMargin& m : f.motions)
-    motions.push_back({{"motion", m.motion}, {"needed", m.needed}, {"feasible", m.feasible},
-                       {"margin", Num(m.margin)}, {"unit", m.unit}, {"limit", m.limit}});
-  return {{"feasible", f.feasible}, {"reason", f.reason}, {"motions", motions}};
-}
-
-Json SummaryJson(const Scenario& s, const RunOptions& opt, const RunResult& r, double wall_s,
-                 const TaskFeasibility& feasibility) {
-  Json j;
-  j["scenario"] = s.name;
-  j["source"] = s.source;
-  j["overrides"] = opt.overrides;
-  j["complete"] = !r.fault.has_value();
-  if (r.fault) {
-    j["failure"] = {{"message", r.fault->ToString()}, {"t_s", r.fault->t_s}, {"body", r.fault->body},
-                    {"quantity", r.fault->quantity}, {"value", Num(r.fault->value)}};
-  }
-  j["steps"] = r.steps;
-  j["time_step_s"] = s.solver.time_step_s;
-  j["simulated_s"] = r.sim_s;
-  j["wall_s"] = wall_s;
-  j["real_time_factor"] = wall_s > 0 ? r.sim_s / wall_s : 0.0;
-  j["block"] = {{"size_m", {s.block.size_m.x(), s.block.size_m.y(), s.block.size_m.z()}}, {"mass_kg", s.block.mass_kg}};
-  const BuildInfo& build = GetBuildInfo();
-  j["build"] = {{"tethersim", build.version}, {"commit", build.commit}, {"bullet", build.bullet_version},
-                {"bullet_precision", build.bullet_precision}, {"compiler", build.compiler}};
-  j["tether_construction"] = ToString(s.tether.construction);
-  j["solver"] = ToString(s.solver.type);
-  const BlockState& b = r.final_block;
-  const Eigen::Vector3d pivot = b.p_WB_m + b.R_WB * PivotPoint_B(s);
-  j["final_block"] = {{"x_m", Num(b.p_WB_m.x())},
-                      {"y_m", Num(b.p_WB_m.y())},
-                      {"z_m", Num(b.p_WB_m.z())},
-                      {"angle_rad", Num(b.angle_rad)},
-                      {"roll_rad", Num(b.roll_rad)},
-                      {"pitch_rad", Num(b.pitch_rad)},
-                      {"yaw_rad", Num(b.yaw_rad)},
-                      {"quaternion_wxyz", {Num(b.R_WB.w()), Num(b.R_WB.x()), Num(b.R_WB.y()), Num(b.R_WB.z())}},
-                      {"pivot_x_m", Num(pivot.x())},
-                      {"pivot_y_m", Num(pivot.y())}};
-  Json tethers = Json::array();
-  for (const TetherMetrics& t : r.metrics.tethers) {
-    Json tj = {{"name", t.name},
-               {"mean_tension_N", Num(t.tension_N.mean())},
-               {"max_tension_N", Num(t.tension_N.max())},
-               {"std_tension_N", Num(t.tension_N.std())},
-               {"final_tension_N", Num(t.final_tension_N)},
-               {"mean_block_end_N", Num(t.block_end_N.mean())},
-               {"mean_far_end_N", Num(t.far_end_N.mean())},
-               {"max_stretch", Num(t.stretch.max())}};
-    if (r.metrics.control.enabled) {
-      tj["tracking_rms_error_N"] = Num(t.tracking_error_N.rms());
-      tj["tracking_max_error_N"] = Num(std::max(std::abs(t.tracking_error_N.min()), std::abs(t.tracking_error_N.max())));
-    }
-    tethers.push_back(tj);
-  }
-  j["tethers"] = tethers;
-  const ControlMetrics& c = r.metrics.control;
-  if (c.enabled) {
-    Json waypoints = Json::array();
-    for (std::size_t k = 0; k < c.waypoint_reached_s.size(); ++k)
-      waypoints.push_back({{"index", k},
-                           {"reached_s", c.waypoint_reached_s[k] >= 0 ? Json(c.waypoint_reached_s[k]) : Json(nullptr)}});
-    j["control"] = {
-        {"converged", c.converged},
-        {"settle_time_s", c.settle_time_s >= 0 ? Json(c.settle_time_s) : Json(nullptr)},
-        {"final_angle_error_rad", Num(c.final_angle_error_rad)},
-        {"final_x_error_m", Num(c.final_x_error_m)},
-        {"final_rotation_error_rad", {Num(c.final_rotation_error_rad[0]), Num(c.final_rotation_error_rad[1]),
-                                      Num(c.final_rotation_error_rad[2])}},
-        {"final_position_error_m", {Num(c.final_position_error_m[0]), Num(c.final_position_error_m[1])}},
-        {"final_yaw_error_rad", Num(c.final_yaw_error_rad)},
-        {"angle_overshoot_rad", Num(c.angle_overshoot_rad)},
-        {"x_overshoot_m", Num(c.x_overshoot_m)},
-        {"allocation", {{"ok_steps", c.ok_steps},
-                        {"infeasible_steps", c.infeasible_steps},
-                        {"failed_steps", c.failed_steps},
-                        {"max_residual_N", Num(c.max_residual_N)},
-                        {"max_residual_N_m", Num(c.max_residual_N_m)}}},
-        {"infeasible_steps", c.infeasible_steps},
-        {"waypoints", waypoints},
-        {"stall", {{"first_s", c.stall_s >= 0 ? Json(c.stall_s) : Json(nullptr)},
-                   {"reason", c.stall_reason},
-                   {"stalled_steps", c.stalled_steps}}},
-        {"max_wheel_torque_N_m", Num(c.max_wheel_torque_N_m)},
-        {"target_angle_rad", s.control.target_angle_rad},
-        {"target_dx_m", s.control.target_dx_m},
-        {"target_dy_m", s.control.target_dy_m},
-        {"target_yaw_rad", s.control.target_yaw_rad},
-        {"target_block_footprint_m", TargetFootprint(s)},
-        {"feasibility", FeasibilityJson(feasibility)}};
-  }
-  return j;
-}
-
-}  // namespace
 
 int RunCommand(const RunOptions& opt) {
   const Scenario s = LoadScenario(opt.scenario_path, opt.overrides);
-  // A task its tethers cannot do is refused before anything runs.
-  TaskFeasibility feasibility;
-  if (s.control.enabled) {
-    feasibility = AnalyzeTask(s);
-    if (s.control.refuse_infeasible && !feasibility.feasible)
-      throw InputError(Origin{s.source, 0, 0}, "control",
-                       "the task is infeasible from its start: " + feasibility.reason +
-                           " (tethersim analyze tells more; control.refuse_infeasible: false runs it anyway)");
-  }
-  const std::string dir = opt.out_dir.empty() ? (fs::path("out") / s.name).string() : opt.out_dir;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir))
-    throw InputError(Origin{"--out " + dir, 0, 0}, "", "cannot create the folder: " + (ec ? ec.message() : "exists and is not a folder"));
-  const std::string csv = (fs::path(dir) / "timeseries.csv").string();
-  const std::string partial = (fs::path(dir) / "timeseries.partial.csv").string();
-  const std::string links_csv = (fs::path(dir) / "tether_links.csv").string();
-  const std::string summary = (fs::path(dir) / "summary.json").string();
-
+  const TaskFeasibility feasibility = CheckTask(s);
+  const std::string dir = opt.out_dir.empty() ? (std::filesystem::path("out") / s.name).string() : opt.out_dir;
+  PrepareRunFolder(dir);
   try {
     Simulation sim(s);
-    TimeseriesWriter out(csv, sim.columns());
-    std::unique_ptr<TimeseriesWriter> links;
-    if (s.output.tether_links) links = std::make_unique<TimeseriesWriter>(links_csv, sim.link_columns());
-    const bool show = opt.progress && ::isatty(STDERR_FILENO);
-    const auto t0 = std::chrono::steady_clock::now();
-    auto last_shown = t0;
-    auto progress = [&](double sim_s, long) {
-      if (!show) return;
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last_shown < std::chrono::milliseconds(200)) return;
-      last_shown = now;
-      const double wall = std::chrono::duration<double>(now - t0).count();
-      const double frac = sim_s / s.duration_s;
-      const int bar = static_cast<int>(30 * frac);
-      std::fprintf(stderr, "\r%s [%-30s] %5.1f%%  t = %.1f / %.1f s  %.1fx real time ", s.name.c_str(),
-                   std::string(static_cast<std::size_t>(bar), '#').c_str(), 100 * frac, sim_s, s.duration_s,
-                   wall > 0 ? sim_s / wall : 0.0);
-    };
-    RunResult r = sim.Run([&](const std::vector<double>& row) { out.Row(row); },
-                          links ? Simulation::RowSink([&](const std::vector<double>& row) { links->Row(row); })
-                                : Simulation::RowSink(),
-                          progress);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (show) std::fprintf(stderr, "\n");
-    fs::remove(csv, ec);
-    fs::remove(partial, ec);
-    // The tables, the scene and the summary appear together or not at all.
-    AtomicFile summary_file(summary);
-    summary_file.Write(SummaryJson(s, opt, r, wall, feasibility).dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
-    const std::string scene = (fs::path(dir) / "scene.json").string();
-    AtomicFile scene_file(scene);
-    scene_file.Write(SceneJson(s));
-    std::vector<std::pair<AtomicFile*, std::string>> files = {{&out.file(), r.fault ? partial : csv}};
-    if (links)
-      files.push_back({&links->file(), (fs::path(dir) / (r.fault ? "tether_links.partial.csv" : "tether_links.csv")).string()});
-    files.push_back({&scene_file, scene});
-    files.push_back({&summary_file, summary});
-    CommitTogether(files);
+    RunFolderOptions folder;
+    folder.dir = dir;
+    folder.overrides = opt.overrides;
+    folder.progress = opt.progress;
+    const RunResult r = RunToFolder(sim, feasibility, folder);
     if (r.fault) {
       std::fprintf(stderr, "tethersim: %s: %s\n", s.name.c_str(), r.fault->ToString().c_str());
       return 3;
     }
     spdlog::info("{}: {} steps, {:.2f} s simulated in {:.2f} s ({:.1f}x real time) -> {}", s.name, r.steps, r.sim_s,
-                 wall, wall > 0 ? r.sim_s / wall : 0.0, dir);
+                 r.wall_s, r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0, dir);
     return opt.view ? ViewCommand({dir}) : 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tethersim: %s\n", ShowValue(e.what(), 800).c_str());

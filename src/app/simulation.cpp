@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 #include "tethersim/control/controller_bank.h"
 #include "tethersim/control/object_estimate.h"
@@ -9,7 +11,6 @@
 #include "tethersim/scenario/initial_pose.h"
 
 namespace tethersim {
-namespace {
 
 // Scores the block's pose against the final target at each control step:
 // converged means inside both tolerances from the settle time to the end.
@@ -51,10 +52,19 @@ class ControlScorer {
   double entered_ = 0.0;
 };
 
-}  // namespace
-
-Simulation::Simulation(const Scenario& s) : scenario_(s), world_(s), pivot_B_(PivotPoint_B(s)) {
+Simulation::Simulation(const Scenario& s)
+    : scenario_(s),
+      world_(s),
+      pivot_B_(PivotPoint_B(s)),
+      control_every_(std::max<long>(1, std::lround(1.0 / (s.control.rate_hz * s.solver.time_step_s)))),
+      external_(s.robots.size()),
+      readings_(s.tethers.size()),
+      robots_(s.robots.size()) {
   if (s.control.enabled) control_ = std::make_unique<ControllerBank>(s);
+  scorer_ = std::make_unique<ControlScorer>(s, world_.Block());
+  metrics_.tethers.resize(s.tethers.size());
+  for (std::size_t i = 0; i < s.tethers.size(); ++i) metrics_.tethers[i].name = s.tethers[i].name;
+  metrics_.control.enabled = control_ != nullptr;
   columns_ = {"time_s",        "block_x_m",      "block_y_m",           "block_z_m",     "block_angle_rad",
               "block_vx_m_s",  "block_vz_m_s",   "block_omega_y_rad_s", "pivot_x_m",     "pivot_y_m",
               "block_roll_rad", "block_pitch_rad", "block_yaw_rad",     "block_qw",      "block_qx",
@@ -109,7 +119,7 @@ void Simulation::Sample(std::vector<double>* row) const {
     double tq = 0;
     for (double w : r.wheel_torque_N_m) tq += w / 4.0;
     row->insert(row->end(), {r.p_m.x(), r.p_m.y(), r.heading_rad, r.forward_speed_m_s, tq});
-    if (control_) row->push_back(control_->command(i));
+    if (control_) row->push_back(CommandColumn(i));
   }
   if (control_) {
     const GraspCommand& g = control_->last();
@@ -125,17 +135,84 @@ void Simulation::SampleLinks(std::vector<double>* row) const {
     for (const Eigen::Vector3d& p : world_.TetherPoints(i)) row->insert(row->end(), {p.x(), p.y(), p.z()});
 }
 
-RunResult Simulation::Run(const RowSink& rows, const RowSink& links, const Progress& progress) {
-  RunResult res;
-  const double dt = world_.time_step_s();
-  const long total = std::lround(scenario_.duration_s / dt);
-  const long every = std::max<long>(1, std::lround(1.0 / (scenario_.output.rate_hz * dt)));
-  res.metrics.tethers.resize(scenario_.tethers.size());
-  for (std::size_t i = 0; i < scenario_.tethers.size(); ++i) res.metrics.tethers[i].name = scenario_.tethers[i].name;
-  ControlMetrics& cm = res.metrics.control;
-  cm.enabled = control_ != nullptr;
-  ControlScorer scorer(scenario_, world_.Block());
+// The timeseries' command column of a robot: the built-in tracker's forward
+// command, or the mean of the left and right commands sent from outside when
+// they are of the column's kind (NaN when they are not: torques under a
+// velocity tracker's rad/s column, or speeds under a torque tracker's).
+double Simulation::CommandColumn(int robot) const {
+  const External& x = external_.at(static_cast<std::size_t>(robot));
+  if (!x.on) return control_->command(robot);
+  const bool torque_column = scenario_.robots[static_cast<std::size_t>(robot)].tracker.type == TrackerType::kTorque;
+  return x.torque == torque_column ? 0.5 * (x.left + x.right) : std::numeric_limits<double>::quiet_NaN();
+}
 
+bool Simulation::Step(const ControlHook& after_control) {
+  if (world_.fault()) return false;
+  if (in_hook_) throw std::logic_error("a simulation cannot be stepped from inside its own controller");
+  const long step = world_.steps();
+  ControlMetrics& cm = metrics_.control;
+  if (control_ && control_->Due(step)) {
+    const BlockState b = world_.Block();
+    for (int i = 0; i < world_.num_tethers(); ++i) readings_[static_cast<std::size_t>(i)] = world_.Tether(i);
+    for (int i = 0; i < world_.num_robots(); ++i) robots_[static_cast<std::size_t>(i)] = world_.Robot(i);
+    for (const RobotCommand& c : control_->Update(world_.time_s(), b, world_.BlockGroundContacts(), readings_, robots_)) {
+      if (external_[static_cast<std::size_t>(c.robot)].on) continue;
+      if (c.wheel.torque) {
+        world_.CommandWheelTorques(c.robot, c.wheel.left, c.wheel.right);
+      } else {
+        world_.CommandWheelSpeeds(c.robot, c.wheel.left, c.wheel.right);
+      }
+    }
+    const GraspCommand& g = control_->last();
+    if (g.status == AllocationStatus::kOk) ++cm.ok_steps;
+    if (g.status == AllocationStatus::kInfeasible) ++cm.infeasible_steps;
+    if (g.status == AllocationStatus::kFailed) ++cm.failed_steps;
+    cm.max_residual_N = std::max(cm.max_residual_N, g.residual_N);
+    cm.max_residual_N_m = std::max(cm.max_residual_N_m, g.residual_N_m);
+    for (const int t : control_->tethers())
+      metrics_.tethers[static_cast<std::size_t>(t)].tracking_error_N.Add(
+          readings_[static_cast<std::size_t>(t)].tension_N - control_->desired_N(t));
+  }
+  if (after_control && step % control_every_ == 0) {
+    in_hook_ = true;
+    try {
+      after_control();
+    } catch (...) {
+      in_hook_ = false;
+      throw;
+    }
+    in_hook_ = false;
+  }
+  world_.Step();
+  if (world_.fault()) return false;
+  for (int i = 0; i < world_.num_tethers(); ++i) {
+    const TetherReading& r = world_.Tether(i);
+    TetherMetrics& m = metrics_.tethers[static_cast<std::size_t>(i)];
+    m.tension_N.Add(r.tension_N);
+    m.block_end_N.Add(r.block_end_N);
+    m.far_end_N.Add(r.far_end_N);
+    m.stretch.Add(r.stretch);
+    m.final_tension_N = r.tension_N;
+  }
+  if (control_ && control_->Due(step + 1)) {
+    scorer_->Add(world_.time_s(), world_.Block(), &cm);
+    for (int i = 0; i < world_.num_robots(); ++i)
+      for (double w : world_.Robot(i).wheel_torque_N_m) cm.max_wheel_torque_N_m = std::max(cm.max_wheel_torque_N_m, std::abs(w));
+  }
+  return true;
+}
+
+bool Simulation::Settled() const {
+  const ControlMetrics& cm = metrics_.control;
+  const double hold_s = scenario_.control.stop_after_settled_s;
+  return control_ && hold_s > 0 && cm.converged && world_.time_s() - cm.settle_time_s >= hold_s - 0.5 * world_.time_step_s();
+}
+
+RunResult Simulation::Run(const RowSink& rows, const RowSink& links, const Progress& progress, long end_step,
+                          const ControlHook& after_control) {
+  const double dt = world_.time_step_s();
+  const long total = end_step >= 0 ? end_step : std::lround(scenario_.duration_s / dt);
+  const long every = std::max<long>(1, std::lround(1.0 / (scenario_.output.rate_hz * dt)));
   std::vector<double> row;
   auto emit = [&]() {
     if (rows) {
@@ -148,69 +225,93 @@ RunResult Simulation::Run(const RowSink& rows, const RowSink& links, const Progr
     }
   };
   emit();
-  std::vector<TetherReading> readings(scenario_.tethers.size());
-  std::vector<RobotState> robots(scenario_.robots.size());
-  for (long step = 0; step < total; ++step) {
-    if (control_ && control_->Due(step)) {
-      const BlockState b = world_.Block();
-      for (int i = 0; i < world_.num_tethers(); ++i) readings[static_cast<std::size_t>(i)] = world_.Tether(i);
-      for (int i = 0; i < world_.num_robots(); ++i) robots[static_cast<std::size_t>(i)] = world_.Robot(i);
-      for (const RobotCommand& c : control_->Update(world_.time_s(), b, world_.BlockGroundContacts(), readings, robots)) {
-        if (c.wheel.torque) {
-          world_.CommandWheelTorques(c.robot, c.wheel.left, c.wheel.right);
-        } else {
-          world_.CommandWheelSpeeds(c.robot, c.wheel.left, c.wheel.right);
-        }
-      }
-      const GraspCommand& g = control_->last();
-      if (g.status == AllocationStatus::kOk) ++cm.ok_steps;
-      if (g.status == AllocationStatus::kInfeasible) ++cm.infeasible_steps;
-      if (g.status == AllocationStatus::kFailed) ++cm.failed_steps;
-      cm.max_residual_N = std::max(cm.max_residual_N, g.residual_N);
-      cm.max_residual_N_m = std::max(cm.max_residual_N_m, g.residual_N_m);
-      for (std::size_t k = 0; k < control_->tethers().size(); ++k) {
-        const int t = control_->tethers()[k];
-        res.metrics.tethers[static_cast<std::size_t>(t)].tracking_error_N.Add(
-            readings[static_cast<std::size_t>(t)].tension_N - g.desired_N(static_cast<int>(k)));
-      }
-    }
-    world_.Step();
-    if (world_.fault()) {
-      res.fault = world_.fault();
-      break;
-    }
-    for (int i = 0; i < world_.num_tethers(); ++i) {
-      const TetherReading& r = world_.Tether(i);
-      TetherMetrics& m = res.metrics.tethers[static_cast<std::size_t>(i)];
-      m.tension_N.Add(r.tension_N);
-      m.block_end_N.Add(r.block_end_N);
-      m.far_end_N.Add(r.far_end_N);
-      m.stretch.Add(r.stretch);
-      m.final_tension_N = r.tension_N;
-    }
-    if (control_ && control_->Due(step + 1)) {
-      const BlockState b = world_.Block();
-      scorer.Add(world_.time_s(), b, &cm);
-      for (int i = 0; i < world_.num_robots(); ++i)
-        for (double w : world_.Robot(i).wheel_torque_N_m) cm.max_wheel_torque_N_m = std::max(cm.max_wheel_torque_N_m, std::abs(w));
-    }
-    const double hold_s = scenario_.control.stop_after_settled_s;
-    const bool settled = control_ && hold_s > 0 && cm.converged && world_.time_s() - cm.settle_time_s >= hold_s - 0.5 * dt;
-    if ((step + 1) % every == 0 || settled) emit();
+  while (world_.steps() < total) {
+    if (!Step(after_control)) break;
+    const long n = world_.steps();
+    const bool settled = Settled();
+    if (n % every == 0 || settled) emit();
     if (settled) break;
-    if (progress && (step + 1) % 1000 == 0) progress(world_.time_s(), step + 1);
+    if (progress && n % 1000 == 0) progress(world_.time_s(), n);
   }
+  return Result();
+}
+
+RunResult Simulation::Result() const {
+  RunResult res;
+  res.metrics = metrics_;
   if (control_) {
+    ControlMetrics& cm = res.metrics.control;
     const GraspController& g = control_->grasp();
     cm.waypoint_reached_s = g.mode().state().reached_s;
     cm.stall_s = g.progress().first_stall_s();
     cm.stall_reason = g.progress().reason();
     cm.stalled_steps = g.progress().stalled_steps();
   }
+  res.fault = world_.fault();
   res.steps = world_.steps();
   res.sim_s = world_.time_s();
   res.final_block = world_.Block();
   return res;
+}
+
+void Simulation::CommandWheelSpeeds(int robot, double left_rad_s, double right_rad_s) {
+  world_.CommandWheelSpeeds(robot, left_rad_s, right_rad_s);
+  external_.at(static_cast<std::size_t>(robot)) = {true, false, left_rad_s, right_rad_s};
+}
+
+void Simulation::CommandWheelTorques(int robot, double left_N_m, double right_N_m) {
+  world_.CommandWheelTorques(robot, left_N_m, right_N_m);
+  external_.at(static_cast<std::size_t>(robot)) = {true, true, left_N_m, right_N_m};
+}
+
+void Simulation::CommandDesiredTension(int tether, double desired_N) {
+  if (!control_) throw std::invalid_argument("control.enabled is false: no tension tracker follows a desired tension");
+  if (tether < 0 || tether >= world_.num_tethers()) throw std::out_of_range("no tether " + std::to_string(tether));
+  if (!std::isfinite(desired_N)) throw std::invalid_argument("the desired tension must be finite");
+  control_->OverrideDesired(tether, desired_N);
+  const auto& ts = control_->tethers();
+  const auto k = static_cast<std::size_t>(std::find(ts.begin(), ts.end(), tether) - ts.begin());
+  external_.at(static_cast<std::size_t>(control_->robots()[k])).on = false;
+}
+
+void Simulation::UseBuiltin(int robot, bool on) {
+  External& x = external_.at(static_cast<std::size_t>(robot));
+  const int tether = TetherOfRobot(robot);
+  if (!on) {
+    if (x.on) return;
+    const bool torque = tether >= 0 ? scenario_.robots[static_cast<std::size_t>(robot)].tracker.type == TrackerType::kTorque
+                                    : scenario_.robots[static_cast<std::size_t>(robot)].drive.mode == DriveMode::kTorque;
+    const double value = tether >= 0 ? control_->command(robot) : 0.0;
+    x = {true, torque, value, value};
+    return;
+  }
+  x.on = false;
+  if (tether >= 0) {
+    control_->OverrideDesired(tether, std::nullopt);
+  } else {
+    ApplyScenarioDrive(robot);
+  }
+}
+
+bool Simulation::UsesBuiltin(int robot) const { return !external_.at(static_cast<std::size_t>(robot)).on; }
+
+void Simulation::ApplyScenarioDrive(int robot) {
+  const DriveConfig& d = scenario_.robots.at(static_cast<std::size_t>(robot)).drive;
+  if (d.mode == DriveMode::kTorque) {
+    world_.CommandWheelTorques(robot, d.wheel_torque_N_m, d.wheel_torque_N_m);
+  } else {
+    world_.CommandWheelSpeeds(robot, d.wheel_speed_rad_s, d.wheel_speed_rad_s);
+  }
+}
+
+double Simulation::desired_N(int tether) const {
+  if (tether < 0 || tether >= world_.num_tethers()) throw std::out_of_range("no tether " + std::to_string(tether));
+  return control_ ? control_->desired_N(tether) : 0.0;
+}
+
+int Simulation::TetherOfRobot(int robot) const {
+  if (robot < 0 || robot >= world_.num_robots()) throw std::out_of_range("no robot " + std::to_string(robot));
+  return control_ ? control_->TetherOfRobot(robot) : -1;
 }
 
 }  // namespace tethersim

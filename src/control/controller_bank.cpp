@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace tethersim {
 
 ControllerBank::ControllerBank(const Scenario& s)
     : desired_by_tether_(s.tethers.size(), 0.0),
+      override_by_tether_(s.tethers.size()),
       command_by_robot_(s.robots.size(), 0.0),
       track_block_end_(s.control.track_block_end) {
   every_ = std::max<long>(1, std::lround(1.0 / (s.control.rate_hz * s.solver.time_step_s)));
@@ -30,7 +33,8 @@ std::vector<RobotCommand> ControllerBank::Update(double t_s, const BlockState& b
   std::vector<RobotCommand> out;
   for (std::size_t k = 0; k < tethers_.size(); ++k) {
     const int t = tethers_[k];
-    const double desired = last_.desired_N(static_cast<int>(k));
+    const std::optional<double>& o = override_by_tether_[static_cast<std::size_t>(t)];
+    const double desired = o ? *o : last_.desired_N(static_cast<int>(k));
     desired_by_tether_[static_cast<std::size_t>(t)] = desired;
     const TetherReading& r = readings[static_cast<std::size_t>(t)];
     const RobotState& robot = robots.at(static_cast<std::size_t>(robots_[k]));
@@ -46,6 +50,18 @@ std::vector<RobotCommand> ControllerBank::Update(double t_s, const BlockState& b
     out.push_back({robots_[k], w});
   }
   return out;
+}
+
+int ControllerBank::TetherOfRobot(int robot) const {
+  for (std::size_t k = 0; k < robots_.size(); ++k)
+    if (robots_[k] == robot) return tethers_[k];
+  return -1;
+}
+
+void ControllerBank::OverrideDesired(int tether, std::optional<double> desired_N) {
+  if (std::find(tethers_.begin(), tethers_.end(), tether) == tethers_.end())
+    throw std::invalid_argument("tether " + std::to_string(tether) + " is not held by a robot's tension tracker");
+  override_by_tether_.at(static_cast<std::size_t>(tether)) = desired_N;
 }
 
 double ControllerBank::desired_N(int tether) const { return desired_by_tether_.at(static_cast<std::size_t>(tether)); }

@@ -273,6 +273,23 @@ btVector3 TetherChain::PathPoint(double t_s) const {
   return ToBt(p.back().p_m);
 }
 
+bool TetherChain::CommandEndForce(const Eigen::Vector3d& f_N) {
+  if (end_.type != TetherEndType::kForce) return false;
+  end_.force_N = f_N;
+  end_.ramp_s = 0.0;
+  return true;
+}
+
+bool TetherChain::CommandEndPoint(const Eigen::Vector3d& p_m) {
+  if (!world_anchor_) return false;
+  end_.type = TetherEndType::kFixed;
+  end_.point_m = p_m;
+  far_pivot_ = ToBt(p_m);
+  if (mb_far_c_) mb_far_c_->setPivotInB(far_pivot_);
+  if (rb_far_c_) rb_far_c_->setPivotB(far_pivot_);
+  return true;
+}
+
 btVector3 TetherChain::ForceAt(double t_s) const {
   const double w = end_.ramp_s > 0 ? std::min(1.0, t_s / end_.ramp_s) : 1.0;
   return ToBt(end_.force_N * w);

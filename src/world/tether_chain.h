@@ -57,6 +57,13 @@ class TetherChain {
 
   const std::string& name() const { return name_; }
 
+  // Commands from outside that replace the scenario's far end from the next
+  // step on: a force end's force (world frame, N; no ramp), a fixed or path
+  // end's anchor (world point, m; held, the path no longer followed).
+  // Return false, changing nothing, for an end of another type.
+  bool CommandEndForce(const Eigen::Vector3d& f_N);
+  bool CommandEndPoint(const Eigen::Vector3d& p_m);
+
  private:
   btVector3 LinkPoint(int i, double along) const;   // along in [-1, 1]: start to end of link i
   btVector3 LinkVelocity(int i) const;   // rigid construction only

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "world/bullet_scene.h"
 
@@ -35,6 +36,14 @@ void World::CommandWheelSpeeds(int robot, double left_rad_s, double right_rad_s)
 }
 void World::CommandWheelTorques(int robot, double left_N_m, double right_N_m) {
   scene_->robots.at(static_cast<std::size_t>(robot))->CommandTorques(left_N_m, right_N_m);
+}
+void World::CommandFarEndForce(int tether, const Eigen::Vector3d& f_N) {
+  TetherChain& t = *scene_->tethers.at(static_cast<std::size_t>(tether));
+  if (!t.CommandEndForce(f_N)) throw std::invalid_argument(t.name() + ": its far end is not a force end");
+}
+void World::CommandFarEndPoint(int tether, const Eigen::Vector3d& p_m) {
+  TetherChain& t = *scene_->tethers.at(static_cast<std::size_t>(tether));
+  if (!t.CommandEndPoint(p_m)) throw std::invalid_argument(t.name() + ": its far end is not a fixed or path end");
 }
 const std::optional<Fault>& World::fault() const { return scene_->fault; }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "tethersim/control/grasp_controller.h"
@@ -34,6 +35,16 @@ class ControllerBank {
   double desired_N(int tether) const;
   double command(int robot) const;   // last forward wheel command of each robot
   const std::vector<int>& tethers() const { return tethers_; }
+  // The scenario robot index holding each controlled tether (as tethers()).
+  const std::vector<int>& robots() const { return robots_; }
+  // The controlled tether a robot holds, or -1.
+  int TetherOfRobot(int robot) const;
+  // A desired tension [N] for a controlled tether's tracker that replaces the
+  // grasp controller's from the next update (nullopt: the grasp
+  // controller's again). The grasp controller still runs; desired_N() then
+  // reports the override. Throws std::invalid_argument for a tether no
+  // robot's tracker controls.
+  void OverrideDesired(int tether, std::optional<double> desired_N);
 
  private:
   std::vector<int> tethers_;       // controlled tethers
@@ -42,6 +53,7 @@ class ControllerBank {
   std::unique_ptr<GraspController> grasp_;
   GraspCommand last_;
   std::vector<double> desired_by_tether_;
+  std::vector<std::optional<double>> override_by_tether_;
   std::vector<double> command_by_robot_;
   long every_;
   bool track_block_end_;

@@ -44,6 +44,11 @@ class World {
   // model's limits; forward is positive.
   void CommandWheelSpeeds(int robot, double left_rad_s, double right_rad_s);
   void CommandWheelTorques(int robot, double left_N_m, double right_N_m);
+  // A force end's force (world frame, N, no ramp) or a fixed or path end's
+  // anchor (world point, m, held), from the next step on. Throw
+  // std::invalid_argument for a tether whose far end is of another type.
+  void CommandFarEndForce(int tether, const Eigen::Vector3d& f_N);
+  void CommandFarEndPoint(int tether, const Eigen::Vector3d& p_m);
 
   // The first limit the current state breaks, if any (checked by Step()).
   const std::optional<Fault>& fault() const;

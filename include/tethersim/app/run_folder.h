@@ -1,0 +1,37 @@
+// A run's folder: timeseries.csv (timeseries.partial.csv after a fault),
+// tether_links.csv (with output.tether_links), scene.json and summary.json,
+// written atomically and together. The one writer behind `tethersim run` and
+// the Python module's Simulation.run.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tethersim/app/simulation.h"
+#include "tethersim/control/task_feasibility.h"
+#include "tethersim/scenario/scenario.h"
+
+namespace tethersim {
+
+struct RunFolderOptions {
+  std::string dir;                      // made by PrepareRunFolder
+  std::vector<std::string> overrides;   // recorded in summary.json
+  bool progress = false;                // a bar on stderr, when it is a terminal
+  long end_step = -1;                   // run to this step (-1: the end of duration_s)
+  Simulation::ControlHook after_control;  // an outside controller (Simulation::Step)
+};
+
+// What summary.json records of the task (control/task_feasibility.h); throws
+// InputError when control.refuse_infeasible and the task is infeasible.
+TaskFeasibility CheckTask(const Scenario& s);
+
+// Creates the folder; an InputError if it cannot.
+void PrepareRunFolder(const std::string& dir);
+
+// Runs sim from its current step to the end and writes the folder. A broken
+// limit is result.fault (the rows so far in timeseries.partial.csv, the
+// summary "complete": false); a failed write throws std::runtime_error and
+// leaves nothing that looks complete. result.wall_s is the run's wall time.
+RunResult RunToFolder(Simulation& sim, const TaskFeasibility& feasibility, const RunFolderOptions& opt);
+
+}  // namespace tethersim

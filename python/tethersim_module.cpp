@@ -1,0 +1,373 @@
+// The Python module `tethersim`: scenarios loaded and validated as the CLI
+// loads them, and simulations stepped, read (numpy arrays, world frame, SI
+// units) and commanded from Python. Each Simulation owns its own world: no
+// state is shared between them. The bindings add no physics of their own:
+// Simulation.run writes the folder through the CLI's writer (app/run_folder.h).
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "tethersim/app/build_info.h"
+#include "tethersim/app/run_folder.h"
+#include "tethersim/app/simulation.h"
+#include "tethersim/control/object_estimate.h"
+#include "tethersim/scenario/input_error.h"
+#include "tethersim/scenario/scenario_loader.h"
+
+namespace py = pybind11;
+
+namespace tethersim {
+namespace {
+
+// A physics limit broken (NaN, speed, distance, stretch): the CLI's diagnostic
+// without its "tethersim: " prefix.
+class FaultError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A loaded scenario and the overrides that made it (summary.json records them).
+struct PyScenario {
+  Scenario scenario;
+  std::vector<std::string> overrides;
+};
+
+struct PySimulation {
+  explicit PySimulation(const PyScenario& s)
+      : feasibility(CheckTask(s.scenario)), overrides(s.overrides), sim(std::make_unique<Simulation>(s.scenario)) {}
+  TaskFeasibility feasibility;
+  std::vector<std::string> overrides;
+  std::unique_ptr<Simulation> sim;
+};
+
+[[noreturn]] void ThrowFault(const Simulation& sim) {
+  throw FaultError(sim.scenario().name + ": " + sim.fault()->ToString());
+}
+
+// An (n x k) array of doubles, filled by f(i, data of row i).
+template <typename F>
+py::array_t<double> Rows(std::size_t n, std::size_t k, F f) {
+  py::array_t<double> a(std::vector<py::ssize_t>{static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(k)});
+  double* d = a.mutable_data();
+  for (std::size_t i = 0; i < n; ++i) f(i, d + i * k);
+  return a;
+}
+
+py::array_t<double> Vec(std::initializer_list<double> v) {
+  py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), a.mutable_data());
+  return a;
+}
+
+template <typename F>
+py::array_t<double> Each(std::size_t n, F f) {
+  py::array_t<double> a(static_cast<py::ssize_t>(n));
+  double* d = a.mutable_data();
+  for (std::size_t i = 0; i < n; ++i) d[i] = f(i);
+  return a;
+}
+
+void Put3(double* d, const Eigen::Vector3d& v) {
+  d[0] = v.x();
+  d[1] = v.y();
+  d[2] = v.z();
+}
+
+int IndexOf(const std::vector<std::string>& names, const py::handle& key, const char* what) {
+  if (py::isinstance<py::str>(key)) {
+    const std::string name = key.cast<std::string>();
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == name) return static_cast<int>(i);
+    std::string known;
+    for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+    throw py::key_error("no " + std::string(what) + " named '" + ShowValue(name) + "' (the scenario's: " + known + ")");
+  }
+  const int i = key.cast<int>();
+  if (i < 0 || static_cast<std::size_t>(i) >= names.size())
+    throw py::index_error(std::string(what) + " index " + std::to_string(i) + " out of range (" +
+                          std::to_string(names.size()) + ")");
+  return i;
+}
+
+std::vector<std::string> RobotNames(const Scenario& s) {
+  std::vector<std::string> n;
+  for (const RobotSpec& r : s.robots) n.push_back(r.name);
+  return n;
+}
+
+std::vector<std::string> TetherNames(const Scenario& s) {
+  std::vector<std::string> n;
+  for (const TetherSpec& t : s.tethers) n.push_back(t.name);
+  return n;
+}
+
+PyScenario Load(const py::object& what, const std::vector<std::string>& overrides) {
+  if (py::isinstance<py::dict>(what)) {
+    // JSON is YAML: the dict goes through the same loader as a file.
+    const std::string text = py::module_::import("json").attr("dumps")(what, py::arg("indent") = 1).cast<std::string>();
+    return {LoadScenarioText(text, "<dict>", overrides), overrides};
+  }
+  const std::string path = py::str(py::module_::import("os").attr("fspath")(what)).cast<std::string>();
+  return {LoadScenario(path, overrides), overrides};
+}
+
+py::dict TrackerDict(const TrackerConfig& t) {
+  py::dict d;
+  d["type"] = t.type == TrackerType::kTorque ? "torque" : "velocity";
+  d["step_gain_m_N"] = t.step_gain_m_N;
+  d["overshoot_scale"] = t.overshoot_scale;
+  d["position_gain_1_s"] = t.position_gain_1_s;
+  d["kp_N_m_N"] = t.kp_N_m_N;
+  d["kd_N_m_s_N"] = t.kd_N_m_s_N;
+  d["ki_N_m_N_s"] = t.ki_N_m_N_s;
+  d["integral_limit_N"] = t.integral_limit_N;
+  d["feedforward"] = t.feedforward;
+  d["speed_damping_N_s_m"] = t.speed_damping_N_s_m;
+  d["tension_tolerance_N"] = t.tension_tolerance_N;
+  d["error_filter_s"] = t.error_filter_s;
+  d["steer_gain_1_s"] = t.steer_gain_1_s;
+  d["steer_kp_N_m_rad"] = t.steer_kp_N_m_rad;
+  d["steer_kd_N_m_s_rad"] = t.steer_kd_N_m_s_rad;
+  return d;
+}
+
+py::dict RobotModelDict(const RobotModel& r) {
+  py::dict d;
+  d["wheel_radius_m"] = r.wheel_radius_m;
+  d["track_m"] = r.track_m;
+  d["wheelbase_m"] = r.wheelbase_m;
+  d["max_wheel_torque_N_m"] = r.max_wheel_torque_N_m;
+  d["max_wheel_speed_rad_s"] = r.max_wheel_speed_rad_s;
+  d["max_wheel_accel_rad_s2"] = r.max_wheel_accel_rad_s2;
+  d["total_mass_kg"] = r.total_mass_kg();
+  return d;
+}
+
+py::dict State(const Simulation& sim) {
+  const World& w = sim.world();
+  const Scenario& s = sim.scenario();
+  py::dict d;
+  d["time"] = w.time_s();
+  const BlockState b = w.Block();
+  d["block_position"] = Vec({b.p_WB_m.x(), b.p_WB_m.y(), b.p_WB_m.z()});
+  d["block_quaternion"] = Vec({b.R_WB.w(), b.R_WB.x(), b.R_WB.y(), b.R_WB.z()});
+  d["block_angle"] = b.angle_rad;
+  d["block_rpy"] = Vec({b.roll_rad, b.pitch_rad, b.yaw_rad});
+  d["block_linear_velocity"] = Vec({b.v_WB_m_s.x(), b.v_WB_m_s.y(), b.v_WB_m_s.z()});
+  d["block_angular_velocity"] = Vec({b.w_WB_rad_s.x(), b.w_WB_rad_s.y(), b.w_WB_rad_s.z()});
+  const std::vector<GroundContact> contacts = w.BlockGroundContacts();
+  d["contact_points"] = Rows(contacts.size(), 3, [&](std::size_t i, double* p) { Put3(p, contacts[i].p_W_m); });
+  d["contact_normals"] = Rows(contacts.size(), 3, [&](std::size_t i, double* p) { Put3(p, contacts[i].n_W); });
+  d["contact_normal_forces"] = Each(contacts.size(), [&](std::size_t i) { return contacts[i].normal_force_N; });
+  d["contact_depths"] = Each(contacts.size(), [&](std::size_t i) { return contacts[i].depth_m; });
+  const SupportSet support = GroundSupport(contacts, s.control.contact_gap_m);
+  d["support_type"] = static_cast<int>(support.type);
+  d["support_centroid"] = Vec({support.centroid_W.x(), support.centroid_W.y(), support.centroid_W.z()});
+
+  const std::size_t nt = static_cast<std::size_t>(w.num_tethers());
+  auto tether = [&](std::size_t i) -> const TetherReading& { return w.Tether(static_cast<int>(i)); };
+  d["tether_tension"] = Each(nt, [&](std::size_t i) { return tether(i).tension_N; });
+  d["tether_block_end"] = Each(nt, [&](std::size_t i) { return tether(i).block_end_N; });
+  d["tether_far_end"] = Each(nt, [&](std::size_t i) { return tether(i).far_end_N; });
+  d["tether_stretch"] = Each(nt, [&](std::size_t i) { return tether(i).stretch; });
+  d["tether_force_on_block"] = Rows(nt, 3, [&](std::size_t i, double* p) { Put3(p, tether(i).f_block_N); });
+  d["tether_direction"] = Rows(nt, 3, [&](std::size_t i, double* p) { Put3(p, tether(i).u_block); });
+  d["tether_block_attach"] = Rows(nt, 3, [&](std::size_t i, double* p) { Put3(p, tether(i).p_block_attach_m); });
+  d["tether_far_attach"] = Rows(nt, 3, [&](std::size_t i, double* p) { Put3(p, tether(i).p_far_attach_m); });
+  const std::size_t np = static_cast<std::size_t>(s.tether.links + 1);
+  py::array_t<double> links(std::vector<py::ssize_t>{static_cast<py::ssize_t>(nt), static_cast<py::ssize_t>(np), 3});
+  double* lp = links.mutable_data();
+  for (std::size_t i = 0; i < nt; ++i) {
+    const std::vector<Eigen::Vector3d> pts = w.TetherPoints(static_cast<int>(i));
+    for (std::size_t k = 0; k < np; ++k) Put3(lp + (i * np + k) * 3, pts.at(k));
+  }
+  d["tether_links"] = links;
+  d["desired_tension"] = Each(nt, [&](std::size_t i) { return sim.desired_N(static_cast<int>(i)); });
+
+  const std::size_t nr = static_cast<std::size_t>(w.num_robots());
+  std::vector<RobotState> robots;
+  for (std::size_t i = 0; i < nr; ++i) robots.push_back(w.Robot(static_cast<int>(i)));
+  d["robot_position"] = Rows(nr, 3, [&](std::size_t i, double* p) { Put3(p, robots[i].p_m); });
+  d["robot_heading"] = Each(nr, [&](std::size_t i) { return robots[i].heading_rad; });
+  d["robot_forward_speed"] = Each(nr, [&](std::size_t i) { return robots[i].forward_speed_m_s; });
+  d["robot_yaw_rate"] = Each(nr, [&](std::size_t i) { return robots[i].yaw_rate_rad_s; });
+  d["robot_hitch"] = Rows(nr, 3, [&](std::size_t i, double* p) { Put3(p, robots[i].p_hitch_m); });
+  d["robot_wheel_speeds"] = Rows(nr, 4, [&](std::size_t i, double* p) { std::copy_n(robots[i].wheel_speed_rad_s, 4, p); });
+  d["robot_wheel_torques"] = Rows(nr, 4, [&](std::size_t i, double* p) { std::copy_n(robots[i].wheel_torque_N_m, 4, p); });
+  return d;
+}
+
+py::dict ResultDict(const RunResult& r) {
+  py::dict d;
+  d["complete"] = !r.fault.has_value();
+  d["steps"] = r.steps;
+  d["simulated_s"] = r.sim_s;
+  d["wall_s"] = r.wall_s;
+  d["real_time_factor"] = r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0;
+  const ControlMetrics& c = r.metrics.control;
+  if (c.enabled) {
+    d["converged"] = c.converged;
+    d["settle_time_s"] = c.settle_time_s >= 0 ? py::object(py::float_(c.settle_time_s)) : py::object(py::none());
+    d["final_angle_error_rad"] = c.final_angle_error_rad;
+    d["final_x_error_m"] = c.final_x_error_m;
+    d["final_yaw_error_rad"] = c.final_yaw_error_rad;
+    d["final_position_error_m"] = Vec({c.final_position_error_m[0], c.final_position_error_m[1]});
+  }
+  return d;
+}
+
+Eigen::Vector3d Point3(const std::vector<double>& v, const char* what) {
+  if (v.size() != 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
+    throw py::value_error(std::string(what) + " must be 3 finite numbers");
+  return {v[0], v[1], v[2]};
+}
+
+}  // namespace
+}  // namespace tethersim
+
+PYBIND11_MODULE(tethersim, m) {
+  using namespace tethersim;
+  m.doc() = "tethersim: robots pulling a block through tethers (Bullet), stepped and commanded from Python";
+  m.attr("__version__") = GetBuildInfo().version;
+  m.attr("build_info") = py::dict(py::arg("tethersim") = GetBuildInfo().version, py::arg("commit") = GetBuildInfo().commit,
+                                  py::arg("bullet") = GetBuildInfo().bullet_version,
+                                  py::arg("bullet_precision") = GetBuildInfo().bullet_precision,
+                                  py::arg("compiler") = GetBuildInfo().compiler);
+
+  static py::exception<InputError> input_error(m, "InputError", PyExc_Exception);
+  static py::exception<FaultError> fault_error(m, "SimulationFault", PyExc_Exception);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      input_error(ShowValue(e.what(), 800).c_str());
+    } catch (const FaultError& e) {
+      fault_error(e.what());
+    }
+  });
+
+  py::class_<PyScenario>(m, "Scenario", "A validated scenario (tethersim.load).")
+      .def_property_readonly("name", [](const PyScenario& s) { return s.scenario.name; })
+      .def_property_readonly("source", [](const PyScenario& s) { return s.scenario.source; })
+      .def_property_readonly("overrides", [](const PyScenario& s) { return s.overrides; })
+      .def_property_readonly("duration_s", [](const PyScenario& s) { return s.scenario.duration_s; })
+      .def_property_readonly("time_step_s", [](const PyScenario& s) { return s.scenario.solver.time_step_s; })
+      .def_property_readonly("control_enabled", [](const PyScenario& s) { return s.scenario.control.enabled; })
+      .def_property_readonly("control_rate_hz", [](const PyScenario& s) { return s.scenario.control.rate_hz; })
+      .def_property_readonly("output_rate_hz", [](const PyScenario& s) { return s.scenario.output.rate_hz; })
+      .def_property_readonly("angle_tolerance_rad", [](const PyScenario& s) { return s.scenario.control.angle_tolerance_rad; })
+      .def_property_readonly("x_tolerance_m", [](const PyScenario& s) { return s.scenario.control.x_tolerance_m; })
+      .def_property_readonly("track_block_end", [](const PyScenario& s) { return s.scenario.control.track_block_end; })
+      .def_property_readonly("robots", [](const PyScenario& s) { return RobotNames(s.scenario); })
+      .def_property_readonly("tethers", [](const PyScenario& s) { return TetherNames(s.scenario); })
+      .def_property_readonly("robot_model", [](const PyScenario& s) { return RobotModelDict(s.scenario.robot); })
+      .def("tracker", [](const PyScenario& s, const py::object& robot) {
+             return TrackerDict(s.scenario.robots[static_cast<std::size_t>(IndexOf(RobotNames(s.scenario), robot, "robot"))].tracker);
+           }, py::arg("robot"), "The tension tracker settings of a robot (name or index).")
+      .def("tether_robot", [](const PyScenario& s, const py::object& tether) -> py::object {
+             const TetherSpec& t = s.scenario.tethers[static_cast<std::size_t>(IndexOf(TetherNames(s.scenario), tether, "tether"))];
+             if (t.end.type != TetherEndType::kRobot) return py::none();
+             return py::int_(t.end.robot_index);
+           }, py::arg("tether"), "The index of the robot holding a tether's far end, or None.")
+      .def("__repr__", [](const PyScenario& s) { return "<tethersim.Scenario '" + s.scenario.name + "' from " + s.scenario.source + ">"; });
+
+  m.def("load", &Load, py::arg("path_or_dict"), py::arg("overrides") = std::vector<std::string>{},
+        "Loads and validates a scenario from a file path (or a dict of the same keys), applying overrides\n"
+        "(\"key.path=value\", as --set). Raises tethersim.InputError with the CLI's one-line message.");
+
+  py::class_<PySimulation>(m, "Simulation",
+                           "One simulation of a scenario: its own world, built-in controllers and metrics.")
+      .def(py::init<const PyScenario&>(), py::arg("scenario"))
+      .def_property_readonly("time", [](const PySimulation& p) { return p.sim->world().time_s(); }, "simulated time [s]")
+      .def_property_readonly("steps", [](const PySimulation& p) { return p.sim->world().steps(); })
+      .def_property_readonly("time_step", [](const PySimulation& p) { return p.sim->world().time_step_s(); }, "[s]")
+      .def_property_readonly("control_every", [](const PySimulation& p) { return p.sim->control_every(); },
+                             "physics steps per control update (control.rate_hz)")
+      .def_property_readonly("robots", [](const PySimulation& p) { return RobotNames(p.sim->scenario()); })
+      .def_property_readonly("tethers", [](const PySimulation& p) { return TetherNames(p.sim->scenario()); })
+      .def("step", [](PySimulation& p, long n) {
+             if (n < 0) throw py::value_error("step: n must be >= 0");
+             for (long i = 0; i < n; ++i)
+               if (!p.sim->Step()) ThrowFault(*p.sim);
+           }, py::arg("n") = 1,
+           "Advances n physics steps, the built-in controllers acting at their rate. Raises SimulationFault when a limit breaks.")
+      .def("state", [](const PySimulation& p) { return State(*p.sim); },
+           "The current state as a dict of numpy arrays (world frame, SI units).")
+      .def("row", [](const PySimulation& p) {
+             std::vector<double> row;
+             p.sim->Sample(&row);
+             py::dict d;
+             for (std::size_t i = 0; i < row.size(); ++i) d[py::str(p.sim->columns()[i])] = row[i];
+             return d;
+           }, "The current timeseries.csv row as a dict of column name to value.")
+      .def("set_wheel_speeds", [](PySimulation& p, const py::object& robot, double left, double right) {
+             p.sim->CommandWheelSpeeds(IndexOf(RobotNames(p.sim->scenario()), robot, "robot"), left, right);
+           }, py::arg("robot"), py::arg("left"), py::arg("right"),
+           "Wheel speed targets [rad/s], left and right; takes the robot off its built-in tracker.")
+      .def("set_wheel_torques", [](PySimulation& p, const py::object& robot, double left, double right) {
+             p.sim->CommandWheelTorques(IndexOf(RobotNames(p.sim->scenario()), robot, "robot"), left, right);
+           }, py::arg("robot"), py::arg("left"), py::arg("right"),
+           "Wheel torques [N m], left and right; takes the robot off its built-in tracker.")
+      .def("set_desired_tension", [](PySimulation& p, const py::object& which, double tension) {
+             const Scenario& s = p.sim->scenario();
+             int tether = -1;
+             if (py::isinstance<py::str>(which)) {
+               const std::string name = which.cast<std::string>();
+               for (std::size_t r = 0; r < s.robots.size(); ++r)
+                 if (s.robots[r].name == name) {
+                   tether = p.sim->TetherOfRobot(static_cast<int>(r));
+                   if (tether < 0) throw py::value_error("robot " + name + " holds no controlled tether");
+                 }
+             }
+             if (tether < 0) tether = IndexOf(TetherNames(s), which, "tether");
+             p.sim->CommandDesiredTension(tether, tension);
+           }, py::arg("tether_or_robot"), py::arg("tension"),
+           "The desired tension [N] the tether's built-in tracker follows, in place of the grasp controller's.")
+      .def("use_builtin", [](PySimulation& p, const py::object& robot, bool on) {
+             p.sim->UseBuiltin(IndexOf(RobotNames(p.sim->scenario()), robot, "robot"), on);
+           }, py::arg("robot"), py::arg("on") = true,
+           "True: the robot back on its built-in tracker and the grasp controller's tension; False: off it.")
+      .def("uses_builtin", [](const PySimulation& p, const py::object& robot) {
+             return p.sim->UsesBuiltin(IndexOf(RobotNames(p.sim->scenario()), robot, "robot"));
+           }, py::arg("robot"))
+      .def("set_far_end_force", [](PySimulation& p, const py::object& tether, const std::vector<double>& f) {
+             p.sim->world().CommandFarEndForce(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), Point3(f, "force"));
+           }, py::arg("tether"), py::arg("force"), "A force end's force [N], world frame, from the next step on (no ramp).")
+      .def("set_far_end_position", [](PySimulation& p, const py::object& tether, const std::vector<double>& x) {
+             p.sim->world().CommandFarEndPoint(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), Point3(x, "position"));
+           }, py::arg("tether"), py::arg("position"),
+           "A fixed or path end's anchor [m], world frame, from the next step on (a path is no longer followed).")
+      .def("run", [](py::object self, py::object until, py::object out, py::object controller) {
+             PySimulation& p = self.cast<PySimulation&>();
+             Simulation& sim = *p.sim;
+             const long end_step = until.is_none() ? -1 : std::lround(until.cast<double>() / sim.world().time_step_s());
+             Simulation::ControlHook hook;
+             if (!controller.is_none()) hook = [&]() { controller(self); };
+             RunResult r;
+             if (out.is_none()) {
+               r = sim.Run({}, {}, {}, end_step, hook);
+             } else {
+               RunFolderOptions opt;
+               opt.dir = py::str(py::module_::import("os").attr("fspath")(out)).cast<std::string>();
+               opt.overrides = p.overrides;
+               opt.end_step = end_step;
+               opt.after_control = hook;
+               PrepareRunFolder(opt.dir);
+               r = RunToFolder(sim, p.feasibility, opt);
+             }
+             if (r.fault) ThrowFault(sim);
+             return ResultDict(r);
+           }, py::arg("until") = py::none(), py::arg("out") = py::none(), py::arg("controller") = py::none(),
+           "Runs to `until` [s] (None: the scenario's duration), or until the block has settled\n"
+           "(control.stop_after_settled_s). With out, writes the CLI's files there (timeseries.csv,\n"
+           "summary.json, scene.json; timeseries.partial.csv on a fault). controller(sim) is called at\n"
+           "control.rate_hz after the built-in controllers and before the physics step. Returns the\n"
+           "result; raises SimulationFault (after writing the folder) when a limit breaks.");
+}
