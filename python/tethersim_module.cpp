@@ -8,6 +8,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -352,7 +353,9 @@ PYBIND11_MODULE(tethersim, m) {
              if (!controller.is_none()) hook = [&]() { controller(self); };
              RunResult r;
              if (out.is_none()) {
+               const auto t0 = std::chrono::steady_clock::now();
                r = sim.Run({}, {}, {}, end_step, hook);
+               r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
              } else {
                RunFolderOptions opt;
                opt.dir = py::str(py::module_::import("os").attr("fspath")(out)).cast<std::string>();
