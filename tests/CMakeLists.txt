@@ -65,3 +65,14 @@ foreach(case Replay Sweep BadInput)
   set_tests_properties(Viewer.${case} PROPERTIES LABELS viewer TIMEOUT 300
     ENVIRONMENT "TETHERSIM_BINARY=$<TARGET_FILE:tethersim>;TETHERSIM_WORK=${CMAKE_CURRENT_BINARY_DIR}/viewer_${case}")
 endforeach()
+
+# The Python module's tests (pytest under the interpreter the module is built
+# for, Debian's /usr/bin/python3), one CTest test per file, label `python`.
+if(TETHERSIM_BUILD_PYTHON)
+  foreach(case load stepping commands faults examples)
+    add_test(NAME Python.${case}
+             COMMAND ${TETHERSIM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/python/tests/test_${case}.py)
+    set_tests_properties(Python.${case} PROPERTIES LABELS python TIMEOUT 600
+      ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:tethersim_python>;TETHERSIM_BINARY=$<TARGET_FILE:tethersim>;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()

@@ -1,0 +1,110 @@
+"""Commands from Python: wheel speeds and torques (the robot leaves its
+built-in tracker), desired tensions for the built-in trackers, the far ends
+of force and fixed tethers, and a controller called at control.rate_hz."""
+import numpy as np
+import pytest
+import tethersim
+from conftest import read, scene
+
+
+def test_wheel_speeds_and_torques_drive_the_robots():
+    sim = tethersim.Simulation(tethersim.load(scene("scenarios/passive.yaml")))
+    assert sim.uses_builtin("robot1") and sim.uses_builtin(1)
+    sim.set_wheel_speeds("robot1", 2.0, 2.0)
+    sim.set_wheel_torques(1, 0.01, 0.01)
+    assert not sim.uses_builtin("robot1") and not sim.uses_builtin("robot2")
+    sim.step(1000)
+    s = sim.state()
+    assert np.allclose(s["robot_wheel_speeds"][0], 2.0, atol=0.05)
+    assert np.array_equal(s["robot_wheel_torques"][1], [0.01] * 4)
+    assert s["robot_forward_speed"][0] == pytest.approx(2.0 * 0.025, abs=0.002)
+    sim.set_wheel_speeds("robot1", 1.0, 3.0)   # the right side faster: a left turn
+    sim.step(300)
+    s = sim.state()
+    assert s["robot_yaw_rate"][0] > 0.2
+    assert np.allclose(s["robot_wheel_speeds"][0][[0, 2]], 1.0, atol=0.05)
+    assert np.allclose(s["robot_wheel_speeds"][0][[1, 3]], 3.0, atol=0.05)
+    sim.use_builtin("robot1")   # back to its scenario drive: standing still
+    sim.step(500)
+    assert np.allclose(sim.state()["robot_wheel_speeds"][0], 0.0, atol=0.05)
+
+
+def test_desired_tensions_for_the_built_in_trackers():
+    s = tethersim.load(scene("scenarios/paper/rotate_velocity.yaml"))
+    sim = tethersim.Simulation(s)
+    sim.set_desired_tension("robot1", 0.3)    # by robot
+    sim.set_desired_tension("tether2", 0.3)   # by tether
+    assert sim.uses_builtin("robot1")         # the tracker keeps driving it
+    sim.step(10)
+    assert np.array_equal(sim.state()["desired_tension"], [0.3, 0.3])
+    tensions = []
+    for _ in range(300):
+        sim.step(10)
+        tensions.append(sim.state()["tether_tension"])
+    assert np.allclose(np.mean(tensions[-50:], axis=0), 0.3, atol=0.03)
+    assert abs(sim.state()["block_angle"]) < 0.01   # pulled evenly from both sides, it stays upright
+    sim.use_builtin("robot1")   # the grasp controller's tension again
+    sim.step(10)
+    assert sim.state()["desired_tension"][0] != 0.3 and sim.state()["desired_tension"][1] == 0.3
+
+
+def test_bad_commands_raise():
+    sim = tethersim.Simulation(tethersim.load(scene("scenarios/passive.yaml")))
+    with pytest.raises(KeyError, match="robot9"):
+        sim.set_wheel_speeds("robot9", 1, 1)
+    with pytest.raises(IndexError):
+        sim.set_wheel_torques(5, 0, 0)
+    with pytest.raises(ValueError, match="control.enabled is false"):
+        sim.set_desired_tension("tether1", 0.5)
+    with pytest.raises(ValueError, match="not a force end"):
+        sim.set_far_end_force("tether1", [1, 0, 0])
+    with pytest.raises(ValueError, match="3 finite numbers"):
+        sim.set_far_end_position("tether1", [0, 0])
+
+
+def test_far_end_force_and_position():
+    sim = tethersim.Simulation(tethersim.load(scene("scenarios/statics/friction_onset.yaml")))
+    sim.set_far_end_force("pull", [0.2, 0.0, 0.0])   # at once, in place of the 20 s ramp
+    sim.step(1000)
+    assert sim.state()["tether_far_end"][0] == pytest.approx(0.2, abs=1e-9)
+    with pytest.raises(ValueError, match="not a fixed or path end"):
+        sim.set_far_end_position("pull", [0, 0, 0])
+
+    sim = tethersim.Simulation(tethersim.load(scene("scenarios/statics/hanging.yaml")))
+    for k in range(1, 101):   # the anchor carried 0.1 m along +x in 1 s
+        sim.set_far_end_position("line", [0.001 * k, 0.0, 1.5])
+        sim.step(10)
+    sim.step(2000)
+    s = sim.state()
+    assert np.allclose(s["tether_far_attach"][0], [0.1, 0.0, 1.5], atol=1e-4)
+    assert 0.01 < s["block_position"][0] < 0.2   # the block follows, swinging under it
+
+
+def test_controller_is_called_at_the_control_rate(tmp_path):
+    s = tethersim.load(scene("scenarios/paper/rotate_velocity.yaml"), ["duration_s=0.5", "control.rate_hz=50"])
+    sim = tethersim.Simulation(s)
+    times = []
+    r = sim.run(controller=lambda sim: times.append(sim.time))
+    assert r["steps"] == 500 and sim.control_every == 20
+    assert times == pytest.approx([0.02 * k for k in range(25)], abs=1e-12)
+
+
+def test_a_controller_that_does_nothing_leaves_the_bytes_alone(tmp_path):
+    s = tethersim.load(scene("scenarios/paper/rotate_velocity.yaml"), ["duration_s=1"])
+    tethersim.Simulation(s).run(out=str(tmp_path / "a"))
+    tethersim.Simulation(s).run(out=str(tmp_path / "b"), controller=lambda sim: sim.state())
+    assert read(tmp_path / "a" / "timeseries.csv") == read(tmp_path / "b" / "timeseries.csv")
+
+
+def test_a_controller_error_propagates_and_writes_nothing(tmp_path):
+    sim = tethersim.Simulation(tethersim.load(scene("scenarios/passive.yaml"), ["duration_s=1"]))
+
+    def broken(sim):
+        if sim.time > 0.2:
+            raise ZeroDivisionError("my controller")
+
+    with pytest.raises(ZeroDivisionError, match="my controller"):
+        sim.run(out=str(tmp_path / "run"), controller=broken)
+    assert sorted(p.name for p in (tmp_path / "run").iterdir()) == []
+    with pytest.raises(RuntimeError, match="inside its own controller"):
+        tethersim.Simulation(tethersim.load(scene("scenarios/passive.yaml"))).run(controller=lambda sim: sim.step())
