@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds tethersim and runs every test (unit, physics, cli, paper scenarios).
+# Builds tethersim and runs every test (unit, physics, cli, paper scenarios,
+# python: the pytest files of python/tests under /usr/bin/python3).
 # Pass ctest options through, e.g. `scripts/test.sh -L unit`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
