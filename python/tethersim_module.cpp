@@ -295,8 +295,13 @@ PYBIND11_MODULE(tethersim, m) {
       .def_property_readonly("tethers", [](const PySimulation& p) { return TetherNames(p.sim->scenario()); })
       .def("step", [](PySimulation& p, long n) {
              if (n < 0) throw py::value_error("step: n must be >= 0");
-             for (long i = 0; i < n; ++i)
-               if (!p.sim->Step()) ThrowFault(*p.sim);
+             bool ok = true;
+             {
+               // No Python runs inside: other threads' simulations can step meanwhile.
+               py::gil_scoped_release release;
+               for (long i = 0; i < n && ok; ++i) ok = p.sim->Step();
+             }
+             if (!ok) ThrowFault(*p.sim);
            }, py::arg("n") = 1,
            "Advances n physics steps, the built-in controllers acting at their rate. Raises SimulationFault when a limit breaks.")
       .def("state", [](const PySimulation& p) { return State(*p.sim); },
@@ -350,7 +355,16 @@ PYBIND11_MODULE(tethersim, m) {
              Simulation& sim = *p.sim;
              const long end_step = until.is_none() ? -1 : std::lround(until.cast<double>() / sim.world().time_step_s());
              Simulation::ControlHook hook;
-             if (!controller.is_none()) hook = [&]() { controller(self); };
+             if (!controller.is_none()) {
+               // controller(sim), or controller(time, state) when it takes two arguments.
+               const py::object signature = py::module_::import("inspect").attr("signature")(controller);
+               const py::object params = signature.attr("parameters");
+               if (py::len(params) == 2) {
+                 hook = [&]() { controller(sim.world().time_s(), State(sim)); };
+               } else {
+                 hook = [&]() { controller(self); };
+               }
+             }
              RunResult r;
              if (out.is_none()) {
                const auto t0 = std::chrono::steady_clock::now();
@@ -371,6 +385,7 @@ PYBIND11_MODULE(tethersim, m) {
            "Runs to `until` [s] (None: the scenario's duration), or until the block has settled\n"
            "(control.stop_after_settled_s). With out, writes the CLI's files there (timeseries.csv,\n"
            "summary.json, scene.json; timeseries.partial.csv on a fault). controller(sim) is called at\n"
-           "control.rate_hz after the built-in controllers and before the physics step. Returns the\n"
+           "control.rate_hz after the built-in controllers and before the physics step (or\n"
+           "controller(time, state) if it takes two arguments). Returns the\n"
            "result; raises SimulationFault (after writing the folder) when a limit breaks.");
 }

@@ -108,3 +108,11 @@ def test_a_controller_error_propagates_and_writes_nothing(tmp_path):
     assert sorted(p.name for p in (tmp_path / "run").iterdir()) == []
     with pytest.raises(RuntimeError, match="inside its own controller"):
         tethersim.Simulation(tethersim.load(scene("scenarios/passive.yaml"))).run(controller=lambda sim: sim.step())
+
+
+def test_a_two_argument_controller_gets_time_and_state():
+    s = tethersim.load(scene("scenarios/paper/rotate_velocity.yaml"), ["duration_s=0.1"])
+    seen = []
+    tethersim.Simulation(s).run(controller=lambda t, state: seen.append((t, state["block_position"][2])))
+    assert [t for t, _ in seen] == pytest.approx([0.01 * k for k in range(10)], abs=1e-12)
+    assert all(abs(z - 0.25) < 1e-3 for _, z in seen)

@@ -112,3 +112,20 @@ def test_version_is_the_build_info():
     line = subprocess.run([BINARY, "--version"], capture_output=True, text=True).stdout
     assert line.startswith("tethersim " + tethersim.__version__ + " ")
     assert tethersim.build_info["tethersim"] == tethersim.__version__
+
+
+def test_simulations_stepped_in_threads_are_independent():
+    import threading
+    s = tethersim.load(scene("scenarios/paper/rotate_velocity.yaml"), ["duration_s=1"])
+    alone = tethersim.Simulation(s)
+    alone.step(400)
+    sims = [tethersim.Simulation(s) for _ in range(2)]
+    threads = [threading.Thread(target=lambda sim=sim: [sim.step(40) for _ in range(10)]) for sim in sims]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for sim in sims:
+        assert sim.steps == 400
+        for k, v in alone.state().items():
+            assert np.array_equal(v, sim.state()[k]), k
