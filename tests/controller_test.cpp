@@ -4,7 +4,9 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <stdexcept>
 
+#include "tethersim/control/controller_bank.h"
 #include "tethersim/control/grasp_controller.h"
 #include "tethersim/control/progress_monitor.h"
 #include "tethersim/control/robot_limits.h"
@@ -254,6 +256,30 @@ TrackerInput In(double desired, double measured, double speed = 0.0, double head
   in.heading_error_rad = heading_error;
   in.yaw_rate_rad_s = yaw_rate;
   return in;
+}
+
+TEST(ControllerBank, ADesiredTensionFromOutsideReplacesTheGraspControllersForItsTracker) {
+  const Scenario s = Thesis();
+  ControllerBank bank(s);
+  ControllerBank reference(s);
+  const BlockState b = Upright();
+  const std::vector<RobotState> robots(2, RobotState{});
+  EXPECT_EQ(bank.TetherOfRobot(0), 0);
+  EXPECT_EQ(bank.TetherOfRobot(1), 1);
+  EXPECT_EQ(bank.TetherOfRobot(2), -1);
+  bank.OverrideDesired(1, 0.8);
+  const std::vector<RobotCommand> c = bank.Update(0.0, b, Corners(b, true), Taut(0.2), robots);
+  const std::vector<RobotCommand> r = reference.Update(0.0, b, Corners(b, true), Taut(0.2), robots);
+  EXPECT_EQ(bank.desired_N(1), 0.8);
+  EXPECT_EQ(bank.desired_N(0), reference.desired_N(0));   // the other tether keeps the grasp controller's
+  EXPECT_NE(reference.desired_N(1), 0.8);
+  EXPECT_EQ(c[0].wheel.value, r[0].wheel.value);
+  EXPECT_GT(c[1].wheel.value, r[1].wheel.value);          // asked for more, robot2 drives away harder
+  bank.OverrideDesired(1, std::nullopt);
+  bank.Update(0.01, b, Corners(b, true), Taut(0.2), robots);
+  reference.Update(0.01, b, Corners(b, true), Taut(0.2), robots);
+  EXPECT_EQ(bank.desired_N(1), reference.desired_N(1));
+  EXPECT_THROW(bank.OverrideDesired(2, 0.5), std::invalid_argument);
 }
 
 TEST(TensionTracker, VelocityLawFollowsTheThesis) {
