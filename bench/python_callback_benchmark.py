@@ -4,14 +4,17 @@ same run (scenarios/paper/rotate_velocity.yaml, 20 s simulated, 1 ms steps,
 control at 100 Hz) without a Python callback, with one that does nothing,
 with one that reads the state, and with the Python velocity tracker
 (examples/velocity_tracker.py) driving both robots. One process; each case
-run `--repeat` times, interleaved, best kept. Wall and CPU seconds (the CPU
-time is less disturbed by other processes on the machine), and the time
-spent inside the callbacks' Python code, measured around each call.
+run `--repeat` times, interleaved. Reported: the best wall and CPU seconds
+of each case, the median over the repetitions of its CPU time over the
+baseline's in the same repetition (so that a load that comes and goes on the
+machine cancels out), and the time spent inside the callbacks' Python code,
+measured around each call.
 
     /usr/bin/python3 bench/python_callback_benchmark.py [--duration 20] [--repeat 3]
 """
 import argparse
 import os
+import statistics
 import sys
 import time
 
@@ -79,8 +82,10 @@ def main():
     wall = {name: float("inf") for name, _ in CASES}
     cpu = dict(wall)
     inside = dict(wall)
+    ratios = {name: [] for name, _ in CASES}
     calls = {}
     for _ in range(a.repeat):
+        this = {}
         for name, make in CASES:
             sim = tethersim.Simulation(scenario)
             spent = [0.0]
@@ -88,18 +93,22 @@ def main():
             t0, c0 = time.perf_counter(), time.process_time()
             r = sim.run(controller=controller) if make else loop_run(scenario, sim, spent)
             wall[name] = min(wall[name], time.perf_counter() - t0)
-            cpu[name] = min(cpu[name], time.process_time() - c0)
+            this[name] = time.process_time() - c0
+            cpu[name] = min(cpu[name], this[name])
             inside[name] = min(inside[name], spent[0])
             calls[name] = r["calls"] if not make else 0 if controller is None else -(-r["steps"] // sim.control_every)
-    base_wall, base_cpu = wall[CASES[0][0]], cpu[CASES[0][0]]
+        for name, _ in CASES:
+            ratios[name].append(this[name] / this[CASES[0][0]])
+    base_wall = wall[CASES[0][0]]
     print("rotate_velocity, %g s simulated, control at %g Hz (%d calls), best of %d (tethersim %s)"
           % (a.duration, scenario.control_rate_hz, max(calls.values()), a.repeat, tethersim.__version__))
     print("(in the Python loop the built-in grasp controller still runs inside step(); its trackers are off)")
-    print("%-38s %7s %6s %6s %7s %6s %13s" % ("case", "wall s", "RTF", "ratio", "CPU s", "ratio", "in Python us"))
+    print("%-38s %7s %6s %6s %7s %9s %13s" % ("case", "wall s", "RTF", "ratio", "CPU s", "med ratio", "in Python us"))
     for name, _ in CASES:
         per_call = inside[name] / calls[name] * 1e6 if calls[name] else 0.0
-        print("%-38s %7.2f %6.2f %6.3f %7.2f %6.3f %13.1f" % (name, wall[name], a.duration / wall[name],
-              wall[name] / base_wall, cpu[name], cpu[name] / base_cpu, per_call))
+        median = statistics.median(ratios[name])
+        print("%-38s %7.2f %6.2f %6.3f %7.2f %9.3f %13.1f" % (name, wall[name], a.duration / wall[name],
+              wall[name] / base_wall, cpu[name], median, per_call))
 
 
 if __name__ == "__main__":
