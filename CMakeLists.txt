@@ -156,10 +156,15 @@ target_link_libraries(tethersim_app PUBLIC tethersim_world tethersim_control
 add_executable(tethersim src/app/main.cpp)
 target_link_libraries(tethersim PRIVATE tethersim_app CLI11::CLI11 spdlog::spdlog)
 
-# The Python module `tethersim` (python/): on by default when pybind11 is found.
+# The Python module `tethersim` (python/): on by default when pybind11 is
+# found, off under the sanitizers (their runtime cannot be loaded into python3).
 set(PYTHON_EXECUTABLE ${TETHERSIM_PYTHON})
 find_package(pybind11 CONFIG QUIET)
-option(TETHERSIM_BUILD_PYTHON "Build the Python module (needs pybind11)" ${pybind11_FOUND})
+set(TETHERSIM_PYTHON_DEFAULT OFF)
+if(pybind11_FOUND AND NOT TETHERSIM_SANITIZE AND NOT TETHERSIM_FUZZ)
+  set(TETHERSIM_PYTHON_DEFAULT ON)
+endif()
+option(TETHERSIM_BUILD_PYTHON "Build the Python module (needs pybind11)" ${TETHERSIM_PYTHON_DEFAULT})
 if(TETHERSIM_BUILD_PYTHON)
   find_package(pybind11 CONFIG REQUIRED)
   pybind11_add_module(tethersim_python python/tethersim_module.cpp)
