@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -366,7 +367,10 @@ PYBIND11_MODULE(tethersim, m) {
                }
              }
              RunResult r;
+             // Without a Python controller no Python runs inside: other threads may run meanwhile.
+             std::optional<py::gil_scoped_release> release;
              if (out.is_none()) {
+               if (!hook) release.emplace();
                const auto t0 = std::chrono::steady_clock::now();
                r = sim.Run({}, {}, {}, end_step, hook);
                r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -377,8 +381,10 @@ PYBIND11_MODULE(tethersim, m) {
                opt.end_step = end_step;
                opt.after_control = hook;
                PrepareRunFolder(opt.dir);
+               if (!hook) release.emplace();
                r = RunToFolder(sim, p.feasibility, opt);
              }
+             release.reset();
              if (r.fault) ThrowFault(sim);
              return ResultDict(r);
            }, py::arg("until") = py::none(), py::arg("out") = py::none(), py::arg("controller") = py::none(),
