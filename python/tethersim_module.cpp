@@ -3,11 +3,11 @@
 // units) and commanded from Python. Each Simulation owns its own world: no
 // state is shared between them. The bindings add no physics of their own:
 // Simulation.run writes the folder through the CLI's writer (app/run_folder.h).
-#include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -41,6 +41,8 @@ struct PyScenario {
   std::vector<std::string> overrides;
 };
 
+// A Simulation and what its summary.json needs beyond it: the task's
+// feasibility and the overrides.
 struct PySimulation {
   explicit PySimulation(const PyScenario& s)
       : feasibility(CheckTask(s.scenario)), overrides(s.overrides), sim(std::make_unique<Simulation>(s.scenario)) {}
@@ -62,12 +64,14 @@ py::array_t<double> Rows(std::size_t n, std::size_t k, F f) {
   return a;
 }
 
+// A 1-D array of the values.
 py::array_t<double> Vec(std::initializer_list<double> v) {
   py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
   std::copy(v.begin(), v.end(), a.mutable_data());
   return a;
 }
 
+// A length-n array of f(i).
 template <typename F>
 py::array_t<double> Each(std::size_t n, F f) {
   py::array_t<double> a(static_cast<py::ssize_t>(n));
