@@ -21,7 +21,9 @@
 #include "tethersim/app/simulation.h"
 #include "tethersim/control/object_estimate.h"
 #include "tethersim/scenario/input_error.h"
+#include "tethersim/scenario/scenario_fields.h"
 #include "tethersim/scenario/scenario_loader.h"
+#include "tethersim/scenario/schema.h"
 
 namespace py = pybind11;
 
@@ -124,36 +126,80 @@ PyScenario Load(const py::object& what, const std::vector<std::string>& override
   return {LoadScenario(path, overrides), overrides};
 }
 
-py::dict TrackerDict(const TrackerConfig& t) {
-  py::dict d;
-  d["type"] = t.type == TrackerType::kTorque ? "torque" : "velocity";
-  d["step_gain_m_N"] = t.step_gain_m_N;
-  d["overshoot_scale"] = t.overshoot_scale;
-  d["position_gain_1_s"] = t.position_gain_1_s;
-  d["kp_N_m_N"] = t.kp_N_m_N;
-  d["kd_N_m_s_N"] = t.kd_N_m_s_N;
-  d["ki_N_m_N_s"] = t.ki_N_m_N_s;
-  d["integral_limit_N"] = t.integral_limit_N;
-  d["feedforward"] = t.feedforward;
-  d["speed_damping_N_s_m"] = t.speed_damping_N_s_m;
-  d["tension_tolerance_N"] = t.tension_tolerance_N;
-  d["error_filter_s"] = t.error_filter_s;
-  d["steer_gain_1_s"] = t.steer_gain_1_s;
-  d["steer_kp_N_m_rad"] = t.steer_kp_N_m_rad;
-  d["steer_kd_N_m_s_rad"] = t.steer_kd_N_m_s_rad;
-  return d;
+// Every key of a scenario as nested dicts and lists, built from the one
+// declaration of the keys (VisitScenario), so it holds exactly what
+// resolved_scenario.yaml holds: tethersim.load(s.to_dict()) is s again.
+class DictVisitor : public FieldVisitor {
+ public:
+  py::dict root;
+
+  void Number(const Field& f, double& v) override { Put(f, py::float_(v)); }
+  void Integer(const Field& f, int& v) override { Put(f, py::int_(v)); }
+  void Unsigned(const Field& f, std::uint64_t& v) override { Put(f, py::int_(v)); }
+  void Bool(const Field& f, bool& v) override { Put(f, py::bool_(v)); }
+  void String(const Field& f, std::string& v) override { Put(f, py::str(v)); }
+  void Choice(const Field& f, int& index) override { Put(f, py::str(f.info.choices[static_cast<std::size_t>(index)])); }
+  void Vec3(const Field& f, Eigen::Vector3d& v) override { Put(f, py::make_tuple(v.x(), v.y(), v.z())); }
+  void Waypoints(const Field& f, std::vector<Waypoint>& v) override {
+    py::list l;
+    for (const Waypoint& w : v) l.append(py::make_tuple(w.t_s, w.p_m.x(), w.p_m.y(), w.p_m.z()));
+    Put(f, l);
+  }
+  void List(const Field& f, std::size_t& size, const std::function<void(std::size_t)>& item) override {
+    py::list items;
+    const py::dict outer = at_;
+    for (std::size_t i = 0; i < size; ++i) {
+      at_ = py::dict();
+      item(i);
+      items.append(at_);
+    }
+    at_ = outer;
+    Put(f, items);
+  }
+
+ private:
+  void Put(const Field& f, py::object value) {
+    if (!f.active) return;
+    py::dict d = at_;
+    std::string path = f.info.path;
+    for (std::size_t dot; (dot = path.find('.')) != std::string::npos; path = path.substr(dot + 1)) {
+      const py::str key(path.substr(0, dot));
+      if (!d.contains(key)) d[key] = py::dict();
+      d = d[key].cast<py::dict>();
+    }
+    d[py::str(path)] = std::move(value);
+  }
+  py::dict at_ = root;
+};
+
+py::dict ScenarioDict(const Scenario& s) {
+  DictVisitor v;
+  Scenario copy = s;
+  VisitScenario(v, copy);
+  return v.root;
 }
 
-py::dict RobotModelDict(const RobotModel& r) {
-  py::dict d;
-  d["wheel_radius_m"] = r.wheel_radius_m;
-  d["track_m"] = r.track_m;
-  d["wheelbase_m"] = r.wheelbase_m;
-  d["max_wheel_torque_N_m"] = r.max_wheel_torque_N_m;
-  d["max_wheel_speed_rad_s"] = r.max_wheel_speed_rad_s;
-  d["max_wheel_accel_rad_s2"] = r.max_wheel_accel_rad_s2;
-  d["total_mass_kg"] = r.total_mass_kg();
-  return d;
+// The schema (tethersim schema) as a list of dicts.
+py::list SchemaList() {
+  static const char* kinds[] = {"number", "integer", "bool", "string", "choice", "vec3", "waypoints", "list"};
+  py::list out;
+  for (const KeyInfo& k : Schema()) {
+    py::dict d;
+    d["path"] = k.path;
+    d["kind"] = kinds[static_cast<int>(k.kind)];
+    d["unit"] = k.unit;
+    if (k.kind == ValueKind::kNumber || k.kind == ValueKind::kInteger) {
+      d["min"] = k.min;
+      d["max"] = k.max;
+      d["min_open"] = k.min_open;
+      d["max_open"] = k.max_open;
+    }
+    if (k.kind == ValueKind::kChoice) d["choices"] = k.choices;
+    d["default"] = k.fallback;
+    d["description"] = k.description;
+    out.append(d);
+  }
+  return out;
 }
 
 py::dict State(const Simulation& sim) {
@@ -273,10 +319,48 @@ PYBIND11_MODULE(tethersim, m) {
       .def_property_readonly("track_block_end", [](const PyScenario& s) { return s.scenario.control.track_block_end; })
       .def_property_readonly("robots", [](const PyScenario& s) { return RobotNames(s.scenario); })
       .def_property_readonly("tethers", [](const PyScenario& s) { return TetherNames(s.scenario); })
-      .def_property_readonly("robot_model", [](const PyScenario& s) { return RobotModelDict(s.scenario.robot); })
+      .def_property_readonly("robot_model", [](const PyScenario& s) {
+             py::dict d = ScenarioDict(s.scenario)["robot"].cast<py::dict>();
+             d["total_mass_kg"] = s.scenario.robot.total_mass_kg();
+             return d;
+           }, "The robot model's keys (robot.*) and its total mass.")
       .def("tracker", [](const PyScenario& s, const py::object& robot) {
-             return TrackerDict(s.scenario.robots[static_cast<std::size_t>(IndexOf(RobotNames(s.scenario), robot, "robot"))].tracker);
-           }, py::arg("robot"), "The tension tracker settings of a robot (name or index).")
+             const int i = IndexOf(RobotNames(s.scenario), robot, "robot");
+             return ScenarioDict(s.scenario)["robots"].cast<py::list>()[static_cast<std::size_t>(i)].cast<py::dict>()["tracker"];
+           }, py::arg("robot"), "The tension tracker settings of a robot (name or index): its robots[].tracker keys.")
+      .def("to_dict", [](const PyScenario& s) { return ScenarioDict(s.scenario); },
+           "Every key with its value, nested as in a scenario file (what resolved_scenario.yaml holds);\n"
+           "tethersim.load(s.to_dict()) gives the same scenario.")
+      .def("__getitem__", [](const PyScenario& s, const std::string& key) {
+             py::object v = ScenarioDict(s.scenario);
+             std::string rest = key;
+             for (char& c : rest)
+               if (c == '[' || c == ']') c = '.';
+             std::size_t from = 0;
+             while (from <= rest.size()) {
+               std::size_t dot = rest.find('.', from);
+               if (dot == std::string::npos) dot = rest.size();
+               const std::string part = rest.substr(from, dot - from);
+               from = dot + 1;
+               if (part.empty()) continue;
+               if (py::isinstance<py::list>(v)) {
+                 const py::list l = v.cast<py::list>();
+                 std::size_t n = 0;
+                 try {
+                   n = std::stoul(part);
+                 } catch (const std::exception&) {
+                   throw py::key_error(key);
+                 }
+                 if (n >= l.size()) throw py::index_error(key);
+                 v = l[n];
+               } else if (py::isinstance<py::dict>(v) && v.cast<py::dict>().contains(part)) {
+                 v = v.cast<py::dict>()[py::str(part)];
+               } else {
+                 throw py::key_error(key);
+               }
+             }
+             return v;
+           }, py::arg("key"), "A key's value by path, as --set names it: s['block.mass_kg'], s['robots[0].x_m'].")
       .def("tether_robot", [](const PyScenario& s, const py::object& tether) -> py::object {
              const TetherSpec& t = s.scenario.tethers[static_cast<std::size_t>(IndexOf(TetherNames(s.scenario), tether, "tether"))];
              if (t.end.type != TetherEndType::kRobot) return py::none();
@@ -284,6 +368,8 @@ PYBIND11_MODULE(tethersim, m) {
            }, py::arg("tether"), "The index of the robot holding a tether's far end, or None.")
       .def("__repr__", [](const PyScenario& s) { return "<tethersim.Scenario '" + s.scenario.name + "' from " + s.scenario.source + ">"; });
 
+  m.def("schema", &SchemaList,
+        "Every scenario key (tethersim schema): path, kind, unit, range, choices, default and description.");
   m.def("load", &Load, py::arg("path_or_dict"), py::arg("overrides") = std::vector<std::string>{},
         "Loads and validates a scenario from a file path (or a dict of the same keys), applying overrides\n"
         "(\"key.path=value\", as --set). Raises tethersim.InputError with the CLI's one-line message.");

@@ -68,3 +68,55 @@ def test_an_infeasible_task_is_refused_as_the_cli_refuses_it():
     with pytest.raises(tethersim.InputError) as e:
         tethersim.Simulation(s)
     assert str(e.value) == cli_message("run", path)
+
+
+def test_to_dict_holds_every_key_and_loads_back_to_the_same_scenario(tmp_path):
+    s = tethersim.load(scene("scenarios/spatial/path_l_torque.yaml"),
+                       ["block.mass_kg=0.1234567", "robots.0.tracker.kd_N_m_s_N=0.00071", "seed=11"])
+    d = s.to_dict()
+    assert d["block"]["mass_kg"] == 0.1234567
+    assert d["robots"][0]["tracker"]["kd_N_m_s_N"] == 0.00071
+    assert d["seed"] == 11
+    # Every key of the schema outside list items is in the dict, and nothing else.
+    def leaves(x, at=""):
+        if isinstance(x, dict):
+            for k, v in x.items():
+                yield from leaves(v, at + ("." if at else "") + k)
+        elif isinstance(x, list) and x and isinstance(x[0], dict):
+            yield at
+            for item in x:
+                yield from leaves(item, at + "[]")
+        else:
+            yield at
+    declared = {k["path"] for k in tethersim.schema()}
+    written = set(leaves(d))
+    assert written <= declared, written - declared
+    assert {p for p in declared if "[]" not in p} <= written
+    # Loaded back, the dict gives the same run, byte for byte.
+    again = tethersim.load(d, ["duration_s=0.5"])
+    assert again.to_dict() == tethersim.load(d, ["duration_s=0.5"]).to_dict()
+    a, b = tmp_path / "a", tmp_path / "b"
+    tethersim.Simulation(tethersim.load(scene("scenarios/spatial/path_l_torque.yaml"),
+                                        ["block.mass_kg=0.1234567", "robots.0.tracker.kd_N_m_s_N=0.00071", "seed=11",
+                                         "duration_s=0.5"])).run(out=str(a))
+    tethersim.Simulation(again).run(out=str(b))
+    assert (a / "timeseries.csv").read_bytes() == (b / "timeseries.csv").read_bytes()
+
+
+def test_keys_by_path_and_the_schema():
+    s = tethersim.load(scene("scenarios/paper/rotate_velocity.yaml"))
+    assert s["block.mass_kg"] == s.to_dict()["block"]["mass_kg"]
+    assert s["robots[1].x_m"] == 0.8 and s["robots.1.x_m"] == 0.8
+    assert s["tethers[0].end.type"] == "robot"
+    assert s["block.size_m"] == (0.3, 0.3, 0.5)
+    with pytest.raises(KeyError):
+        s["block.no_such_key"]
+    with pytest.raises(IndexError):
+        s["robots[5].x_m"]
+    keys = {k["path"]: k for k in tethersim.schema()}
+    assert keys["block.mass_kg"]["unit"] == "kg" and keys["block.mass_kg"]["min_open"]
+    assert keys["solver.type"]["choices"][0] == "sequential_impulse"
+    assert keys["robots[].tracker.kp_N_m_N"]["default"] == "config:control.tracker.kp_N_m_N"
+    # The tracker and robot model views are cut from the same dict.
+    assert s.tracker("robot2") == s.to_dict()["robots"][1]["tracker"]
+    assert s.robot_model["wheel_radius_m"] == s["robot.wheel_radius_m"]
