@@ -61,7 +61,7 @@ CASES = [("built-in controllers only", case_none), ("+ a Python callback that do
 def loop_run(scenario, sim, spent):
     """The MuJoCo way: the user's loop calls the controller and sim.step(control_every)."""
     controller = case_tracker(scenario, sim)
-    end = round(scenario.duration_s / sim.time_step)
+    end = round(scenario["duration_s"] / sim.time_step)
     n = 0
     while sim.steps < end:
         t0 = time.perf_counter()
@@ -101,7 +101,7 @@ def main():
             ratios[name].append(this[name] / this[CASES[0][0]])
     base_wall = wall[CASES[0][0]]
     print("rotate_velocity, %g s simulated, control at %g Hz (%d calls), best of %d (tethersim %s)"
-          % (a.duration, scenario.control_rate_hz, max(calls.values()), a.repeat, tethersim.__version__))
+          % (a.duration, scenario["control.rate_hz"], max(calls.values()), a.repeat, tethersim.__version__))
     print("(in the Python loop the built-in grasp controller still runs inside step(); its trackers are off)")
     print("%-38s %7s %6s %6s %7s %9s %13s" % ("case", "wall s", "RTF", "ratio", "CPU s", "med ratio", "in Python us"))
     for name, _ in CASES:

@@ -72,7 +72,7 @@ def make_controller(scenario, sim):
 
     def control(sim):
         s = sim.state()
-        measured = s["tether_block_end"] if scenario.track_block_end else s["tether_tension"]
+        measured = s["tether_block_end"] if scenario["control.measured_tension"] == "block_end" else s["tether_tension"]
         for t, r, tracker in pairs:
             he = heading_error(s["robot_heading"][r], s["tether_block_attach"][t], s["robot_hitch"][r])
             left, right = tracker.update(s["desired_tension"][t], measured[t], he)

@@ -8,6 +8,8 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -51,7 +53,57 @@ struct PySimulation {
   TaskFeasibility feasibility;
   std::vector<std::string> overrides;
   std::unique_ptr<Simulation> sim;
+  std::vector<std::string> outside;                 // what has driven it besides its scenario
+  std::atomic<std::thread::id> owner{std::thread::id()};   // the thread inside it, if any
 };
+
+// Records what drove a simulation from outside (for summary.json and
+// resolved_scenario.yaml).
+void Note(PySimulation& p, const std::string& what) {
+  if (std::find(p.outside.begin(), p.outside.end(), what) == p.outside.end()) p.outside.push_back(what);
+}
+
+// One thread at a time inside a Simulation (step and run release the GIL):
+// another thread's call raises RuntimeError; the same thread (a controller
+// called from run) may re-enter.
+class InUse {
+ public:
+  explicit InUse(PySimulation& p) : p_(p) {
+    const std::thread::id me = std::this_thread::get_id();
+    std::thread::id none;
+    if (p_.owner.compare_exchange_strong(none, me)) {
+      mine_ = true;
+    } else if (none != me) {
+      throw std::runtime_error("this Simulation is in use by another thread");
+    }
+  }
+  ~InUse() {
+    if (mine_) p_.owner.store(std::thread::id());
+  }
+  InUse(const InUse&) = delete;
+  InUse& operator=(const InUse&) = delete;
+
+ private:
+  PySimulation& p_;
+  bool mine_ = false;
+};
+
+// The number of positional parameters of f without a default (1 if Python
+// cannot say).
+int RequiredPositional(const py::object& f) {
+  try {
+    const py::object inspect = py::module_::import("inspect");
+    const py::object empty = inspect.attr("Parameter").attr("empty");
+    int n = 0;
+    for (const py::handle prm : inspect.attr("signature")(f).attr("parameters").attr("values")()) {
+      const int kind = prm.attr("kind").cast<int>();   // 0 positional only, 1 positional or keyword
+      if ((kind == 0 || kind == 1) && py::object(prm.attr("default")).is(empty)) ++n;
+    }
+    return n;
+  } catch (const py::error_already_set&) {
+    return 1;
+  }
+}
 
 [[noreturn]] void ThrowFault(const Simulation& sim) {
   throw FaultError(sim.scenario().name + ": " + sim.fault()->ToString());
@@ -181,12 +233,11 @@ py::dict ScenarioDict(const Scenario& s) {
 
 // The schema (tethersim schema) as a list of dicts.
 py::list SchemaList() {
-  static const char* kinds[] = {"number", "integer", "bool", "string", "choice", "vec3", "waypoints", "list"};
   py::list out;
   for (const KeyInfo& k : Schema()) {
     py::dict d;
     d["path"] = k.path;
-    d["kind"] = kinds[static_cast<int>(k.kind)];
+    d["kind"] = ToString(k.kind);
     d["unit"] = k.unit;
     if (k.kind == ValueKind::kNumber || k.kind == ValueKind::kInteger) {
       d["min"] = k.min;
@@ -309,24 +360,19 @@ PYBIND11_MODULE(tethersim, m) {
       .def_property_readonly("name", [](const PyScenario& s) { return s.scenario.name; })
       .def_property_readonly("source", [](const PyScenario& s) { return s.scenario.source; })
       .def_property_readonly("overrides", [](const PyScenario& s) { return s.overrides; })
-      .def_property_readonly("duration_s", [](const PyScenario& s) { return s.scenario.duration_s; })
-      .def_property_readonly("time_step_s", [](const PyScenario& s) { return s.scenario.solver.time_step_s; })
-      .def_property_readonly("control_enabled", [](const PyScenario& s) { return s.scenario.control.enabled; })
-      .def_property_readonly("control_rate_hz", [](const PyScenario& s) { return s.scenario.control.rate_hz; })
-      .def_property_readonly("output_rate_hz", [](const PyScenario& s) { return s.scenario.output.rate_hz; })
-      .def_property_readonly("angle_tolerance_rad", [](const PyScenario& s) { return s.scenario.control.angle_tolerance_rad; })
-      .def_property_readonly("x_tolerance_m", [](const PyScenario& s) { return s.scenario.control.x_tolerance_m; })
-      .def_property_readonly("track_block_end", [](const PyScenario& s) { return s.scenario.control.track_block_end; })
       .def_property_readonly("robots", [](const PyScenario& s) { return RobotNames(s.scenario); })
       .def_property_readonly("tethers", [](const PyScenario& s) { return TetherNames(s.scenario); })
       .def_property_readonly("robot_model", [](const PyScenario& s) {
-             py::dict d = ScenarioDict(s.scenario)["robot"].cast<py::dict>();
+             const py::dict all = ScenarioDict(s.scenario);
+             py::dict d = all["robot"].cast<py::dict>();
              d["total_mass_kg"] = s.scenario.robot.total_mass_kg();
              return d;
            }, "The robot model's keys (robot.*) and its total mass.")
       .def("tracker", [](const PyScenario& s, const py::object& robot) {
              const int i = IndexOf(RobotNames(s.scenario), robot, "robot");
-             return ScenarioDict(s.scenario)["robots"].cast<py::list>()[static_cast<std::size_t>(i)].cast<py::dict>()["tracker"];
+             const py::list robots = ScenarioDict(s.scenario)["robots"].cast<py::list>();
+             const py::dict item = robots[static_cast<std::size_t>(i)].cast<py::dict>();
+             return py::object(item["tracker"]);
            }, py::arg("robot"), "The tension tracker settings of a robot (name or index): its robots[].tracker keys.")
       .def("to_dict", [](const PyScenario& s) { return ScenarioDict(s.scenario); },
            "Every key with its value, nested as in a scenario file (what resolved_scenario.yaml holds);\n"
@@ -386,6 +432,7 @@ PYBIND11_MODULE(tethersim, m) {
       .def_property_readonly("tethers", [](const PySimulation& p) { return TetherNames(p.sim->scenario()); })
       .def("step", [](PySimulation& p, long n) {
              if (n < 0) throw py::value_error("step: n must be >= 0");
+             const InUse in_use(p);
              bool ok = true;
              {
                // No Python runs inside: other threads' simulations can step meanwhile.
@@ -395,9 +442,13 @@ PYBIND11_MODULE(tethersim, m) {
              if (!ok) ThrowFault(*p.sim);
            }, py::arg("n") = 1,
            "Advances n physics steps, the built-in controllers acting at their rate. Raises SimulationFault when a limit breaks.")
-      .def("state", [](const PySimulation& p) { return State(*p.sim); },
+      .def("state", [](PySimulation& p) {
+             const InUse in_use(p);
+             return State(*p.sim);
+           },
            "The current state as a dict of numpy arrays (world frame, SI units).")
-      .def("row", [](const PySimulation& p) {
+      .def("row", [](PySimulation& p) {
+             const InUse in_use(p);
              std::vector<double> row;
              p.sim->Sample(&row);
              py::dict d;
@@ -405,14 +456,20 @@ PYBIND11_MODULE(tethersim, m) {
              return d;
            }, "The current timeseries.csv row as a dict of column name to value.")
       .def("set_wheel_speeds", [](PySimulation& p, const py::object& robot, double left, double right) {
+             const InUse in_use(p);
+             Note(p, "commands from Python");
              p.sim->CommandWheelSpeeds(IndexOf(RobotNames(p.sim->scenario()), robot, "robot"), left, right);
            }, py::arg("robot"), py::arg("left"), py::arg("right"),
            "Wheel speed targets [rad/s], left and right; takes the robot off its built-in tracker.")
       .def("set_wheel_torques", [](PySimulation& p, const py::object& robot, double left, double right) {
+             const InUse in_use(p);
+             Note(p, "commands from Python");
              p.sim->CommandWheelTorques(IndexOf(RobotNames(p.sim->scenario()), robot, "robot"), left, right);
            }, py::arg("robot"), py::arg("left"), py::arg("right"),
            "Wheel torques [N m], left and right; takes the robot off its built-in tracker.")
       .def("set_desired_tension", [](PySimulation& p, const py::object& which, double tension) {
+             const InUse in_use(p);
+             Note(p, "commands from Python");
              const Scenario& s = p.sim->scenario();
              int tether = -1;
              if (py::isinstance<py::str>(which)) {
@@ -428,6 +485,8 @@ PYBIND11_MODULE(tethersim, m) {
            }, py::arg("tether_or_robot"), py::arg("tension"),
            "The desired tension [N] the tether's built-in tracker follows, in place of the grasp controller's.")
       .def("use_builtin", [](PySimulation& p, const py::object& robot, bool on) {
+             const InUse in_use(p);
+             if (!on) Note(p, "commands from Python");
              p.sim->UseBuiltin(IndexOf(RobotNames(p.sim->scenario()), robot, "robot"), on);
            }, py::arg("robot"), py::arg("on") = true,
            "True: the robot back on its built-in tracker and the grasp controller's tension; False: off it.")
@@ -435,22 +494,32 @@ PYBIND11_MODULE(tethersim, m) {
              return p.sim->UsesBuiltin(IndexOf(RobotNames(p.sim->scenario()), robot, "robot"));
            }, py::arg("robot"))
       .def("set_far_end_force", [](PySimulation& p, const py::object& tether, const std::vector<double>& f) {
+             const InUse in_use(p);
+             Note(p, "commands from Python");
              p.sim->world().CommandFarEndForce(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), Point3(f, "force"));
            }, py::arg("tether"), py::arg("force"), "A force end's force [N], world frame, from the next step on (no ramp).")
       .def("set_far_end_position", [](PySimulation& p, const py::object& tether, const std::vector<double>& x) {
+             const InUse in_use(p);
+             Note(p, "commands from Python");
              p.sim->world().CommandFarEndPoint(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), Point3(x, "position"));
            }, py::arg("tether"), py::arg("position"),
            "A fixed or path end's anchor [m], world frame, from the next step on (a path is no longer followed).")
       .def("run", [](py::object self, py::object until, py::object out, py::object controller) {
              PySimulation& p = self.cast<PySimulation&>();
+             const InUse in_use(p);
              Simulation& sim = *p.sim;
-             const long end_step = until.is_none() ? -1 : std::lround(until.cast<double>() / sim.world().time_step_s());
+             long end_step = -1;
+             if (!until.is_none()) {
+               const double t = until.cast<double>();
+               if (!std::isfinite(t) || t < 0) throw py::value_error("run: until must be a finite time >= 0 s");
+               end_step = std::lround(t / sim.world().time_step_s());
+             }
+             if (sim.world().steps() > 0) Note(p, "steps from Python before run(), from t = " + std::to_string(sim.world().time_s()) + " s");
              Simulation::ControlHook hook;
              if (!controller.is_none()) {
-               // controller(sim), or controller(time, state) when it takes two arguments.
-               const py::object signature = py::module_::import("inspect").attr("signature")(controller);
-               const py::object params = signature.attr("parameters");
-               if (py::len(params) == 2) {
+               Note(p, "a Python controller");
+               // controller(sim), or controller(time, state) when it needs two arguments.
+               if (RequiredPositional(controller) == 2) {
                  hook = [&]() { controller(sim.world().time_s(), State(sim)); };
                } else {
                  hook = [&]() { controller(self); };
@@ -470,6 +539,11 @@ PYBIND11_MODULE(tethersim, m) {
                opt.overrides = p.overrides;
                opt.end_step = end_step;
                opt.after_control = hook;
+               opt.driven_from_outside = [&p]() {
+                 std::string all;
+                 for (const std::string& w : p.outside) all += (all.empty() ? "" : "; ") + w;
+                 return all;
+               };
                PrepareRunFolder(opt.dir);
                if (!hook) release.emplace();
                r = RunToFolder(sim, p.feasibility, opt);

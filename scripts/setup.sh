@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(build-essential cmake pkg-config libbullet-dev libeigen3-dev libyaml-cpp-dev libcli11-dev
           libspdlog-dev nlohmann-json3-dev coinor-libclp-dev libgtest-dev libbenchmark-dev clang libclang-rt-14-dev
-          python3-matplotlib python3-numpy python3-pil pybind11-dev python3-pytest
+          python3-matplotlib python3-numpy python3-pil pybind11-dev python3-dev python3-pytest
           libjs-three libjs-dygraphs chromium chromium-driver python3-selenium)
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -23,7 +23,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}"
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTETHERSIM_BUILD_BENCHMARKS=ON
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTETHERSIM_BUILD_BENCHMARKS=ON -DTETHERSIM_BUILD_PYTHON=ON
 cmake --build build -j "$(nproc)"
 site_dir=$(/usr/bin/python3 -c 'import site; print(site.getsitepackages()[0])')
 mkdir -p "$site_dir"

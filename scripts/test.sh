@@ -4,7 +4,7 @@
 # Pass ctest options through, e.g. `scripts/test.sh -L unit`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTETHERSIM_BUILD_BENCHMARKS=ON >/dev/null
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTETHERSIM_BUILD_BENCHMARKS=ON -DTETHERSIM_BUILD_PYTHON=ON >/dev/null
 cmake --build build -j "$(nproc)"
 # Label known_failing holds strict targets not met yet (docs/control.md); run them with
 # `ctest --test-dir build -L known_failing`.

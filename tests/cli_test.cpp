@@ -79,27 +79,46 @@ TEST(Cli, SameScenarioGivesIdenticalBytes) {
 }
 
 // Each run folder holds resolved_scenario.yaml; running it repeats the run's
-// timeseries.csv byte for byte (here a scene with every kind of tether end,
-// overrides, noise and a waypoint path, so that no key is left at a default
-// the resolved file would silently depend on).
+// timeseries.csv byte for byte: a scene with every kind of tether end (a
+// driving robot, a fixed point, a path, a force), overrides and noise, and
+// the paper's controlled scene with per-robot tracker overrides.
 TEST(Cli, ResolvedScenarioRepeatsTheRunByteForByte) {
-  const fs::path a = FreshDir("resolved_a"), b = FreshDir("resolved_b"), c = FreshDir("resolved_c");
-  const std::string scene = std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/spatial/path_l_torque.yaml";
-  const std::string sets = " --set duration_s=1.2 --set sensor.noise_std_N=0.013 --set seed=7 --set block.mass_kg=0.1234567"
-                           " --set control.tracker.kp_N_m_N=0.0061 --set robots.0.tracker.kd_N_m_s_N=0.00071 --quiet --out ";
-  ASSERT_EQ(Tethersim("run " + scene + sets + a.string()).status, 0);
-  ASSERT_TRUE(fs::exists(a / "resolved_scenario.yaml"));
-  ASSERT_EQ(Tethersim("run " + (a / "resolved_scenario.yaml").string() + " --quiet --out " + b.string()).status, 0);
-  const std::string ta = Slurp(a / "timeseries.csv");
-  ASSERT_GT(ta.size(), 1000u);
-  EXPECT_EQ(ta, Slurp(b / "timeseries.csv"));
-  // Its own resolved scenario differs only in the comment naming its source.
-  const auto body = [](const std::string& t) { return t.substr(t.find("\nname:")); };
-  EXPECT_EQ(body(Slurp(a / "resolved_scenario.yaml")), body(Slurp(b / "resolved_scenario.yaml")));
-  // Without the overrides the run differs: the resolved file carried them.
-  ASSERT_EQ(Tethersim("run " + scene + " --set duration_s=1.2 --quiet --out " + c.string()).status, 0);
-  EXPECT_NE(ta, Slurp(c / "timeseries.csv"));
-  for (const auto& d : {a, b, c}) fs::remove_all(d);
+  const fs::path work = FreshDir("resolved");
+  fs::create_directories(work);
+  std::ofstream(work / "every_end.yaml") << R"(
+name: every_end
+duration_s: 1.0
+control: {enabled: false}
+robots:
+  - {name: a, x_m: -0.75, heading_rad: 3.14159, drive: {mode: velocity, wheel_speed_rad_s: 1.5}}
+tethers:
+  - {name: t1, length_m: 0.7419, block_point_m: [-0.15, 0, 0.25], end: {type: robot, robot: a}}
+  - {name: t2, length_m: 0.6, block_point_m: [0.15, 0, 0.25], end: {type: fixed, point_m: [0.6, 0, 0.4]}}
+  - {name: t3, length_m: 0.6, block_point_m: [0.15, 0.1, 0.25], end: {type: path, path: [[0, 0.6, 0.1, 0.4], [1, 0.62, 0.1, 0.4]]}}
+  - {name: t4, length_m: 0.6, block_point_m: [0.15, -0.1, 0.25], end: {type: force, force_N: [0.3, 0, 0.1], point_m: [0.6, -0.1, 0.4], ramp_s: 0.5}}
+)";
+  const std::vector<std::pair<std::string, std::string>> runs = {
+      {(work / "every_end.yaml").string(), " --set sensor.noise_std_N=0.013 --set seed=7 --set block.mass_kg=0.1234567"},
+      {std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/paper/rotate_translate_05_torque.yaml",
+       " --set duration_s=1.2 --set control.tracker.kp_N_m_N=0.0061 --set robots.1.tracker.kd_N_m_s_N=0.00071"},
+  };
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const fs::path a = work / ("a" + std::to_string(i)), b = work / ("b" + std::to_string(i)), c = work / ("c" + std::to_string(i));
+    ASSERT_EQ(Tethersim("run " + runs[i].first + runs[i].second + " --quiet --out " + a.string()).status, 0);
+    ASSERT_TRUE(fs::exists(a / "resolved_scenario.yaml"));
+    ASSERT_EQ(Tethersim("run " + (a / "resolved_scenario.yaml").string() + " --quiet --out " + b.string()).status, 0);
+    const std::string ta = Slurp(a / "timeseries.csv");
+    ASSERT_GT(ta.size(), 1000u);
+    EXPECT_EQ(ta, Slurp(b / "timeseries.csv")) << runs[i].first;
+    // Its own resolved scenario differs only in the comment naming its source.
+    const auto body = [](const std::string& t) { return t.substr(t.find("\nname:")); };
+    EXPECT_EQ(body(Slurp(a / "resolved_scenario.yaml")), body(Slurp(b / "resolved_scenario.yaml")));
+    // Without the overrides the run differs: the resolved file carried them.
+    const std::string first_set = runs[i].second.substr(0, runs[i].second.find(" --set", 1));
+    ASSERT_EQ(Tethersim("run " + runs[i].first + (i == 1 ? first_set : "") + " --quiet --out " + c.string()).status, 0);
+    EXPECT_NE(ta, Slurp(c / "timeseries.csv")) << runs[i].first;
+  }
+  fs::remove_all(work);
 }
 
 TEST(Cli, AStoppedRunsResolvedScenarioStopsTheSameWay) {

@@ -97,55 +97,100 @@ TEST(ResolvedScenario, NumbersReadBackExactly) {
   EXPECT_EQ(back.seed, 9007199254740991u);
 }
 
-// Each number key, set through the loader to a value other than its default,
-// is written under its own key and moves no other key: the loader and the
-// writer bind every key to one field of its own.
-TEST(ResolvedScenario, EachNumberKeyIsBoundToItsOwnField) {
-  const Scenario base = LoadScenarioText(kEveryKind, "every.yaml");
-  std::multimap<std::string, YAML::Node> base_leaves;
-  Leaves(YAML::Load(ResolvedScenarioYaml(base)), "", &base_leaves);
-  std::map<std::string, std::string> before;
-  for (const auto& [p, n] : base_leaves)
-    if (p.find("[]") == std::string::npos) before[p] = Text(n);
+// Every leaf of a YAML tree by its concrete path ("robots.0.x_m").
+void Concrete(const YAML::Node& n, const std::string& at, std::map<std::string, std::string>* out) {
+  if (n.IsMap()) {
+    for (auto it = n.begin(); it != n.end(); ++it)
+      Concrete(it->second, at.empty() ? it->first.as<std::string>() : at + "." + it->first.as<std::string>(), out);
+  } else if (n.IsSequence() && n.size() > 0 && n[0].IsMap()) {
+    for (std::size_t i = 0; i < n.size(); ++i) Concrete(n[i], at + "." + std::to_string(i), out);
+  } else {
+    (*out)[at] = Text(n);
+  }
+}
+
+std::map<std::string, std::string> ResolvedLeaves(const Scenario& s) {
+  std::map<std::string, std::string> out;
+  Concrete(YAML::Load(ResolvedScenarioYaml(s)), "", &out);
+  return out;
+}
+
+// The concrete path of a schema key in kEveryKind: list items at their first
+// item, a tether end's keys at the tether whose end type uses them.
+std::string ConcretePath(const std::string& pattern) {
+  std::string p = pattern;
+  const auto put = [&](const std::string& from, const std::string& to) {
+    if (p.rfind(from, 0) == 0) p = to + p.substr(from.size());
+  };
+  put("tethers[].end.point_m", "tethers.1.end.point_m");
+  put("tethers[].end.force_N", "tethers.3.end.force_N");
+  put("robots[].", "robots.0.");
+  put("tethers[].", "tethers.0.");
+  put("control.path[].", "control.path.0.");
+  return p;
+}
+
+// Each number, integer and bool key, list items included, set through the
+// loader to a value other than its own, is written under its own key and
+// moves no other key: the loader and the writer bind every key to a field of
+// its own (a key bound to another key's field moves that key too).
+TEST(ResolvedScenario, EachKeyIsBoundToItsOwnField) {
+  const std::map<std::string, std::string> before = ResolvedLeaves(LoadScenarioText(kEveryKind, "every.yaml"));
   int checked = 0, eligible = 0;
   std::string unset;
   for (const KeyInfo& k : Schema()) {
-    if ((k.kind != ValueKind::kNumber && k.kind != ValueKind::kInteger) || k.path.find("[]") != std::string::npos) continue;
+    if (k.kind != ValueKind::kNumber && k.kind != ValueKind::kInteger && k.kind != ValueKind::kBool) continue;
     ++eligible;
-    const double d = YAML::Load(before.at(k.path)).as<double>();
+    const std::string path = ConcretePath(k.path);
+    ASSERT_TRUE(before.count(path)) << path;
+    std::vector<std::string> values;
+    if (k.kind == ValueKind::kBool) {
+      values = {before.at(path) == "true" ? "false" : "true"};
+    } else {
+      const double d = YAML::Load(before.at(path)).as<double>();
+      for (double v : {d * 1.25 + (k.kind == ValueKind::kInteger ? 1.0 : 0.003), d * 0.8, d + 1.0, d - 1.0,
+                       0.5 * (k.min + k.max)}) {
+        if (k.kind == ValueKind::kInteger) v = std::round(v);
+        if (v == d || !(v > k.min || (!k.min_open && v == k.min)) || v > k.max) continue;
+        std::ostringstream os;
+        os.precision(17);
+        os << v;
+        values.push_back(os.str());
+      }
+    }
     bool done = false;
-    for (double v : {d * 1.25 + (k.kind == ValueKind::kInteger ? 1.0 : 0.003), d * 0.8, d + 1.0, d - 1.0, 0.5 * (k.min + k.max)}) {
-      if (k.kind == ValueKind::kInteger) v = std::round(v);
-      if (v == d || !(v > k.min || (!k.min_open && v == k.min)) || v > k.max) continue;
-      std::ostringstream set;
-      set.precision(17);
-      set << k.path << "=" << v;
+    for (const std::string& v : values) {
       Scenario s;
       try {
-        s = LoadScenarioText(kEveryKind, "every.yaml", {set.str()});
+        s = LoadScenarioText(kEveryKind, "every.yaml", {path + "=" + v});
       } catch (const InputError&) {
         continue;  // a cross-check refuses this value; try another
       }
-      std::multimap<std::string, YAML::Node> leaves;
-      Leaves(YAML::Load(ResolvedScenarioYaml(s)), "", &leaves);
-      for (const auto& [p, n] : leaves) {
-        // List items are not compared: robots[].tracker.* follow control.tracker.*.
-        if (p.find("[]") != std::string::npos || (n.IsSequence() && n.size() > 0 && n[0].IsMap())) continue;
-        if (p == k.path) {
-          EXPECT_EQ(n.as<double>(), v) << k.path;
+      const std::map<std::string, std::string> after = ResolvedLeaves(s);
+      // A robot's tracker keys follow control.tracker.* (the robot sets none).
+      const std::string follower =
+          k.path.rfind("control.tracker.", 0) == 0 ? "robots.0.tracker." + k.path.substr(16) : std::string();
+      for (const auto& [p, text] : after) {
+        if (p == path || p == follower) {
+          if (k.kind == ValueKind::kBool) {
+            EXPECT_EQ(text, v) << p;
+          } else {
+            EXPECT_EQ(YAML::Load(text).as<double>(), std::stod(v)) << p;
+          }
         } else {
-          EXPECT_EQ(Text(n), before[p]) << "setting " << k.path << " moved " << p;
+          EXPECT_EQ(text, before.count(p) ? before.at(p) : "(absent)") << "setting " << path << " moved " << p;
         }
       }
+      EXPECT_EQ(after.size(), before.size()) << path;
       done = true;
       ++checked;
       break;
     }
-    if (!done) unset += k.path + " ";
+    if (!done) unset += path + " ";
   }
   EXPECT_TRUE(unset.empty()) << "no other value loads for: " << unset;
   EXPECT_EQ(checked, eligible);
-  EXPECT_GT(eligible, 80);
+  EXPECT_GT(eligible, 120);
 }
 
 // config/*.yaml holds the default of every key that is not in a list item,
@@ -180,19 +225,21 @@ TEST(ResolvedScenario, ConfigIsTheOneSourceOfDefaults) {
 // Every choice is rejected when unknown and read into the value it names.
 TEST(ResolvedScenario, EveryChoiceRoundTrips) {
   for (const KeyInfo& k : Schema()) {
-    if (k.kind != ValueKind::kChoice || k.path.find("[]") != std::string::npos) continue;
+    if (k.kind != ValueKind::kChoice) continue;
+    const std::string path = ConcretePath(k.path);
+    int loaded = 0;
     for (const std::string& c : k.choices) {
       Scenario s;
       try {
-        s = LoadScenarioText(kEveryKind, "every.yaml", {k.path + "=" + c});
+        s = LoadScenarioText(kEveryKind, "every.yaml", {path + "=" + c});
       } catch (const InputError&) {
-        continue;  // a cross-check refuses this choice with these tethers (e.g. nncg with multibody)
+        continue;  // a cross-check refuses this choice here (nncg with multibody; a robot end without its robot)
       }
-      std::multimap<std::string, YAML::Node> leaves;
-      Leaves(YAML::Load(ResolvedScenarioYaml(s)), "", &leaves);
-      EXPECT_EQ(leaves.find(k.path)->second.as<std::string>(), c) << k.path;
+      ++loaded;
+      EXPECT_EQ(ResolvedLeaves(s).at(path), c) << path;
     }
-    EXPECT_THROW(LoadScenarioText(kEveryKind, "every.yaml", {k.path + "=not_a_choice"}), InputError) << k.path;
+    EXPECT_GE(loaded, 1) << path;
+    EXPECT_THROW(LoadScenarioText(kEveryKind, "every.yaml", {path + "=not_a_choice"}), InputError) << path;
   }
 }
 

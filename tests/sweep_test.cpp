@@ -114,8 +114,9 @@ TEST(Sweep, KilledSweepResumesToTheSameResults) {
   fs::remove_all(work);
 }
 
-// A sweep's run folder re-runs itself two ways: command.txt and its
-// resolved_scenario.yaml give the run's timeseries.csv byte for byte.
+// A sweep's run folder holds its resolved scenario (next to command.txt),
+// with the run's values, and running it gives the run's timeseries.csv byte
+// for byte.
 TEST(Sweep, EachRunFolderRepeatsItsRun) {
   const fs::path work = Temp("resolved");
   const fs::path spec = WriteSweep(work, kSweep);
@@ -124,8 +125,9 @@ TEST(Sweep, EachRunFolderRepeatsItsRun) {
   ASSERT_TRUE(fs::exists(run / "command.txt"));
   ASSERT_TRUE(fs::exists(run / "resolved_scenario.yaml"));
   const std::string resolved = Slurp(run / "resolved_scenario.yaml");
-  EXPECT_NE(resolved.find("mass_kg: 0.15  # kg"), std::string::npos);   // run 5: mass 0.15 kg, 12 links
-  EXPECT_NE(resolved.find("links: 12\n"), std::string::npos);
+  // Run 5: block mass 0.15 kg, 12 links.
+  EXPECT_NE(resolved.find("\nblock:\n  size_m: [0.3, 0.3, 0.5]  # m\n  mass_kg: 0.15  # kg\n"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("\ntether:\n  construction: multibody\n  links: 12\n"), std::string::npos) << resolved;
   ASSERT_EQ(Tethersim({"run", (run / "resolved_scenario.yaml").string(), "--quiet", "--out", (work / "again").string()}), 0);
   EXPECT_EQ(Slurp(run / "timeseries.csv"), Slurp(work / "again" / "timeseries.csv"));
   fs::remove_all(work);

@@ -28,7 +28,7 @@ def test_python_velocity_tracker_reproduces_the_cli(tmp_path):
     assert r["converged"] and expected["converged"]
     assert r["settle_time_s"] == expected["settle_time_s"]
     s = tethersim.load(path)
-    assert abs(r["final_angle_error_rad"]) <= s.angle_tolerance_rad and abs(r["final_x_error_m"]) <= s.x_tolerance_m
+    assert abs(r["final_angle_error_rad"]) <= s["control.angle_tolerance_rad"] and abs(r["final_x_error_m"]) <= s["control.x_tolerance_m"]
     # Every column but the robots' commands (the mean of left and right here,
     # the tracker's forward part there) is the same to the printed digit.
     py, ref = columns(tmp_path / "py" / "timeseries.csv"), columns(tmp_path / "cli" / "timeseries.csv")
@@ -43,5 +43,5 @@ def test_from_scratch_proportional_controller_converges():
     s = tethersim.load(proportional_three.SCENE)
     assert r["converged"]
     assert r["settle_time_s"] < 30.0   # the built-in velocity trackers: 10.5 s
-    assert abs(r["final_yaw_error_rad"]) <= s.angle_tolerance_rad
-    assert max(abs(e) for e in r["final_position_error_m"]) <= s.x_tolerance_m
+    assert abs(r["final_yaw_error_rad"]) <= s["control.angle_tolerance_rad"]
+    assert max(abs(e) for e in r["final_position_error_m"]) <= s["control.x_tolerance_m"]

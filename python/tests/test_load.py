@@ -18,13 +18,13 @@ def cli_message(*args):
 def test_loads_a_file_with_overrides():
     s = tethersim.load(scene("scenarios/paper/rotate_velocity.yaml"), ["duration_s=2", "block.mass_kg=0.2"])
     assert s.name == "rotate_velocity"
-    assert s.duration_s == 2.0
+    assert s["duration_s"] == 2.0
     assert s.robots == ["robot1", "robot2"]
     assert s.tethers == ["tether1", "tether2"]
     assert s.overrides == ["duration_s=2", "block.mass_kg=0.2"]
     assert s.tracker("robot1")["step_gain_m_N"] == 0.02
     assert s.tether_robot("tether2") == 1
-    assert s.control_enabled
+    assert s["control.enabled"]
 
 
 def test_loads_a_path_object_and_a_dict():
@@ -33,7 +33,7 @@ def test_loads_a_path_object_and_a_dict():
         scene("scenarios/passive.yaml")).name
     d = tethersim.load({"name": "from_dict", "duration_s": 0.5, "block": {"mass_kg": 0.3}})
     assert d.name == "from_dict"
-    assert d.duration_s == 0.5
+    assert d["duration_s"] == 0.5
     assert d.source == "<dict>"
 
 
@@ -94,7 +94,8 @@ def test_to_dict_holds_every_key_and_loads_back_to_the_same_scenario(tmp_path):
     assert {p for p in declared if "[]" not in p} <= written
     # Loaded back, the dict gives the same run, byte for byte.
     again = tethersim.load(d, ["duration_s=0.5"])
-    assert again.to_dict() == tethersim.load(d, ["duration_s=0.5"]).to_dict()
+    d["duration_s"] = 0.5
+    assert again.to_dict() == d
     a, b = tmp_path / "a", tmp_path / "b"
     tethersim.Simulation(tethersim.load(scene("scenarios/spatial/path_l_torque.yaml"),
                                         ["block.mass_kg=0.1234567", "robots.0.tracker.kd_N_m_s_N=0.00071", "seed=11",

@@ -129,3 +129,65 @@ def test_simulations_stepped_in_threads_are_independent():
         assert sim.steps == 400
         for k, v in alone.state().items():
             assert np.array_equal(v, sim.state()[k]), k
+
+
+def test_a_run_driven_from_python_says_so_and_its_resolved_scenario_repeats_the_scenario(tmp_path):
+    path = scene("scenarios/paper/rotate_velocity.yaml")
+    plain = tethersim.Simulation(tethersim.load(path))
+    plain.run(until=0.5, out=str(tmp_path / "plain"))
+    summary = json.loads(read(tmp_path / "plain" / "summary.json"))
+    assert summary["driven_from_outside"] == ""
+    resolved = read(tmp_path / "plain" / "resolved_scenario.yaml").decode()
+    assert "repeats the run." in resolved and "\nduration_s: 0.5  # s\n" in resolved
+    # The resolved scenario of a run to `until` repeats it through the CLI.
+    status, err = cli("run", str(tmp_path / "plain" / "resolved_scenario.yaml"), "--quiet", "--out", str(tmp_path / "cli"))
+    assert status == 0, err
+    assert read(tmp_path / "cli" / "timeseries.csv") == read(tmp_path / "plain" / "timeseries.csv")
+
+    driven = tethersim.Simulation(tethersim.load(path))
+    driven.step(10)
+    driven.run(until=0.5, out=str(tmp_path / "driven"), controller=lambda sim, log=None: sim.set_wheel_speeds(0, 0.0, 0.0))
+    said = json.loads(read(tmp_path / "driven" / "summary.json"))["driven_from_outside"]
+    assert "a Python controller" in said and "commands from Python" in said and "steps from Python" in said
+    assert "repeats the scenario, not the run" in read(tmp_path / "driven" / "resolved_scenario.yaml").decode()
+
+
+def test_a_controller_with_optional_arguments_is_called_with_what_it_requires():
+    s = tethersim.load(scene("scenarios/paper/rotate_velocity.yaml"))
+    seen = []
+    tethersim.Simulation(s).run(until=0.05, controller=lambda sim, note=None: seen.append(type(sim).__name__))
+    tethersim.Simulation(s).run(until=0.05, controller=lambda t, state, note=None: seen.append(type(state).__name__))
+    assert seen[0] == "Simulation" and seen[-1] == "dict"
+
+
+def test_run_until_must_be_a_finite_time():
+    sim = tethersim.Simulation(tethersim.load(scene("scenarios/passive.yaml")))
+    for bad in (-1.0, float("nan"), float("inf")):
+        with pytest.raises(ValueError):
+            sim.run(until=bad)
+    assert sim.steps == 0
+
+
+def test_one_simulation_is_used_by_one_thread_at_a_time():
+    import threading
+    sim = tethersim.Simulation(tethersim.load(scene("scenarios/paper/rotate_velocity.yaml")))
+    started, errors = threading.Event(), []
+
+    def controller(sim_):
+        started.set()
+        # Hold the simulation until the other thread has tried it.
+        while not errors:
+            pass
+
+    def other():
+        started.wait()
+        try:
+            sim.state()
+        except RuntimeError as e:
+            errors.append(str(e))
+    t = threading.Thread(target=other)
+    t.start()
+    sim.run(until=0.02, controller=controller)
+    t.join()
+    assert errors == ["this Simulation is in use by another thread"]
+    sim.state()   # free again once run() returned

@@ -194,7 +194,10 @@ RunResult RunToFolder(Simulation& sim, const TaskFeasibility& feasibility, const
   fs::remove(partial, ec);
   // The tables, the scene and the summary appear together or not at all.
   AtomicFile summary_file(summary);
-  summary_file.Write(SummaryJson(s, opt.overrides, r, wall, feasibility).dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
+  const std::string outside = opt.driven_from_outside ? opt.driven_from_outside() : "";
+  Json summary_json = SummaryJson(s, opt.overrides, r, wall, feasibility);
+  summary_json["driven_from_outside"] = outside;
+  summary_file.Write(summary_json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
   const std::string scene = (fs::path(dir) / "scene.json").string();
   AtomicFile scene_file(scene);
   scene_file.Write(SceneJson(s));
@@ -204,7 +207,9 @@ RunResult RunToFolder(Simulation& sim, const TaskFeasibility& feasibility, const
   files.push_back({&scene_file, scene});
   const std::string resolved = (fs::path(dir) / "resolved_scenario.yaml").string();
   AtomicFile resolved_file(resolved);
-  resolved_file.Write(ResolvedScenarioYaml(s));
+  Scenario ran = s;   // a run stopped at end_step lasted that long
+  if (opt.end_step >= 0) ran.duration_s = static_cast<double>(opt.end_step) * s.solver.time_step_s;
+  resolved_file.Write(ResolvedScenarioYaml(ran, outside));
   files.push_back({&resolved_file, resolved});
   files.push_back({&summary_file, summary});
   CommitTogether(files);

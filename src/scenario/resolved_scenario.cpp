@@ -112,11 +112,22 @@ class YamlWriter : public FieldVisitor {
 
 }  // namespace
 
-std::string ResolvedScenarioYaml(const Scenario& s) {
+std::string ResolvedScenarioYaml(const Scenario& s, const std::string& outside) {
   YamlWriter w;
-  w.out << "# The resolved scenario of a run of " << s.source
-        << ": every key with the value the run used\n# (config/ defaults, the scenario file and the overrides "
-           "applied); `tethersim run` on this file repeats the run.\n";
+  std::string source = s.source;
+  for (char& c : source)
+    if (c == '\n' || c == '\r') c = ' ';
+  w.out << "# The resolved scenario of a run of " << source
+        << ": every key with the value the run used\n# (config/ defaults, the scenario file and the overrides applied); ";
+  if (outside.empty()) {
+    w.out << "`tethersim run` on this file repeats the run.\n";
+  } else {
+    std::string why = outside;
+    for (char& c : why)
+      if (c == '\n' || c == '\r') c = ' ';
+    w.out << "the run was also driven from outside\n# (" << why
+          << "), which this file does not hold: `tethersim run` on it repeats the scenario, not the run.\n";
+  }
   Scenario copy = s;
   VisitScenario(w, copy);
   return w.out.str();

@@ -214,7 +214,12 @@ class ReadVisitor : public FieldVisitor {
     if (const KeyPath p = Path(f); Wanted(f, p)) v = r_.Bool(p);
   }
   void String(const Field& f, std::string& v) override {
-    if (const KeyPath p = Path(f); Wanted(f, p)) v = r_.String(p);
+    const KeyPath p = Path(f);
+    if (f.info.fallback == "=''") {   // free text: absent or null is empty
+      if (f.active) v = r_.OptionalString(p);
+      return;
+    }
+    if (Wanted(f, p)) v = r_.String(p);
   }
   void Choice(const Field& f, int& index) override {
     const KeyPath p = Path(f);

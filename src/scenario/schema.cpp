@@ -86,6 +86,20 @@ std::string RangeText(const KeyInfo& k) {
 
 }  // namespace
 
+const char* ToString(ValueKind k) {
+  switch (k) {
+    case ValueKind::kNumber: return "number";
+    case ValueKind::kInteger: return "integer";
+    case ValueKind::kBool: return "bool";
+    case ValueKind::kString: return "string";
+    case ValueKind::kChoice: return "choice";
+    case ValueKind::kVec3: return "vec3";
+    case ValueKind::kWaypoints: return "waypoints";
+    case ValueKind::kList: return "list";
+  }
+  return "?";
+}
+
 const std::vector<KeyInfo>& Schema() {
   static const std::vector<KeyInfo> schema = BuildSchema();
   return schema;

@@ -4,6 +4,7 @@
 // the Python module's Simulation.run.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,11 @@ struct RunFolderOptions {
   bool progress = false;                // a bar on stderr, when it is a terminal
   long end_step = -1;                   // run to this step (-1: the end of duration_s)
   Simulation::ControlHook after_control;  // an outside controller (Simulation::Step)
+  // What else drove the run (the Python module: "a Python controller",
+  // "commands from Python", "steps before run()"), asked once it has ended;
+  // none or "" for the CLI. Recorded in summary.json and
+  // resolved_scenario.yaml's header.
+  std::function<std::string()> driven_from_outside;
 };
 
 // What summary.json records of the task (control/task_feasibility.h); throws

@@ -10,6 +10,8 @@
 
 namespace tethersim {
 
-std::string ResolvedScenarioYaml(const Scenario& s);
+// outside: what else drove the run (a Python controller, commands); not
+// empty, the header says the file repeats the scenario, not that run.
+std::string ResolvedScenarioYaml(const Scenario& s, const std::string& outside = "");
 
 }  // namespace tethersim

@@ -27,6 +27,9 @@ struct KeyInfo {
   bool positive = false;    // kVec3: each component must be > 0
 };
 
+// "number", "integer", "bool", "string", "choice", "vec3", "waypoints", "list".
+const char* ToString(ValueKind k);
+
 const std::vector<KeyInfo>& Schema();
 const KeyInfo* FindKey(const std::string& pattern_path);
 // True if pattern_path names a key or a section that contains keys.
