@@ -5,7 +5,8 @@
 // that file); anything else is scenario YAML, then optionally a NUL byte and
 // newline-separated "key=value" overrides. Bad input must end in InputError
 // and nothing else: any other exception, crash, hang or sanitizer report is
-// a bug.
+// a bug. A scenario that loads must load again from its resolved scenario
+// (resolved_scenario.yaml) to the same resolved scenario.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -13,6 +14,7 @@
 
 #include "tethersim/app/sweep_folder.h"
 #include "tethersim/scenario/input_error.h"
+#include "tethersim/scenario/resolved_scenario.h"
 #include "tethersim/scenario/scenario_loader.h"
 #include "tethersim/scenario/sweep_spec.h"
 
@@ -45,7 +47,15 @@ void Scenario(const std::string& input) {
     if (!line.empty()) sets.push_back(line);
     if (sets.size() > 8) sets.resize(8);
   }
-  tethersim::LoadScenarioText(yaml, "fuzz.yaml", sets);
+  const tethersim::Scenario s = tethersim::LoadScenarioText(yaml, "fuzz.yaml", sets);
+  const std::string resolved = tethersim::ResolvedScenarioYaml(s);
+  std::string again;
+  try {
+    again = tethersim::ResolvedScenarioYaml(tethersim::LoadScenarioText(resolved, "fuzz.yaml", {}));
+  } catch (const tethersim::InputError&) {
+    __builtin_trap();   // the loader refused what the writer wrote
+  }
+  if (again != resolved) __builtin_trap();
 }
 
 }  // namespace
