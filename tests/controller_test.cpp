@@ -350,12 +350,18 @@ TEST(TensionTracker, TorqueLawIsPDWithFeedforward) {
   EXPECT_EQ(t.Update(In(1e3, 0.45)).value, s.robot.max_wheel_torque_N_m);
 }
 
-TEST(TensionTracker, TorqueIntegralRemovesAStandingShortfallWithinItsLimit) {
-  const Scenario s = Thesis();
+// The torque tracker with its integral (ki 0.005) alone: no P, no D.
+TrackerConfig IntegralOnly(const Scenario& s) {
   TrackerConfig cfg = TorqueTracker(s, 0.0);
   cfg.kp_N_m_N = 0;
   cfg.kd_N_m_s_N = 0;
   cfg.ki_N_m_N_s = 0.005;
+  return cfg;
+}
+
+TEST(TensionTracker, TorqueIntegralRemovesAStandingShortfallWithinItsLimit) {
+  const Scenario s = Thesis();
+  TrackerConfig cfg = IntegralOnly(s);
   cfg.integral_limit_N = 0.3;
   TensionTracker t(cfg, s.robot, 0.01);
   const double r = s.robot.wheel_radius_m;
@@ -373,10 +379,7 @@ TEST(TensionTracker, TorqueIntegralRemovesAStandingShortfallWithinItsLimit) {
 
 TEST(TensionTracker, TorqueIntegralGrowsOnlyWhileTheRobotStands) {
   const Scenario s = Thesis();
-  TrackerConfig cfg = TorqueTracker(s, 0.0);
-  cfg.kp_N_m_N = 0;
-  cfg.kd_N_m_s_N = 0;
-  cfg.ki_N_m_N_s = 0.005;
+  TrackerConfig cfg = IntegralOnly(s);
   cfg.integral_speed_m_s = 0.005;
   const double r = s.robot.wheel_radius_m;
   const double hold = 0.5 * r / 4;

@@ -56,7 +56,7 @@ Simulation::Simulation(const Scenario& s)
     : scenario_(s),
       world_(s),
       pivot_B_(PivotPoint_B(s)),
-      control_every_(std::max<long>(1, std::lround(1.0 / (s.control.rate_hz * s.solver.time_step_s)))),
+      control_every_(ControlEvery(s)),
       external_(s.robots.size()),
       readings_(s.tethers.size()),
       robots_(s.robots.size()) {

@@ -7,12 +7,16 @@
 
 namespace tethersim {
 
+long ControlEvery(const Scenario& s) {
+  return std::max<long>(1, std::lround(1.0 / (s.control.rate_hz * s.solver.time_step_s)));
+}
+
 ControllerBank::ControllerBank(const Scenario& s)
     : desired_by_tether_(s.tethers.size(), 0.0),
       override_by_tether_(s.tethers.size()),
       command_by_robot_(s.robots.size(), 0.0),
       track_block_end_(s.control.track_block_end) {
-  every_ = std::max<long>(1, std::lround(1.0 / (s.control.rate_hz * s.solver.time_step_s)));
+  every_ = ControlEvery(s);
   const double control_dt = every_ * s.solver.time_step_s;
   for (std::size_t i = 0; i < s.tethers.size(); ++i) {
     const TetherEnd& e = s.tethers[i].end;

@@ -18,6 +18,13 @@ std::string Exact(double v) {
   return std::string(buf, r.ptr);
 }
 
+// Text for a comment line: line breaks become spaces.
+std::string OneLine(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
 std::string Quoted(const std::string& s) {
   YAML::Emitter e;
   e << YAML::DoubleQuoted << s;
@@ -114,18 +121,12 @@ class YamlWriter : public FieldVisitor {
 
 std::string ResolvedScenarioYaml(const Scenario& s, const std::string& outside) {
   YamlWriter w;
-  std::string source = s.source;
-  for (char& c : source)
-    if (c == '\n' || c == '\r') c = ' ';
-  w.out << "# The resolved scenario of a run of " << source
+  w.out << "# The resolved scenario of a run of " << OneLine(s.source)
         << ": every key with the value the run used\n# (config/ defaults, the scenario file and the overrides applied); ";
   if (outside.empty()) {
     w.out << "`tethersim run` on this file repeats the run.\n";
   } else {
-    std::string why = outside;
-    for (char& c : why)
-      if (c == '\n' || c == '\r') c = ' ';
-    w.out << "the run was also driven from outside\n# (" << why
+    w.out << "the run was also driven from outside\n# (" << OneLine(outside)
           << "), which this file does not hold: `tethersim run` on it repeats the scenario, not the run.\n";
   }
   Scenario copy = s;

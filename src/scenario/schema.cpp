@@ -51,12 +51,10 @@ std::vector<KeyInfo> BuildSchema() {
   return std::move(c.keys);
 }
 
+// The type column of the Markdown table: the choices or the value's shape
+// where they say more than the kind's name.
 std::string KindName(const KeyInfo& k) {
   switch (k.kind) {
-    case ValueKind::kNumber: return "number";
-    case ValueKind::kInteger: return "integer";
-    case ValueKind::kBool: return "bool";
-    case ValueKind::kString: return "string";
     case ValueKind::kChoice: {
       std::string s;
       for (const auto& c : k.choices) s += (s.empty() ? "" : " \\| ") + c;
@@ -64,9 +62,8 @@ std::string KindName(const KeyInfo& k) {
     }
     case ValueKind::kVec3: return "[x, y, z]";
     case ValueKind::kWaypoints: return "[[t, x, y, z], ...]";
-    case ValueKind::kList: return "list";
+    default: return ToString(k.kind);
   }
-  return "";
 }
 
 std::string RangeText(const KeyInfo& k) {

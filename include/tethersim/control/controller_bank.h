@@ -18,6 +18,10 @@ struct RobotCommand {
   WheelCommand wheel;
 };
 
+// Physics steps between control updates: control.rate_hz over
+// 1 / solver.time_step_s, rounded, at least 1.
+long ControlEvery(const Scenario& s);
+
 class ControllerBank {
  public:
   explicit ControllerBank(const Scenario& s);
