@@ -32,6 +32,9 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
+# GLPK ships no pkg-config file (Debian's libglpk-dev).
+find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+find_library(GLPK_LIBRARY glpk REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -76,12 +79,14 @@ add_custom_command(
 # Pure computation: Eigen only, no Bullet, no I/O.
 add_library(tethersim_math STATIC
   src/math/grasp_map.cpp
+  src/math/linear_programme.cpp
   src/math/spatial_force.cpp
   src/math/spatial_grasp_map.cpp
   src/math/support_set.cpp
   src/math/wrench_allocation.cpp)
 target_include_directories(tethersim_math PUBLIC include)
-target_link_libraries(tethersim_math PUBLIC Eigen3::Eigen PRIVATE PkgConfig::CLP)
+target_include_directories(tethersim_math PRIVATE ${GLPK_INCLUDE_DIR})
+target_link_libraries(tethersim_math PUBLIC Eigen3::Eigen PRIVATE PkgConfig::CLP ${GLPK_LIBRARY})
 
 # Scenario files: YAML in, validated plain structs out.
 add_library(tethersim_scenario STATIC

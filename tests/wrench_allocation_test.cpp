@@ -13,6 +13,9 @@
 namespace tethersim {
 namespace {
 
+// Every case runs with both simplex codes.
+class Allocation : public ::testing::TestWithParam<LpSolver> {};
+
 // The thesis's set-up at a tilt, about the pivot at the origin: tether 1 at
 // the top pulling left and down, tether 2 at the raised lower corner pulling
 // right and slightly down.
@@ -21,7 +24,7 @@ const Eigen::Vector2d kU2 = Eigen::Vector2d(0.98, -0.17).normalized();
 const Eigen::Vector2d kP1(-0.24, 0.44), kP2(0.26, 0.14);
 constexpr double kWeight = 0.981, kMu = 0.25, kMin = 0.1, kMax = 3.0;
 
-AllocationProblem Spatial(double tau_planar, double fx) {
+AllocationProblem Spatial(double tau_planar, double fx, LpSolver solver) {
   std::vector<SpatialContact> tethers(2);
   tethers[0].p_OC = {kP1.x(), 0, kP1.y()};
   tethers[0].n_O = {kU1.x(), 0, kU1.y()};
@@ -37,6 +40,7 @@ AllocationProblem Spatial(double tau_planar, double fx) {
   p.min_N = Eigen::Vector2d::Constant(kMin);
   p.max_N = Eigen::Vector2d::Constant(kMax);
   p.wrench << fx, 0, kWeight, 0, -tau_planar, 0;   // the contacts carry the weight too
+  p.solver = solver;
   return p;
 }
 
@@ -56,13 +60,13 @@ double GridLeastTotal(double tau, double fx) {
   return best;
 }
 
-TEST(WrenchAllocation, FindsTheLeastTotalTensionOfABruteForceGrid) {
+TEST_P(Allocation, FindsTheLeastTotalTensionOfABruteForceGrid) {
   int feasible = 0;
   for (double tau : {-0.2, -0.05, 0.0, 0.03, 0.1, 0.25, 0.6, 2.0}) {
     for (double fx : {-0.1, 0.0, 0.1}) {
       SCOPED_TRACE("tau " + std::to_string(tau) + " fx " + std::to_string(fx));
       const double best = GridLeastTotal(tau, fx);
-      const WrenchAllocation a = AllocateWrench(Spatial(tau, fx));
+      const WrenchAllocation a = AllocateWrench(Spatial(tau, fx, GetParam()));
       ASSERT_NE(a.status, AllocationStatus::kFailed);
       EXPECT_EQ(a.status == AllocationStatus::kOk, std::isfinite(best));
       if (!std::isfinite(best)) {
@@ -80,7 +84,7 @@ TEST(WrenchAllocation, FindsTheLeastTotalTensionOfABruteForceGrid) {
   EXPECT_GE(feasible, 12);   // the grid covers both outcomes
 }
 
-TEST(WrenchAllocation, MarginIsTheLargestExtraWrench) {
+TEST_P(Allocation, MarginIsTheLargestExtraWrench) {
   // One tether along +x (at most 1.4 N) and a block on four sliding corners
   // (mu 0.5, weight 0.981 N): the largest push beyond friction is 1.4 - 0.4905 N.
   SpatialContact t;
@@ -97,6 +101,7 @@ TEST(WrenchAllocation, MarginIsTheLargestExtraWrench) {
       corners.push_back(g);
     }
   AllocationProblem p;
+  p.solver = GetParam();
   p.tethers = SpatialGraspMap({t});
   p.contacts = SpatialGraspMap(corners);
   p.min_N = Eigen::VectorXd::Constant(1, 0.1);
@@ -116,11 +121,12 @@ TEST(WrenchAllocation, MarginIsTheLargestExtraWrench) {
   EXPECT_NEAR(MaxWrenchAlong(p, d).s, -(0.1 + 0.5 * 0.981), 1e-9);
 }
 
-TEST(WrenchAllocation, OutOfReachGivesTheClosestWrenchAndItsResidual) {
+TEST_P(Allocation, OutOfReachGivesTheClosestWrenchAndItsResidual) {
   // One tether along +x at the origin, at most 1 N; 2.5 N asked.
   SpatialContact t;
   t.n_O = Eigen::Vector3d::UnitX();
   AllocationProblem p;
+  p.solver = GetParam();
   p.tethers = SpatialGraspMap({t});
   p.min_N = Eigen::VectorXd::Constant(1, 0.1);
   p.max_N = Eigen::VectorXd::Constant(1, 1.0);
@@ -136,7 +142,7 @@ TEST(WrenchAllocation, OutOfReachGivesTheClosestWrenchAndItsResidual) {
   EXPECT_NEAR(AllocateWrench(p).tension_N(0), 0.1, 1e-12);
 }
 
-TEST(WrenchAllocation, ThreeTethersTurnABlockOnTheGround) {
+TEST_P(Allocation, ThreeTethersTurnABlockOnTheGround) {
   // Three tethers 120 degrees apart, tangent to a 0.2 m circle, turn about z;
   // four sticking corners carry the weight. The least-tension solution is
   // symmetric and meets the moment exactly.
@@ -155,6 +161,7 @@ TEST(WrenchAllocation, ThreeTethersTurnABlockOnTheGround) {
       corners.push_back(c);
     }
   AllocationProblem p;
+  p.solver = GetParam();
   p.tethers = SpatialGraspMap(tethers);
   p.contacts = SpatialGraspMap(corners);
   p.min_N = Eigen::VectorXd::Constant(3, 0.1);
@@ -172,12 +179,13 @@ TEST(WrenchAllocation, ThreeTethersTurnABlockOnTheGround) {
   EXPECT_EQ(AllocateWrench(two).status, AllocationStatus::kInfeasible);
 }
 
-TEST(WrenchAllocation, SmoothingKeepsTheLastTensionsWhenTheyStillWork) {
+TEST_P(Allocation, SmoothingKeepsTheLastTensionsWhenTheyStillWork) {
   // Two parallel tethers share a pull: every split of 1 N is optimal for the
   // total; with smoothing the last split is kept, not a vertex.
   std::vector<SpatialContact> t(2);
   t[0].n_O = t[1].n_O = Eigen::Vector3d::UnitX();
   AllocationProblem p;
+  p.solver = GetParam();
   p.tethers = SpatialGraspMap(t);
   p.min_N = Eigen::Vector2d::Constant(0.1);
   p.max_N = Eigen::Vector2d::Constant(3.0);
@@ -190,8 +198,9 @@ TEST(WrenchAllocation, SmoothingKeepsTheLastTensionsWhenTheyStillWork) {
   EXPECT_NEAR(a.tension_N(1), 0.63, 1e-9);
 }
 
-TEST(WrenchAllocation, BadInputFailsWithoutNaN) {
+TEST_P(Allocation, BadInputFailsWithoutNaN) {
   AllocationProblem p;
+  p.solver = GetParam();
   EXPECT_EQ(AllocateWrench(p).status, AllocationStatus::kFailed);
   SpatialContact t;
   p.tethers = SpatialGraspMap({t});
@@ -202,6 +211,61 @@ TEST(WrenchAllocation, BadInputFailsWithoutNaN) {
   EXPECT_EQ(a.status, AllocationStatus::kFailed);
   EXPECT_TRUE(a.tension_N.allFinite());
 }
+
+// The two codes give the same allocation (the optimum is unique here, up to
+// round-off) on the benchmark's kind of problem: tethers around a box on its
+// edge or flat, tipping and sliding wrenches, with smoothing.
+TEST(WrenchAllocationCodes, ClpAndGlpkAgree) {
+  int compared = 0;
+  for (int n : {2, 3, 5, 8}) {
+    for (bool flat : {false, true}) {
+      std::vector<SpatialContact> tethers;
+      for (int i = 0; i < n; ++i) {
+        const double a = 2.0 * M_PI * (i + 0.5) / n;
+        SpatialContact c;
+        c.p_OC = Eigen::Vector3d(0.15 + 0.15 * std::cos(a), 0.15 * std::sin(a), 0.25 + 0.2 * std::sin(3 * a));
+        c.n_O = Eigen::Vector3d(std::cos(a), std::sin(a), -0.2).normalized();
+        tethers.push_back(c);
+      }
+      std::vector<SpatialContact> ground;
+      for (double sx : flat ? std::vector<double>{0.0, 0.3} : std::vector<double>{0.0})
+        for (double sy : {-0.15, 0.15}) {
+          SpatialContact g;
+          g.model = SpatialContactModel::kFrictionCone;
+          g.p_OC = Eigen::Vector3d(sx, sy, 0);
+          g.mu = 0.25;
+          g.facets = 8;
+          ground.push_back(g);
+        }
+      AllocationProblem p;
+      p.tethers = SpatialGraspMap(tethers);
+      p.contacts = SpatialGraspMap(ground);
+      p.min_N = Eigen::VectorXd::Constant(n, 0.1);
+      p.max_N = Eigen::VectorXd::Constant(n, 1.4);
+      p.wrench << 0.05, 0.0, 0.981, 0.0, -0.1, 0.02;
+      p.previous_N = Eigen::VectorXd::Constant(n, 0.3);
+      p.smooth_weight = 0.05;
+      const WrenchAllocation clp = AllocateWrench(p);
+      p.solver = LpSolver::kGlpk;
+      const WrenchAllocation glpk = AllocateWrench(p);
+      SCOPED_TRACE("n " + std::to_string(n) + (flat ? " flat" : " tipped"));
+      ASSERT_NE(clp.status, AllocationStatus::kFailed);
+      EXPECT_EQ(clp.status, glpk.status);
+      // Same objective; the tensions themselves may differ where the optimum is a face.
+      const auto objective = [&](const WrenchAllocation& a) {
+        return a.tension_N.sum() + p.smooth_weight * (a.tension_N - p.previous_N).cwiseAbs().sum() +
+               (p.residual_weight.cwiseProduct(a.residual.cwiseAbs())).sum();
+      };
+      EXPECT_NEAR(objective(clp), objective(glpk), 1e-9);
+      EXPECT_LT((clp.achieved - glpk.achieved).cwiseAbs().maxCoeff(), 1e-9);
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 8);
+}
+
+std::string SolverName(const ::testing::TestParamInfo<LpSolver>& i) { return ToString(i.param); }
+INSTANTIATE_TEST_SUITE_P(Codes, Allocation, ::testing::Values(LpSolver::kClp, LpSolver::kGlpk), SolverName);
 
 }  // namespace
 }  // namespace tethersim

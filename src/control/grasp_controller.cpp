@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tethersim/control/allocation_solver.h"
 #include "tethersim/control/ground_contacts.h"
 #include "tethersim/control/robot_limits.h"
 #include "tethersim/control/task_feasibility.h"
@@ -99,6 +100,7 @@ AllocationProblem GraspController::Problem(const ObjectEstimate& est, const Gras
   const std::vector<SpatialContact> ground = GroundContacts(est.support, est.p_pivot_W, motion, gp);
 
   AllocationProblem p;
+  p.solver = ToLpSolver(cfg_.lp_solver);
   p.tethers = SpatialGraspMap(tethers);
   p.contacts = ground.empty() ? Eigen::MatrixXd(6, 0) : SpatialGraspMap(ground);
   p.min_N = Eigen::VectorXd::Constant(static_cast<int>(tethers.size()), cfg_.min_tension_N);

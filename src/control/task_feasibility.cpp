@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "tethersim/control/allocation_solver.h"
 #include "tethersim/control/ground_contacts.h"
 #include "tethersim/control/pose_target.h"
 #include "tethersim/control/robot_limits.h"
@@ -66,6 +67,7 @@ AllocationProblem Holding(const Scenario& s, const Start& st, const Eigen::Vecto
     tethers.push_back(c);
   }
   AllocationProblem p;
+  p.solver = ToLpSolver(s.control.lp_solver);
   p.tethers = SpatialGraspMap(tethers);
   p.contacts = ground.empty() ? Eigen::MatrixXd(6, 0) : SpatialGraspMap(ground);
   p.min_N = st.min_N;

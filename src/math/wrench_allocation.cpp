@@ -1,42 +1,16 @@
 #include "tethersim/math/wrench_allocation.h"
 
-#include <ClpSimplex.hpp>
-
 #include <algorithm>
-
 #include <cmath>
 #include <limits>
 #include <vector>
 
+#include "tethersim/math/linear_programme.h"
+
 namespace tethersim {
+
 namespace {
-
-// A column-major sparse matrix being built column by column for CLP.
-struct Columns {
-  std::vector<CoinBigIndex> start{0};
-  std::vector<int> index;
-  std::vector<double> value;
-  std::vector<double> lower, upper, cost;
-
-  // Coefficients below this are round-off (a tether's y component of 1e-17
-  // in a planar scene) and dropped: CLP scales each row, and a row whose only
-  // entry is 1e-17 would become a hard constraint.
-  static constexpr double kRoundOff = 1e-12;
-
-  void Add(const std::vector<std::pair<int, double>>& entries, double lo, double hi, double c) {
-    for (const auto& [row, v] : entries) {
-      if (std::abs(v) < kRoundOff) continue;
-      index.push_back(row);
-      value.push_back(v);
-    }
-    start.push_back(static_cast<CoinBigIndex>(index.size()));
-    lower.push_back(lo);
-    upper.push_back(hi);
-    cost.push_back(c);
-  }
-  int size() const { return static_cast<int>(lower.size()); }
-};
-
+constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 WrenchAllocation AllocateWrench(const AllocationProblem& p) {
@@ -55,7 +29,7 @@ WrenchAllocation AllocateWrench(const AllocationProblem& p) {
   // residual e+ (6) and e- (6). Rows: the 6 wrench equations, then
   // s_i - t_i >= -prev_i and s_i + t_i >= prev_i.
   const int rows = 6 + (smooth ? 2 * n : 0);
-  Columns c;
+  LinearProgramme c;
   for (int i = 0; i < n; ++i) {
     std::vector<std::pair<int, double>> e;
     for (int r = 0; r < 6; ++r) e.push_back({r, p.tethers(r, i)});
@@ -63,38 +37,34 @@ WrenchAllocation AllocateWrench(const AllocationProblem& p) {
       e.push_back({6 + 2 * i, -1.0});
       e.push_back({6 + 2 * i + 1, 1.0});
     }
-    c.Add(e, p.min_N(i), std::max(p.min_N(i), p.max_N(i)), 1.0);
+    c.AddColumn(e, p.min_N(i), std::max(p.min_N(i), p.max_N(i)), 1.0);
   }
   for (int j = 0; j < m; ++j) {
     std::vector<std::pair<int, double>> e;
     for (int r = 0; r < 6; ++r) e.push_back({r, p.contacts(r, j)});
-    c.Add(e, 0.0, COIN_DBL_MAX, 0.0);
+    c.AddColumn(e, 0.0, kInf, 0.0);
   }
   if (smooth) {
-    for (int i = 0; i < n; ++i) c.Add({{6 + 2 * i, 1.0}, {6 + 2 * i + 1, 1.0}}, 0.0, COIN_DBL_MAX, p.smooth_weight);
+    for (int i = 0; i < n; ++i) c.AddColumn({{6 + 2 * i, 1.0}, {6 + 2 * i + 1, 1.0}}, 0.0, kInf, p.smooth_weight);
   }
-  const int first_residual = c.size();
+  const int first_residual = c.columns();
   for (int sign : {1, -1})
-    for (int r = 0; r < 6; ++r) c.Add({{r, static_cast<double>(sign)}}, 0.0, COIN_DBL_MAX, p.residual_weight(r));
+    for (int r = 0; r < 6; ++r) c.AddColumn({{r, static_cast<double>(sign)}}, 0.0, kInf, p.residual_weight(r));
 
   std::vector<double> row_lo(static_cast<std::size_t>(rows)), row_hi(static_cast<std::size_t>(rows));
   for (int r = 0; r < 6; ++r) row_lo[static_cast<std::size_t>(r)] = row_hi[static_cast<std::size_t>(r)] = p.wrench(r);
   for (int i = 0; smooth && i < n; ++i) {
     row_lo[static_cast<std::size_t>(6 + 2 * i)] = -p.previous_N(i);
     row_lo[static_cast<std::size_t>(6 + 2 * i + 1)] = p.previous_N(i);
-    row_hi[static_cast<std::size_t>(6 + 2 * i)] = row_hi[static_cast<std::size_t>(6 + 2 * i + 1)] = COIN_DBL_MAX;
+    row_hi[static_cast<std::size_t>(6 + 2 * i)] = row_hi[static_cast<std::size_t>(6 + 2 * i + 1)] = kInf;
   }
 
-  ClpSimplex lp;
-  lp.setLogLevel(0);
-  lp.loadProblem(c.size(), rows, c.start.data(), c.index.data(), c.value.data(), c.lower.data(), c.upper.data(),
-                 c.cost.data(), row_lo.data(), row_hi.data());
-  lp.dual();
-  if (lp.status() != 0) {
-    lp.primal();
-    if (lp.status() != 0) return out;
-  }
-  const double* x = lp.primalColumnSolution();
+  c.rows = rows;
+  c.row_lower = row_lo;
+  c.row_upper = row_hi;
+  const LpSolution sol = SolveLinearProgramme(c, p.solver);
+  if (sol.status != LpStatus::kOptimal) return out;
+  const double* x = sol.x.data();
   for (int i = 0; i < n; ++i) out.tension_N(i) = std::clamp(x[i], p.min_N(i), std::max(p.min_N(i), p.max_N(i)));
   for (int j = 0; j < m; ++j) out.contact(j) = std::max(0.0, x[n + j]);
   out.achieved = p.tethers * out.tension_N;
@@ -123,36 +93,34 @@ WrenchMargin MaxWrenchAlong(const AllocationProblem& p, const Wrench& direction)
   // (6 each, weighted as in AllocateWrench, so that rows that only round-off
   // makes inconsistent do not make the programme infeasible); minimise
   // -s + w . (e+ + e-) subject to tethers t + contacts c - s direction + e+ - e- = wrench.
-  Columns c;
+  LinearProgramme c;
   for (int i = 0; i < n; ++i) {
     std::vector<std::pair<int, double>> e;
     for (int r = 0; r < 6; ++r) e.push_back({r, p.tethers(r, i)});
-    c.Add(e, p.min_N(i), std::max(p.min_N(i), p.max_N(i)), 0.0);
+    c.AddColumn(e, p.min_N(i), std::max(p.min_N(i), p.max_N(i)), 0.0);
   }
   for (int j = 0; j < m; ++j) {
     std::vector<std::pair<int, double>> e;
     for (int r = 0; r < 6; ++r) e.push_back({r, p.contacts(r, j)});
-    c.Add(e, 0.0, COIN_DBL_MAX, 0.0);
+    c.AddColumn(e, 0.0, kInf, 0.0);
   }
   std::vector<std::pair<int, double>> e;
   for (int r = 0; r < 6; ++r) e.push_back({r, -direction(r)});
-  c.Add(e, -COIN_DBL_MAX, COIN_DBL_MAX, -1.0);
-  const int first_residual = c.size();
+  c.AddColumn(e, -kInf, kInf, -1.0);
+  const int first_residual = c.columns();
   for (int sign : {1, -1})
-    for (int r = 0; r < 6; ++r) c.Add({{r, static_cast<double>(sign)}}, 0.0, COIN_DBL_MAX, p.residual_weight(r));
-  std::vector<double> rows(p.wrench.data(), p.wrench.data() + 6);
-  ClpSimplex lp;
-  lp.setLogLevel(0);
-  lp.loadProblem(c.size(), 6, c.start.data(), c.index.data(), c.value.data(), c.lower.data(), c.upper.data(),
-                 c.cost.data(), rows.data(), rows.data());
-  lp.primal();
-  const double* x = lp.primalColumnSolution();
-  if (lp.status() == 2) {   // unbounded: the tethers' cone spans the direction without limit (no upper bounds bind)
+    for (int r = 0; r < 6; ++r) c.AddColumn({{r, static_cast<double>(sign)}}, 0.0, kInf, p.residual_weight(r));
+  c.rows = 6;
+  c.row_lower.assign(p.wrench.data(), p.wrench.data() + 6);
+  c.row_upper = c.row_lower;
+  const LpSolution sol = SolveLinearProgramme(c, p.solver, /*primal_first=*/true);
+  if (sol.status == LpStatus::kUnbounded) {   // the tethers' cone spans the direction without limit (no upper bounds bind)
     out.solved = true;
     out.s = std::numeric_limits<double>::infinity();
     return out;
   }
-  if (lp.status() != 0) return out;
+  if (sol.status != LpStatus::kOptimal) return out;
+  const double* x = sol.x.data();
   double worst = 0.0;
   for (int k = 0; k < 12; ++k) worst = std::max(worst, x[first_residual + k]);
   if (worst > p.residual_tolerance) return out;   // the other axes cannot be balanced

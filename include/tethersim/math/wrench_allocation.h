@@ -1,4 +1,4 @@
-// Tension allocation by a linear programme (COIN-OR CLP): the tether tensions,
+// Tension allocation by a linear programme (COIN-OR CLP, or GLPK): the tether tensions,
 // each within its own [min, max], and the ground-contact forces (non-negative
 // magnitudes of friction-cone generators, sliding or frictionless contacts)
 // that together apply a desired wrench, with the least total tension and, if
@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "tethersim/math/linear_programme.h"
 #include "tethersim/math/spatial_force.h"
 
 namespace tethersim {
@@ -27,6 +28,7 @@ struct AllocationProblem {
   // minimised first.
   Wrench residual_weight = (Wrench() << 1e3, 1e3, 1e3, 1e4, 1e4, 1e4).finished();
   double residual_tolerance = 1e-7;   // above this on any axis: kInfeasible
+  LpSolver solver = LpSolver::kClp;
 };
 
 enum class AllocationStatus {

@@ -25,6 +25,8 @@ enum class Sequence { kSimultaneous, kTranslateFirst };
 // onto the -x bottom edge); y in the body's y-z plane (negative tips the top
 // toward -y, onto the -y bottom edge).
 enum class TiltAxis { kX, kY };
+// The simplex code that solves the tension allocation's linear programme.
+enum class LpSolverType { kGlpk, kClp };
 
 struct SolverConfig {
   double time_step_s;   // fixed physics step (> 0)
@@ -206,6 +208,7 @@ struct ControlConfig {
   int friction_facets;         // generators of the linearised friction cone at each ground contact
   double contact_gap_m;        // ground contacts up to this gap count as support
   double smooth_weight;        // allocation objective: weight of sum |t - t_last| against sum t
+  LpSolverType lp_solver;      // the allocation's simplex code
   double residual_force_weight;   // allocation objective: weight of the unmet force [1/N]
   double residual_moment_weight;  // and of the unmet moment [1/(N m)]
   double stall_window_s;       // progress is judged over this window (0: off)
