@@ -5,7 +5,9 @@
 // pull along its direction reaches mu (M g - f_z), then slide along the pull
 // without turning, whichever way the pull points. Along the world axes Bullet
 // meets this; along oblique directions it does not (docs/control.md, "ground
-// friction"), so those cases carry the label known_failing.
+// friction"), so those cases carry the label known_failing. What counts is
+// the pull's direction in the world: a block turned 45 degrees and pulled
+// along x passes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,30 +32,36 @@ constexpr double kMoved_m = 5e-4;         // onset: the block has moved this far
 // The onset scenario with the pull along angle_rad from +x: the tether leaves
 // the bottom of the block's face on the line through its centre, so the pull
 // has no moment about the vertical.
-std::string Scene(double angle_rad) {
+// The block turned by yaw_rad about z first.
+std::string Scene(double angle_rad, double yaw_rad) {
   const double c = std::cos(angle_rad), s = std::sin(angle_rad);
-  const double k = 0.15 / std::max(std::abs(c), std::abs(s));
+  const double cb = std::cos(angle_rad - yaw_rad), sb = std::sin(angle_rad - yaw_rad);   // in the block's frame
+  const double k = 0.15 / std::max(std::abs(cb), std::abs(sb));
   const double L = 0.3;
   char buf[1024];
   std::snprintf(buf, sizeof buf,
                 "name: friction_direction\n"
                 "duration_s: 14.0\n"
+                "block: {yaw_rad: %.15f}\n"
                 "tether: {collide_with_ground: false}\n"
                 "tethers:\n"
                 "  - name: pull\n"
                 "    length_m: %.12f\n"
                 "    block_point_m: [%.12f, %.12f, -0.25]\n"
                 "    end: {type: force, force_N: [%.12f, %.12f, 0.0], ramp_s: 20.0, point_m: [%.12f, %.12f, 0.0]}\n",
-                L * (1 + 1e-10), k * c, k * s, c, s, k * c + L * c, k * s + L * s);
+                yaw_rad, L * (1 + 1e-10), k * cb, k * sb, c, s, k * c + L * c, k * s + L * s);
   return buf;
 }
 
 struct Pull {
-  double angle_deg;   // from +x toward +y
+  double angle_deg;   // world direction, from +x toward +y
   int iterations;     // solver.iterations
+  double yaw_deg = 0;  // the block's heading
 };
 
-void PrintTo(const Pull& p, std::ostream* os) { *os << p.angle_deg << " deg, " << p.iterations << " iterations"; }
+void PrintTo(const Pull& p, std::ostream* os) {
+  *os << p.angle_deg << " deg, " << p.iterations << " iterations, block at " << p.yaw_deg << " deg";
+}
 
 class GroundFriction : public ::testing::TestWithParam<Pull> {};
 class GroundFrictionKnownFailing : public GroundFriction {};
@@ -63,7 +71,7 @@ void CheckIsotropic(const Pull& p) {
   const double a = angle_deg * kPi / 180.0;
   const Eigen::Vector3d u(std::cos(a), std::sin(a), 0.0);
   testing::Recorded r;
-  r.scenario = LoadScenarioText(Scene(a), "friction_direction", {"solver.iterations=" + std::to_string(p.iterations)});
+  r.scenario = LoadScenarioText(Scene(a, p.yaw_deg * kPi / 180.0), "friction_direction", {"solver.iterations=" + std::to_string(p.iterations)});
   Simulation sim(r.scenario);
   World& w = sim.world();
   r.result = sim.Run(
@@ -96,20 +104,26 @@ void CheckIsotropic(const Pull& p) {
   const double heading = std::atan2(d.y(), d.x()) - a;
   EXPECT_LT(std::abs(std::remainder(heading, 2 * kPi)), kHeadingTol_rad) << "slid " << d.head<2>().norm() << " m";
   const Eigen::Matrix3d R = last.block.R_WB.toRotationMatrix();
-  EXPECT_LT(std::abs(std::atan2(R(1, 0), R(0, 0))), kYawTol_rad);
+  EXPECT_LT(std::abs(std::remainder(std::atan2(R(1, 0), R(0, 0)) - p.yaw_deg * kPi / 180.0, 2 * kPi)), kYawTol_rad);
 }
 
 TEST_P(GroundFriction, BreaksAwayAtMuNormalAndSlidesAlongThePull) { CheckIsotropic(GetParam()); }
 TEST_P(GroundFrictionKnownFailing, BreaksAwayAtMuNormalAndSlidesAlongThePull) { CheckIsotropic(GetParam()); }
 
 std::string Name(const ::testing::TestParamInfo<Pull>& i) {
-  return "deg" + std::to_string(static_cast<int>(i.param.angle_deg)) + "_it" + std::to_string(i.param.iterations);
+  return "deg" + std::to_string(static_cast<int>(i.param.angle_deg)) + "_it" + std::to_string(i.param.iterations) +
+         (i.param.yaw_deg != 0 ? "_block" + std::to_string(static_cast<int>(i.param.yaw_deg)) : "");
 }
 
-// Along the axes at 200 iterations. Measured at the default 50: onset up to
-// +4.3 % (+y), headings off by up to 0.10 rad (-y), yaw up to 0.094 rad.
+// Along the world axes at 200 iterations, the block square to them or turned
+// by 45 or 30 degrees: the direction that matters is the pull's in the world
+// (Bullet's resting friction directions are the world's x and y), not the
+// block's. Measured at the default 50: onset up to +4.3 % (+y), headings off
+// by up to 0.10 rad (-y), yaw up to 0.094 rad.
 INSTANTIATE_TEST_SUITE_P(Axes, GroundFriction,
-                         ::testing::Values(Pull{0, 200}, Pull{90, 200}, Pull{180, 200}, Pull{270, 200}), Name);
+                         ::testing::Values(Pull{0, 200}, Pull{90, 200}, Pull{180, 200}, Pull{270, 200},
+                                           Pull{0, 200, 45}, Pull{90, 200, 30}),
+                         Name);
 // Oblique pulls, and the axes at the default iterations. Measured at 200:
 // onset +8.0 to +11.0 %, headings off by 0.012-0.29 rad, yaw 0.04-0.46 rad.
 INSTANTIATE_TEST_SUITE_P(Oblique, GroundFrictionKnownFailing,
