@@ -28,7 +28,7 @@ control:
   traction_use: 0.9           # a robot's tether is asked for at most this x what its wheels can pull
   friction_facets: 8          # generators of each ground contact's linearised friction cone
   contact_gap_m: 0.002        # ground contact points up to this gap are support
-  lp_solver: glpk             # the allocation's simplex code: glpk | clp (docs/control.md: glpk solved 1.2-4.3x faster)
+  lp_solver: clp              # the allocation's simplex code: clp | glpk (docs/control.md compares them)
   smooth_weight: 0.05         # allocation: weight of sum |t - t_last| against the total tension
   residual_force_weight: 1000.0   # allocation: weight of an unmet force, per N
   residual_moment_weight: 10000.0 # and of an unmet moment, per N m

@@ -342,6 +342,7 @@ PYBIND11_MODULE(tethersim, m) {
   m.attr("build_info") = py::dict(py::arg("tethersim") = GetBuildInfo().version, py::arg("commit") = GetBuildInfo().commit,
                                   py::arg("bullet") = GetBuildInfo().bullet_version,
                                   py::arg("bullet_precision") = GetBuildInfo().bullet_precision,
+                                  py::arg("glpk") = GetBuildInfo().glpk_version, py::arg("clp") = GetBuildInfo().clp_version,
                                   py::arg("compiler") = GetBuildInfo().compiler);
 
   static py::exception<InputError> input_error(m, "InputError", PyExc_Exception);

@@ -148,6 +148,10 @@ TEST(Cli, VersionAndTheSummaryNameWhatBuiltThem) {
   EXPECT_NE(line.find("Bullet " + b.at("bullet").get<std::string>() + " " + b.at("bullet_precision").get<std::string>()),
             std::string::npos) << line;
   EXPECT_NE(line.find(b.at("compiler").get<std::string>()), std::string::npos) << line;
+  EXPECT_NE(line.find("GLPK " + b.at("glpk").get<std::string>() + ", CLP " + b.at("clp").get<std::string>()),
+            std::string::npos) << line;
+  EXPECT_EQ(b.at("glpk").get<std::string>().find_first_not_of("0123456789."), std::string::npos);
+  EXPECT_EQ(b.at("clp").get<std::string>().find_first_not_of("0123456789."), std::string::npos);
   const std::string commit = b.at("commit").get<std::string>();
   if (!commit.empty()) {   // built from a git checkout: the 40-hex commit, "+" if the tree had changes
     EXPECT_GE(commit.size(), 40u) << commit;

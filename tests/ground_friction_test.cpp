@@ -20,13 +20,12 @@
 namespace tethersim {
 namespace {
 
-constexpr double kG = 9.81;
 constexpr double kPi = 3.14159265358979323846;
-// Measured along +-x and +-y at 200 iterations: onset +0.033 % after the
-// closed-form lag below, heading and yaw below 1e-5 rad.
-constexpr double kOnsetTol = 0.001;        // relative to mu (M g - f_z)
-constexpr double kHeadingTol_rad = 1e-3;   // slide direction against the pull, at the end (14 s)
-constexpr double kYawTol_rad = 1e-3;       // the block's turn by the end
+// Measured along the axes at 200 iterations: onset -0.020 % after the
+// closed-form lag below, heading below 4e-8 rad, yaw below 2e-6 rad.
+constexpr double kOnsetTol = 0.0005;       // relative to mu (M g - f_z)
+constexpr double kHeadingTol_rad = 1e-5;   // slide direction against the pull, at the end (14 s)
+constexpr double kYawTol_rad = 1e-5;       // the block's turn by the end
 constexpr double kMoved_m = 5e-4;         // onset: the block has moved this far
 
 // The onset scenario with the pull along angle_rad from +x: the tether leaves
@@ -81,7 +80,7 @@ void CheckIsotropic(const Pull& p) {
       },
       {}, {});
   ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
-  const double mu = r.scenario.block.ground_mu, M = r.scenario.block.mass_kg;
+  const double mu = r.scenario.block.ground_mu, M = r.scenario.block.mass_kg, g = r.scenario.gravity_m_s2;
   const Eigen::Vector3d p0 = r.samples.front().block.p_WB_m;
   const testing::Sample* onset = nullptr;
   for (const auto& s : r.samples) {
@@ -92,11 +91,13 @@ void CheckIsotropic(const Pull& p) {
   }
   ASSERT_NE(onset, nullptr) << "the block never slid";
   const Eigen::Vector3d f = onset->tethers[0].f_block_N;
-  const double limit = mu * (M * kG - f.z());
+  const double limit = mu * (M * g - f.z());
   // The pull grows at rate; after breakaway the block moves d = rate t^3 / (6 M) in t, so at the
-  // detection the pull exceeds the limit by rate t.
-  const double rate_N_s = 1.0 / 20.0;
-  const double late_N = rate_N_s * std::cbrt(6.0 * M * kMoved_m / rate_N_s);
+  // sample that first shows the block moved, by d, the pull exceeds the limit by rate t.
+  const TetherEnd& end = r.scenario.tethers[0].end;
+  const double rate_N_s = end.force_N.norm() / end.ramp_s;
+  const double d_onset = (onset->block.p_WB_m - p0).head<2>().norm();
+  const double late_N = rate_N_s * std::cbrt(6.0 * M * d_onset / rate_N_s);
   EXPECT_NEAR(f.dot(u), limit + late_N, kOnsetTol * limit) << "onset at t = " << onset->t_s << " s";
   const testing::Sample& last = r.samples.back();
   const Eigen::Vector3d d = last.block.p_WB_m - p0;

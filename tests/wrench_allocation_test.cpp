@@ -5,12 +5,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 
 #include "tethersim/math/grasp_map.h"
 #include "tethersim/math/spatial_grasp_map.h"
 #include "tethersim/math/wrench_allocation.h"
+#include "allocation_problems.h"
 
 namespace tethersim {
+
+// Test names and messages say clp or glpk.
+void PrintTo(LpSolver s, std::ostream* os) { *os << ToString(s); }
+
 namespace {
 
 // Every case runs with both simplex codes.
@@ -212,39 +218,14 @@ TEST_P(Allocation, BadInputFailsWithoutNaN) {
   EXPECT_TRUE(a.tension_N.allFinite());
 }
 
-// The two codes give the same allocation (the optimum is unique here, up to
-// round-off) on the benchmark's kind of problem: tethers around a box on its
-// edge or flat, tipping and sliding wrenches, with smoothing.
+// The two codes reach the same optimum on the benchmark's problems (tethers
+// around a box on its edge or flat, tipping and sliding wrenches, with
+// smoothing): the same objective and the same applied wrench.
 TEST(WrenchAllocationCodes, ClpAndGlpkAgree) {
   int compared = 0;
   for (int n : {2, 3, 5, 8}) {
     for (bool flat : {false, true}) {
-      std::vector<SpatialContact> tethers;
-      for (int i = 0; i < n; ++i) {
-        const double a = 2.0 * M_PI * (i + 0.5) / n;
-        SpatialContact c;
-        c.p_OC = Eigen::Vector3d(0.15 + 0.15 * std::cos(a), 0.15 * std::sin(a), 0.25 + 0.2 * std::sin(3 * a));
-        c.n_O = Eigen::Vector3d(std::cos(a), std::sin(a), -0.2).normalized();
-        tethers.push_back(c);
-      }
-      std::vector<SpatialContact> ground;
-      for (double sx : flat ? std::vector<double>{0.0, 0.3} : std::vector<double>{0.0})
-        for (double sy : {-0.15, 0.15}) {
-          SpatialContact g;
-          g.model = SpatialContactModel::kFrictionCone;
-          g.p_OC = Eigen::Vector3d(sx, sy, 0);
-          g.mu = 0.25;
-          g.facets = 8;
-          ground.push_back(g);
-        }
-      AllocationProblem p;
-      p.tethers = SpatialGraspMap(tethers);
-      p.contacts = SpatialGraspMap(ground);
-      p.min_N = Eigen::VectorXd::Constant(n, 0.1);
-      p.max_N = Eigen::VectorXd::Constant(n, 1.4);
-      p.wrench << 0.05, 0.0, 0.981, 0.0, -0.1, 0.02;
-      p.previous_N = Eigen::VectorXd::Constant(n, 0.3);
-      p.smooth_weight = 0.05;
+      AllocationProblem p = SpreadTethersProblem(n, flat);
       const WrenchAllocation clp = AllocateWrench(p);
       p.solver = LpSolver::kGlpk;
       const WrenchAllocation glpk = AllocateWrench(p);

@@ -19,6 +19,7 @@ control:
   translate_angle_rad: -0.08  # the tilt held while sliding first (the thesis's small rotation onto the pivot edge)
   state_filter_s: 0.05        # low-pass on the block's rates (damping) and the tethers' measured directions
   pivot_friction_use: 0.5     # not sliding: the allocation may rely on this fraction of the pivot's friction (0: frictionless, the thesis)
+  stop_after_settled_s: 0.0  # end the run once converged and held inside the tolerances this long (0: run to duration_s)
   settle_fraction: 0.5        # holding begins inside this fraction of both tolerances, ends outside the tolerances
   max_angle_rate_rad_s: 0.0   # caps the angle error the rule sees so damping alone limits the rate to this (0: no cap)
   max_x_speed_m_s: 0.02       # the same for x (needs x_damping_N_s_m > 0)
@@ -27,6 +28,7 @@ control:
   traction_use: 0.9           # a robot's tether is asked for at most this x what its wheels can pull
   friction_facets: 8          # generators of each ground contact's linearised friction cone
   contact_gap_m: 0.002        # ground contact points up to this gap are support
+  lp_solver: clp              # the allocation's simplex code: clp | glpk (docs/control.md compares them)
   smooth_weight: 0.05         # allocation: weight of sum |t - t_last| against the total tension
   residual_force_weight: 1000.0   # allocation: weight of an unmet force, per N
   residual_moment_weight: 10000.0 # and of an unmet moment, per N m
@@ -49,6 +51,9 @@ control:
     position_gain_1_s: 30.0   # velocity: chassis speed = gain x step
     kp_N_m_N: 0.005           # torque: wheel torque per N of tension error
     kd_N_m_s_N: 0.0005        # torque: wheel torque per N/s of the measured tension's rate (minus)
+    ki_N_m_N_s: 0.005         # torque: wheel torque per N s of integrated tension error, outside the tolerance (0: the PD tracker; docs/control.md)
+    integral_limit_N: 0.3     # torque: the integral's pull stays within +- this
+    integral_speed_m_s: 0.005 # torque: the integral grows only while the robot is slower than this (0: at any speed)
     feedforward: 1.0          # torque: fraction of t_des x wheel radius / 4 fed forward per wheel
     speed_damping_N_s_m: 3.0  # torque: pull reduced by this x the robot's own forward speed
     tension_tolerance_N: 0.02 # no adjustment inside this error (the thesis: 0.05 N)

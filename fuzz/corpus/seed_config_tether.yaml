@@ -7,6 +7,7 @@ tether:
   ground_mu: 0.3              # effective tether-ground friction coefficient
   collide_with_ground: false  # on: links rest on the ground (slow and jittery with the multibody chain; see docs)
   damping_1_s: 1.0            # mass-proportional drag on each link (air, internal losses)
+  link_inertia_scale: 1.0     # times each link's rotational inertia (not its mass); light tethers need ~16-20 (docs)
   spring:                     # optional stiff spring in series at the block end (thesis set-up 2)
     enabled: false
     stiffness_N_m: 2000.0

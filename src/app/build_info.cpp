@@ -1,5 +1,6 @@
 #include "tethersim/app/build_info.h"
 
+#include "tethersim/math/linear_programme.h"
 #include "tethersim/world/bullet_info.h"
 #include "tethersim_git_commit.h"
 
@@ -20,14 +21,16 @@ std::string Compiler() {
 }  // namespace
 
 const BuildInfo& GetBuildInfo() {
-  static const BuildInfo info{TETHERSIM_VERSION, TETHERSIM_GIT_COMMIT, BulletVersion(), BulletPrecision(), Compiler()};
+  static const BuildInfo info{TETHERSIM_VERSION, TETHERSIM_GIT_COMMIT, BulletVersion(), BulletPrecision(), Compiler(),
+                              LpSolverVersion(LpSolver::kGlpk), LpSolverVersion(LpSolver::kClp)};
   return info;
 }
 
 std::string VersionLine() {
   const BuildInfo& b = GetBuildInfo();
   return "tethersim " + b.version + " (commit " + (b.commit.empty() ? std::string("unknown") : b.commit) + ", Bullet " +
-         b.bullet_version + " " + b.bullet_precision + " precision, " + b.compiler + ")";
+         b.bullet_version + " " + b.bullet_precision + " precision, GLPK " + b.glpk_version + ", CLP " + b.clp_version + ", " +
+         b.compiler + ")";
 }
 
 }  // namespace tethersim

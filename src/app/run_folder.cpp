@@ -64,7 +64,8 @@ Json SummaryJson(const Scenario& s, const std::vector<std::string>& overrides, c
   j["block"] = {{"size_m", {s.block.size_m.x(), s.block.size_m.y(), s.block.size_m.z()}}, {"mass_kg", s.block.mass_kg}};
   const BuildInfo& build = GetBuildInfo();
   j["build"] = {{"tethersim", build.version}, {"commit", build.commit}, {"bullet", build.bullet_version},
-                {"bullet_precision", build.bullet_precision}, {"compiler", build.compiler}};
+                {"bullet_precision", build.bullet_precision}, {"glpk", build.glpk_version}, {"clp", build.clp_version},
+                {"compiler", build.compiler}};
   j["tether_construction"] = ToString(s.tether.construction);
   j["solver"] = ToString(s.solver.type);
   const BlockState& b = r.final_block;

@@ -1,5 +1,6 @@
 #include "tethersim/math/linear_programme.h"
 
+#include <ClpConfig.h>
 #include <ClpSimplex.hpp>
 #include <glpk.h>
 
@@ -49,7 +50,15 @@ int GlpBounds(double lo, double hi) {
   return GLP_FR;
 }
 
+// GLPK keeps an environment per thread (thread-local storage) that it never
+// frees by itself: freed when the thread ends.
+struct GlpkEnvironment {
+  ~GlpkEnvironment() { glp_free_env(); }
+};
+
 LpSolution SolveGlpk(const LinearProgramme& p, bool primal_first) {
+  static thread_local GlpkEnvironment environment;
+  (void)environment;
   LpSolution out;
   glp_term_out(GLP_OFF);
   glp_prob* lp = glp_create_prob();
@@ -106,7 +115,8 @@ void LinearProgramme::AddColumn(const std::vector<std::pair<int, double>>& entri
 }
 
 LpSolution SolveLinearProgramme(const LinearProgramme& lp, LpSolver solver, bool primal_first) {
-  const bool sized = static_cast<int>(lp.row_lower.size()) == lp.rows &&
+  const bool sized = lp.rows >= 0 && !lp.start.empty() && lp.start.front() == 0 &&
+                     static_cast<int>(lp.row_lower.size()) == lp.rows &&
                      static_cast<int>(lp.row_upper.size()) == lp.rows &&
                      static_cast<int>(lp.start.size()) == lp.columns() + 1 &&
                      static_cast<int>(lp.col_upper.size()) == lp.columns() &&
@@ -114,16 +124,35 @@ LpSolution SolveLinearProgramme(const LinearProgramme& lp, LpSolver solver, bool
   if (!sized) return {};
   for (int i : lp.index)
     if (i < 0 || i >= lp.rows) return {};
-  for (const std::vector<double>* v : {&lp.value, &lp.col_lower, &lp.col_upper, &lp.cost, &lp.row_lower, &lp.row_upper})
+  // What either code would reject by aborting (GLPK) or asserting (CLP):
+  // non-finite coefficients or costs, NaN bounds, empty or inverted ranges,
+  // a row named twice in one column.
+  for (const std::vector<double>* v : {&lp.value, &lp.cost})
     for (double d : *v)
-      if (std::isnan(d)) return {};
+      if (!std::isfinite(d)) return {};
+  const auto bad_range = [](double lo, double hi) {
+    return std::isnan(lo) || std::isnan(hi) || lo > hi || lo == std::numeric_limits<double>::infinity() ||
+           hi == -std::numeric_limits<double>::infinity();
+  };
   for (int j = 0; j < lp.columns(); ++j)
-    if (lp.col_lower[j] > lp.col_upper[j]) return {};
+    if (bad_range(lp.col_lower[j], lp.col_upper[j])) return {};
   for (int r = 0; r < lp.rows; ++r)
-    if (lp.row_lower[r] > lp.row_upper[r]) return {};
+    if (bad_range(lp.row_lower[r], lp.row_upper[r])) return {};
+  std::vector<int> seen(static_cast<std::size_t>(lp.rows), -1);
+  for (int j = 0; j < lp.columns(); ++j) {
+    if (lp.start[j] > lp.start[j + 1] || lp.start[j + 1] > static_cast<int>(lp.index.size())) return {};
+    for (int k = lp.start[j]; k < lp.start[j + 1]; ++k) {
+      if (seen[static_cast<std::size_t>(lp.index[k])] == j) return {};
+      seen[static_cast<std::size_t>(lp.index[k])] = j;
+    }
+  }
   return solver == LpSolver::kGlpk ? SolveGlpk(lp, primal_first) : SolveClp(lp, primal_first);
 }
 
 const char* ToString(LpSolver s) { return s == LpSolver::kGlpk ? "glpk" : "clp"; }
+
+std::string LpSolverVersion(LpSolver s) {
+  return s == LpSolver::kGlpk ? std::string(glp_version()) : std::string(CLP_VERSION);
+}
 
 }  // namespace tethersim

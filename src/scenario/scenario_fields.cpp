@@ -263,9 +263,9 @@ void VisitControl(Keys& k, ControlConfig& c) {
   k.Int(c.friction_facets, "control.friction_facets", 3, 64, "generators of the linearised friction cone at each ground contact");
   k.Pos(c.contact_gap_m, "control.contact_gap_m", "m",
         "ground contact points up to this gap count as the block's support; points closer than this are one");
-  static const ChoiceTable<LpSolverType> lp_solvers = {{"glpk", LpSolverType::kGlpk}, {"clp", LpSolverType::kClp}};
+  static const ChoiceTable<LpSolverType> lp_solvers = {{"clp", LpSolverType::kClp}, {"glpk", LpSolverType::kGlpk}};
   k.Choice(c.lp_solver, "control.lp_solver", lp_solvers,
-           "the simplex code that solves the tension allocation: GLPK or COIN-OR CLP (docs/control.md compares them)");
+           "the simplex code that solves the tension allocation: COIN-OR CLP or GLPK (docs/control.md compares them)");
   k.NonNeg(c.smooth_weight, "control.smooth_weight", "",
            "allocation objective: weight of the sum of |t - t_last| against the total tension (0: least total tension alone)");
   k.Pos(c.residual_force_weight, "control.residual_force_weight", "1/N", "allocation objective: weight of an unmet force against the total tension");

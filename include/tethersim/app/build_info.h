@@ -1,6 +1,6 @@
 // What built this tethersim: its version, the git commit of its sources (when
 // built from a checkout; "+" when they had uncommitted changes), Bullet's
-// version and precision, and the compiler. Printed by `tethersim --version`
+// version and precision, the two simplex codes' versions, and the compiler. Printed by `tethersim --version`
 // and recorded in every summary.json.
 #pragma once
 
@@ -14,6 +14,8 @@ struct BuildInfo {
   std::string bullet_version;
   std::string bullet_precision;  // "double" or "single"
   std::string compiler;
+  std::string glpk_version;
+  std::string clp_version;
 };
 
 const BuildInfo& GetBuildInfo();

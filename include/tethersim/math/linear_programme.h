@@ -1,10 +1,11 @@
 // A linear programme in column form, min cost . x subject to
 // row_lower <= A x <= row_upper and col_lower <= x <= col_upper (infinite
 // bounds as +-infinity), solved by one of two Debian-packaged simplex codes:
-// COIN-OR CLP (the default) or GLPK. Both are deterministic; the allocation
-// benchmark compares them (docs/control.md).
+// COIN-OR CLP (the default) or GLPK. Both are deterministic; the allocation benchmark
+// compares them (docs/control.md).
 #pragma once
 
+#include <string>
 #include <vector>
 
 namespace tethersim {
@@ -36,8 +37,12 @@ struct LpSolution {
 
 // primal_first: start from the primal simplex (a programme whose start is
 // primal feasible); else the dual, then the primal if the dual fails.
+// Malformed input (sizes that disagree, a row index out of range or twice in
+// a column, non-finite coefficients or costs, NaN or inverted bounds) is
+// kFailed, never passed to the code.
 LpSolution SolveLinearProgramme(const LinearProgramme& lp, LpSolver solver, bool primal_first = false);
 
 const char* ToString(LpSolver s);
+std::string LpSolverVersion(LpSolver s);   // "5.0" (GLPK), "1.17.6" (CLP)
 
 }  // namespace tethersim

@@ -28,7 +28,7 @@ struct AllocationProblem {
   // minimised first.
   Wrench residual_weight = (Wrench() << 1e3, 1e3, 1e3, 1e4, 1e4, 1e4).finished();
   double residual_tolerance = 1e-7;   // above this on any axis: kInfeasible
-  LpSolver solver = LpSolver::kClp;
+  LpSolver solver = LpSolver::kClp;   // as control.lp_solver's default
 };
 
 enum class AllocationStatus {

@@ -26,7 +26,7 @@ enum class Sequence { kSimultaneous, kTranslateFirst };
 // toward -y, onto the -y bottom edge).
 enum class TiltAxis { kX, kY };
 // The simplex code that solves the tension allocation's linear programme.
-enum class LpSolverType { kGlpk, kClp };
+enum class LpSolverType { kClp, kGlpk };
 
 struct SolverConfig {
   double time_step_s;   // fixed physics step (> 0)
