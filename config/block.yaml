@@ -9,3 +9,4 @@ block:
   z_m: 0.0                    # initial height of the resting bottom edge (0: on the ground)
   angle_rad: 0.0              # initial tilt about the body y axis, resting on the bottom edge it tips onto
   damping_1_s: 0.0            # drag on the block, linear and angular (0: none)
+  body: auto                  # auto | multibody (isotropic ground friction) | rigid (docs/control.md, ground friction)

@@ -44,18 +44,20 @@ function(tethersim_scene_test name)
                                              TETHERSIM_BINARY="$<TARGET_FILE:tethersim>")
   add_dependencies(${name} tethersim)
   gtest_discover_tests(${name} TEST_FILTER "${T_FILTER}" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${T_LABEL} TIMEOUT 1500)
-  gtest_discover_tests(${name} TEST_FILTER "${T_KNOWN}" TEST_SUFFIX .known DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS known_failing TIMEOUT 1500)
+  if(T_KNOWN)
+    gtest_discover_tests(${name} TEST_FILTER "${T_KNOWN}" TEST_SUFFIX .known DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS known_failing TIMEOUT 1500)
+  endif()
 endfunction()
 
 # The paper scenarios (label `paper`), the spatial scenes of
 # scenarios/spatial/ (`spatial`), the headline task under perturbed
 # parameters (`robustness`).
 tethersim_scene_test(paper_test LABEL paper FILTER "Paper.*:Paper/*" KNOWN "*KnownFailing*")
-tethersim_scene_test(spatial_test LABEL spatial FILTER "Spatial.*:Spatial/*" KNOWN "SpatialKnownFailing/*")
+tethersim_scene_test(spatial_test LABEL spatial FILTER "Spatial.*:Spatial/*")
 tethersim_scene_test(robustness_test LABEL robustness FILTER "Perturbed/*" KNOWN "PerturbedKnownFailing/*")
 # Block-ground friction turned about z (label `physics`; the oblique pulls known_failing).
-tethersim_scene_test(ground_friction_test LABEL physics FILTER "Axes/*" KNOWN "Oblique/*")
+tethersim_scene_test(ground_friction_test LABEL physics FILTER "Isotropic/*:RigidAxes/*" KNOWN "Oblique/*")
 tethersim_test(sweep_test LABEL cli LIBS)
 add_dependencies(sweep_test tethersim)
 tethersim_test(bad_input_test LABEL cli LIBS)

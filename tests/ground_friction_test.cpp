@@ -3,11 +3,10 @@
 // ramped from 0 to 1 N over 20 s on the 0.1 kg block) with the pull turned
 // about z. Coulomb friction is isotropic: the block must break away where the
 // pull along its direction reaches mu (M g - f_z), then slide along the pull
-// without turning, whichever way the pull points. Along the world axes Bullet
-// meets this; along oblique directions it does not (docs/control.md, "ground
-// friction"), so those cases carry the label known_failing. What counts is
-// the pull's direction in the world: a block turned 45 degrees and pulled
-// along x passes.
+// without turning, whichever way the pull points. The block as a multibody
+// (block.body, the default) meets this at 200 iterations; as a rigid body only
+// along the world's axes (docs/control.md, "ground friction"). The cases that
+// do not meet it carry the label known_failing.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,8 +20,10 @@ namespace tethersim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-// Measured along the axes at 200 iterations: onset -0.020 % after the
-// closed-form lag below, heading below 4e-8 rad, yaw below 2e-6 rad.
+// Measured at 200 iterations, after the closed-form lag below: the multibody
+// block in every direction onset -0.020 to -0.041 %, heading below 4.2e-6 rad,
+// yaw below 3e-7 rad; the rigid block along the axes -0.020 %, 1.5e-8 rad,
+// 4.4e-8 rad.
 constexpr double kOnsetTol = 0.0005;       // relative to mu (M g - f_z)
 constexpr double kHeadingTol_rad = 1e-5;   // slide direction against the pull, at the end (14 s)
 constexpr double kYawTol_rad = 1e-5;       // the block's turn by the end
@@ -56,10 +57,11 @@ struct Pull {
   double angle_deg;   // world direction, from +x toward +y
   int iterations;     // solver.iterations
   double yaw_deg = 0;  // the block's heading
+  const char* body = "multibody";   // block.body
 };
 
 void PrintTo(const Pull& p, std::ostream* os) {
-  *os << p.angle_deg << " deg, " << p.iterations << " iterations, block at " << p.yaw_deg << " deg";
+  *os << p.angle_deg << " deg, " << p.iterations << " iterations, block (" << p.body << ") at " << p.yaw_deg << " deg";
 }
 
 class GroundFriction : public ::testing::TestWithParam<Pull> {};
@@ -70,7 +72,7 @@ void CheckIsotropic(const Pull& p) {
   const double a = angle_deg * kPi / 180.0;
   const Eigen::Vector3d u(std::cos(a), std::sin(a), 0.0);
   testing::Recorded r;
-  r.scenario = LoadScenarioText(Scene(a, p.yaw_deg * kPi / 180.0), "friction_direction", {"solver.iterations=" + std::to_string(p.iterations)});
+  r.scenario = LoadScenarioText(Scene(a, p.yaw_deg * kPi / 180.0), "friction_direction", {"solver.iterations=" + std::to_string(p.iterations), std::string("block.body=") + p.body});
   Simulation sim(r.scenario);
   World& w = sim.world();
   r.result = sim.Run(
@@ -113,23 +115,32 @@ TEST_P(GroundFrictionKnownFailing, BreaksAwayAtMuNormalAndSlidesAlongThePull) { 
 
 std::string Name(const ::testing::TestParamInfo<Pull>& i) {
   return "deg" + std::to_string(static_cast<int>(i.param.angle_deg)) + "_it" + std::to_string(i.param.iterations) +
-         (i.param.yaw_deg != 0 ? "_block" + std::to_string(static_cast<int>(i.param.yaw_deg)) : "");
+         (i.param.yaw_deg != 0 ? "_block" + std::to_string(static_cast<int>(i.param.yaw_deg)) : "") + "_" + i.param.body;
 }
 
-// Along the world axes at 200 iterations, the block square to them or turned
-// by 45 or 30 degrees: the direction that matters is the pull's in the world
-// (Bullet's resting friction directions are the world's x and y), not the
-// block's. Measured at the default 50: onset up to +4.3 % (+y), headings off
-// by up to 0.10 rad (-y), yaw up to 0.094 rad.
-INSTANTIATE_TEST_SUITE_P(Axes, GroundFriction,
-                         ::testing::Values(Pull{0, 200}, Pull{90, 200}, Pull{180, 200}, Pull{270, 200},
-                                           Pull{0, 200, 45}, Pull{90, 200, 30}),
+// The block as a multibody (block.body multibody, the default): isotropic at
+// 200 iterations, along the axes and between them, square to the world or
+// turned and pulled along a world axis.
+INSTANTIATE_TEST_SUITE_P(Isotropic, GroundFriction,
+                         ::testing::Values(Pull{0, 200}, Pull{30, 200}, Pull{45, 200}, Pull{90, 200}, Pull{135, 200},
+                                           Pull{225, 200}, Pull{300, 200}, Pull{0, 200, 30}, Pull{0, 200, 45}),
                          Name);
-// Oblique pulls, and the axes at the default iterations. Measured at 200:
-// onset +8.0 to +11.0 %, headings off by 0.012-0.29 rad, yaw 0.04-0.46 rad.
+// The block as a rigid body along the world axes at 200 iterations, square
+// or turned: Bullet's rigid-body friction holds along the world's x and y.
+INSTANTIATE_TEST_SUITE_P(RigidAxes, GroundFriction,
+                         ::testing::Values(Pull{0, 200, 0, "rigid"}, Pull{90, 200, 0, "rigid"},
+                                           Pull{180, 200, 0, "rigid"}, Pull{270, 200, 0, "rigid"},
+                                           Pull{0, 200, 45, "rigid"}),
+                         Name);
+// Known failing (docs/control.md, "ground friction"): the rigid block pulled
+// obliquely (breakaway +8 to +11 %); the multibody block turned and pulled
+// obliquely (it slides turning toward the world's axes: breakaway -2 %,
+// heading off by 0.03-0.07 rad); either at the default 50 iterations.
 INSTANTIATE_TEST_SUITE_P(Oblique, GroundFrictionKnownFailing,
-                         ::testing::Values(Pull{30, 200}, Pull{45, 200}, Pull{135, 200}, Pull{225, 200}, Pull{0, 50},
-                                           Pull{90, 50}, Pull{180, 50}, Pull{270, 50}),
+                         ::testing::Values(Pull{30, 200, 0, "rigid"}, Pull{45, 200, 0, "rigid"},
+                                           Pull{135, 200, 0, "rigid"}, Pull{225, 200, 0, "rigid"},
+                                           Pull{30, 200, 45}, Pull{45, 200, 45}, Pull{30, 200, 30}, Pull{0, 50},
+                                           Pull{45, 50}, Pull{90, 50, 0, "rigid"}, Pull{45, 50, 0, "rigid"}),
                          Name);
 
 }  // namespace

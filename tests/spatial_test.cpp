@@ -40,14 +40,11 @@ TEST_P(SpatialConverges, AndStaysWithinItsTolerances) {
   EXPECT_LT(c.stall_s, 0.0) << file << ": stalled: " << c.stall_reason;
 }
 
-const std::vector<std::string> kScenes = {"turn_three_velocity", "turn_three_torque", "tip_edge45_velocity",
-                                          "tip_edge45_torque",   "path_l_velocity",   "path_l_torque"};
+const std::vector<std::string> kScenes = {"turn_three_velocity",       "turn_three_torque",      "tip_edge45_velocity",
+                                          "tip_edge45_torque",         "path_l_velocity",        "path_l_torque",
+                                          "slide_diagonal_4_velocity", "slide_diagonal_4_torque"};
 std::string Name(const ::testing::TestParamInfo<std::string>& i) { return i.param; }
 INSTANTIATE_TEST_SUITE_P(Spatial, SpatialConverges, ::testing::ValuesIn(kScenes), Name);
-// Not met yet (docs/control.md): four robots at their traction limits move the
-// 0.4 kg block only part of the way along the diagonal.
-INSTANTIATE_TEST_SUITE_P(SpatialKnownFailing, SpatialConverges,
-                         ::testing::Values("slide_diagonal_4_velocity", "slide_diagonal_4_torque"), Name);
 
 TEST(Spatial, TwoRobotsCannotSlideTheHeavyBlockAndAreRefusedUpFront) {
   for (const char* tracker : {"velocity", "torque"}) {

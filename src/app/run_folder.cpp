@@ -67,6 +67,7 @@ Json SummaryJson(const Scenario& s, const std::vector<std::string>& overrides, c
                 {"bullet_precision", build.bullet_precision}, {"glpk", build.glpk_version}, {"clp", build.clp_version},
                 {"compiler", build.compiler}};
   j["tether_construction"] = ToString(s.tether.construction);
+  j["block_body"] = ToString(s.block.body);
   j["solver"] = ToString(s.solver.type);
   const BlockState& b = r.final_block;
   const Eigen::Vector3d pivot = b.p_WB_m + b.R_WB * PivotPoint_B(s);

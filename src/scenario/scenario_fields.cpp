@@ -310,6 +310,11 @@ const ChoiceTable<TetherConstruction>& TetherConstructionChoices() {
   return t;
 }
 
+const ChoiceTable<BlockBody>& BlockBodyChoices() {
+  static const ChoiceTable<BlockBody> t = {{"auto", BlockBody::kAuto}, {"rigid", BlockBody::kRigid}, {"multibody", BlockBody::kMultibody}};
+  return t;
+}
+
 void VisitScenario(FieldVisitor& v, Scenario& s) {
   Keys k(v);
   k.Str(s.name, "name", "scenario name, written to summary.json", "=unnamed");
@@ -344,6 +349,10 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
   k.Num(b.angle_rad, "block.angle_rad", "rad", -1.5707963267948966, 1.5707963267948966,
         "initial tilt about the body y axis after the yaw (negative tips the top toward -x), resting on the bottom edge");
   k.Num(b.damping_1_s, "block.damping_1_s", "1/s", 0.0, 1.0e3, "drag on the block, linear and angular (0: none)");
+  k.Choice(b.body, "block.body", BlockBodyChoices(),
+           "multibody: the base of a Featherstone multibody, whose ground friction is isotropic (a cone); rigid: a Bullet "
+           "rigid body, whose ground friction holds more against pulls oblique to the world axes (docs/control.md, "
+           "ground friction); auto: multibody with tether.construction multibody or tree, rigid with rigid_chain");
 
   TetherModel& t = s.tether;
   k.Choice(t.construction, "tether.construction", TetherConstructionChoices(),

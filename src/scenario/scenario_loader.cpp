@@ -341,6 +341,12 @@ Scenario Build(const ScenarioSource& src) {
     r.FailAt(P({"block", "angle_rad"}), "tilts about the body y axis, but control.tilt_axis is y; start upright or use tilt_axis x");
   if (s.block.angle_rad != 0.0 && (s.block.angle_rad < 0) != (PivotSide(s) < 0))
     r.FailAt(P({"block", "angle_rad"}), "rests the block on the other bottom edge than the one the control target tilts about");
+  if (s.block.body == BlockBody::kMultibody && t.construction == TetherConstruction::kRigidChain)
+    r.FailAt(P({"block", "body"}), "multibody needs tether.construction multibody or tree: rigid_chain pins rigid links to a rigid block");
+  if (s.block.body == BlockBody::kRigid && t.construction == TetherConstruction::kTree)
+    r.FailAt(P({"block", "body"}), "rigid cannot be used with tether.construction tree, whose tethers branch from the block as its multibody base");
+  if (s.block.body == BlockBody::kAuto)
+    s.block.body = t.construction == TetherConstruction::kRigidChain ? BlockBody::kRigid : BlockBody::kMultibody;
   if (s.tether.construction != TetherConstruction::kRigidChain && s.solver.type == SolverType::kNncg)
     r.FailAt(P({"solver", "type"}), "nncg does not solve btMultiBody chains; use tether.construction rigid_chain or another solver");
   for (std::size_t i = 0; i < s.tethers.size(); ++i) {
@@ -386,6 +392,12 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 const char* ToString(SolverType t) {
   for (const auto& [name, value] : SolverTypeChoices())
     if (value == t) return name;
+  return "?";
+}
+
+const char* ToString(BlockBody b) {
+  for (const auto& [name, value] : BlockBodyChoices())
+    if (value == b) return name;
   return "?";
 }
 

@@ -91,10 +91,10 @@ BulletScene::BulletScene(const Scenario& s) : scenario(s), dt_s(s.solver.time_st
   btVector3 inertia;
   block_shape_->calculateLocalInertia(s.block.mass_kg, inertia);
   block_damping_1_s_ = s.block.damping_1_s;
-  if (s.tether.construction == TetherConstruction::kTree) {
+  if (s.block.body == BlockBody::kMultibody) {
     // The robots first: the tree's far pins need their chassis.
     AddRobots(s);
-    BuildTree(s, inertia);
+    BuildBlockMultibody(s, inertia);
   } else {
     block_state_ = std::make_unique<btDefaultMotionState>(ToBt(InitialBlockPose(s)));
     btRigidBody::btRigidBodyConstructionInfo bi(s.block.mass_kg, block_state_.get(), block_shape_.get(), inertia);
@@ -108,7 +108,7 @@ BulletScene::BulletScene(const Scenario& s) : scenario(s), dt_s(s.solver.time_st
     world_->addRigidBody(block_.get(), kBlockGroup, kGroundGroup | kRobotGroup);
     AddRobots(s);
   }
-  for (int i = 0; !tree_ && i < static_cast<int>(s.tethers.size()); ++i) {
+  for (int i = 0; !block_mb_ && i < static_cast<int>(s.tethers.size()); ++i) {
     btVector3 pivot;
     btRigidBody* far = FarBody(s, i, &pivot);
     tethers.push_back(std::make_unique<TetherChain>(world_.get(), mb_world_, s, i, block_.get(), far, pivot));
@@ -136,60 +136,61 @@ btRigidBody* BulletScene::FarBody(const Scenario& s, int i, btVector3* pivot) {
   return r.chassis();
 }
 
-void BulletScene::BuildTree(const Scenario& s, const btVector3& inertia) {
-  // Tethers without a spring are branches: count their links first.
+void BulletScene::BuildBlockMultibody(const Scenario& s, const btVector3& inertia) {
+  // In the tree construction, tethers without a spring are branches: count their links first.
   int links = 0;
-  if (!s.tether.spring.enabled) links = s.tether.links * static_cast<int>(s.tethers.size());
-  tree_ = std::make_unique<btMultiBody>(links, s.block.mass_kg, inertia, false, false);
+  if (s.tether.construction == TetherConstruction::kTree && !s.tether.spring.enabled)
+    links = s.tether.links * static_cast<int>(s.tethers.size());
+  block_mb_ = std::make_unique<btMultiBody>(links, s.block.mass_kg, inertia, false, false);
   const btTransform X = ToBt(InitialBlockPose(s));
-  tree_->setBasePos(X.getOrigin());
-  tree_->setWorldToBaseRot(X.getRotation().inverse());
+  block_mb_->setBasePos(X.getOrigin());
+  block_mb_->setWorldToBaseRot(X.getRotation().inverse());
   int first = 0;
   for (int i = 0; i < static_cast<int>(s.tethers.size()); ++i) {
     btVector3 pivot;
     btRigidBody* far = FarBody(s, i, &pivot);
     tethers.push_back(
-        std::make_unique<TetherChain>(world_.get(), mb_world_, s, i, nullptr, far, pivot, tree_.get(), first));
+        std::make_unique<TetherChain>(world_.get(), mb_world_, s, i, nullptr, far, pivot, block_mb_.get(), first));
     if (tethers.back()->is_branch()) first += tethers.back()->num_links();
   }
-  tree_->finalizeMultiDof();
+  block_mb_->finalizeMultiDof();
   // Drag is applied as explicit forces (block: Step; links: TetherChain::PreStep).
-  tree_->setLinearDamping(0.0);
-  tree_->setAngularDamping(0.0);
-  tree_->setHasSelfCollision(false);
-  tree_->setUseGyroTerm(true);
-  tree_->setMaxCoordinateVelocity(1e3);
-  mb_world_->addMultiBody(tree_.get());
-  block_collider_ = std::make_unique<btMultiBodyLinkCollider>(tree_.get(), -1);
+  block_mb_->setLinearDamping(0.0);
+  block_mb_->setAngularDamping(0.0);
+  block_mb_->setHasSelfCollision(false);
+  block_mb_->setUseGyroTerm(true);
+  block_mb_->setMaxCoordinateVelocity(1e3);
+  mb_world_->addMultiBody(block_mb_.get());
+  block_collider_ = std::make_unique<btMultiBodyLinkCollider>(block_mb_.get(), -1);
   block_collider_->setCollisionShape(block_shape_.get());
   block_collider_->setFriction(s.block.ground_mu);
   block_collider_->setRestitution(0.0);
   block_collider_->setWorldTransform(X);
   mb_world_->addCollisionObject(block_collider_.get(), kBlockGroup, kGroundGroup | kRobotGroup);
-  tree_->setBaseCollider(block_collider_.get());
+  block_mb_->setBaseCollider(block_collider_.get());
   for (auto& t : tethers)
     if (t->is_branch()) t->AttachBranch();
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_v;
-  tree_->forwardKinematics(scratch_q, scratch_v);
-  tree_->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
+  block_mb_->forwardKinematics(scratch_q, scratch_v);
+  block_mb_->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
 }
 
 btTransform BulletScene::BlockTransform() const {
-  return tree_ ? tree_->getBaseWorldTransform() : block_->getCenterOfMassTransform();
+  return block_mb_ ? block_mb_->getBaseWorldTransform() : block_->getCenterOfMassTransform();
 }
-btVector3 BulletScene::BlockVelocity() const { return tree_ ? tree_->getBaseVel() : block_->getLinearVelocity(); }
-btVector3 BulletScene::BlockOmega() const { return tree_ ? tree_->getBaseOmega() : block_->getAngularVelocity(); }
+btVector3 BulletScene::BlockVelocity() const { return block_mb_ ? block_mb_->getBaseVel() : block_->getLinearVelocity(); }
+btVector3 BulletScene::BlockOmega() const { return block_mb_ ? block_mb_->getBaseOmega() : block_->getAngularVelocity(); }
 const btCollisionObject* BulletScene::block_object() const {
-  return tree_ ? static_cast<const btCollisionObject*>(block_collider_.get()) : block_.get();
+  return block_mb_ ? static_cast<const btCollisionObject*>(block_collider_.get()) : block_.get();
 }
 
 BulletScene::~BulletScene() {
   tethers.clear();
   robots.clear();
-  if (tree_) {
+  if (block_mb_) {
     mb_world_->removeCollisionObject(block_collider_.get());
-    mb_world_->removeMultiBody(tree_.get());
+    mb_world_->removeMultiBody(block_mb_.get());
   }
   if (block_) world_->removeRigidBody(block_.get());
   if (ground_) world_->removeRigidBody(ground_.get());
@@ -200,11 +201,11 @@ BulletScene::~BulletScene() {
 void BulletScene::Step() {
   for (auto& r : robots) r->PreStep(dt_s);
   for (auto& t : tethers) t->PreStep(t_s, dt_s);
-  if (tree_ && block_damping_1_s_ > 0) {
+  if (block_mb_ && block_damping_1_s_ > 0) {
     const btMatrix3x3 R = BlockTransform().getBasis();
-    const btVector3 I = tree_->getBaseInertia();
-    tree_->addBaseForce(-block_damping_1_s_ * tree_->getBaseMass() * BlockVelocity());
-    tree_->addBaseTorque(R * (-block_damping_1_s_ * I * (R.transpose() * BlockOmega())));
+    const btVector3 I = block_mb_->getBaseInertia();
+    block_mb_->addBaseForce(-block_damping_1_s_ * block_mb_->getBaseMass() * BlockVelocity());
+    block_mb_->addBaseTorque(R * (-block_damping_1_s_ * I * (R.transpose() * BlockOmega())));
   }
   world_->stepSimulation(dt_s, 0, dt_s);
   ++steps;

@@ -31,7 +31,7 @@ class BulletScene {
   // The block's contact points with the ground after the last step.
   std::vector<GroundContact> BlockGroundContacts() const;
   std::optional<Fault> Check() const;
-  // The block's collision object (a rigid body, or the tree's base collider).
+  // The block's collision object (a rigid body, or the multibody's base collider).
   const btCollisionObject* block_object() const;
 
   const Scenario scenario;
@@ -56,9 +56,10 @@ class BulletScene {
   std::unique_ptr<btRigidBody> ground_;
   std::unique_ptr<btCollisionShape> block_shape_;
   std::unique_ptr<btDefaultMotionState> block_state_;
-  std::unique_ptr<btRigidBody> block_;   // null in the tree construction
-  // tree construction: the block as the floating base, tethers as branches
-  std::unique_ptr<btMultiBody> tree_;
+  std::unique_ptr<btRigidBody> block_;   // block.body rigid; else null
+  // block.body multibody: the block as a floating Featherstone base; in the
+  // tree construction the tethers are its branches, else it has no links
+  std::unique_ptr<btMultiBody> block_mb_;
   std::unique_ptr<btMultiBodyLinkCollider> block_collider_;
   double block_damping_1_s_ = 0.0;
 
@@ -68,7 +69,8 @@ class BulletScene {
   void AddRobots(const Scenario& s);
   // The robot chassis a tether's far end is pinned to (and the hitch in its frame), or null.
   btRigidBody* FarBody(const Scenario& s, int i, btVector3* pivot);
-  void BuildTree(const Scenario& s, const btVector3& inertia);
+  // The block as a multibody base (and, in the tree construction, the tethers as its branches).
+  void BuildBlockMultibody(const Scenario& s, const btVector3& inertia);
   std::mt19937_64 rng_;
 };
 

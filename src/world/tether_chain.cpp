@@ -68,7 +68,7 @@ TetherChain::TetherChain(btDiscreteDynamicsWorld* world, btMultiBodyDynamicsWorl
 
   const double len = std::max(link_len_ - 2.0 * radius_, 1e-4);
   link_shape_ = std::make_unique<btCapsuleShapeX>(radius_, len);
-  branch_ = tree_ != nullptr && !spring_.enabled;
+  branch_ = tree_ != nullptr && s.tether.construction == TetherConstruction::kTree && !spring_.enabled;
   if (branch_) {
     SetupBranch(pts);
   } else if (tree_ || s.tether.construction == TetherConstruction::kMultibody) {
@@ -169,7 +169,8 @@ void TetherChain::BuildMultibody(const std::vector<Eigen::Vector3d>& pts) {
   mb_->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
 
   if (!spring_.enabled) {
-    mb_block_c_ = std::make_unique<btMultiBodyPoint2Point>(mb_, -1, block_, -half, block_pivot_);
+    mb_block_c_ = tree_ ? std::make_unique<btMultiBodyPoint2Point>(mb_, -1, tree_, -1, -half, block_pivot_)
+                        : std::make_unique<btMultiBodyPoint2Point>(mb_, -1, block_, -half, block_pivot_);
     mb_world_->addMultiBodyConstraint(mb_block_c_.get());
   }
   if (far_body_ || world_anchor_) {

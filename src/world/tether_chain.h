@@ -28,10 +28,10 @@ class TetherChain {
   // far_body: the robot chassis for a robot end (pivot in its frame), null
   // otherwise; fixed and path ends are pinned to world points.
   // tree: the block's multibody (the block is its base; block is then null).
-  // A tether without a spring becomes the tree's links first_link ..
-  // first_link + links - 1 (set up here, before the tree is finalised; then
-  // AttachBranch); one with a spring is its own multibody, its spring pulling
-  // on the tree's base.
+  // In the tree construction a tether without a spring becomes the tree's
+  // links first_link .. first_link + links - 1 (set up here, before the tree
+  // is finalised; then AttachBranch); otherwise it is its own multibody,
+  // pinned (or, with a spring, pulling) on the tree's base.
   TetherChain(btDiscreteDynamicsWorld* world, btMultiBodyDynamicsWorld* mb_world, const Scenario& s, int index,
               btRigidBody* block, btRigidBody* far_body, const btVector3& far_pivot_local,
               btMultiBody* tree = nullptr, int first_link = 0);
@@ -98,7 +98,7 @@ class TetherChain {
   btDiscreteDynamicsWorld* world_;
   btMultiBodyDynamicsWorld* mb_world_;
   btRigidBody* block_;      // null when the block is tree_'s base
-  btMultiBody* tree_;       // the block's tree, or null
+  btMultiBody* tree_;       // the block's multibody (block.body multibody), or null
   bool branch_ = false;     // this tether's links are tree_'s links
   int first_link_ = 0;
   btVector3 block_pivot_;   // in the block's centre-of-mass frame

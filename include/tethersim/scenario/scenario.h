@@ -12,6 +12,9 @@ namespace tethersim {
 enum class SolverType { kSequentialImpulse, kNncg, kDantzig, kLemke, kPgs };
 // kTree: one btMultiBody rooted at the block with each tether a branch.
 enum class TetherConstruction { kMultibody, kRigidChain, kTree };
+// How Bullet holds the block: a rigid body, or the base of a Featherstone multibody.
+// kAuto is resolved by the loader (ResolveBlockBody).
+enum class BlockBody { kAuto, kRigid, kMultibody };
 enum class TetherEndType { kRobot, kFixed, kPath, kForce };
 enum class DriveMode { kVelocity, kTorque };
 enum class TrackerType { kVelocity, kTorque };
@@ -50,6 +53,7 @@ struct BlockConfig {
   double yaw_rad;          // initial heading about world +z
   double angle_rad;        // initial tilt about the body y axis (after the yaw)
   double damping_1_s;      // drag on the block, linear and angular (Bullet's damping)
+  BlockBody body;          // Bullet body type; its ground friction differs (docs/control.md, "ground friction")
 };
 
 struct SpringConfig {
@@ -246,5 +250,6 @@ struct Scenario {
 
 const char* ToString(SolverType t);
 const char* ToString(TetherConstruction c);
+const char* ToString(BlockBody b);
 
 }  // namespace tethersim

@@ -50,6 +50,7 @@ using ChoiceTable = std::vector<std::pair<const char*, E>>;
 
 const ChoiceTable<SolverType>& SolverTypeChoices();
 const ChoiceTable<TetherConstruction>& TetherConstructionChoices();
+const ChoiceTable<BlockBody>& BlockBodyChoices();
 
 void VisitScenario(FieldVisitor& v, Scenario& s);
 
