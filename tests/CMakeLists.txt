@@ -57,7 +57,7 @@ tethersim_scene_test(paper_test LABEL paper FILTER "Paper.*:Paper/*" KNOWN "*Kno
 tethersim_scene_test(spatial_test LABEL spatial FILTER "Spatial.*:Spatial/*")
 tethersim_scene_test(robustness_test LABEL robustness FILTER "Perturbed/*" KNOWN "PerturbedKnownFailing/*")
 # Block-ground friction turned about z (label `physics`; the oblique pulls known_failing).
-tethersim_scene_test(ground_friction_test LABEL physics FILTER "Isotropic/*:RigidAxes/*" KNOWN "Oblique/*")
+tethersim_scene_test(ground_friction_test LABEL physics FILTER "Isotropic/*:BulletRows/*" KNOWN "Oblique/*")
 tethersim_test(sweep_test LABEL cli LIBS)
 add_dependencies(sweep_test tethersim)
 tethersim_test(bad_input_test LABEL cli LIBS)

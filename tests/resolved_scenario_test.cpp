@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -222,7 +223,8 @@ TEST(ResolvedScenario, ConfigIsTheOneSourceOfDefaults) {
   }
 }
 
-// Every choice is rejected when unknown and read into the value it names.
+// Every choice is rejected when unknown and read into the value it names
+// (auto into the choice it resolves to).
 TEST(ResolvedScenario, EveryChoiceRoundTrips) {
   for (const KeyInfo& k : Schema()) {
     if (k.kind != ValueKind::kChoice) continue;
@@ -236,7 +238,14 @@ TEST(ResolvedScenario, EveryChoiceRoundTrips) {
         continue;  // a cross-check refuses this choice here (nncg with multibody; a robot end without its robot)
       }
       ++loaded;
-      EXPECT_EQ(ResolvedLeaves(s).at(path), c) << path;
+      const std::string resolved = ResolvedLeaves(s).at(path);
+      if (c == "auto") {
+        // The loader resolves auto to the choice it stands for here.
+        EXPECT_NE(resolved, "auto") << path;
+        EXPECT_NE(std::find(k.choices.begin(), k.choices.end(), resolved), k.choices.end()) << path << ": " << resolved;
+      } else {
+        EXPECT_EQ(resolved, c) << path;
+      }
     }
     EXPECT_GE(loaded, 1) << path;
     EXPECT_THROW(LoadScenarioText(kEveryKind, "every.yaml", {path + "=not_a_choice"}), InputError) << path;

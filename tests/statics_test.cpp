@@ -131,10 +131,12 @@ TEST(Example2, SlidesOnlyAboveMuTimesNormalForce) {
   EXPECT_NEAR(f.x(), limit, 0.05 * limit) << "onset at t = " << onset->t_s;
   // Thesis Example 2 in its own terms: t > mu M g (within 5 %, tether weight included above).
   EXPECT_GT(f.x(), 0.95 * mu * M * kG);
-  // Below 95 % of the limit the block stays put.
+  // Until breakaway, wherever the pull is below 95 % of the limit the block stays put.
   for (const auto& s : r.samples) {
-    if (s.tethers[0].f_block_N.x() < 0.95 * mu * (M * kG - s.tethers[0].f_block_N.z()))
+    if (&s == onset) break;
+    if (s.tethers[0].f_block_N.x() < 0.95 * mu * (M * kG - s.tethers[0].f_block_N.z())) {
       ASSERT_LT(std::abs(s.block.p_WB_m.x() - x0), 2e-4) << "crept at t = " << s.t_s;
+    }
   }
 }
 

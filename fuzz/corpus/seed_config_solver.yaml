@@ -9,3 +9,4 @@ solver:
   contact_erp: 0.2            # error reduction for penetrating contacts
   warmstarting_factor: 0.85   # share of last step's impulse a contact starts from (Bullet's default)
   articulated_warmstarting: false  # warm-start multibody rows too (docs/tether-construction.md: static friction)
+  isotropic_friction: true    # one step for both friction rows of a multibody contact (docs/control.md: ground friction)

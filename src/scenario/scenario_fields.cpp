@@ -335,6 +335,11 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
         "share of the last step's impulse each contact starts from (Bullet's default 0.85)");
   k.Bool(so.articulated_warmstarting, "solver.articulated_warmstarting",
          "multibody rows (tether pins, multibody contacts) start from the last step's impulses too, at warmstarting_factor");
+  k.Bool(so.isotropic_friction, "solver.isotropic_friction",
+         "the two friction rows of each multibody contact (a multibody block, tether links) take one step size, so that "
+         "sliding friction opposes the slip in every direction; Bullet's own rows take a step each, which turns a body "
+         "sliding obliquely to the world's axes (docs/control.md, ground friction); with solver.type sequential_impulse "
+         "and a multibody world (not rigid_chain) only: the MLCP solvers and rigid bodies keep Bullet's rows");
   k.Num(so.erp, "solver.erp", "", 0.0, 1.0, "joint error reduction parameter", true);
   k.Num(so.contact_erp, "solver.contact_erp", "", 0.0, 1.0, "contact error reduction parameter", true);
 

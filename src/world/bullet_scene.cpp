@@ -15,6 +15,7 @@
 
 #include "tethersim/scenario/initial_pose.h"
 #include "world/bullet_util.h"
+#include "world/isotropic_friction_solver.h"
 
 namespace tethersim {
 namespace {
@@ -42,7 +43,7 @@ BulletScene::BulletScene(const Scenario& s) : scenario(s), dt_s(s.solver.time_st
     if (mlcp_) {
       solver = new btMultiBodyMLCPConstraintSolver(mlcp_.get());
     } else {
-      solver = new btMultiBodyConstraintSolver();
+      solver = s.solver.isotropic_friction ? new IsotropicFrictionSolver() : new btMultiBodyConstraintSolver();
     }
     solver_.reset(solver);
     auto* w = new btMultiBodyDynamicsWorld(dispatcher_.get(), broadphase_.get(), solver, config_.get());

@@ -41,6 +41,7 @@ struct SolverConfig {
   double contact_erp;   // contact error reduction (0..1]
   double warmstarting_factor;     // share of last step's impulses a contact starts from [0, 1]
   bool articulated_warmstarting;  // multibody rows (pins, multibody contacts) start from last step's impulses too
+  bool isotropic_friction;  // a multibody contact's two friction rows take one step (sequential_impulse only)
 };
 
 struct BlockConfig {
