@@ -213,6 +213,27 @@ TEST(GraspController, PathWaypointsAdvanceAfterTheirHold) {
   EXPECT_NEAR(next.error.tilt_rad, 0.2, 1e-12);
 }
 
+// A block standing still inside a waypoint's tolerance but outside its settle
+// band never passes the waypoint: a stall, after control.stall_window_s. At
+// the last waypoint the same standstill is convergence, not a stall.
+TEST(GraspController, AStandstillOutsideAWaypointsSettleBandIsAStall) {
+  for (const bool last : {false, true}) {
+    const Scenario s = Thesis({last ? "control.path=[{tilt_rad: -0.5}]"
+                                    : "control.path=[{tilt_rad: -0.5, hold_s: 1.0}, {tilt_rad: -0.3}]"});
+    // 0.07 rad short: inside the 0.1 rad tolerance, outside half of it.
+    ASSERT_GT(0.07, s.control.settle_fraction * s.control.angle_tolerance_rad);
+    ASSERT_LT(0.07, s.control.angle_tolerance_rad);
+    GraspController g(s, {0, 1}, 0.01);
+    const BlockState b = Tilted(-0.43);
+    GraspCommand c;
+    const int steps = static_cast<int>((s.control.stall_window_s + 1.0) / 0.01);
+    for (int k = 0; k <= steps; ++k) c = g.Update(0.01 * k, b, Corners(b, false), Taut(0.5));
+    EXPECT_EQ(c.waypoint, 0) << "last waypoint: " << last;
+    EXPECT_FALSE(c.holding) << "last waypoint: " << last;
+    EXPECT_EQ(c.stalled, !last) << "last waypoint: " << last;
+  }
+}
+
 TEST(ProgressMonitor, ReportsAStallAndWhatBinds) {
   ProgressMonitor m(10.0, 0.05);
   StepLimits at_traction;

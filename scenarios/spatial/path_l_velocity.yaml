@@ -18,6 +18,11 @@ tethers:
 control:
   enabled: true
   x_reference: centre
+  # Integral action on the position error: with the proportional rule alone
+  # the block came to rest 0.026 m short of the middle waypoint, inside its
+  # tolerance but outside the settle band it must enter to pass it, static
+  # friction holding it (docs/control.md, "Spatial scenes").
+  x_integral_N_m_s: 1.0
   path:
     - {dx_m: 0.25, hold_s: 2.0}
     - {dx_m: 0.25, dy_m: 0.25, yaw_rad: 0.3, hold_s: 2.0}

@@ -160,9 +160,13 @@ GraspCommand GraspController::Update(double t_s, const BlockState& block, const 
   }
   // Progress toward what the rule steers to now (the sliding tilt while
   // translating first), not the final pose, whose rotation error stays put
-  // while the block slides.
+  // while the block slides; in units of the band the block must enter, the
+  // tolerances at the last waypoint and settle_fraction of them before it
+  // (a waypoint is passed only once held inside that band).
+  const double band = mode_.last_waypoint() ? 1.0 : cfg_.settle_fraction;
   const double scaled = std::max(e_rule.rotation_W.norm() / cfg_.angle_tolerance_rad,
-                                 e_rule.position_xy.norm() / cfg_.x_tolerance_m);
+                                 e_rule.position_xy.norm() / cfg_.x_tolerance_m) /
+                        band;
   progress_.Update(t_s, scaled, m.holding || !m.engaged, lim, names_);
   cmd.stalled = progress_.stalled();
   return cmd;

@@ -93,7 +93,7 @@ BulletScene::BulletScene(const Scenario& s) : scenario(s), dt_s(s.solver.time_st
   block_shape_->calculateLocalInertia(s.block.mass_kg, inertia);
   block_damping_1_s_ = s.block.damping_1_s;
   if (s.block.body == BlockBody::kMultibody) {
-    // The robots first: the tree's far pins need their chassis.
+    // The robots first: the tethers' far pins need their chassis.
     AddRobots(s);
     BuildBlockMultibody(s, inertia);
   } else {

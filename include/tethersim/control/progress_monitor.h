@@ -1,7 +1,7 @@
 // Notices when the block stops getting closer to its target and says which
-// limit binds: the pose error, in tolerances (the larger of |e_R| / angle
-// tolerance and |e_p| / x tolerance), must fall by a fraction over a window
-// while the controller is not holding. Pure logic.
+// limit binds: the pose error, in units of the band the block must enter (1:
+// its edge; the caller scales), must fall by a fraction over a window while
+// the controller is not holding and is outside the band. Pure logic.
 #pragma once
 
 #include <deque>
@@ -24,6 +24,7 @@ class ProgressMonitor {
   ProgressMonitor(double window_s, double progress, std::string pull_limit = "traction")
       : window_s_(window_s), progress_(progress), pull_limit_(std::move(pull_limit)) {}
 
+  // scaled_error: the pose error over the band to enter (> 1: outside it).
   // names: the controlled tethers' names, for the reason.
   void Update(double t_s, double scaled_error, bool holding, const StepLimits& limits,
               const std::vector<std::string>& names);

@@ -13,7 +13,7 @@ enum class SolverType { kSequentialImpulse, kNncg, kDantzig, kLemke, kPgs };
 // kTree: one btMultiBody rooted at the block with each tether a branch.
 enum class TetherConstruction { kMultibody, kRigidChain, kTree };
 // How Bullet holds the block: a rigid body, or the base of a Featherstone multibody.
-// kAuto is resolved by the loader (ResolveBlockBody).
+// kAuto is resolved by the loader: multibody unless tether.construction is rigid_chain.
 enum class BlockBody { kAuto, kRigid, kMultibody };
 enum class TetherEndType { kRobot, kFixed, kPath, kForce };
 enum class DriveMode { kVelocity, kTorque };
