@@ -61,14 +61,7 @@ TEST_P(PaperTight, WithTolerancesTightenedFiveFold) {
   ExpectConvergesAndStays("scenarios/paper/" + GetParam() + ".yaml",
                           {"control.angle_tolerance_rad=0.02", "control.x_tolerance_m=0.01"});
 }
-const std::vector<std::string> kTightMet = {"rotate_velocity", "rotate_torque", "translate_velocity", "translate_torque",
-                                           "rotate_translate_05_torque", "rotate_translate_06_velocity",
-                                           "rotate_translate_06_torque", "rotate_translate_04_velocity",
-                                           "rotate_translate_04_torque"};
-INSTANTIATE_TEST_SUITE_P(Paper, PaperTight, ::testing::ValuesIn(kTightMet), Name);
-// Not met since the spatial controller (docs/control.md): the rotation after
-// the slide pushes the pivot 1.5 cm past x (final x error -0.015 m against 0.01).
-INSTANTIATE_TEST_SUITE_P(PaperKnownFailing, PaperTight, ::testing::Values("rotate_translate_05_velocity"), Name);
+INSTANTIATE_TEST_SUITE_P(Paper, PaperTight, ::testing::ValuesIn(kAll), Name);
 
 }  // namespace
 }  // namespace tethersim

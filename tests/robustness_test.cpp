@@ -26,10 +26,11 @@ struct Perturbation {
 };
 
 // Each perturbs one thing a user would. Without its integral the torque
-// tracker stalls on three of them in the slide (one is the 30 links
-// with a 0.4 m target), the robot standing 0.07-0.1 N short of its tether's
-// desired tension; the integral, growing while the robot stands, makes them
-// converge (docs/control.md, "Robustness").
+// tracker stalls on two of them in the slide (one is the 30 links
+// with a 0.4 m target; a third, the grippy ground, stalled too while the
+// block's ground friction was Bullet's rigid-body box), the robot standing
+// 0.07-0.1 N short of its tether's desired tension; the integral, growing
+// while the robot stands, makes them converge (docs/control.md, "Robustness").
 const std::vector<Perturbation> kPerturbations = {
     {"heavy_block", {"block.mass_kg=0.13"}},
     {"light_block", {"block.mass_kg=0.07"}},
@@ -41,7 +42,7 @@ const std::vector<Perturbation> kPerturbations = {
     {"other_target", {"control.target_angle_rad=-0.45", "control.target_dx_m=0.2"}},
     {"slack_start", {"tethers.0.length_m=0.80", "tethers.1.length_m=0.60"}},
 };
-const std::vector<std::string> kTorqueStalls = {"grippy_ground", "long_links_far_target", "slack_start"};
+const std::vector<std::string> kTorqueStalls = {"long_links_far_target", "slack_start"};
 
 struct Case {
   Perturbation p;
@@ -70,7 +71,7 @@ TEST_P(Robustness, IsAcceptedAndConvergesAndStays) {
 
 // Every perturbation with both trackers at their defaults; and, as known
 // failures, the torque tracker without its integral (the PD tracker of
-// control.tracker.ki_N_m_N_s: 0) on the three slides where it stalls.
+// control.tracker.ki_N_m_N_s: 0) on the two slides where it stalls.
 std::vector<Case> Cases(bool pd_stalls) {
   std::vector<Case> out;
   for (const Perturbation& p : kPerturbations) {
