@@ -33,7 +33,7 @@ control:
   residual_force_weight: 1000.0   # allocation: weight of an unmet force, per N
   residual_moment_weight: 10000.0 # and of an unmet moment, per N m
   stall_window_s: 20.0        # no progress over this long (while not holding) is reported as a stall (0: off)
-  stall_progress: 0.05        # progress: the pose error (in tolerances) falls by this fraction over the window
+  stall_progress: 0.05        # progress: the pose error (in units of the band to enter) falls by this fraction over the window
   refuse_infeasible: true     # refuse up front a target motion the tethers cannot produce (tethersim analyze)
   friction_feedforward: 1.0   # translating: the pivot slides with friction this x block.ground_mu (0: frictionless pivot, the thesis)
   angle_damping_N_m_s_rad: 0.2   # damping on the block's rotation (0: the thesis's rule alone)

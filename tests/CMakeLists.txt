@@ -56,7 +56,7 @@ endfunction()
 tethersim_scene_test(paper_test LABEL paper FILTER "Paper.*:Paper/*" KNOWN "*KnownFailing*")
 tethersim_scene_test(spatial_test LABEL spatial FILTER "Spatial.*:Spatial/*")
 tethersim_scene_test(robustness_test LABEL robustness FILTER "Perturbed/*" KNOWN "PerturbedKnownFailing/*")
-# Block-ground friction turned about z (label `physics`; the oblique pulls known_failing).
+# Block-ground friction turned about z (label `physics`; the cases off Coulomb's cone known_failing).
 tethersim_scene_test(ground_friction_test LABEL physics FILTER "Isotropic/*:BulletRows/*" KNOWN "Oblique/*")
 tethersim_test(sweep_test LABEL cli LIBS)
 add_dependencies(sweep_test tethersim)

@@ -132,6 +132,12 @@ const std::vector<Case>& Cases() {
       {"set_control_bytes_escaped", {"run", "--set", "name=a\x1b[31mred", "--out", "@OUT"}, "(got 'a\\x1b[31mred')"},
       {"file_name_control_bytes", {"run", "@WORK/no\asuch.yaml", "--out", "@OUT"}, "no\\x07such.yaml: cannot open"},
       {"unknown_flag", {"run", "--no-such-flag"}, "--no-such-flag"},
+      // The block's body against the tether construction.
+      {"block_multibody_rigid_chain",
+       {"run", "--set", "tether.construction=rigid_chain", "--set", "block.body=multibody", "--out", "@OUT"},
+       "--set block.body=multibody: block.body: multibody needs tether.construction multibody or tree"},
+      {"block_rigid_tree", {"run", "--set", "tether.construction=tree", "--set", "block.body=rigid", "--out", "@OUT"},
+       "--set block.body=rigid: block.body: rigid cannot be used with tether.construction tree"},
   };
   return cases;
 }

@@ -146,8 +146,8 @@ INSTANTIATE_TEST_SUITE_P(BulletRows, GroundFriction,
 // Known failing (docs/control.md, "ground friction"): the rigid block pulled
 // obliquely (breakaway +8 to +11 %); with Bullet's rows, the multibody block
 // turned and pulled obliquely (it slides turning toward the world's axes:
-// breakaway -1.6 to -3.6 %, heading off by 0.04-0.07 rad); oblique pulls at
-// the default 50 iterations.
+// breakaway -1.6 to -3.6 %, heading off by 0.04-0.07 rad); at the default 50
+// iterations, oblique pulls and the rigid block.
 INSTANTIATE_TEST_SUITE_P(Oblique, GroundFrictionKnownFailing,
                          ::testing::Values(Pull{30, 200, 0, "rigid"}, Pull{45, 200, 0, "rigid"},
                                            Pull{135, 200, 0, "rigid"}, Pull{225, 200, 0, "rigid"},

@@ -223,6 +223,17 @@ TEST(ResolvedScenario, ConfigIsTheOneSourceOfDefaults) {
   }
 }
 
+// block.body: auto is multibody unless the tethers are rigid chains.
+TEST(ResolvedScenario, AutoBlockBodyFollowsTheConstruction) {
+  EXPECT_EQ(LoadScenarioText(kEveryKind, "every.yaml", {}).block.body, BlockBody::kMultibody);
+  EXPECT_EQ(LoadScenarioText(kEveryKind, "every.yaml", {"tether.construction=tree"}).block.body, BlockBody::kMultibody);
+  EXPECT_EQ(LoadScenarioText(kEveryKind, "every.yaml", {"tether.construction=rigid_chain", "solver.type=nncg"}).block.body,
+            BlockBody::kRigid);
+  EXPECT_EQ(ResolvedLeaves(LoadScenarioText(kEveryKind, "every.yaml", {"tether.construction=rigid_chain", "solver.type=nncg"}))
+                .at("block.body"),
+            "rigid");
+}
+
 // Every choice is rejected when unknown and read into the value it names
 // (auto into the choice it resolves to).
 TEST(ResolvedScenario, EveryChoiceRoundTrips) {

@@ -43,6 +43,8 @@ const std::vector<Perturbation> kPerturbations = {
     {"slack_start", {"tethers.0.length_m=0.80", "tethers.1.length_m=0.60"}},
 };
 const std::vector<std::string> kTorqueStalls = {"long_links_far_target", "slack_start"};
+// The PD tracker converges on the grippy ground since the block's friction is isotropic.
+const std::vector<std::string> kPdConverges = {"grippy_ground"};
 
 struct Case {
   Perturbation p;
@@ -69,20 +71,26 @@ TEST_P(Robustness, IsAcceptedAndConvergesAndStays) {
   EXPECT_LE(std::abs(m.final_x_error_m), r.scenario.control.x_tolerance_m);
 }
 
-// Every perturbation with both trackers at their defaults; and, as known
-// failures, the torque tracker without its integral (the PD tracker of
-// control.tracker.ki_N_m_N_s: 0) on the two slides where it stalls.
+// Every perturbation with both trackers at their defaults, and the torque
+// tracker without its integral (the PD tracker of control.tracker.ki_N_m_N_s:
+// 0) where it converges; as known failures, the PD tracker on the two slides
+// where it stalls.
 std::vector<Case> Cases(bool pd_stalls) {
   std::vector<Case> out;
+  auto pd = [](Perturbation p) {
+    p.name += "_pd_tracker";
+    p.sets.push_back("control.tracker.ki_N_m_N_s=0");
+    return p;
+  };
+  auto in = [&](const std::vector<std::string>& names, const std::string& n) {
+    return std::find(names.begin(), names.end(), n) != names.end();
+  };
   for (const Perturbation& p : kPerturbations) {
-    const bool stalls = std::find(kTorqueStalls.begin(), kTorqueStalls.end(), p.name) != kTorqueStalls.end();
     if (!pd_stalls) {
       for (const char* t : {"velocity", "torque"}) out.push_back({p, t});
-    } else if (stalls) {
-      Perturbation pd = p;
-      pd.name += "_pd_tracker";
-      pd.sets.push_back("control.tracker.ki_N_m_N_s=0");
-      out.push_back({pd, "torque"});
+      if (in(kPdConverges, p.name)) out.push_back({pd(p), "torque"});
+    } else if (in(kTorqueStalls, p.name)) {
+      out.push_back({pd(p), "torque"});
     }
   }
   return out;

@@ -24,10 +24,13 @@ def test_wheel_speeds_and_torques_drive_the_robots():
     # A left turn against the taut tether, which holds the hitch: 0.12 rad/s
     # measured (0.36 when the block was a rigid body and slid sideways).
     assert s["robot_yaw_rate"][0] > 0.1
-    # Each side at its command; in the turn the wheels of a side slip against
-    # each other (measured 2.957 and 3.063 rad/s on the right), so the side's mean.
+    # Each side at its command; in the turn against the taut tether the wheels
+    # of a side slip against each other (measured 2.957 and 3.063 rad/s on the
+    # right): the side's mean within 0.05, each wheel within 0.08.
     assert np.mean(s["robot_wheel_speeds"][0][[0, 2]]) == pytest.approx(1.0, abs=0.05)
     assert np.mean(s["robot_wheel_speeds"][0][[1, 3]]) == pytest.approx(3.0, abs=0.05)
+    assert np.allclose(s["robot_wheel_speeds"][0][[0, 2]], 1.0, atol=0.08)
+    assert np.allclose(s["robot_wheel_speeds"][0][[1, 3]], 3.0, atol=0.08)
     sim.use_builtin("robot1")   # back to its scenario drive: standing still
     sim.step(500)
     assert np.allclose(sim.state()["robot_wheel_speeds"][0], 0.0, atol=0.05)

@@ -272,7 +272,8 @@ void VisitControl(Keys& k, ControlConfig& c) {
   k.Pos(c.residual_moment_weight, "control.residual_moment_weight", "1/(N m)",
         "allocation objective: weight of an unmet moment against the total tension");
   k.NonNeg(c.stall_window_s, "control.stall_window_s", "s",
-           "a pose error (in tolerances) that has not fallen over this window while not holding is reported as a stall (0: off)");
+           "a pose error (in units of the band to enter: the tolerances at the last waypoint, settle_fraction of them "
+           "before) that has not fallen over this window while outside that band and not holding is a stall (0: off)");
   k.Num(c.stall_progress, "control.stall_progress", "", 0.0, 1.0,
         "the fraction the scaled pose error must fall by over the stall window", true);
   k.Bool(c.refuse_infeasible, "control.refuse_infeasible",
@@ -355,9 +356,10 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
         "initial tilt about the body y axis after the yaw (negative tips the top toward -x), resting on the bottom edge");
   k.Num(b.damping_1_s, "block.damping_1_s", "1/s", 0.0, 1.0e3, "drag on the block, linear and angular (0: none)");
   k.Choice(b.body, "block.body", BlockBodyChoices(),
-           "multibody: the base of a Featherstone multibody, whose ground friction is isotropic (a cone); rigid: a Bullet "
-           "rigid body, whose ground friction holds more against pulls oblique to the world axes (docs/control.md, "
-           "ground friction); auto: multibody with tether.construction multibody or tree, rigid with rigid_chain");
+           "multibody: the base of a Featherstone multibody, whose ground friction is isotropic (a cone, with "
+           "solver.isotropic_friction); rigid: a Bullet rigid body, whose ground friction is not: pulled obliquely to the "
+           "world axes it broke away up to 11 % late and turned (docs/control.md, ground friction); auto: multibody with "
+           "tether.construction multibody or tree, rigid with rigid_chain");
 
   TetherModel& t = s.tether;
   k.Choice(t.construction, "tether.construction", TetherConstructionChoices(),
