@@ -112,7 +112,7 @@ add_library(tethersim_world STATIC
   src/world/tether_chain.cpp
   src/world/robot_body.cpp
   src/world/bullet_info.cpp
-  src/world/isotropic_friction_solver.cpp)
+  src/world/multibody_solver.cpp)
 target_include_directories(tethersim_world PUBLIC include PRIVATE src)
 target_link_libraries(tethersim_world PUBLIC tethersim_scenario Eigen3::Eigen PRIVATE PkgConfig::BULLET)
 

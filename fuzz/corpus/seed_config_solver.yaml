@@ -7,6 +7,8 @@ solver:
   split_impulse: true         # position correction that adds no energy
   erp: 0.2                    # error reduction parameter for joints and contacts
   contact_erp: 0.2            # error reduction for penetrating contacts
-  warmstarting_factor: 0.85   # share of last step's impulse a contact starts from (Bullet's default)
-  articulated_warmstarting: false  # warm-start multibody rows too (docs/tether-construction.md: static friction)
+  warmstarting_factor: 1.0    # share of last step's impulse a row starts from (Bullet's default 0.85 lets held bodies creep)
+  articulated_warmstarting: true   # warm-start multibody rows too (docs/tether-construction.md: static friction)
+  complete_warmstarting: true # warm-start friction and joint rows too (docs/tether-construction.md: static friction)
+  joint_warmstarting_factor: 0.95  # share of last step's impulse a joint row starts from (with complete_warmstarting)
   isotropic_friction: true    # one step for both friction rows of a multibody contact (docs/control.md: ground friction)

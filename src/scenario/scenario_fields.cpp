@@ -336,6 +336,13 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
         "share of the last step's impulse each contact starts from (Bullet's default 0.85)");
   k.Bool(so.articulated_warmstarting, "solver.articulated_warmstarting",
          "multibody rows (tether pins, multibody contacts) start from the last step's impulses too, at warmstarting_factor");
+  k.Bool(so.complete_warmstarting, "solver.complete_warmstarting",
+         "every friction row and every joint row (the robots' wheel hinges) starts from the last step's impulse too, at "
+         "warmstarting_factor (Bullet 3.24 starts them from zero, so that held bodies creep); with solver.type "
+         "sequential_impulse and a multibody world (not rigid_chain) only");
+  k.Num(so.joint_warmstarting_factor, "solver.joint_warmstarting_factor", "", 0.0, 1.0,
+        "with complete_warmstarting, the share of the last step's impulse each joint row starts from; below 1 the "
+        "internal stress among a robot's redundant wheel hinges dies away (docs/tether-construction.md)");
   k.Bool(so.isotropic_friction, "solver.isotropic_friction",
          "the two friction rows of each multibody contact (a multibody block, tether links) take one step size, so that "
          "sliding friction opposes the slip in every direction; Bullet's own rows take a step each, which turns a body "

@@ -15,7 +15,7 @@
 
 #include "tethersim/scenario/initial_pose.h"
 #include "world/bullet_util.h"
-#include "world/isotropic_friction_solver.h"
+#include "world/multibody_solver.h"
 
 namespace tethersim {
 namespace {
@@ -43,7 +43,8 @@ BulletScene::BulletScene(const Scenario& s) : scenario(s), dt_s(s.solver.time_st
     if (mlcp_) {
       solver = new btMultiBodyMLCPConstraintSolver(mlcp_.get());
     } else {
-      solver = s.solver.isotropic_friction ? new IsotropicFrictionSolver() : new btMultiBodyConstraintSolver();
+      solver = new MultiBodySolver(
+          {s.solver.isotropic_friction, s.solver.complete_warmstarting, s.solver.joint_warmstarting_factor});
     }
     solver_.reset(solver);
     auto* w = new btMultiBodyDynamicsWorld(dispatcher_.get(), broadphase_.get(), solver, config_.get());

@@ -1,0 +1,203 @@
+#include "world/multibody_solver.h"
+
+#include <algorithm>
+
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
+#include <BulletDynamics/ConstraintSolver/btTypedConstraint.h>
+
+namespace tethersim {
+
+btScalar MultiBodySolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies, int num_bodies,
+                                                       btPersistentManifold** manifolds, int num_manifolds,
+                                                       btTypedConstraint** constraints, int num_constraints,
+                                                       const btContactSolverInfo& info, btIDebugDraw* debug_draw) {
+  // Read before Bullet's setup overwrites each point's friction directions.
+  const FrictionImpulses last =
+      options_.complete_warmstarting ? LastFrictionImpulses(manifolds, num_manifolds) : FrictionImpulses{};
+  const btScalar r = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(
+      bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug_draw);
+  if (options_.isotropic_friction) EqualiseFrictionSteps(info);
+  if (info.m_solverMode & SOLVER_USE_ARTICULATED_WARMSTARTING) WarmStartRigidSideOfMultiBodyRows();
+  if (options_.complete_warmstarting) {
+    WarmStartFriction(last, info);
+    WarmStartJoints();
+  }
+  return r;
+}
+
+btScalar MultiBodySolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int num_bodies,
+                                                        const btContactSolverInfo& info) {
+  // A joint's rows are consecutive in the pool, each naming its joint.
+  const btTypedConstraint* joint = nullptr;
+  std::vector<btScalar>* rows = nullptr;
+  for (int i = 0; i < m_tmpSolverNonContactConstraintPool.size(); ++i) {
+    const btSolverConstraint& c = m_tmpSolverNonContactConstraintPool[i];
+    const auto* owner = static_cast<const btTypedConstraint*>(c.m_originalContactPoint);
+    if (owner != joint) {
+      joint = owner;
+      rows = &joint_impulses_[joint];
+      rows->clear();
+    }
+    rows->push_back(c.m_appliedImpulse);
+  }
+  return btMultiBodyConstraintSolver::solveGroupCacheFriendlyFinish(bodies, num_bodies, info);
+}
+
+MultiBodySolver::FrictionImpulses MultiBodySolver::LastFrictionImpulses(btPersistentManifold** manifolds,
+                                                                        int num_manifolds) {
+  FrictionImpulses last;
+  for (int m = 0; m < num_manifolds; ++m) {
+    for (int k = 0; k < manifolds[m]->getNumContacts(); ++k) {
+      const btManifoldPoint& cp = manifolds[m]->getContactPoint(k);
+      last[&cp] = cp.m_appliedImpulseLateral1 * cp.m_lateralFrictionDir1 +
+                  cp.m_appliedImpulseLateral2 * cp.m_lateralFrictionDir2;
+    }
+  }
+  return last;
+}
+
+void MultiBodySolver::EqualiseFrictionSteps(const btContactSolverInfo& info) {
+  // Bullet projects a contact's two friction rows onto the cone only with two
+  // directions (the multibody world's default) and implicit cone friction.
+  if (!(info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) || (info.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION))
+    return;
+  // Each normal row names its contact's two friction rows (as Bullet's own
+  // write-back reads them): m_frictionIndex and the one after it.
+  btMultiBodyConstraintArray& rows = m_multiBodyFrictionContactConstraints;
+  for (int n = 0; n < m_multiBodyNormalContactConstraints.size(); ++n) {
+    const int j = m_multiBodyNormalContactConstraints[n].m_frictionIndex;
+    if (j < 0 || j + 1 >= rows.size()) continue;
+    btMultiBodySolverConstraint& a = rows[j];
+    btMultiBodySolverConstraint& b = rows[j + 1];
+    if (a.m_frictionIndex != n || b.m_frictionIndex != n || !(a.m_jacDiagABInv > 0) || !(b.m_jacDiagABInv > 0)) continue;
+    const btScalar step = std::min(a.m_jacDiagABInv, b.m_jacDiagABInv);
+    for (btMultiBodySolverConstraint* c : {&a, &b}) {
+      // A row's right-hand side and softness are in units of its step.
+      const btScalar s = step / c->m_jacDiagABInv;
+      c->m_rhs *= s;
+      c->m_rhsPenetration *= s;
+      c->m_cfm *= s;
+      c->m_jacDiagABInv = step;
+    }
+  }
+}
+
+void MultiBodySolver::WarmStartRigidSideOfMultiBodyRows() {
+  for (int i = 0; i < m_multiBodyNonContactConstraints.size(); ++i) {
+    btMultiBodySolverConstraint& c = m_multiBodyNonContactConstraints[i];
+    if (c.m_appliedImpulse == 0) continue;
+    if (!c.m_multiBodyA && c.m_solverBodyIdA >= 0) {
+      btSolverBody& a = m_tmpSolverBodyPool[c.m_solverBodyIdA];
+      a.internalApplyImpulse(c.m_contactNormal1 * a.internalGetInvMass(), c.m_angularComponentA, c.m_appliedImpulse);
+    }
+    if (!c.m_multiBodyB && c.m_solverBodyIdB >= 0) {
+      btSolverBody& b = m_tmpSolverBodyPool[c.m_solverBodyIdB];
+      b.internalApplyImpulse(c.m_contactNormal2 * b.internalGetInvMass(), c.m_angularComponentB, c.m_appliedImpulse);
+    }
+  }
+}
+
+namespace {
+
+// The last friction impulse on a contact projected onto its new directions,
+// scaled by the warm-start factor and clamped to the cone of the normal row's
+// warm-started impulse.
+btVector3 WarmFriction(const btVector3& last_W, const btManifoldPoint& cp, btScalar factor, btScalar mu_normal) {
+  btScalar f1 = factor * last_W.dot(cp.m_lateralFrictionDir1);
+  btScalar f2 = factor * last_W.dot(cp.m_lateralFrictionDir2);
+  const btScalar norm = btSqrt(f1 * f1 + f2 * f2);
+  if (norm > mu_normal) {
+    const btScalar s = mu_normal > 0 ? mu_normal / norm : btScalar(0);
+    f1 *= s;
+    f2 *= s;
+  }
+  return btVector3(f1, f2, 0);
+}
+
+}  // namespace
+
+void MultiBodySolver::WarmStartFriction(const FrictionImpulses& last, const btContactSolverInfo& info) {
+  const int directions = (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) ? 2 : 1;
+  const btScalar factor = info.m_warmstartingFactor;
+  for (int n = 0; n < m_tmpSolverContactConstraintPool.size(); ++n) {
+    const btSolverConstraint& normal = m_tmpSolverContactConstraintPool[n];
+    const auto* cp = static_cast<const btManifoldPoint*>(normal.m_originalContactPoint);
+    const auto it = last.find(cp);
+    if (it == last.end() || normal.m_frictionIndex < 0 ||
+        normal.m_frictionIndex + directions > m_tmpSolverContactFrictionConstraintPool.size())
+      continue;
+    btSolverConstraint& row1 = m_tmpSolverContactFrictionConstraintPool[normal.m_frictionIndex];
+    const btVector3 f = WarmFriction(it->second, *cp, factor, row1.m_friction * normal.m_appliedImpulse);
+    for (int d = 0; d < directions; ++d) {
+      btSolverConstraint& row = m_tmpSolverContactFrictionConstraintPool[normal.m_frictionIndex + d];
+      row.m_appliedImpulse = f[d];
+      if (f[d] != 0) ApplyRowImpulse(row, f[d]);
+    }
+  }
+  const btScalar mb_factor = info.m_articulatedWarmstartingFactor;
+  btMultiBodyConstraintArray& rows = m_multiBodyFrictionContactConstraints;
+  for (int n = 0; n < m_multiBodyNormalContactConstraints.size(); ++n) {
+    const btMultiBodySolverConstraint& normal = m_multiBodyNormalContactConstraints[n];
+    const auto* cp = static_cast<const btManifoldPoint*>(normal.m_originalContactPoint);
+    const auto it = last.find(cp);
+    if (it == last.end() || normal.m_frictionIndex < 0 || normal.m_frictionIndex + directions > rows.size()) continue;
+    btMultiBodySolverConstraint& row1 = rows[normal.m_frictionIndex];
+    const btVector3 f = WarmFriction(it->second, *cp, mb_factor, row1.m_friction * normal.m_appliedImpulse);
+    for (int d = 0; d < directions; ++d) {
+      btMultiBodySolverConstraint& row = rows[normal.m_frictionIndex + d];
+      row.m_appliedImpulse = f[d];
+      if (f[d] != 0) ApplyRowImpulse(row, f[d]);
+    }
+  }
+}
+
+void MultiBodySolver::WarmStartJoints() {
+  const btTypedConstraint* joint = nullptr;
+  const std::vector<btScalar>* rows = nullptr;
+  std::size_t j = 0;
+  for (int i = 0; i < m_tmpSolverNonContactConstraintPool.size(); ++i) {
+    btSolverConstraint& c = m_tmpSolverNonContactConstraintPool[i];
+    const auto* owner = static_cast<const btTypedConstraint*>(c.m_originalContactPoint);
+    if (owner != joint) {
+      joint = owner;
+      const auto it = joint_impulses_.find(joint);
+      rows = it == joint_impulses_.end() ? nullptr : &it->second;
+      j = 0;
+    } else {
+      ++j;
+    }
+    if (!rows || j >= rows->size()) continue;
+    const btScalar impulse =
+        std::clamp<btScalar>(options_.joint_warmstarting_factor * (*rows)[j], c.m_lowerLimit, c.m_upperLimit);
+    c.m_appliedImpulse = impulse;
+    if (impulse != 0) ApplyRowImpulse(c, impulse);
+  }
+}
+
+void MultiBodySolver::ApplyRowImpulse(btMultiBodySolverConstraint& row, btScalar impulse) {
+  if (row.m_multiBodyA) {
+    btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
+    row.m_multiBodyA->applyDeltaVeeMultiDof2(dv, impulse);
+    applyDeltaVee(dv, impulse, row.m_deltaVelAindex, row.m_multiBodyA->getNumDofs() + 6);
+  } else if (row.m_solverBodyIdA >= 0) {
+    btSolverBody& a = m_tmpSolverBodyPool[row.m_solverBodyIdA];
+    a.internalApplyImpulse(row.m_contactNormal1 * a.internalGetInvMass(), row.m_angularComponentA, impulse);
+  }
+  if (row.m_multiBodyB) {
+    btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacBindex];
+    row.m_multiBodyB->applyDeltaVeeMultiDof2(dv, impulse);
+    applyDeltaVee(dv, impulse, row.m_deltaVelBindex, row.m_multiBodyB->getNumDofs() + 6);
+  } else if (row.m_solverBodyIdB >= 0) {
+    btSolverBody& b = m_tmpSolverBodyPool[row.m_solverBodyIdB];
+    b.internalApplyImpulse(row.m_contactNormal2 * b.internalGetInvMass(), row.m_angularComponentB, impulse);
+  }
+}
+
+void MultiBodySolver::ApplyRowImpulse(btSolverConstraint& row, btScalar impulse) {
+  btSolverBody& a = m_tmpSolverBodyPool[row.m_solverBodyIdA];
+  btSolverBody& b = m_tmpSolverBodyPool[row.m_solverBodyIdB];
+  a.internalApplyImpulse(row.m_contactNormal1 * a.internalGetInvMass(), row.m_angularComponentA, impulse);
+  b.internalApplyImpulse(row.m_contactNormal2 * b.internalGetInvMass(), row.m_angularComponentB, impulse);
+}
+
+}  // namespace tethersim

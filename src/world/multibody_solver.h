@@ -1,0 +1,76 @@
+// Bullet's multibody constraint solver with two corrections, each a scenario
+// key (docs/tether-construction.md). Internal to the world library.
+//
+// Isotropic friction (solver.isotropic_friction). Bullet solves a multibody
+// contact's two friction rows (along world-fixed tangents) as a pair and
+// projects the pair onto the friction cone, but each row takes its own step,
+// the inverse of its own effective mass. Where a contact's effective masses
+// along the two tangents differ (a corner of a body turned on the ground), the
+// fixed point of that iteration is a friction force that does not oppose the
+// slip: the body slides off the pull and turns toward the world's axes
+// (docs/control.md, "ground friction"). With one step for both rows (the
+// smaller, so each row still converges) the fixed point is Coulomb's.
+//
+// Complete warm starting (solver.complete_warmstarting). An iterative solver
+// under a steady load leaks, each step, the part of each row's impulse it has
+// not rebuilt within its iterations: held bodies creep. Bullet 3.24 starts
+// contact normals (and, with solver.articulated_warmstarting, multibody pins)
+// from the last step's impulse but every friction row and every joint row
+// (the robots' wheel hinges) from zero. This starts those from the last
+// step's impulse as well: a friction row from the last friction impulse
+// projected onto its new direction (clamped to the cone of its warm-started
+// normal), at solver.warmstarting_factor; a joint row from its own last
+// impulse, at solver.joint_warmstarting_factor. A robot's four wheel hinges
+// and contacts are redundant: a share below one lets the internal stress
+// among them, which the rows do not determine, die away instead of persisting.
+//
+// Always, with articulated warm starting: Bullet applies a multibody pin's
+// warm-start impulse to the multibody side only, not to a rigid body at its
+// other end (a robot's chassis), which creates momentum and tears the tether;
+// this applies it to the rigid body too.
+#pragma once
+
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+
+#include <unordered_map>
+#include <vector>
+
+class btManifoldPoint;
+class btTypedConstraint;
+
+namespace tethersim {
+
+struct MultiBodySolverOptions {
+  bool isotropic_friction = true;
+  bool complete_warmstarting = true;
+  double joint_warmstarting_factor = 0.95;
+};
+
+class MultiBodySolver : public btMultiBodyConstraintSolver {
+ public:
+  explicit MultiBodySolver(const MultiBodySolverOptions& options) : options_(options) {}
+
+  btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds,
+                                        int num_manifolds, btTypedConstraint** constraints, int num_constraints,
+                                        const btContactSolverInfo& info, btIDebugDraw* debug_draw) override;
+  btScalar solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int num_bodies,
+                                         const btContactSolverInfo& info) override;
+
+ private:
+  using FrictionImpulses = std::unordered_map<const btManifoldPoint*, btVector3>;
+
+  // World-frame friction impulse of each contact point at the end of the last step.
+  static FrictionImpulses LastFrictionImpulses(btPersistentManifold** manifolds, int num_manifolds);
+  void EqualiseFrictionSteps(const btContactSolverInfo& info);
+  void WarmStartRigidSideOfMultiBodyRows();
+  void WarmStartFriction(const FrictionImpulses& last, const btContactSolverInfo& info);
+  void WarmStartJoints();
+  void ApplyRowImpulse(btMultiBodySolverConstraint& row, btScalar impulse);
+  void ApplyRowImpulse(btSolverConstraint& row, btScalar impulse);
+
+  MultiBodySolverOptions options_;
+  // Each joint's row impulses at the end of the last step it was solved in.
+  std::unordered_map<const btTypedConstraint*, std::vector<btScalar>> joint_impulses_;
+};
+
+}  // namespace tethersim
