@@ -348,7 +348,11 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
          "sliding friction opposes the slip in every direction; Bullet's own rows take a step each, which turns a body "
          "sliding obliquely to the world's axes (docs/control.md, ground friction); with solver.type sequential_impulse "
          "and a multibody world (not rigid_chain) only: the MLCP solvers and rigid bodies keep Bullet's rows");
-  k.Num(so.erp, "solver.erp", "", 0.0, 1.0, "joint error reduction parameter", true);
+  k.Num(so.erp, "solver.erp", "", 0.0, 1.0, "error reduction of Bullet's typed joints: the robots' wheel hinges and the rigid_chain links", true);
+  k.Num(so.pin_erp, "solver.pin_erp", "", 0.0, 1.0,
+        "error reduction of the multibody constraints, the tethers' end pins (multibody and tree constructions); "
+        "with warm starting from the whole last impulse, 0.1 and above ring at 50 iterations (docs/tether-construction.md)",
+        true);
   k.Num(so.contact_erp, "solver.contact_erp", "", 0.0, 1.0, "contact error reduction parameter", true);
 
   BlockConfig& b = s.block;

@@ -65,7 +65,9 @@ BulletScene::BulletScene(const Scenario& s) : scenario(s), dt_s(s.solver.time_st
   btContactSolverInfo& info = world_->getSolverInfo();
   info.m_numIterations = s.solver.iterations;
   info.m_leastSquaresResidualThreshold = s.solver.residual_threshold;
-  info.m_erp = s.solver.erp;
+  // Bullet's multibody constraints (the tethers' end pins) read the world's
+  // joint error reduction; typed joints (rigid_chain, the robots' hinges) have their own.
+  info.m_erp = mb_world_ ? s.solver.pin_erp : s.solver.erp;
   info.m_erp2 = s.solver.contact_erp;
   info.m_splitImpulse = s.solver.split_impulse ? 1 : 0;
   info.m_splitImpulsePenetrationThreshold = 0.0;   // split every penetration, not only deep ones

@@ -51,6 +51,8 @@ RobotBody::RobotBody(btDiscreteDynamicsWorld* world, const Scenario& s, int inde
     world_->addRigidBody(wheels_[k].get(), kRobotGroup, kGroundGroup | kBlockGroup);
     hinges_[k] = std::make_unique<btHingeConstraint>(*chassis_, *wheels_[k], axle, btVector3(0, 0, 0),
                                                       btVector3(0, 1, 0), btVector3(0, 1, 0));
+    // The hinge's own error reduction: the world's is the multibody pins' (solver.pin_erp).
+    hinges_[k]->setParam(BT_CONSTRAINT_ERP, s.solver.erp);
     feedback_[k] = std::make_unique<btJointFeedback>();
     hinges_[k]->enableFeedback(true);
     hinges_[k]->setJointFeedback(feedback_[k].get());

@@ -41,6 +41,7 @@ struct SolverConfig {
   double contact_erp;   // contact error reduction (0..1]
   double warmstarting_factor;     // share of last step's impulses a contact starts from [0, 1]
   bool articulated_warmstarting;  // multibody rows (pins, multibody contacts) start from last step's impulses too
+  double pin_erp;                 // error reduction of the multibody constraints (tethers' end pins) (0, 1]
   bool complete_warmstarting;     // friction and joint rows start from last step's impulses too (sequential_impulse)
   double joint_warmstarting_factor;  // share of last step's impulse a joint row starts from [0, 1]
   bool isotropic_friction;  // a multibody contact's two friction rows take one step (sequential_impulse only)
