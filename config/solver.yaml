@@ -11,5 +11,5 @@ solver:
   warmstarting_factor: 1.0    # share of last step's impulse a row starts from (Bullet's default 0.85 lets held bodies creep)
   articulated_warmstarting: true   # warm-start multibody rows too (docs/tether-construction.md: static friction)
   complete_warmstarting: true # warm-start friction and joint rows too (docs/tether-construction.md: static friction)
-  joint_warmstarting_factor: 0.95  # share of last step's impulse a joint row starts from (with complete_warmstarting)
+  joint_warmstarting_factor: 0.8  # share of last step's impulse a joint row starts from (with complete_warmstarting)
   isotropic_friction: true    # one step for both friction rows of a multibody contact (docs/control.md: ground friction)

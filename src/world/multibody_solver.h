@@ -43,7 +43,7 @@ namespace tethersim {
 struct MultiBodySolverOptions {
   bool isotropic_friction = true;
   bool complete_warmstarting = true;
-  double joint_warmstarting_factor = 0.95;
+  double joint_warmstarting_factor = 0.8;
 };
 
 class MultiBodySolver : public btMultiBodyConstraintSolver {
