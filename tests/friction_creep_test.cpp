@@ -1,10 +1,10 @@
 // Static friction that holds: the block tipped to -0.5 rad and held by two
 // tethers to robots whose wheels stand at zero speed (scenarios/control/
-// hold_velocity.yaml with the controller off) must not creep. Creep is the
-// iterative solver's unconverged residual under a steady load; it needs the
-// tree construction, warm starting of the multibody rows from the whole last
-// impulse, and 100 iterations (docs/tether-construction.md: at the defaults a
-// robot creeps 123 um/s, at 50 iterations with these settings 3 um/s).
+// hold_velocity.yaml with the controller off) must not creep, at the default
+// settings. Creep is the iterative solver's unconverged residual under a steady
+// load, leaked each step by rows that start from zero; the defaults warm-start
+// every row (solver.complete_warmstarting; docs/tether-construction.md:
+// without it a robot crept 127 um/s at 50 iterations).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,14 +15,12 @@
 namespace tethersim {
 namespace {
 
-constexpr double kCreepTol_m_s = 1e-6;   // the target; measured 0.17 um/s (robot 2, 25 s)
+constexpr double kCreepTol_m_s = 1e-6;   // the target; measured 0.31 um/s (robot 1, 10-30 s)
 constexpr double kFrom_s = 10.0;         // after the release transient
 
 TEST(FrictionCreep, HeldBlockAndStandingRobotsCreepBelowOneMicrometrePerSecond) {
   const Scenario s = LoadScenario(testing::SourcePath("scenarios/control/hold_velocity.yaml"),
-                                  {"control.enabled=false", "duration_s=60", "tether.construction=tree",
-                                   "solver.iterations=100", "solver.articulated_warmstarting=true",
-                                   "solver.warmstarting_factor=1"});
+                                  {"control.enabled=false", "duration_s=60"});
   Simulation sim(s);
   World& w = sim.world();
   const auto pivot_x = [&] {
