@@ -6,7 +6,7 @@ solver:
   type: sequential_impulse    # sequential_impulse | nncg | dantzig | lemke | pgs
   split_impulse: true         # position correction that adds no energy
   erp: 0.2                    # error reduction for Bullet's typed joints (wheel hinges, rigid_chain links)
-  pin_erp: 0.05               # error reduction for the tethers' end pins (multibody and tree constructions)
+  pin_erp: 0.02               # error reduction for the tethers' end pins (multibody and tree constructions)
   contact_erp: 0.2            # error reduction for penetrating contacts
   warmstarting_factor: 1.0    # share of last step's impulse a row starts from (Bullet's default 0.85 lets held bodies creep)
   articulated_warmstarting: true   # warm-start multibody rows too (docs/tether-construction.md: static friction)
