@@ -7,6 +7,8 @@
 # to its lower right edge. The same scene without control: scenarios/passive.yaml.
 name: thesis_default
 duration_s: 200.0
+solver:
+  iterations: 100             # at the default 50 the contacts creep (~0.1 mm/s) under load while holding; docs/control.md
 robots:
   - name: robot1
     x_m: -0.75

@@ -1,6 +1,8 @@
 # Thesis section 4.2: -0.6 rad and 0.3 m with the velocity controller.
 name: rotate_translate_06_velocity
 duration_s: 200.0
+solver:
+  iterations: 100             # at the default 50 the contacts creep (~0.1 mm/s) under load while holding; docs/control.md
 robots:
   - name: robot1
     x_m: -0.75

@@ -335,11 +335,13 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
   k.Num(so.warmstarting_factor, "solver.warmstarting_factor", "", 0.0, 1.0,
         "share of the last step's impulse each contact starts from (Bullet's default 0.85)");
   k.Bool(so.articulated_warmstarting, "solver.articulated_warmstarting",
-         "multibody rows (tether pins, multibody contacts) start from the last step's impulses too, at warmstarting_factor");
+         "multibody rows (tether pins, multibody contacts) start from the last step's impulses too, at warmstarting_factor "
+         "(Bullet's own warm start misses a pin's rigid end, a robot's chassis; this applies it there too)");
   k.Bool(so.complete_warmstarting, "solver.complete_warmstarting",
          "every friction row and every joint row (the robots' wheel hinges) starts from the last step's impulse too, at "
-         "warmstarting_factor (Bullet 3.24 starts them from zero, so that held bodies creep); with solver.type "
-         "sequential_impulse and a multibody world (not rigid_chain) only");
+         "warmstarting_factor (Bullet 3.24 starts them from zero, so that held bodies creep; with articulated "
+         "warm starting and warmstarting_factor 1 they stop, docs/tether-construction.md, static friction); with "
+         "solver.type sequential_impulse and a multibody world (not rigid_chain) only");
   k.Num(so.joint_warmstarting_factor, "solver.joint_warmstarting_factor", "", 0.0, 1.0,
         "with complete_warmstarting, the share of the last step's impulse each joint row starts from; below 1 the "
         "internal stress among a robot's redundant wheel hinges dies away (docs/tether-construction.md)");
@@ -350,8 +352,9 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
          "and a multibody world (not rigid_chain) only: the MLCP solvers and rigid bodies keep Bullet's rows");
   k.Num(so.erp, "solver.erp", "", 0.0, 1.0, "error reduction of Bullet's typed joints: the robots' wheel hinges and the rigid_chain links", true);
   k.Num(so.pin_erp, "solver.pin_erp", "", 0.0, 1.0,
-        "error reduction of the multibody constraints, the tethers' end pins (multibody and tree constructions); "
-        "with warm starting from the whole last impulse, 0.1 and above ring at 50 iterations (docs/tether-construction.md)",
+        "error reduction of the multibody constraints, the tethers' end pins (multibody and tree constructions, "
+        "solver.type sequential_impulse; the MLCP solvers use solver.erp); warm-started from the whole last impulse "
+        "the pins ring above about 0.02 (docs/tether-construction.md)",
         true);
   k.Num(so.contact_erp, "solver.contact_erp", "", 0.0, 1.0, "contact error reduction parameter", true);
 

@@ -66,8 +66,10 @@ BulletScene::BulletScene(const Scenario& s) : scenario(s), dt_s(s.solver.time_st
   info.m_numIterations = s.solver.iterations;
   info.m_leastSquaresResidualThreshold = s.solver.residual_threshold;
   // Bullet's multibody constraints (the tethers' end pins) read the world's
-  // joint error reduction; typed joints (rigid_chain, the robots' hinges) have their own.
-  info.m_erp = mb_world_ ? s.solver.pin_erp : s.solver.erp;
+  // joint error reduction; typed joints (rigid_chain, the robots' hinges) have
+  // their own. pin_erp is for the warm-started iterative solver; the MLCP
+  // solvers start from zero and keep solver.erp.
+  info.m_erp = mb_world_ && !mlcp_ ? s.solver.pin_erp : s.solver.erp;
   info.m_erp2 = s.solver.contact_erp;
   info.m_splitImpulse = s.solver.split_impulse ? 1 : 0;
   info.m_splitImpulsePenetrationThreshold = 0.0;   // split every penetration, not only deep ones

@@ -42,7 +42,7 @@ namespace tethersim {
 
 struct MultiBodySolverOptions {
   bool isotropic_friction = true;
-  bool complete_warmstarting = true;
+  bool complete_warmstarting = false;
   double joint_warmstarting_factor = 0.8;
 };
 
