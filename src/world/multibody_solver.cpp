@@ -86,14 +86,10 @@ void MultiBodySolver::WarmStartRigidSideOfMultiBodyRows() {
   for (int i = 0; i < m_multiBodyNonContactConstraints.size(); ++i) {
     btMultiBodySolverConstraint& c = m_multiBodyNonContactConstraints[i];
     if (c.m_appliedImpulse == 0) continue;
-    if (!c.m_multiBodyA && c.m_solverBodyIdA >= 0) {
-      btSolverBody& a = m_tmpSolverBodyPool[c.m_solverBodyIdA];
-      a.internalApplyImpulse(c.m_contactNormal1 * a.internalGetInvMass(), c.m_angularComponentA, c.m_appliedImpulse);
-    }
-    if (!c.m_multiBodyB && c.m_solverBodyIdB >= 0) {
-      btSolverBody& b = m_tmpSolverBodyPool[c.m_solverBodyIdB];
-      b.internalApplyImpulse(c.m_contactNormal2 * b.internalGetInvMass(), c.m_angularComponentB, c.m_appliedImpulse);
-    }
+    if (!c.m_multiBodyA)
+      ApplySideImpulse({nullptr, 0, 0, c.m_solverBodyIdA, c.m_contactNormal1, c.m_angularComponentA}, c.m_appliedImpulse);
+    if (!c.m_multiBodyB)
+      ApplySideImpulse({nullptr, 0, 0, c.m_solverBodyIdB, c.m_contactNormal2, c.m_angularComponentB}, c.m_appliedImpulse);
   }
 }
 
@@ -175,21 +171,22 @@ void MultiBodySolver::WarmStartJoints() {
 }
 
 void MultiBodySolver::ApplyRowImpulse(btMultiBodySolverConstraint& row, btScalar impulse) {
-  if (row.m_multiBodyA) {
-    btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
-    row.m_multiBodyA->applyDeltaVeeMultiDof2(dv, impulse);
-    applyDeltaVee(dv, impulse, row.m_deltaVelAindex, row.m_multiBodyA->getNumDofs() + 6);
-  } else if (row.m_solverBodyIdA >= 0) {
-    btSolverBody& a = m_tmpSolverBodyPool[row.m_solverBodyIdA];
-    a.internalApplyImpulse(row.m_contactNormal1 * a.internalGetInvMass(), row.m_angularComponentA, impulse);
-  }
-  if (row.m_multiBodyB) {
-    btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacBindex];
-    row.m_multiBodyB->applyDeltaVeeMultiDof2(dv, impulse);
-    applyDeltaVee(dv, impulse, row.m_deltaVelBindex, row.m_multiBodyB->getNumDofs() + 6);
-  } else if (row.m_solverBodyIdB >= 0) {
-    btSolverBody& b = m_tmpSolverBodyPool[row.m_solverBodyIdB];
-    b.internalApplyImpulse(row.m_contactNormal2 * b.internalGetInvMass(), row.m_angularComponentB, impulse);
+  ApplySideImpulse({row.m_multiBodyA, row.m_jacAindex, row.m_deltaVelAindex, row.m_solverBodyIdA, row.m_contactNormal1,
+                    row.m_angularComponentA},
+                   impulse);
+  ApplySideImpulse({row.m_multiBodyB, row.m_jacBindex, row.m_deltaVelBindex, row.m_solverBodyIdB, row.m_contactNormal2,
+                    row.m_angularComponentB},
+                   impulse);
+}
+
+void MultiBodySolver::ApplySideImpulse(const RowSide& side, btScalar impulse) {
+  if (side.multibody) {
+    btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[side.jac_index];
+    side.multibody->applyDeltaVeeMultiDof2(dv, impulse);
+    applyDeltaVee(dv, impulse, side.delta_vel_index, side.multibody->getNumDofs() + 6);
+  } else if (side.solver_body >= 0) {
+    btSolverBody& body = m_tmpSolverBodyPool[side.solver_body];
+    body.internalApplyImpulse(side.normal * body.internalGetInvMass(), side.angular, impulse);
   }
 }
 

@@ -65,7 +65,18 @@ class MultiBodySolver : public btMultiBodyConstraintSolver {
   void WarmStartRigidSideOfMultiBodyRows();
   void WarmStartFriction(const FrictionImpulses& last, const btContactSolverInfo& info);
   void WarmStartJoints();
+  // One body's side of a solver row: a multibody's Jacobian, or a rigid body's
+  // linear and angular components.
+  struct RowSide {
+    btMultiBody* multibody;
+    int jac_index;
+    int delta_vel_index;
+    int solver_body;
+    btVector3 normal;
+    btVector3 angular;
+  };
   void ApplyRowImpulse(btMultiBodySolverConstraint& row, btScalar impulse);
+  void ApplySideImpulse(const RowSide& side, btScalar impulse);
   void ApplyRowImpulse(btSolverConstraint& row, btScalar impulse);
 
   MultiBodySolverOptions options_;
