@@ -27,6 +27,19 @@ btScalar MultiBodySolver::solveGroupCacheFriendlySetup(btCollisionObject** bodie
 
 btScalar MultiBodySolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int num_bodies,
                                                         const btContactSolverInfo& info) {
+  if (!options_.complete_warmstarting)
+    return btMultiBodyConstraintSolver::solveGroupCacheFriendlyFinish(bodies, num_bodies, info);
+  RecordJointImpulses();
+  std::vector<btManifoldPoint*> rigid_points;
+  for (int n = 0; n < m_tmpSolverContactConstraintPool.size(); ++n)
+    rigid_points.push_back(static_cast<btManifoldPoint*>(m_tmpSolverContactConstraintPool[n].m_originalContactPoint));
+  // Bullet writes each point's friction impulses along the directions just solved.
+  const btScalar r = btMultiBodyConstraintSolver::solveGroupCacheFriendlyFinish(bodies, num_bodies, info);
+  for (btManifoldPoint* cp : rigid_points) KeepFrictionImpulseInFixedBasis(*cp);
+  return r;
+}
+
+void MultiBodySolver::RecordJointImpulses() {
   // A joint's rows are consecutive in the pool, each naming its joint.
   const btTypedConstraint* joint = nullptr;
   std::vector<btScalar>* rows = nullptr;
@@ -40,7 +53,14 @@ btScalar MultiBodySolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodi
     }
     rows->push_back(c.m_appliedImpulse);
   }
-  return btMultiBodyConstraintSolver::solveGroupCacheFriendlyFinish(bodies, num_bodies, info);
+}
+
+void MultiBodySolver::KeepFrictionImpulseInFixedBasis(btManifoldPoint& cp) {
+  const btVector3 f_W = cp.m_appliedImpulseLateral1 * cp.m_lateralFrictionDir1 +
+                        cp.m_appliedImpulseLateral2 * cp.m_lateralFrictionDir2;
+  btPlaneSpace1(cp.m_normalWorldOnB, cp.m_lateralFrictionDir1, cp.m_lateralFrictionDir2);
+  cp.m_appliedImpulseLateral1 = f_W.dot(cp.m_lateralFrictionDir1);
+  cp.m_appliedImpulseLateral2 = f_W.dot(cp.m_lateralFrictionDir2);
 }
 
 MultiBodySolver::FrictionImpulses MultiBodySolver::LastFrictionImpulses(btPersistentManifold** manifolds,

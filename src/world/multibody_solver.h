@@ -59,6 +59,11 @@ class MultiBodySolver : public btMultiBodyConstraintSolver {
  private:
   using FrictionImpulses = std::unordered_map<const btManifoldPoint*, btVector3>;
 
+  void RecordJointImpulses();
+  // A rigid contact's friction impulses are solved along its slip, but the next
+  // collision pass gives a re-detected point a fixed basis about its normal
+  // (btPlaneSpace1) and keeps the impulses: re-express them in that basis.
+  static void KeepFrictionImpulseInFixedBasis(btManifoldPoint& cp);
   // World-frame friction impulse of each contact point at the end of the last step.
   static FrictionImpulses LastFrictionImpulses(btPersistentManifold** manifolds, int num_manifolds);
   void EqualiseFrictionSteps(const btContactSolverInfo& info);
