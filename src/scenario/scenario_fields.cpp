@@ -333,15 +333,17 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
   k.Choice(so.type, "solver.type", SolverTypeChoices(), "Bullet constraint solver; dantzig, lemke, pgs are the MLCP solvers");
   k.Bool(so.split_impulse, "solver.split_impulse", "split-impulse position correction");
   k.Num(so.warmstarting_factor, "solver.warmstarting_factor", "", 0.0, 1.0,
-        "share of the last step's impulse each contact starts from (Bullet's default 0.85)");
+        "share of the last step's impulse each contact starts from, and with articulated or complete warm starting "
+        "each pin and friction row (Bullet's default 0.85)");
   k.Bool(so.articulated_warmstarting, "solver.articulated_warmstarting",
          "multibody rows (tether pins, multibody contacts) start from the last step's impulses too, at warmstarting_factor "
          "(Bullet's own warm start misses a pin's rigid end, a robot's chassis; this applies it there too)");
   k.Bool(so.complete_warmstarting, "solver.complete_warmstarting",
-         "every friction row and every joint row (the robots' wheel hinges) starts from the last step's impulse too, at "
-         "warmstarting_factor (Bullet 3.24 starts them from zero, so that held bodies creep; with articulated "
-         "warm starting and warmstarting_factor 1 they stop, docs/tether-construction.md, static friction); with "
-         "solver.type sequential_impulse and a multibody world (not rigid_chain) only");
+         "every friction row (at warmstarting_factor) and every joint row, the robots' wheel hinges (at "
+         "joint_warmstarting_factor), starts from the last step's impulse too (Bullet 3.24 starts them from zero, so "
+         "that held bodies creep; with articulated warm starting, warmstarting_factor 1 and pin_erp 0.02 they stop, "
+         "docs/tether-construction.md, static friction); with the iterative solvers (sequential_impulse, nncg) in a "
+         "multibody world (not rigid_chain) only");
   k.Num(so.joint_warmstarting_factor, "solver.joint_warmstarting_factor", "", 0.0, 1.0,
         "with complete_warmstarting, the share of the last step's impulse each joint row starts from; below 1 the "
         "internal stress among a robot's redundant wheel hinges dies away (docs/tether-construction.md)");
@@ -353,7 +355,7 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
   k.Num(so.erp, "solver.erp", "", 0.0, 1.0, "error reduction of Bullet's typed joints: the robots' wheel hinges and the rigid_chain links", true);
   k.Num(so.pin_erp, "solver.pin_erp", "", 0.0, 1.0,
         "error reduction of the multibody constraints, the tethers' end pins (multibody and tree constructions, "
-        "solver.type sequential_impulse; the MLCP solvers use solver.erp); warm-started from the whole last impulse "
+        "iterative solvers sequential_impulse and nncg; the MLCP solvers use solver.erp); warm-started from the whole last impulse "
         "the pins ring above about 0.02 (docs/tether-construction.md)",
         true);
   k.Num(so.contact_erp, "solver.contact_erp", "", 0.0, 1.0, "contact error reduction parameter", true);

@@ -134,33 +134,25 @@ btVector3 WarmFriction(const btVector3& last_W, const btManifoldPoint& cp, btSca
 
 void MultiBodySolver::WarmStartFriction(const FrictionImpulses& last, const btContactSolverInfo& info) {
   const int directions = (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) ? 2 : 1;
-  const btScalar factor = info.m_warmstartingFactor;
-  for (int n = 0; n < m_tmpSolverContactConstraintPool.size(); ++n) {
-    const btSolverConstraint& normal = m_tmpSolverContactConstraintPool[n];
+  WarmStartContactFriction(m_tmpSolverContactConstraintPool, m_tmpSolverContactFrictionConstraintPool, last,
+                           info.m_warmstartingFactor, directions);
+  WarmStartContactFriction(m_multiBodyNormalContactConstraints, m_multiBodyFrictionContactConstraints, last,
+                           info.m_articulatedWarmstartingFactor, directions);
+}
+
+template <typename Rows>
+void MultiBodySolver::WarmStartContactFriction(const Rows& normals, Rows& frictions, const FrictionImpulses& last,
+                                               btScalar factor, int directions) {
+  for (int n = 0; n < normals.size(); ++n) {
+    const auto& normal = normals[n];
     const auto* cp = static_cast<const btManifoldPoint*>(normal.m_originalContactPoint);
     const auto it = last.find(cp);
-    if (it == last.end() || normal.m_frictionIndex < 0 ||
-        normal.m_frictionIndex + directions > m_tmpSolverContactFrictionConstraintPool.size())
+    if (it == last.end() || normal.m_frictionIndex < 0 || normal.m_frictionIndex + directions > frictions.size())
       continue;
-    btSolverConstraint& row1 = m_tmpSolverContactFrictionConstraintPool[normal.m_frictionIndex];
-    const btVector3 f = WarmFriction(it->second, *cp, factor, row1.m_friction * normal.m_appliedImpulse);
+    const btVector3 f =
+        WarmFriction(it->second, *cp, factor, frictions[normal.m_frictionIndex].m_friction * normal.m_appliedImpulse);
     for (int d = 0; d < directions; ++d) {
-      btSolverConstraint& row = m_tmpSolverContactFrictionConstraintPool[normal.m_frictionIndex + d];
-      row.m_appliedImpulse = f[d];
-      if (f[d] != 0) ApplyRowImpulse(row, f[d]);
-    }
-  }
-  const btScalar mb_factor = info.m_articulatedWarmstartingFactor;
-  btMultiBodyConstraintArray& rows = m_multiBodyFrictionContactConstraints;
-  for (int n = 0; n < m_multiBodyNormalContactConstraints.size(); ++n) {
-    const btMultiBodySolverConstraint& normal = m_multiBodyNormalContactConstraints[n];
-    const auto* cp = static_cast<const btManifoldPoint*>(normal.m_originalContactPoint);
-    const auto it = last.find(cp);
-    if (it == last.end() || normal.m_frictionIndex < 0 || normal.m_frictionIndex + directions > rows.size()) continue;
-    btMultiBodySolverConstraint& row1 = rows[normal.m_frictionIndex];
-    const btVector3 f = WarmFriction(it->second, *cp, mb_factor, row1.m_friction * normal.m_appliedImpulse);
-    for (int d = 0; d < directions; ++d) {
-      btMultiBodySolverConstraint& row = rows[normal.m_frictionIndex + d];
+      auto& row = frictions[normal.m_frictionIndex + d];
       row.m_appliedImpulse = f[d];
       if (f[d] != 0) ApplyRowImpulse(row, f[d]);
     }

@@ -69,6 +69,10 @@ class MultiBodySolver : public btMultiBodyConstraintSolver {
   void EqualiseFrictionSteps(const btContactSolverInfo& info);
   void WarmStartRigidSideOfMultiBodyRows();
   void WarmStartFriction(const FrictionImpulses& last, const btContactSolverInfo& info);
+  // One pool of normal rows and their friction rows (rigid or multibody).
+  template <typename Rows>
+  void WarmStartContactFriction(const Rows& normals, Rows& frictions, const FrictionImpulses& last, btScalar factor,
+                                int directions);
   void WarmStartJoints();
   // One body's side of a solver row: a multibody's Jacobian, or a rigid body's
   // linear and angular components.
