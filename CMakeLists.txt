@@ -37,6 +37,7 @@ find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 find_library(GLPK_LIBRARY glpk REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(assimp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -83,6 +84,8 @@ add_library(tethersim_math STATIC
   src/math/spatial_force.cpp
   src/math/spatial_grasp_map.cpp
   src/math/support_set.cpp
+  src/math/polyhedron.cpp
+  src/math/convex_hull_xy.cpp
   src/math/wrench_allocation.cpp)
 target_include_directories(tethersim_math PUBLIC include)
 target_include_directories(tethersim_math PRIVATE ${GLPK_INCLUDE_DIR})
@@ -100,10 +103,12 @@ add_library(tethersim_scenario STATIC
   src/scenario/resolved_scenario.cpp
   src/scenario/embedded_config.cpp
   src/scenario/initial_pose.cpp
+  src/scenario/object_geometry.cpp
+  src/scenario/mesh_file.cpp
   src/scenario/sweep_spec.cpp
   ${EMBED_CPP})
 target_include_directories(tethersim_scenario PUBLIC include PRIVATE src)
-target_link_libraries(tethersim_scenario PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+target_link_libraries(tethersim_scenario PUBLIC tethersim_math Eigen3::Eigen PRIVATE yaml-cpp assimp::assimp)
 
 # The physics: the only library that sees Bullet.
 add_library(tethersim_world STATIC
@@ -112,7 +117,8 @@ add_library(tethersim_world STATIC
   src/world/tether_chain.cpp
   src/world/robot_body.cpp
   src/world/bullet_info.cpp
-  src/world/multibody_solver.cpp)
+  src/world/multibody_solver.cpp
+  src/world/object_shape.cpp)
 target_include_directories(tethersim_world PUBLIC include PRIVATE src)
 target_link_libraries(tethersim_world PUBLIC tethersim_scenario Eigen3::Eigen PRIVATE PkgConfig::BULLET)
 

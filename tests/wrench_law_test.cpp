@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "tethersim/control/wrench_law.h"
+#include "tethersim/scenario/object_geometry.h"
 
 namespace tethersim {
 namespace {
@@ -17,7 +18,11 @@ constexpr double M = 0.1, g = 9.81, r = 0.15, d = 0.25;
 WrenchLawParams Params(double T) {
   WrenchLawParams p;
   p.mass_kg = M;
-  p.inertia_com_B = BoxInertia(M, Eigen::Vector3d(2 * r, 0.3, 2 * d));
+  BlockConfig box{};
+  box.shape = ObjectShape::kBox;
+  box.mass_kg = M;
+  box.size_m = Eigen::Vector3d(2 * r, 0.3, 2 * d);
+  p.inertia_com_B = ObjectInertia_B(box);
   p.gravity_m_s2 = g;
   p.accel_time_s = T;
   return p;

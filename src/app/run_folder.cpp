@@ -3,9 +3,11 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -13,7 +15,9 @@
 #include "tethersim/app/build_info.h"
 #include "tethersim/app/scene_json.h"
 #include "tethersim/app/timeseries_writer.h"
+#include "tethersim/math/convex_hull_xy.h"
 #include "tethersim/scenario/initial_pose.h"
+#include "tethersim/scenario/object_geometry.h"
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/resolved_scenario.h"
 
@@ -25,15 +29,17 @@ using Json = nlohmann::ordered_json;
 
 Json Num(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
-// The final target's base corners in x-y, for plots.
+// The outline of the final target's base in x-y (a box's four corners), for plots.
 Json TargetFootprint(const Scenario& s) {
   const Eigen::Isometry3d X = TargetBlockPose(s);
-  const Eigen::Vector3d h = 0.5 * s.block.size_m;
+  const std::vector<Eigen::Vector3d> vertices = ObjectVertices_B(s.block);
+  double bottom = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& v : vertices) bottom = std::min(bottom, v.z());
+  std::vector<Eigen::Vector3d> base;
+  for (const Eigen::Vector3d& v : vertices)
+    if (v.z() <= bottom + 1e-9 * s.block.size_m.maxCoeff()) base.push_back(X * v);
   Json out = Json::array();
-  for (const auto& [sx, sy] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
-    const Eigen::Vector3d c = X * Eigen::Vector3d(sx * h.x(), sy * h.y(), -h.z());
-    out.push_back({c.x(), c.y()});
-  }
+  for (std::size_t i : ConvexHullXY(base)) out.push_back({base[i].x(), base[i].y()});
   return out;
 }
 
@@ -61,7 +67,14 @@ Json SummaryJson(const Scenario& s, const std::vector<std::string>& overrides, c
   j["simulated_s"] = r.sim_s;
   j["wall_s"] = wall_s;
   j["real_time_factor"] = wall_s > 0 ? r.sim_s / wall_s : 0.0;
-  j["block"] = {{"size_m", {s.block.size_m.x(), s.block.size_m.y(), s.block.size_m.z()}}, {"mass_kg", s.block.mass_kg}};
+  j["block"] = {{"shape", ToString(s.block.shape)},
+                {"size_m", {s.block.size_m.x(), s.block.size_m.y(), s.block.size_m.z()}},
+                {"mass_kg", s.block.mass_kg}};
+  if (s.block.shape == ObjectShape::kMesh) {
+    const Eigen::Vector3d& c = s.block.mesh_centroid_m;
+    j["block"]["mesh_file"] = s.block.mesh_file;
+    j["block"]["mesh_centroid_m"] = {c.x(), c.y(), c.z()};   // the body frame's origin in the file's scaled coordinates
+  }
   const BuildInfo& build = GetBuildInfo();
   j["build"] = {{"tethersim", build.version}, {"commit", build.commit}, {"bullet", build.bullet_version},
                 {"bullet_precision", build.bullet_precision}, {"glpk", build.glpk_version}, {"clp", build.clp_version},

@@ -4,6 +4,7 @@
 
 #include "tethersim/control/pose_target.h"
 #include "tethersim/scenario/initial_pose.h"
+#include "tethersim/scenario/object_geometry.h"
 
 namespace tethersim {
 namespace {
@@ -38,7 +39,20 @@ Eigen::Isometry3d TargetBlockPose(const Scenario& s) {
 std::string SceneJson(const Scenario& s) {
   Json j;
   j["scenario"] = s.name;
-  j["block"] = {{"size_m", Vec(s.block.size_m)}, {"initial", Pose(InitialBlockPose(s))}};
+  j["block"] = {{"shape", ToString(s.block.shape)}, {"size_m", Vec(s.block.size_m)}, {"initial", Pose(InitialBlockPose(s))}};
+  if (s.block.shape == ObjectShape::kCylinder) {
+    j["block"]["cylinder_axis"] = std::string(1, "xyz"[static_cast<int>(s.block.cylinder_axis)]);
+    j["block"]["radius_m"] = 0.5 * s.block.size_m[(static_cast<int>(s.block.cylinder_axis) + 1) % 3];
+  }
+  // The solid's convex parts in the body frame, for drawing any shape.
+  Json parts = Json::array();
+  for (const Polyhedron& p : ObjectParts_B(s.block)) {
+    Json v = Json::array(), f = Json::array();
+    for (const Eigen::Vector3d& q : p.vertices) v.push_back(Vec(q));
+    for (const Eigen::Vector3i& t : p.triangles) f.push_back({t[0], t[1], t[2]});
+    parts.push_back({{"vertices_m", v}, {"triangles", f}});
+  }
+  j["block"]["parts"] = parts;
   const RobotModel& m = s.robot;
   j["robot"] = {{"chassis_size_m", Vec(m.chassis_size_m)},
                 {"chassis_z_m", m.wheel_radius_m},

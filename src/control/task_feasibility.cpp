@@ -1,6 +1,7 @@
 #include "tethersim/control/task_feasibility.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -9,9 +10,11 @@
 #include "tethersim/control/ground_contacts.h"
 #include "tethersim/control/pose_target.h"
 #include "tethersim/control/robot_limits.h"
+#include "tethersim/math/convex_hull_xy.h"
 #include "tethersim/math/spatial_grasp_map.h"
 #include "tethersim/math/wrench_allocation.h"
 #include "tethersim/scenario/initial_pose.h"
+#include "tethersim/scenario/object_geometry.h"
 
 namespace tethersim {
 namespace {
@@ -21,7 +24,7 @@ struct Start {
   std::vector<int> tethers;                  // the controlled (robot-end) tethers
   std::vector<Eigen::Vector3d> attach_W, far_W;
   Eigen::VectorXd min_N, max_N;
-  std::vector<Eigen::Vector3d> support_W;    // bottom corners on the ground
+  std::vector<Eigen::Vector3d> support_W;    // the body's lowest vertices, on the ground
 };
 
 Start StartOf(const Scenario& s, const Eigen::Isometry3d& X) {
@@ -39,18 +42,13 @@ Start StartOf(const Scenario& s, const Eigen::Isometry3d& X) {
   }
   st.min_N = Eigen::Map<Eigen::VectorXd>(lo.data(), static_cast<int>(lo.size()));
   st.max_N = Eigen::Map<Eigen::VectorXd>(hi.data(), static_cast<int>(hi.size()));
-  const Eigen::Vector3d h = 0.5 * s.block.size_m;
-  const double lowest = [&] {
-    double z = std::numeric_limits<double>::infinity();
-    for (double sx : {-1.0, 1.0})
-      for (double sy : {-1.0, 1.0}) z = std::min(z, (X * Eigen::Vector3d(sx * h.x(), sy * h.y(), -h.z())).z());
-    return z;
-  }();
-  for (double sx : {-1.0, 1.0})
-    for (double sy : {-1.0, 1.0}) {
-      const Eigen::Vector3d c = X * Eigen::Vector3d(sx * h.x(), sy * h.y(), -h.z());
-      if (c.z() <= lowest + std::max(s.control.contact_gap_m, 1e-6)) st.support_W.push_back(c);
-    }
+  const std::vector<Eigen::Vector3d> vertices = ObjectVertices_B(s.block);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& v : vertices) lowest = std::min(lowest, (X * v).z());
+  for (const Eigen::Vector3d& v : vertices) {
+    const Eigen::Vector3d c = X * v;
+    if (c.z() <= lowest + std::max(s.control.contact_gap_m, 1e-6)) st.support_W.push_back(c);
+  }
   return st;
 }
 
@@ -141,6 +139,101 @@ std::vector<SpatialContact> Sticking(const std::vector<Eigen::Vector3d>& pts, co
   return out;
 }
 
+double DistanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double l2 = ab.squaredNorm();
+  const double t = l2 > 0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+// Whether the support points lie on one line (or are one point): a tilted body.
+bool SupportIsLine(const std::vector<Eigen::Vector3d>& pts) {
+  if (pts.size() < 3) return true;
+  std::size_t far = 0;
+  for (std::size_t i = 1; i < pts.size(); ++i)
+    if ((pts[i] - pts[0]).squaredNorm() > (pts[far] - pts[0]).squaredNorm()) far = i;
+  if (far == 0) return true;
+  for (const Eigen::Vector3d& p : pts)
+    if (DistanceToSegment(p, pts[0], pts[far]) > 1e-6) return false;
+  return true;
+}
+
+// An edge the body can tip over: its ends on the ground, the support points on
+// it, and the horizontal direction it tips toward.
+struct TipEdge {
+  std::string name;   // the outward direction in the body frame: "-x", "+y", or "facing 30 deg"
+  Eigen::Vector3d a_W, b_W, mid_W, out_W;
+  std::vector<Eigen::Vector3d> on_W;
+};
+
+std::string EdgeName(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& out_W) {
+  const Eigen::Vector3d o = R_WB.transpose() * out_W;
+  const char* names[4] = {"+x", "-x", "+y", "-y"};
+  const Eigen::Vector3d axes[4] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
+  for (int k = 0; k < 4; ++k)
+    if (o.dot(axes[k]) > 1.0 - 1e-9) return names[k];
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "facing %+.0f deg", std::atan2(o.y(), o.x()) * 180.0 / M_PI);
+  return buf;
+}
+
+// The edges of the support polygon (an upright body), or the one line it rests
+// on (a tilted one), which it tips over toward the pivot side.
+std::vector<TipEdge> TipEdges(const Scenario& s, const Start& st) {
+  std::vector<TipEdge> out;
+  const std::vector<Eigen::Vector3d>& S = st.support_W;
+  if (S.empty()) return out;
+  const Eigen::Matrix3d R = st.X_WB.linear();
+  auto on = [&](TipEdge& e) {
+    for (const Eigen::Vector3d& p : S)
+      if (DistanceToSegment(p, e.a_W, e.b_W) < 1e-6) e.on_W.push_back(p);
+  };
+  if (SupportIsLine(S)) {
+    TipEdge e;
+    std::size_t lo = 0, hi = 0;
+    Eigen::Vector3d axis = R * (s.control.tilt_axis == TiltAxis::kX ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX());
+    for (std::size_t i = 1; i < S.size(); ++i)
+      if ((S[i] - S[0]).norm() > (S[hi] - S[0]).norm()) hi = i;
+    if ((S[hi] - S[lo]).norm() > 1e-6) axis = (S[hi] - S[lo]).normalized();
+    e.a_W = S[lo];
+    e.b_W = S[hi];
+    const int along = s.control.enabled && s.control.tilt_axis == TiltAxis::kY ? 1 : 0;
+    Eigen::Vector3d side = PivotSide(s) * R.col(along);
+    side.z() = 0.0;
+    side -= side.dot(axis) * axis;
+    side.z() = 0.0;
+    if (side.norm() < 1e-9) return out;
+    e.out_W = side.normalized();
+    e.mid_W = 0.5 * (e.a_W + e.b_W);
+    e.name = EdgeName(R, e.out_W);
+    on(e);
+    out.push_back(e);
+    return out;
+  }
+  std::vector<Eigen::Vector3d> H;
+  for (std::size_t i : ConvexHullXY(S)) H.push_back(S[i]);
+  for (std::size_t i = 0; i < H.size(); ++i) {
+    TipEdge e;
+    e.a_W = H[i];
+    e.b_W = H[(i + 1) % H.size()];
+    const Eigen::Vector3d d = e.b_W - e.a_W;
+    e.out_W = Eigen::Vector3d(d.y(), -d.x(), 0.0).normalized();   // right of a counter-clockwise edge: outward
+    e.mid_W = 0.5 * (e.a_W + e.b_W);
+    e.name = EdgeName(R, e.out_W);
+    on(e);
+    out.push_back(e);
+  }
+  // A box's edges in the order -x, +x, -y, +y; any others after them.
+  auto rank = [](const TipEdge& e) {
+    const char* order[4] = {"-x", "+x", "-y", "+y"};
+    for (int k = 0; k < 4; ++k)
+      if (e.name == order[k]) return k;
+    return 4;
+  };
+  std::stable_sort(out.begin(), out.end(), [&](const TipEdge& a, const TipEdge& b) { return rank(a) < rank(b); });
+  return out;
+}
+
 Eigen::Vector3d Centroid(const std::vector<Eigen::Vector3d>& pts) {
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   for (const Eigen::Vector3d& p : pts) c += p;
@@ -206,31 +299,18 @@ TaskFeasibility AnalyzeTask(const Scenario& s) {
     m.needed = need[4 + k];
     out.motions.push_back(m);
   }
-  // Tipping over each bottom edge that rests on the ground.
-  const Eigen::Vector3d h = 0.5 * s.block.size_m;
-  const Eigen::Matrix3d R = st.X_WB.linear();
+  // Tipping over each edge of the support on the ground.
   const Eigen::Vector3d pivot_B = PivotPoint_B(s);
-  struct Edge { const char* name; Eigen::Vector3d out_B; };
-  const Edge edges[4] = {{"-x", {-1, 0, 0}}, {"+x", {1, 0, 0}}, {"-y", {0, -1, 0}}, {"+y", {0, 1, 0}}};
-  for (const Edge& e : edges) {
-    const Eigen::Vector3d mid_B = e.out_B.cwiseProduct(h) + Eigen::Vector3d(0, 0, -h.z());
-    const Eigen::Vector3d along_B = e.out_B.x() != 0 ? Eigen::Vector3d(0, 1, 0) : Eigen::Vector3d(1, 0, 0);
-    const Eigen::Vector3d ends[2] = {st.X_WB * (mid_B + along_B.cwiseProduct(h)), st.X_WB * (mid_B - along_B.cwiseProduct(h))};
-    std::vector<Eigen::Vector3d> on;
-    for (const Eigen::Vector3d& p : st.support_W)
-      for (const Eigen::Vector3d& q : ends)
-        if ((p - q).norm() < 1e-6) on.push_back(p);
-    if (on.size() != 2) continue;
-    const Eigen::Vector3d mid_W = st.X_WB * mid_B;
-    const Eigen::Vector3d over = (R * Eigen::Vector3d::UnitZ().cross(e.out_B)).normalized();
-    const bool is_pivot = (mid_B - pivot_B).norm() < 1e-9;
-    const bool tilted = st.support_W.size() == 2;
+  const bool tilted = SupportIsLine(st.support_W);
+  for (const TipEdge& e : TipEdges(s, st)) {
+    const Eigen::Vector3d over = Eigen::Vector3d::UnitZ().cross(e.out_W).normalized();
+    const bool is_pivot = DistanceToSegment(st.X_WB * pivot_B, e.a_W, e.b_W) < 1e-6;
     for (int sense : {1, -1}) {
       if (sense < 0 && !tilted) continue;   // upright: tipping back is no motion
       Wrench d = Wrench::Zero();
       d.tail<3>() = sense * over;
-      MotionMargin m = Margin(s, st, std::string(sense > 0 ? "tip over " : "tip back from ") + e.name + " edge", mid_W,
-                              Sticking(on, mid_W, mu, c.friction_facets), d, "N m");
+      MotionMargin m = Margin(s, st, std::string(sense > 0 ? "tip over " : "tip back from ") + e.name + " edge", e.mid_W,
+                              Sticking(e.on_W, e.mid_W, mu, c.friction_facets), d, "N m");
       m.needed = is_pivot && (sense > 0 ? tip_further : tip_back);
       out.motions.push_back(m);
     }

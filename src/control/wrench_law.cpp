@@ -2,6 +2,9 @@
 
 #include <Eigen/Geometry>
 
+#include "tethersim/scenario/initial_pose.h"
+#include "tethersim/scenario/object_geometry.h"
+
 
 namespace tethersim {
 namespace {
@@ -27,22 +30,18 @@ double ErrorCapForRate(double inertia_or_mass, double accel_time_s, double dampi
   return rate * damping * accel_time_s * accel_time_s / (4.0 * inertia_or_mass);
 }
 
-Eigen::Matrix3d BoxInertia(double mass_kg, const Eigen::Vector3d& size_m) {
-  const Eigen::Vector3d sq = size_m.cwiseProduct(size_m);
-  return (mass_kg / 12.0 * Eigen::Vector3d(sq.y() + sq.z(), sq.x() + sq.z(), sq.x() + sq.y())).asDiagonal();
-}
-
 WrenchLawParams WrenchLawFromScenario(const Scenario& s) {
   const ControlConfig& c = s.control;
   WrenchLawParams p;
   p.mass_kg = s.block.mass_kg;
-  p.inertia_com_B = BoxInertia(s.block.mass_kg, s.block.size_m);
+  p.inertia_com_B = ObjectInertia_B(s.block);
   p.gravity_m_s2 = s.gravity_m_s2;
   p.accel_time_s = c.accel_time_s;
+  p.tilt_axis_B = c.tilt_axis == TiltAxis::kX ? Eigen::Vector3d(0, 1, 0) : Eigen::Vector3d(-1, 0, 0);
   // The caps use the inertia about the pivot edge, as the planar rule did.
-  const Eigen::Vector3d h = 0.5 * s.block.size_m;
-  const double lever = c.tilt_axis == TiltAxis::kX ? h.x() : h.y();   // the pivot edge's distance from the centre line
-  const double tip_inertia = s.block.mass_kg * 4.0 * (lever * lever + h.z() * h.z()) / 3.0;
+  const Eigen::Vector3d r = PivotPoint_B(s);
+  const Eigen::Vector3d& a = p.tilt_axis_B;
+  const double tip_inertia = a.dot(p.inertia_com_B * a) + s.block.mass_kg * (r - r.dot(a) * a).squaredNorm();
   p.max_rotation_rad = ErrorCapForRate(tip_inertia, c.accel_time_s, c.angle_damping_N_m_s_rad, c.max_angle_rate_rad_s);
   p.max_position_m = ErrorCapForRate(s.block.mass_kg, c.accel_time_s, c.x_damping_N_s_m, c.max_x_speed_m_s);
   p.angle_damping_N_m_s_rad = c.angle_damping_N_m_s_rad;
@@ -53,7 +52,6 @@ WrenchLawParams WrenchLawFromScenario(const Scenario& s) {
   p.integral_window_m = c.integral_window_m;
   p.integral_torque_limit_N_m = c.integral_torque_limit_N_m;
   p.integral_force_limit_N = c.integral_force_limit_N;
-  p.tilt_axis_B = c.tilt_axis == TiltAxis::kX ? Eigen::Vector3d(0, 1, 0) : Eigen::Vector3d(-1, 0, 0);
   return p;
 }
 

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "tethersim/scenario/object_geometry.h"
 
 namespace tethersim {
 
@@ -22,10 +25,19 @@ double PivotSide(const Scenario& s) {
 }
 
 Eigen::Vector3d PivotPoint_B(const Scenario& s) {
-  const Eigen::Vector3d h = 0.5 * s.block.size_m;
   const double side = PivotSide(s);
-  const bool y_axis = s.control.enabled && s.control.tilt_axis == TiltAxis::kY;
-  return y_axis ? Eigen::Vector3d(0.0, side * h.y(), -h.z()) : Eigen::Vector3d(side * h.x(), 0.0, -h.z());
+  const int along = s.control.enabled && s.control.tilt_axis == TiltAxis::kY ? 1 : 0;
+  const std::vector<Eigen::Vector3d> vertices = ObjectVertices_B(s.block);
+  double bottom = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& v : vertices) bottom = std::min(bottom, v.z());
+  // The bottom's outermost point on the pivot side, on the centre line.
+  const double flat = 1e-9 * s.block.size_m.maxCoeff();
+  double edge = -std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& v : vertices)
+    if (v.z() <= bottom + flat) edge = std::max(edge, side * v[along]);
+  Eigen::Vector3d p(0.0, 0.0, bottom);
+  p[along] = side * edge;
+  return p;
 }
 
 Eigen::Vector3d ReferencePoint_B(const Scenario& s) {

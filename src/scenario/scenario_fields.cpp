@@ -316,6 +316,16 @@ const ChoiceTable<BlockBody>& BlockBodyChoices() {
   return t;
 }
 
+const ChoiceTable<ObjectShape>& ObjectShapeChoices() {
+  static const ChoiceTable<ObjectShape> t = {{"box", ObjectShape::kBox}, {"cylinder", ObjectShape::kCylinder}, {"mesh", ObjectShape::kMesh}};
+  return t;
+}
+
+const ChoiceTable<BodyAxis>& BodyAxisChoices() {
+  static const ChoiceTable<BodyAxis> t = {{"x", BodyAxis::kX}, {"y", BodyAxis::kY}, {"z", BodyAxis::kZ}};
+  return t;
+}
+
 void VisitScenario(FieldVisitor& v, Scenario& s) {
   Keys k(v);
   k.Str(s.name, "name", "scenario name, written to summary.json", "=unnamed");
@@ -361,7 +371,28 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
   k.Num(so.contact_erp, "solver.contact_erp", "", 0.0, 1.0, "contact error reduction parameter", true);
 
   BlockConfig& b = s.block;
-  k.Vec3(b.size_m, "block.size_m", "m", "block extents x (pulling direction), y (depth), z (height); each > 0", "config", true);
+  k.Choice(b.shape, "block.shape", ObjectShapeChoices(),
+           "box: of block.size_m; cylinder: the one inscribed in block.size_m along block.cylinder_axis (the other two "
+           "extents are its diameter); mesh: the solid in block.mesh_file, each mesh in it a convex part");
+  const std::string not_mesh = "block.shape box or cylinder";
+  k.Only(b.shape != ObjectShape::kMesh, not_mesh)
+      .Vec3(b.size_m, "block.size_m", "m", "block extents x (pulling direction), y (depth), z (height); each > 0", "config", true);
+  k.Only(b.shape == ObjectShape::kCylinder, "block.shape cylinder")
+      .Choice(b.cylinder_axis, "block.cylinder_axis", BodyAxisChoices(),
+              "the body axis along the cylinder's axis: z stands it on its base, x or y lays it on its side (y rolls it "
+              "along x when it tilts about y)");
+  k.Only(b.shape == ObjectShape::kCylinder, "block.shape cylinder")
+      .Int(b.cylinder_sides, "block.cylinder_sides", 8, 1024,
+           "faces of the prism inscribed in the cylinder that stands for it where the controller plans on vertices (its "
+           "support at the start, the feasibility check); the physics uses the true cylinder");
+  k.Only(b.shape == ObjectShape::kMesh, "block.shape mesh")
+      .Str(b.mesh_file, "block.mesh_file",
+           "the mesh file (OBJ, STL, PLY, OFF...), relative to the file that names it; each mesh (OBJ object or group) "
+           "is a closed convex part, the parts do not overlap; the body frame's origin is the solid's centroid, its axes "
+           "the file's",
+           "");
+  k.Only(b.shape == ObjectShape::kMesh, "block.shape mesh")
+      .Pos(b.mesh_scale, "block.mesh_scale", "", "the mesh file's coordinates times this are metres (0.001 for millimetres)");
   k.Pos(b.mass_kg, "block.mass_kg", "kg", "block mass");
   k.NonNeg(b.ground_mu, "block.ground_mu", "", "effective block-ground friction coefficient");
   k.Num(b.x_m, "block.x_m", "m", -1e3, 1e3, "initial x of the block's centre");

@@ -1,6 +1,7 @@
 #include "tethersim/scenario/scenario_loader.h"
 
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -12,6 +13,8 @@
 #include "tethersim/scenario/embedded_config.h"
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/input_file.h"
+#include "tethersim/scenario/mesh_file.h"
+#include "tethersim/scenario/object_geometry.h"
 #include "tethersim/scenario/name_rule.h"
 
 namespace tethersim {
@@ -299,6 +302,55 @@ void CheckNames(const Reader& r, Scenario& s) {
   }
 }
 
+// Reads block.mesh_file (relative to the file that names it), checks each part
+// is a closed convex solid, and puts the parts in the body frame: origin at
+// the solid's centroid.
+void LoadMesh(const ScenarioSource& src, const Reader& r, BlockConfig* b) {
+  namespace fs = std::filesystem;
+  const KeyPath key = P({"block", "mesh_file"});
+  const Origin origin = src.Get(key).origin;
+  fs::path file(b->mesh_file);
+  std::error_code ec;
+  if (file.is_relative() && origin.line > 0 && fs::is_regular_file(origin.source, ec))
+    file = fs::path(origin.source).parent_path() / file;
+  if (b->mesh_file.empty() || !fs::is_regular_file(file, ec)) r.FailAt(key, "no such file: " + file.string());
+  const MeshFileParts m = ReadMeshFile(file.string(), b->mesh_scale);
+  if (!m.error.empty()) r.FailAt(key, file.string() + " " + m.error);
+  std::vector<MassProperties> props;
+  for (std::size_t i = 0; i < m.parts.size(); ++i) {
+    const Polyhedron& part = m.parts[i];
+    const std::string name =
+        file.filename().string() + ": " + (m.names[i].empty() ? "part " + std::to_string(i + 1) : "part '" + m.names[i] + "'");
+    if (const std::string why = SurfaceProblem(part); !why.empty()) r.FailAt(key, name + " " + why);
+    const MassProperties q = PolyhedronMassProperties(part);
+    if (!(q.volume_m3 > 0))
+      r.FailAt(key, name + " encloses no volume or is inside out (its triangles must run counter-clockwise seen from outside)");
+    Eigen::Vector3d lo = part.vertices.front(), hi = lo;
+    for (const Eigen::Vector3d& v : part.vertices) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    const double defect = ConvexityDefect(part);
+    if (defect > 1e-6 * (hi - lo).maxCoeff())
+      r.FailAt(key, name + " is not convex (a vertex lies " + Fmt(defect) +
+                        " m outside a face's plane); split it into convex parts, one mesh (OBJ object) each");
+    props.push_back(q);
+  }
+  const MassProperties all = CombinedMassProperties(props);
+  b->mesh_centroid_m = all.centroid;
+  b->mesh_parts_B.clear();
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const Polyhedron& part : m.parts) {
+    b->mesh_parts_B.push_back(Transformed(part, Eigen::Matrix3d::Identity(), -all.centroid));
+    for (const Eigen::Vector3d& v : b->mesh_parts_B.back().vertices) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+  }
+  b->size_m = hi - lo;
+  b->mesh_file = fs::absolute(file).lexically_normal().string();   // so that the resolved scenario runs from anywhere
+}
+
 Scenario Build(const ScenarioSource& src) {
   src.CheckKeys();
   Reader r(src);
@@ -308,6 +360,14 @@ Scenario Build(const ScenarioSource& src) {
   s.source = src.file();
   if (const std::string why = NameProblem(s.name); !why.empty()) r.FailAt(P({"name"}), why);
   CheckNames(r, s);
+  if (s.block.shape == ObjectShape::kMesh) LoadMesh(src, r, &s.block);
+  if (s.block.shape == ObjectShape::kCylinder) {
+    const int a = static_cast<int>(s.block.cylinder_axis);
+    const double d1 = s.block.size_m[(a + 1) % 3], d2 = s.block.size_m[(a + 2) % 3];
+    if (std::abs(d1 - d2) > 1e-12 * std::max(d1, d2))
+      r.FailAt(P({"block", "size_m"}), "a cylinder along " + std::string("xyz").substr(static_cast<std::size_t>(a), 1) +
+                                           " needs its other two extents equal (its diameter); got " + Fmt(d1) + " and " + Fmt(d2) + " m");
+  }
   const TetherModel& t = s.tether;
   const ControlConfig& c = s.control;
   if (s.robot.track_m <= s.robot.wheel_width_m)
@@ -331,10 +391,17 @@ Scenario Build(const ScenarioSource& src) {
                    Fmt(t.radius_m) + " m; use fewer links or a smaller radius");
     if (t.spring.enabled && t.spring.rest_length_m >= ts.length_m)
       r.FailAt(P({"tether", "spring", "rest_length_m"}), "must be shorter than tether '" + ts.name + "'");
-    const Eigen::Vector3d half = 0.5 * s.block.size_m;
-    if ((ts.block_point_m.cwiseAbs() - half).maxCoeff() > 1e-9)
-      r.FailAt(Item("tethers", i, {"block_point_m"}), "lies outside the block (half size " + Fmt(half.x()) +
-                                                          ", " + Fmt(half.y()) + ", " + Fmt(half.z()) + " m)");
+    if (!ObjectContains_B(s.block, ts.block_point_m, 1e-9)) {
+      const Eigen::Vector3d half = 0.5 * s.block.size_m;
+      const std::string what = s.block.shape == ObjectShape::kBox
+                                   ? "the block (half size " + Fmt(half.x()) + ", " + Fmt(half.y()) + ", " + Fmt(half.z()) + " m)"
+                               : s.block.shape == ObjectShape::kCylinder
+                                   ? "the cylinder inscribed in block.size_m along block.cylinder_axis"
+                                   : "the mesh's solid (body frame: origin at its centroid, " + Fmt(s.block.mesh_centroid_m.x()) +
+                                         ", " + Fmt(s.block.mesh_centroid_m.y()) + ", " + Fmt(s.block.mesh_centroid_m.z()) +
+                                         " m in the file's scaled coordinates)";
+      r.FailAt(Item("tethers", i, {"block_point_m"}), "lies outside " + what);
+    }
   }
   // The initial tilt turns the block about its body y axis onto the pivot edge.
   if (s.block.angle_rad != 0.0 && c.enabled && c.tilt_axis == TiltAxis::kY)

@@ -16,6 +16,7 @@
 #include "tethersim/scenario/initial_pose.h"
 #include "world/bullet_util.h"
 #include "world/multibody_solver.h"
+#include "world/object_shape.h"
 
 namespace tethersim {
 namespace {
@@ -91,18 +92,20 @@ BulletScene::BulletScene(const Scenario& s) : scenario(s), dt_s(s.solver.time_st
     world_->addRigidBody(ground_.get(), kGroundGroup, kBlockGroup | kRobotGroup | kTetherGroup);
   }
 
-  auto box = std::make_unique<btBoxShape>(ToBt(0.5 * s.block.size_m));
-  box->setMargin(std::min(0.001, 0.25 * s.block.size_m.minCoeff()));
-  block_shape_ = std::move(box);
-  btVector3 inertia;
-  block_shape_->calculateLocalInertia(s.block.mass_kg, inertia);
+  ObjectShapeBt shape = MakeObjectShape(s.block);
+  block_shape_ = std::move(shape.shape);
+  block_parts_ = std::move(shape.children);
+  X_BP_ = shape.X_BP;
+  const btVector3 inertia = shape.inertia_P;
+  // Hull against box: Bullet clips polyhedra (a full manifold) only when both have their features.
+  if (shape.polyhedral && ground_shape_) static_cast<btBoxShape*>(ground_shape_.get())->initializePolyhedralFeatures();
   block_damping_1_s_ = s.block.damping_1_s;
   if (s.block.body == BlockBody::kMultibody) {
     // The robots first: the tethers' far pins need their chassis.
     AddRobots(s);
     BuildBlockMultibody(s, inertia);
   } else {
-    block_state_ = std::make_unique<btDefaultMotionState>(ToBt(InitialBlockPose(s)));
+    block_state_ = std::make_unique<btDefaultMotionState>(ToBt(InitialBlockPose(s)) * X_BP_);
     btRigidBody::btRigidBodyConstructionInfo bi(s.block.mass_kg, block_state_.get(), block_shape_.get(), inertia);
     bi.m_friction = s.block.ground_mu;
     bi.m_restitution = 0.0;
@@ -148,7 +151,7 @@ void BulletScene::BuildBlockMultibody(const Scenario& s, const btVector3& inerti
   if (s.tether.construction == TetherConstruction::kTree && !s.tether.spring.enabled)
     links = s.tether.links * static_cast<int>(s.tethers.size());
   block_mb_ = std::make_unique<btMultiBody>(links, s.block.mass_kg, inertia, false, false);
-  const btTransform X = ToBt(InitialBlockPose(s));
+  const btTransform X = ToBt(InitialBlockPose(s)) * X_BP_;
   block_mb_->setBasePos(X.getOrigin());
   block_mb_->setWorldToBaseRot(X.getRotation().inverse());
   int first = 0;
@@ -224,7 +227,7 @@ void BulletScene::Step() {
 
 BlockState BulletScene::Block() const {
   BlockState b;
-  const btTransform X = BlockTransform();
+  const btTransform X = BlockTransform() * X_BP_.inverse();
   b.p_WB_m = ToEigen(X.getOrigin());
   b.R_WB = ToEigen(X.getRotation());
   const btVector3 x_axis = X.getBasis().getColumn(0);

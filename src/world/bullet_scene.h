@@ -55,6 +55,8 @@ class BulletScene {
   std::unique_ptr<btCollisionShape> ground_shape_;
   std::unique_ptr<btRigidBody> ground_;
   std::unique_ptr<btCollisionShape> block_shape_;
+  std::vector<std::unique_ptr<btCollisionShape>> block_parts_;   // a compound shape's children
+  btTransform X_BP_ = btTransform::getIdentity();                // Bullet's block frame (principal axes) in the body frame
   std::unique_ptr<btDefaultMotionState> block_state_;
   std::unique_ptr<btRigidBody> block_;   // block.body rigid; else null
   // block.body multibody: the block as a floating Featherstone base; in the
@@ -63,7 +65,7 @@ class BulletScene {
   std::unique_ptr<btMultiBodyLinkCollider> block_collider_;
   double block_damping_1_s_ = 0.0;
 
-  btTransform BlockTransform() const;
+  btTransform BlockTransform() const;   // Bullet's block frame P in the world (the body frame B turned by X_BP_)
   btVector3 BlockVelocity() const;
   btVector3 BlockOmega() const;
   void AddRobots(const Scenario& s);

@@ -47,9 +47,6 @@ WrenchLawParams WrenchLawFromScenario(const Scenario& s);
 // under the capped term alone settles at `rate`. 0 when rate or D is 0.
 double ErrorCapForRate(double inertia_or_mass, double accel_time_s, double damping, double rate);
 
-// The inertia of a box of the given size about its centre, body frame.
-Eigen::Matrix3d BoxInertia(double mass_kg, const Eigen::Vector3d& size_m);
-
 class WrenchLaw {
  public:
   WrenchLaw(const WrenchLawParams& p, double dt_s) : p_(p), dt_s_(dt_s) {}

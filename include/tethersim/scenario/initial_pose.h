@@ -11,7 +11,10 @@
 namespace tethersim {
 
 // The block's pivot: the midpoint of the bottom edge it tilts about, in the
-// block frame (origin at the centre). The one definition used by the initial
+// block frame (origin at the centre of mass). For any shape: the point on the
+// body's centre line, at the height of its lowest vertex, as far out toward
+// the pivot side as the lowest vertices reach (a box's bottom edge, a standing
+// cylinder's rim, a lying one's contact line). The one definition used by the initial
 // pose, the controller and the outputs: the edge of control.tilt_axis whose
 // side is the sign of the first non-zero tilt among the control targets (the
 // path's, else control.target_angle_rad, else control.translate_angle_rad

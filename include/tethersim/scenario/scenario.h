@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "tethersim/math/polyhedron.h"
+
 namespace tethersim {
 
 enum class SolverType { kSequentialImpulse, kNncg, kDantzig, kLemke, kPgs };
@@ -28,6 +30,10 @@ enum class Sequence { kSimultaneous, kTranslateFirst };
 // onto the -x bottom edge); y in the body's y-z plane (negative tips the top
 // toward -y, onto the -y bottom edge).
 enum class TiltAxis { kX, kY };
+// The object's shape: a box of block.size_m, the cylinder inscribed in that
+// box along one body axis, or the convex parts of a mesh file.
+enum class ObjectShape { kBox, kCylinder, kMesh };
+enum class BodyAxis { kX = 0, kY = 1, kZ = 2 };
 // The simplex code that solves the tension allocation's linear programme.
 enum class LpSolverType { kClp, kGlpk };
 
@@ -48,7 +54,17 @@ struct SolverConfig {
 };
 
 struct BlockConfig {
-  Eigen::Vector3d size_m;  // x, y, z extents
+  ObjectShape shape;
+  Eigen::Vector3d size_m;  // x, y, z extents (a mesh: its bounding box, set by the loader)
+  BodyAxis cylinder_axis;  // kCylinder: the body axis the cylinder's axis lies along
+  int cylinder_sides;      // kCylinder: faces of the prism that stands for it in support and planning
+  std::string mesh_file;   // kMesh: OBJ, STL, PLY...; each mesh (object) in it is one convex part
+  double mesh_scale;       // kMesh: the file's coordinates times this are metres
+  // kMesh, set by the loader: the parts in the body frame, whose origin is the
+  // solid's centroid (the centre of mass) and whose axes are the file's; and
+  // that centroid in the file's (scaled) coordinates.
+  std::vector<Polyhedron> mesh_parts_B;
+  Eigen::Vector3d mesh_centroid_m = Eigen::Vector3d::Zero();
   double mass_kg;
   double ground_mu;        // effective block-ground friction coefficient
   double x_m;              // initial x of the centre

@@ -51,6 +51,8 @@ using ChoiceTable = std::vector<std::pair<const char*, E>>;
 const ChoiceTable<SolverType>& SolverTypeChoices();
 const ChoiceTable<TetherConstruction>& TetherConstructionChoices();
 const ChoiceTable<BlockBody>& BlockBodyChoices();
+const ChoiceTable<ObjectShape>& ObjectShapeChoices();
+const ChoiceTable<BodyAxis>& BodyAxisChoices();
 
 void VisitScenario(FieldVisitor& v, Scenario& s);
 
