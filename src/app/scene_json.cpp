@@ -33,7 +33,7 @@ const char* EndType(TetherEndType t) {
 Eigen::Isometry3d TargetBlockPose(const Scenario& s) {
   const Eigen::Vector3d ref0 = InitialBlockPose(s) * ReferencePoint_B(s);
   const TargetPose t = ControlTargets(s.control, s.block.yaw_rad, ref0.head<2>()).back();
-  return TargetPlacement(t, ReferencePoint_B(s), PivotPoint_B(s));
+  return TargetPlacement(t, ReferencePoint_B(s), ObjectVertices_B(s.block));
 }
 
 std::string SceneJson(const Scenario& s) {

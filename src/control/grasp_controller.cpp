@@ -9,6 +9,7 @@
 #include "tethersim/control/task_feasibility.h"
 #include "tethersim/math/spatial_grasp_map.h"
 #include "tethersim/scenario/initial_pose.h"
+#include "tethersim/scenario/object_geometry.h"
 
 namespace tethersim {
 
@@ -30,7 +31,9 @@ GraspController::GraspController(const Scenario& s, std::vector<int> tethers, do
     : s_(s),
       cfg_(s.control),
       tethers_(std::move(tethers)),
-      estimator_(PivotPoint_B(s), ReferencePoint_B(s), s.control.state_filter_s, control_dt_s, s.control.contact_gap_m),
+      roll_r_m_(RollingRadius(s.block, TiltAxis_B(s.control.tilt_axis))),
+      estimator_(PivotPoint_B(s), ReferencePoint_B(s), s.control.state_filter_s, control_dt_s, s.control.contact_gap_m,
+                 roll_r_m_),
       mode_(s.control, std::max<int>(1, static_cast<int>(s.control.path.size()))),
       law_(LawFor(s), control_dt_s),
       progress_(s.control.stall_window_s, s.control.stall_progress, PullLimitName(s.robot, s.gravity_m_s2)) {
@@ -88,7 +91,13 @@ AllocationProblem GraspController::Problem(const ObjectEstimate& est, const Gras
     const Eigen::Vector3d rot = cmd.error.rotation_W;
     if (rot.norm() > settle * cfg_.angle_tolerance_rad) motion.rotation_W = rot;
     if (cfg_.friction_feedforward > 0) {
-      if (cmd.error.position_xy.norm() > settle * cfg_.x_tolerance_m) motion.slide_xy = cmd.error.position_xy;
+      // A body that rolls as it tilts covers that part of the way without sliding.
+      Eigen::Vector2d slide = cmd.error.position_xy;
+      if (roll_r_m_ > 0) {
+        const Eigen::Vector3d axis = est.R_WB * TiltAxis_B(cfg_.tilt_axis);
+        slide -= roll_r_m_ * rot.dot(axis) * axis.cross(Eigen::Vector3d::UnitZ()).head<2>();
+      }
+      if (slide.norm() > settle * cfg_.x_tolerance_m) motion.slide_xy = slide;
       if (std::abs(cmd.error.yaw_rad) > settle * cfg_.angle_tolerance_rad) motion.yaw_slide_rad = cmd.error.yaw_rad;
     }
   }

@@ -1,16 +1,13 @@
 #include "tethersim/control/pose_target.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <limits>
 
 namespace tethersim {
-namespace {
-
-// The axis a tilt turns about, in the body frame: x tilts about body +y, y about body -x.
 Eigen::Vector3d TiltAxis_B(TiltAxis axis) {
   return axis == TiltAxis::kX ? Eigen::Vector3d(0, 1, 0) : Eigen::Vector3d(-1, 0, 0);
 }
-
-}  // namespace
 
 Eigen::Matrix3d TiltedOrientation(double yaw_rad, TiltAxis axis, double tilt_rad) {
   return (Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(tilt_rad, TiltAxis_B(axis)))
@@ -41,11 +38,13 @@ std::vector<TargetPose> ControlTargets(const ControlConfig& c, double start_yaw_
 }
 
 Eigen::Isometry3d TargetPlacement(const TargetPose& target, const Eigen::Vector3d& p_ref_B,
-                                  const Eigen::Vector3d& p_pivot_B) {
+                                  const std::vector<Eigen::Vector3d>& vertices_B) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = target.R_WB;
   X.translation() = Eigen::Vector3d(target.p_ref_xy.x(), target.p_ref_xy.y(), 0.0) - target.R_WB * p_ref_B;
-  X.translation().z() -= (X * p_pivot_B).z();
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& v : vertices_B) lowest = std::min(lowest, (X * v).z());
+  if (!vertices_B.empty()) X.translation().z() -= lowest;
   return X;
 }
 

@@ -10,7 +10,6 @@
 #include "tethersim/control/ground_contacts.h"
 #include "tethersim/control/pose_target.h"
 #include "tethersim/control/robot_limits.h"
-#include "tethersim/math/convex_hull_xy.h"
 #include "tethersim/math/spatial_grasp_map.h"
 #include "tethersim/math/wrench_allocation.h"
 #include "tethersim/scenario/initial_pose.h"
@@ -139,6 +138,12 @@ std::vector<SpatialContact> Sticking(const std::vector<Eigen::Vector3d>& pts, co
   return out;
 }
 
+Eigen::Vector3d Centroid(const std::vector<Eigen::Vector3d>& pts) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : pts) c += p;
+  return pts.empty() ? c : Eigen::Vector3d(c / static_cast<double>(pts.size()));
+}
+
 double DistanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   const Eigen::Vector3d ab = b - a;
   const double l2 = ab.squaredNorm();
@@ -177,8 +182,8 @@ std::string EdgeName(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& out_W) 
   return buf;
 }
 
-// The edges of the support polygon (an upright body), or the one line it rests
-// on (a tilted one), which it tips over toward the pivot side.
+// The edges an upright body can tip over (toward its body axes), or the one
+// line a tilted body rests on, which it tips over toward the pivot side.
 std::vector<TipEdge> TipEdges(const Scenario& s, const Start& st) {
   std::vector<TipEdge> out;
   const std::vector<Eigen::Vector3d>& S = st.support_W;
@@ -210,35 +215,37 @@ std::vector<TipEdge> TipEdges(const Scenario& s, const Start& st) {
     out.push_back(e);
     return out;
   }
-  std::vector<Eigen::Vector3d> H;
-  for (std::size_t i : ConvexHullXY(S)) H.push_back(S[i]);
-  for (std::size_t i = 0; i < H.size(); ++i) {
+  // Upright: over the support's outermost points toward the body's -x, +x, -y
+  // and +y (a box's bottom edges, a standing cylinder's rim points).
+  const char* names[4] = {"-x", "+x", "-y", "+y"};
+  const Eigen::Vector3d dirs_B[4] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}};
+  for (int k = 0; k < 4; ++k) {
+    Eigen::Vector3d d = R * dirs_B[k];
+    d.z() = 0.0;
+    if (d.norm() < 1e-9) continue;
+    d.normalize();
+    double far = -std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3d& p : S) far = std::max(far, d.dot(p));
     TipEdge e;
-    e.a_W = H[i];
-    e.b_W = H[(i + 1) % H.size()];
-    const Eigen::Vector3d d = e.b_W - e.a_W;
-    e.out_W = Eigen::Vector3d(d.y(), -d.x(), 0.0).normalized();   // right of a counter-clockwise edge: outward
+    e.name = names[k];
+    e.out_W = d;
+    for (const Eigen::Vector3d& p : S)
+      if (d.dot(p) >= far - 1e-6) e.on_W.push_back(p);
+    // The edge's ends: the two of its points farthest apart.
+    auto farthest = [&](const Eigen::Vector3d& from) {
+      Eigen::Vector3d best = from;
+      for (const Eigen::Vector3d& p : e.on_W)
+        if ((p - from).squaredNorm() > (best - from).squaredNorm()) best = p;
+      return best;
+    };
+    e.b_W = farthest(e.on_W.front());
+    e.a_W = farthest(e.b_W);
     e.mid_W = 0.5 * (e.a_W + e.b_W);
-    e.name = EdgeName(R, e.out_W);
-    on(e);
     out.push_back(e);
   }
-  // A box's edges in the order -x, +x, -y, +y; any others after them.
-  auto rank = [](const TipEdge& e) {
-    const char* order[4] = {"-x", "+x", "-y", "+y"};
-    for (int k = 0; k < 4; ++k)
-      if (e.name == order[k]) return k;
-    return 4;
-  };
-  std::stable_sort(out.begin(), out.end(), [&](const TipEdge& a, const TipEdge& b) { return rank(a) < rank(b); });
   return out;
 }
 
-Eigen::Vector3d Centroid(const std::vector<Eigen::Vector3d>& pts) {
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& p : pts) c += p;
-  return pts.empty() ? c : Eigen::Vector3d(c / static_cast<double>(pts.size()));
-}
 
 }  // namespace
 
@@ -254,9 +261,25 @@ TaskFeasibility AnalyzeTask(const Scenario& s) {
   bool need[6] = {false, false, false, false, false, false};   // +x -x +y -y +z -z
   bool tip_further = false, tip_back = false;
   PoseTarget last;
+  last.tilt_rad = c.tilt_axis == TiltAxis::kX ? s.block.angle_rad : 0.0;
+  const Eigen::Vector3d tilt_B = TiltAxis_B(c.tilt_axis);
+  const double roll_r = RollingRadius(s.block, tilt_B);
   for (const PoseTarget& w : path) {
-    // Each leg's own motion: along an axis it needs that slide.
-    const double dx = w.dx_m - last.dx_m, dy = w.dy_m - last.dy_m, dyaw = w.yaw_rad - last.yaw_rad;
+    // Each leg's own motion: along an axis it needs that slide. A body that
+    // rolls as it tilts (a lying cylinder) moves without sliding: that part of
+    // the leg's translation is not a slide.
+    double dx = w.dx_m - last.dx_m, dy = w.dy_m - last.dy_m;
+    const double dyaw = w.yaw_rad - last.yaw_rad;
+    if (roll_r > 0) {
+      const Eigen::Matrix3d R0 = TiltedOrientation(s.block.yaw_rad + last.yaw_rad, c.tilt_axis, last.tilt_rad);
+      const Eigen::Matrix3d R1 = TiltedOrientation(s.block.yaw_rad + w.yaw_rad, c.tilt_axis, w.tilt_rad);
+      const Eigen::Vector3d ahead = (R0 * tilt_B).cross(Eigen::Vector3d::UnitZ());
+      const Eigen::Vector3d rolled = roll_r * (w.tilt_rad - last.tilt_rad) * ahead + (R1 - R0) * ReferencePoint_B(s);
+      dx -= rolled.x();
+      dy -= rolled.y();
+      if (std::abs(dx) < 1e-9) dx = 0.0;
+      if (std::abs(dy) < 1e-9) dy = 0.0;
+    }
     last = w;
     const bool axis_x = std::abs(dy) < 1e-9, axis_y = std::abs(dx) < 1e-9;
     if (axis_x && dx > c.x_tolerance_m) need[0] = true;
@@ -319,7 +342,7 @@ TaskFeasibility AnalyzeTask(const Scenario& s) {
   {
     const Eigen::Vector3d ref0 = InitialBlockPose(s) * ReferencePoint_B(s);
     const TargetPose t = ControlTargets(c, s.block.yaw_rad, ref0.head<2>()).back();
-    const Eigen::Isometry3d X = TargetPlacement(t, ReferencePoint_B(s), pivot_B);
+    const Eigen::Isometry3d X = TargetPlacement(t, ReferencePoint_B(s), ObjectVertices_B(s.block));
     const Start at = StartOf(s, X);
     MotionMargin m;
     m.motion = "hold at target";

@@ -37,7 +37,7 @@ WrenchLawParams WrenchLawFromScenario(const Scenario& s) {
   p.inertia_com_B = ObjectInertia_B(s.block);
   p.gravity_m_s2 = s.gravity_m_s2;
   p.accel_time_s = c.accel_time_s;
-  p.tilt_axis_B = c.tilt_axis == TiltAxis::kX ? Eigen::Vector3d(0, 1, 0) : Eigen::Vector3d(-1, 0, 0);
+  p.tilt_axis_B = TiltAxis_B(c.tilt_axis);
   // The caps use the inertia about the pivot edge, as the planar rule did.
   const Eigen::Vector3d r = PivotPoint_B(s);
   const Eigen::Vector3d& a = p.tilt_axis_B;

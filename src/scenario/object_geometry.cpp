@@ -67,6 +67,12 @@ bool ObjectContains_B(const BlockConfig& b, const Eigen::Vector3d& p_B, double t
   return false;
 }
 
+double RollingRadius(const BlockConfig& b, const Eigen::Vector3d& axis_B) {
+  if (b.shape != ObjectShape::kCylinder) return 0.0;
+  const double along = std::abs(axis_B[static_cast<int>(b.cylinder_axis)]);
+  return along > 1.0 - 1e-9 ? CylinderRadius(b) : 0.0;
+}
+
 const char* ToString(ObjectShape s) {
   switch (s) {
     case ObjectShape::kBox: return "box";

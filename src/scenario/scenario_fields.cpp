@@ -191,7 +191,7 @@ void VisitWaypoint(Keys& k, PoseTarget& w) {
   k.Num(w.dx_m, "dx_m", "m", -1e3, 1e3, "waypoint: translation of the reference point along world x", false, "=0");
   k.Num(w.dy_m, "dy_m", "m", -1e3, 1e3, "waypoint: translation along world y", false, "=0");
   k.Num(w.yaw_rad, "yaw_rad", "rad", -3.2, 3.2, "waypoint: turn about world +z from the start", false, "=0");
-  k.Num(w.tilt_rad, "tilt_rad", "rad", -1.5, 1.5, "waypoint: tilt about the pivot edge", false, "=0");
+  k.Num(w.tilt_rad, "tilt_rad", "rad", -3.1, 3.1, "waypoint: tilt about the pivot edge (beyond +-pi/2: a body that rolls)", false, "=0");
   k.Num(w.hold_s, "hold_s", "s", 0.0, 1e6, "waypoint: held inside the tolerances this long before the next", false, "=0");
 }
 
@@ -205,8 +205,9 @@ void VisitControl(Keys& k, ControlConfig& c) {
   static const ChoiceTable<bool> measured = {{"mean", false}, {"block_end", true}};
   k.Bool(c.enabled, "control.enabled", "run the grasp controller; robots attached to tethers track its tensions");
   k.Pos(c.rate_hz, "control.rate_hz", "Hz", "grasp controller rate");
-  k.Num(c.target_angle_rad, "control.target_angle_rad", "rad", -1.5, 1.5,
-        "target tilt about the pivot edge (control.tilt_axis; as block_angle_rad: negative tips the top toward -x or -y)");
+  k.Num(c.target_angle_rad, "control.target_angle_rad", "rad", -3.1, 3.1,
+        "target tilt about the pivot edge (control.tilt_axis; as block_angle_rad: negative tips the top toward -x or -y); "
+        "beyond +-pi/2 only a body that rolls (a lying cylinder) gets there");
   k.Num(c.target_dx_m, "control.target_dx_m", "m", -1e3, 1e3, "target translation of the reference point along world x");
   k.Num(c.target_dy_m, "control.target_dy_m", "m", -1e3, 1e3, "target translation of the reference point along world y");
   k.Num(c.target_yaw_rad, "control.target_yaw_rad", "rad", -3.2, 3.2, "target turn of the block about world +z from its start");

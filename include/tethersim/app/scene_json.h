@@ -11,7 +11,7 @@ namespace tethersim {
 
 // The block pose the controller aims at last (the final waypoint): its
 // orientation, its reference point over the target's ground position, its
-// pivot edge on the ground (control/pose_target.h, TargetPlacement).
+// lowest vertex on the ground (control/pose_target.h, TargetPlacement).
 Eigen::Isometry3d TargetBlockPose(const Scenario& s);
 
 // The text of scene.json for a scenario (pretty JSON, ends with a newline).

@@ -61,6 +61,7 @@ class GraspController {
   Eigen::VectorXd upper_N_;        // per tether: min(max_tension_N, traction_use x its robot's pull)
   std::vector<bool> traction_bound_;
   std::vector<TargetPose> targets_;
+  double roll_r_m_;   // the radius the block rolls on as it tilts (a lying cylinder), else 0
   ObjectEstimator estimator_;
   ControlMode mode_;
   WrenchLaw law_;

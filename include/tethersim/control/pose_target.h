@@ -28,6 +28,9 @@ struct PoseError {
   double yaw_rad = 0.0;       // the part about world +z
 };
 
+// The axis a tilt turns about, in the body frame: x tilts about body +y, y about body -x.
+Eigen::Vector3d TiltAxis_B(TiltAxis axis);
+
 // The orientation of a block turned by yaw about world +z and tilted by tilt
 // about its pivot edge (axis x: about its body y; axis y: about its body -x).
 Eigen::Matrix3d TiltedOrientation(double yaw_rad, TiltAxis axis, double tilt_rad);
@@ -39,10 +42,11 @@ std::vector<TargetPose> ControlTargets(const ControlConfig& c, double start_yaw_
                                        const Eigen::Vector2d& p_ref_start_xy);
 
 // The block's full pose at a target: its orientation, its reference point
-// (p_ref_B, block frame) over the target's ground position, and its pivot edge
-// (p_pivot_B) on the ground (z = 0).
+// (p_ref_B, block frame) over the target's ground position, and its lowest
+// vertex (of vertices_B, block frame) on the ground (z = 0): a tilted box's
+// pivot edge, a rolled cylinder's contact line.
 Eigen::Isometry3d TargetPlacement(const TargetPose& target, const Eigen::Vector3d& p_ref_B,
-                                  const Eigen::Vector3d& p_pivot_B);
+                                  const std::vector<Eigen::Vector3d>& vertices_B);
 
 PoseError ComputePoseError(const TargetPose& target, const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& p_ref_W,
                            TiltAxis axis);

@@ -24,6 +24,11 @@ Eigen::Matrix3d ObjectInertia_B(const BlockConfig& b);
 // Whether p_B lies inside the solid or within tol_m of its surface.
 bool ObjectContains_B(const BlockConfig& b, const Eigen::Vector3d& p_B, double tol_m);
 
+// The radius the body rolls on when it turns about the body axis axis_B
+// (unit): a cylinder lying along that axis; 0 for a body that tips over an
+// edge instead.
+double RollingRadius(const BlockConfig& b, const Eigen::Vector3d& axis_B);
+
 const char* ToString(ObjectShape s);
 
 }  // namespace tethersim
