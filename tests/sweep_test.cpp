@@ -126,7 +126,7 @@ TEST(Sweep, EachRunFolderRepeatsItsRun) {
   ASSERT_TRUE(fs::exists(run / "resolved_scenario.yaml"));
   const std::string resolved = Slurp(run / "resolved_scenario.yaml");
   // Run 5: block mass 0.15 kg, 12 links.
-  EXPECT_NE(resolved.find("\nblock:\n  size_m: [0.3, 0.3, 0.5]  # m\n  mass_kg: 0.15  # kg\n"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("\nblock:\n  shape: box\n  size_m: [0.3, 0.3, 0.5]  # m\n  mass_kg: 0.15  # kg\n"), std::string::npos) << resolved;
   EXPECT_NE(resolved.find("\ntether:\n  construction: multibody\n  links: 12\n"), std::string::npos) << resolved;
   ASSERT_EQ(Tethersim({"run", (run / "resolved_scenario.yaml").string(), "--quiet", "--out", (work / "again").string()}), 0);
   EXPECT_EQ(Slurp(run / "timeseries.csv"), Slurp(work / "again" / "timeseries.csv"));

@@ -378,22 +378,6 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
   const std::string not_mesh = "block.shape box or cylinder";
   k.Only(b.shape != ObjectShape::kMesh, not_mesh)
       .Vec3(b.size_m, "block.size_m", "m", "block extents x (pulling direction), y (depth), z (height); each > 0", "config", true);
-  k.Only(b.shape == ObjectShape::kCylinder, "block.shape cylinder")
-      .Choice(b.cylinder_axis, "block.cylinder_axis", BodyAxisChoices(),
-              "the body axis along the cylinder's axis: z stands it on its base, x or y lays it on its side (y rolls it "
-              "along x when it tilts about y)");
-  k.Only(b.shape == ObjectShape::kCylinder, "block.shape cylinder")
-      .Int(b.cylinder_sides, "block.cylinder_sides", 8, 1024,
-           "faces of the prism inscribed in the cylinder that stands for it where the controller plans on vertices (its "
-           "support at the start, the feasibility check); the physics uses the true cylinder");
-  k.Only(b.shape == ObjectShape::kMesh, "block.shape mesh")
-      .Str(b.mesh_file, "block.mesh_file",
-           "the mesh file (OBJ, STL, PLY, OFF...), relative to the file that names it; each mesh (OBJ object or group) "
-           "is a closed convex part, the parts do not overlap; the body frame's origin is the solid's centroid, its axes "
-           "the file's",
-           "");
-  k.Only(b.shape == ObjectShape::kMesh, "block.shape mesh")
-      .Pos(b.mesh_scale, "block.mesh_scale", "", "the mesh file's coordinates times this are metres (0.001 for millimetres)");
   k.Pos(b.mass_kg, "block.mass_kg", "kg", "block mass");
   k.NonNeg(b.ground_mu, "block.ground_mu", "", "effective block-ground friction coefficient");
   k.Num(b.x_m, "block.x_m", "m", -1e3, 1e3, "initial x of the block's centre");
@@ -408,6 +392,18 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
            "solver.isotropic_friction); rigid: a Bullet rigid body, whose ground friction is not: pulled obliquely to the "
            "world axes it broke away up to 11 % late and turned (docs/control.md, ground friction); auto: multibody with "
            "tether.construction multibody or tree, rigid with rigid_chain");
+  k.Choice(b.cylinder_axis, "block.cylinder_axis", BodyAxisChoices(),
+           "shape cylinder: the body axis along the cylinder's axis: z stands it on its base, x or y lays it on its side "
+           "(y rolls it along x when it tilts about y, tilt_axis x)");
+  k.Int(b.cylinder_sides, "block.cylinder_sides", 8, 1024,
+        "shape cylinder: faces of the prism inscribed in the cylinder that stands for it where the controller plans on "
+        "vertices (its support at the start, the feasibility check, the drawings); the physics uses the true cylinder");
+  k.Str(b.mesh_file, "block.mesh_file",
+        "shape mesh: the mesh file (OBJ, STL, PLY, OFF...), relative to the file that names it; each mesh in it (an OBJ "
+        "object or group) is a closed convex part, and the parts do not overlap; the body frame's origin is the solid's "
+        "centroid, its axes the file's",
+        "config");
+  k.Pos(b.mesh_scale, "block.mesh_scale", "", "shape mesh: the file's coordinates times this are metres (0.001 for millimetres)");
 
   TetherModel& t = s.tether;
   k.Choice(t.construction, "tether.construction", TetherConstructionChoices(),

@@ -313,7 +313,8 @@ void LoadMesh(const ScenarioSource& src, const Reader& r, BlockConfig* b) {
   std::error_code ec;
   if (file.is_relative() && origin.line > 0 && fs::is_regular_file(origin.source, ec))
     file = fs::path(origin.source).parent_path() / file;
-  if (b->mesh_file.empty() || !fs::is_regular_file(file, ec)) r.FailAt(key, "no such file: " + file.string());
+  if (b->mesh_file.empty()) r.FailAt(key, "is required for block.shape mesh");
+  if (!fs::is_regular_file(file, ec)) r.FailAt(key, "no such file: " + file.string());
   const MeshFileParts m = ReadMeshFile(file.string(), b->mesh_scale);
   if (!m.error.empty()) r.FailAt(key, file.string() + " " + m.error);
   std::vector<MassProperties> props;
