@@ -311,9 +311,8 @@ void LoadMesh(const ScenarioSource& src, const Reader& r, BlockConfig* b) {
   const Origin origin = src.Get(key).origin;
   fs::path file(b->mesh_file);
   std::error_code ec;
-  if (file.is_relative() && origin.line > 0 && fs::is_regular_file(origin.source, ec))
-    file = fs::path(origin.source).parent_path() / file;
-  if (b->mesh_file.empty()) r.FailAt(key, "is required for block.shape mesh");
+  if (file.is_relative() && origin.line > 0) file = fs::path(origin.source).parent_path() / file;
+  if (b->mesh_file.empty()) r.FailAt(P({"block", "shape"}), "is mesh, but block.mesh_file is not set");
   if (!fs::is_regular_file(file, ec)) r.FailAt(key, "no such file: " + file.string());
   const MeshFileParts m = ReadMeshFile(file.string(), b->mesh_scale);
   if (!m.error.empty()) r.FailAt(key, file.string() + " " + m.error);

@@ -1,7 +1,5 @@
 #include "world/object_shape.h"
 
-#include <LinearMath/btGeometryUtil.h>
-
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 
@@ -14,33 +12,13 @@ namespace {
 // Bullet's margin: 1 mm, or a quarter of the smallest extent of a small body.
 double Margin(const Eigen::Vector3d& size_m) { return std::min(0.001, 0.25 * size_m.minCoeff()); }
 
-// Above this many distinct face planes a part is not shrunk: Bullet's vertex
-// enumeration from planes takes time of the fourth power of their number.
-constexpr int kMaxShrunkPlanes = 64;
-
-// The part's hull, with its faces moved in by margin so that Bullet's margin
-// (added around a hull) puts the surface back where the file has it.
-std::unique_ptr<btConvexHullShape> ShrunkHull(const Polyhedron& part, double margin) {
-  btAlignedObjectArray<btVector3> planes, shrunk;
-  for (const Eigen::Vector3i& t : part.triangles) {
-    const Eigen::Vector3d a = part.vertices[static_cast<std::size_t>(t[0])];
-    const Eigen::Vector3d n = (part.vertices[static_cast<std::size_t>(t[1])] - a)
-                                  .cross(part.vertices[static_cast<std::size_t>(t[2])] - a)
-                                  .normalized();
-    btVector3 plane(n.x(), n.y(), n.z());
-    plane.setW(-n.dot(a) + margin);
-    bool seen = false;
-    for (int i = 0; i < planes.size() && !seen; ++i)
-      seen = (planes[i] - plane).length() < 1e-9 && std::abs(planes[i][3] - plane[3]) < 1e-9;
-    if (!seen) planes.push_back(plane);
-  }
-  if (planes.size() <= kMaxShrunkPlanes) btGeometryUtil::getVerticesFromPlaneEquations(planes, shrunk);
+// The part's hull with Bullet's polyhedral features, so that it and the ground
+// box are clipped against each other as polyhedra (a full contact manifold).
+// The clipping uses the hull's own vertices, not the margin around them: the
+// surface is where the file puts it.
+std::unique_ptr<btConvexHullShape> Hull(const Polyhedron& part, double margin) {
   auto hull = std::make_unique<btConvexHullShape>();
-  if (shrunk.size() >= 4) {
-    for (int i = 0; i < shrunk.size(); ++i) hull->addPoint(shrunk[i], false);
-  } else {
-    for (const Eigen::Vector3d& v : part.vertices) hull->addPoint(ToBt(v), false);
-  }
+  for (const Eigen::Vector3d& v : part.vertices) hull->addPoint(ToBt(v), false);
   hull->recalcLocalAabb();
   hull->setMargin(margin);
   hull->optimizeConvexHull();
@@ -86,7 +64,7 @@ ObjectShapeBt MakeObjectShape(const BlockConfig& b) {
     }
     parts.back()->setMargin(margin);
   } else {
-    for (const Polyhedron& p : b.mesh_parts_B) parts.push_back(ShrunkHull(p, margin));
+    for (const Polyhedron& p : b.mesh_parts_B) parts.push_back(Hull(p, margin));
     out.polyhedral = true;
   }
   if (parts.size() == 1 && !turned) {

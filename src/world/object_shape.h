@@ -22,8 +22,8 @@ struct ObjectShapeBt {
 };
 
 // A box: btBoxShape. A cylinder: Bullet's cylinder along the body axis. A mesh:
-// each convex part a btConvexHullShape shrunk by its collision margin (Bullet
-// adds the margin around a hull, so the surface stays where the file puts it).
+// each convex part a btConvexHullShape with polyhedral features (clipped as a
+// polyhedron against the ground: its surface is its vertices' hull).
 ObjectShapeBt MakeObjectShape(const BlockConfig& b);
 
 }  // namespace tethersim

@@ -1,0 +1,146 @@
+// Objects of other shapes (issue 14) through the code path of `tethersim run`:
+// a standing cylinder, a lying one and an L-shaped mesh at rest carry their
+// weight with the centre of pressure under the centre of mass and keep their
+// pose; a lying cylinder pulled at its top rolls without slipping (x = r
+// theta); and the shapes' scenes of scenarios/shapes/ converge (enter their
+// tolerances and stay). Label `shapes`.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "sim_fixture.h"
+#include "tethersim/app/simulation.h"
+#include "tethersim/control/task_feasibility.h"
+#include "tethersim/scenario/scenario_loader.h"
+
+namespace tethersim {
+namespace {
+
+using testing::RunAndRecord;
+using testing::Sample;
+using testing::SourcePath;
+
+struct AtRest {
+  double weight_error = 0;          // |sum of normal forces - m g| / m g, worst sample after settling
+  double cop_error_m = 0;           // worst horizontal distance of the centre of pressure from the centre of mass
+  double drift_m = 0, turn_rad = 0;  // the pose's largest change from its start
+};
+
+// A body alone on the ground (no robots, no tethers) for `seconds`.
+AtRest RestOf(const std::string& block_yaml, double seconds) {
+  const std::string text = "name: rest\nduration_s: " + std::to_string(seconds) + "\n" + block_yaml +
+                           "robots: []\ntethers: []\ncontrol: {enabled: false}\n";
+  const Scenario s = LoadScenarioText(text, SourcePath("scenarios/shapes/rest.yaml"));
+  Simulation sim(s);
+  World& w = sim.world();
+  const BlockState b0 = w.Block();
+  const double mg = s.block.mass_kg * s.gravity_m_s2;
+  AtRest out;
+  sim.Run(
+      [&](const std::vector<double>&) {
+        const BlockState b = w.Block();
+        out.drift_m = std::max(out.drift_m, (b.p_WB_m - b0.p_WB_m).norm());
+        out.turn_rad = std::max(out.turn_rad, b.R_WB.angularDistance(b0.R_WB));
+        if (w.time_s() < 0.2) return;
+        double sum = 0;
+        Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+        for (const GroundContact& c : w.BlockGroundContacts()) {
+          sum += c.normal_force_N;
+          moment += c.normal_force_N * c.p_W_m;
+        }
+        out.weight_error = std::max(out.weight_error, std::abs(sum - mg) / mg);
+        if (sum > 0) out.cop_error_m = std::max(out.cop_error_m, (moment / sum - b.p_WB_m).head<2>().norm());
+      },
+      {}, {});
+  return out;
+}
+
+// Measured (2 s at rest): pose drift 9.5e-7 m and 7.6e-7 m, turn 3.7e-6 and
+// 2.9e-6 rad, on the origin and off it.
+TEST(ShapesAtRest, StandingCylinderKeepsItsPose) {
+  for (const char* at : {"", ", x_m: 0.2, y_m: -0.1"}) {
+    const AtRest r = RestOf(std::string("block: {shape: cylinder, size_m: [0.3, 0.3, 0.5]") + at + "}\n", 2.0);
+    EXPECT_LT(r.drift_m, 1e-5) << at;
+    EXPECT_LT(r.turn_rad, 1e-5) << at;
+  }
+}
+
+// The L's inertia has a product of inertia, so Bullet holds it in its
+// principal frame, 45 degrees from the body frame; the pose read back must be
+// the body frame's, and the centre of pressure the L's centroid (not the
+// middle of its bounding box, 0.048 m away). Measured: weight 4.5e-12,
+// centre of pressure 3.5e-12 m, drift 5.5e-7 m, turn 2.8e-6 rad.
+TEST(ShapesAtRest, LShapedMeshKeepsItsPoseAndCentroid) {
+  const AtRest r = RestOf("block: {shape: mesh, mesh_file: ../meshes/l_block.obj, yaw_rad: 0.3}\n", 2.0);
+  EXPECT_LT(r.weight_error, 1e-9);
+  EXPECT_LT(r.cop_error_m, 1e-9);
+  EXPECT_LT(r.drift_m, 1e-5);
+  EXPECT_LT(r.turn_rad, 1e-5);
+}
+
+// Known failing (label known_failing): Bullet's cylinder-box contact.
+// - A standing cylinder keeps its pose, but the contact forces it reports sum
+//   to its weight only within 1.2-1.7 % and put the centre of pressure up to
+//   0.04 m from its axis (the manifold's points come from successive GJK
+//   queries, and their impulses do not balance the weight at each step).
+// - A lying cylinder starts to roll by itself: 5.2 mrad and 0.77 mm in 2 s,
+//   growing with t^2 (a constant torque, as if the contact normal were off
+//   the vertical by 6e-5 rad).
+TEST(ShapesKnownFailing, StandingCylinderReportsItsWeightUnderItsAxis) {
+  for (const char* block : {"block: {shape: cylinder, size_m: [0.3, 0.3, 0.5]}\n",
+                            "block: {shape: cylinder, size_m: [0.3, 0.3, 0.5], x_m: 0.2, y_m: -0.1}\n",
+                            "block: {shape: cylinder, size_m: [0.2, 0.2, 0.6], yaw_rad: 1.0}\n"}) {
+    const AtRest r = RestOf(block, 2.0);
+    EXPECT_LT(r.weight_error, 1e-3) << block;
+    EXPECT_LT(r.cop_error_m, 1e-3) << block;
+  }
+}
+
+TEST(ShapesKnownFailing, LyingCylinderStaysPut) {
+  const AtRest r = RestOf("block: {shape: cylinder, cylinder_axis: y, size_m: [0.3, 0.4, 0.3]}\n", 2.0);
+  EXPECT_LT(r.weight_error, 1e-3);
+  EXPECT_LT(r.cop_error_m, 1e-3);
+  EXPECT_LT(r.drift_m, 1e-5);
+  EXPECT_LT(r.turn_rad, 1e-5);
+}
+
+// A lying cylinder towed by its top: its axis advances r theta.
+TEST(ShapesRoll, LyingCylinderRollsWithoutSlipping) {
+  const auto r = RunAndRecord("scenarios/shapes/cylinder_roll_velocity.yaml",
+                              {"control.enabled=false", "robots[1].drive.wheel_speed_rad_s=1.0", "duration_s=10"});
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  const double radius = 0.5 * r.scenario.block.size_m.x();
+  const Sample& end = r.samples.back();
+  const Eigen::AngleAxisd turned(end.block.R_WB);
+  const double theta = turned.angle() * turned.axis().y();
+  const double x = end.block.p_WB_m.x() - r.samples.front().block.p_WB_m.x();
+  ASSERT_GT(theta, 0.3);   // it rolled forward, a good part of a turn
+  EXPECT_NEAR(x / (radius * theta), 1.0, 2e-3) << "x " << x << " m, theta " << theta << " rad";
+  EXPECT_NEAR(end.block.p_WB_m.z(), radius, 1e-4);   // the axis stays at its height
+}
+
+class ShapesConverge : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShapesConverge, AndStaysWithinItsTolerances) {
+  const std::string file = "scenarios/shapes/" + GetParam() + ".yaml";
+  const auto r = RunAndRecord(file);
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  EXPECT_TRUE(AnalyzeTask(r.scenario).feasible);
+  const ControlMetrics& c = r.result.metrics.control;
+  const double rot = std::hypot(c.final_rotation_error_rad[0], c.final_rotation_error_rad[1], c.final_rotation_error_rad[2]);
+  const double pos = std::hypot(c.final_position_error_m[0], c.final_position_error_m[1]);
+  EXPECT_TRUE(c.converged) << file << ": rotation error " << rot << " rad, position error " << pos << " m";
+  EXPECT_LE(rot, r.scenario.control.angle_tolerance_rad);
+  EXPECT_LE(pos, r.scenario.control.x_tolerance_m);
+  EXPECT_LT(c.stall_s, 0.0) << file << ": stalled: " << c.stall_reason;
+}
+
+const std::vector<std::string> kScenes = {"cylinder_tip_velocity", "cylinder_roll_velocity", "l_turn_torque"};
+std::string Name(const ::testing::TestParamInfo<std::string>& i) { return i.param; }
+INSTANTIATE_TEST_SUITE_P(Shapes, ShapesConverge, ::testing::ValuesIn(kScenes), Name);
+
+}  // namespace
+}  // namespace tethersim
