@@ -210,6 +210,37 @@ class Replay(unittest.TestCase):
                 self.assertAlmostEqual(got, want, delta=1e-6)
 
 
+    def test_shapes_are_drawn_as_they_are(self):
+        # The L-shaped mesh seen from above: its two legs are block-coloured,
+        # the notch between them is not (a box of its bounding size would
+        # fill it). A lying cylinder seen from the side: its axis is, the
+        # corner of its bounding box is not.
+        source = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+        cases = [("l_turn_torque", "top", [[0.10, -0.08, 0.15], [-0.08, 0.10, 0.15]], [[0.15, 0.15, 0.15]]),
+                 ("cylinder_roll_velocity", "side", [[0.0, -0.15, 0.0], [-0.12, -0.15, 0.0], [0.0, -0.15, 0.12]], [[-0.17, -0.15, 0.17]])]
+        for name, view, on, off in cases:
+            run = fresh("run_" + name)
+            scenario = os.path.join(source, "scenarios", "shapes", name + ".yaml")
+            status, err = tethersim("run", scenario, "--quiet", "--set", "duration_s=0.05", "--view", "--out", run)
+            self.assertEqual(status, 0, err)
+            with Browser() as d:
+                ready = open_page(d, os.path.join(run, "replay.html"), "replay")
+                self.assertEqual(console_errors(d), [], name)
+                self.assertTrue(ready, name)
+                d.execute_script("replay.setView('%s')" % view)
+                shot = os.path.join(run, "replay_%s.png" % view)
+                points = [d.execute_script("return replay.blockOnScreen(%s)" % p) for p in on + off]
+                d.save_screenshot(shot)
+                block_hue = hue_deg(bytes.fromhex(d.execute_script("return replay.blockColor")[1:]))
+                for k, p in enumerate(points):
+                    pixels = region_pixels(shot, p["x"], p["y"], 4)
+                    share = sum(block_coloured(px, block_hue) for px in pixels) / len(pixels)
+                    if k < len(on):
+                        self.assertGreater(share, 0.9, (name, (on + off)[k]))
+                    else:
+                        self.assertEqual(share, 0, (name, (on + off)[k]))
+
+
 class Sweep(unittest.TestCase):
     def test_sweep_index_lists_sorts_and_links(self):
         d = fresh("sweep")

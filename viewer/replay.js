@@ -6,6 +6,32 @@
   const run = JSON.parse(document.getElementById('run-data').textContent);
   const scene = run.scene;
 
+  // The block's shape in its body frame (origin at the centre of mass): a box,
+  // a cylinder along its body axis, or the triangles of a mesh's convex parts
+  // (scene.json's block.parts; older runs have only block.size_m: a box).
+  function blockGeometry(b) {
+    const size = b.size_m;
+    if (b.shape === 'cylinder') {
+      const axis = b.cylinder_axis || 'z';
+      const length = size[{ x: 0, y: 1, z: 2 }[axis]];
+      const g = new THREE.CylinderBufferGeometry(b.radius_m, b.radius_m, length, 48);   // along three's y
+      if (axis === 'z') g.rotateX(Math.PI / 2);
+      if (axis === 'x') g.rotateZ(Math.PI / 2);
+      return g;
+    }
+    if (b.shape === 'mesh' && b.parts) {
+      const xyz = [];
+      for (const part of b.parts)
+        for (const t of part.triangles)
+          for (const k of t) xyz.push(part.vertices_m[k][0], part.vertices_m[k][1], part.vertices_m[k][2]);
+      const g = new THREE.BufferGeometry();
+      g.setAttribute('position', new THREE.Float32BufferAttribute(xyz, 3));
+      g.computeVertexNormals();
+      return g;
+    }
+    return new THREE.BoxBufferGeometry(size[0], size[1], size[2]);
+  }
+
   // --- data: row-major Float32Array frames x columns ----------------------
   function decode(b64) {
     const bin = atob(b64);
@@ -73,12 +99,12 @@
   axes.position.z = 0.001;
   world.add(axes);
 
-  const size = scene.block.size_m;
   const blockColor = new THREE.Color(0xe07a10);
-  const block = new THREE.Mesh(new THREE.BoxBufferGeometry(size[0], size[1], size[2]),
-                               new THREE.MeshLambertMaterial({ color: blockColor }));
+  const block = new THREE.Mesh(blockGeometry(scene.block), new THREE.MeshLambertMaterial({ color: blockColor }));
   block.name = 'block';
-  block.add(new THREE.LineSegments(new THREE.EdgesGeometry(block.geometry), new THREE.LineBasicMaterial({ color: 0x5a2e00 })));
+  // Edges where faces meet at more than 20 degrees: a box's, a mesh's, a cylinder's rims.
+  block.add(new THREE.LineSegments(new THREE.EdgesGeometry(block.geometry, 20),
+                                   new THREE.LineBasicMaterial({ color: 0x5a2e00 })));
   world.add(block);
 
   let ghost = null;
@@ -241,7 +267,7 @@
   function sceneCentre() {
     const xs = [val(0, 'block_x_m')], ys = [val(0, 'block_y_m')];
     for (const r of robots) { xs.push(val(0, r.x)); ys.push(val(0, r.y)); }
-    centre.set((Math.min(...xs) + Math.max(...xs)) / 2, (Math.min(...ys) + Math.max(...ys)) / 2, size[2] / 2);
+    centre.set((Math.min(...xs) + Math.max(...xs)) / 2, (Math.min(...ys) + Math.max(...ys)) / 2, scene.block.size_m[2] / 2);
     return Math.max(0.8, Math.max(...xs) - Math.min(...xs) + 0.4, Math.max(...ys) - Math.min(...ys) + 0.4);
   }
   function setView(name) {
