@@ -74,6 +74,11 @@ def main():
     scene_path = os.path.join(args.run_dir, "scene.json")
     scene = json.load(open(scene_path)) if os.path.exists(scene_path) else {}
     half = np.array(args.block_size or scene.get("block", {}).get("size_m", [0.3, 0.3, 0.5])) / 2
+    # The block's convex parts in its body frame (scene.json's block.parts: a
+    # cylinder's prism, a mesh's parts); a box when the run has none.
+    block = scene.get("block", {})
+    is_box = args.block_size is not None or block.get("shape", "box") == "box" or "parts" not in block
+    parts = [box_corners(np.zeros(3), np.eye(3), half)] if is_box else [np.array(q["vertices_m"]) for q in block["parts"]]
     chassis = scene.get("robot", {}).get("chassis_size_m", [0.14, 0.1, 0.03])
     tethers = [c[: -len("_block_end_N")] for c in d if c.endswith("_block_end_N")]
     robots = [c[: -len("_heading_rad")] for c in d if c.endswith("_heading_rad")]
@@ -107,7 +112,10 @@ def main():
     xs = np.concatenate(pts + [d[r + "_x_m"] for r in robots])
     ys = np.concatenate([links[c] for name in tethers for c in link_cols[name][1]] + [d[r + "_y_m"] for r in robots])
     zs = np.concatenate([links[c] for name in tethers for c in link_cols[name][2]])
-    corners = np.concatenate([box_corners(*block_pose(i), half) for i in (0, n - 1)])
+    def placed(p, R):
+        return [v @ R.T + p for v in parts]
+
+    corners = np.concatenate([c for i in (0, n - 1) for c in placed(*block_pose(i))])
     x_lo, x_hi = min(np.nanmin(xs), np.nanmin(corners[:, 0])) - 0.15, max(np.nanmax(xs), np.nanmax(corners[:, 0])) + 0.15
     y_lo, y_hi = min(np.nanmin(ys), np.nanmin(corners[:, 1])) - 0.15, max(np.nanmax(ys), np.nanmax(corners[:, 1])) + 0.15
     z_hi = max(np.nanmax(zs), np.nanmax(corners[:, 2])) + 0.15
@@ -128,11 +136,12 @@ def main():
         ax.set_aspect("equal")
     target = scene.get("control", {}).get("target")
     if target:
-        tc = box_corners(np.array(target["p_m"]), rotation(target["q_wxyz"]), half)
-        for ax, (u, v) in ((side, (0, 2)), (top, (0, 1))):
-            ax.add_patch(Polygon(hull(tc[:, [u, v]]), closed=True, fill=False, ec="#3b6fd1", ls="--", lw=1))
-    blocks = {ax: ax.add_patch(Polygon(np.zeros((4, 2)), closed=True, fc="#c9a66b", ec="k", alpha=0.9)) for ax in (side, top)}
-    edges = {ax: [ax.plot([], [], "k-", lw=0.6)[0] for _ in EDGES] for ax in (side, top)}
+        for tc in placed(np.array(target["p_m"]), rotation(target["q_wxyz"])):
+            for ax, (u, v) in ((side, (0, 2)), (top, (0, 1))):
+                ax.add_patch(Polygon(hull(tc[:, [u, v]]), closed=True, fill=False, ec="#3b6fd1", ls="--", lw=1))
+    blocks = {ax: [ax.add_patch(Polygon(np.zeros((4, 2)), closed=True, fc="#c9a66b", ec="k", alpha=0.9)) for _ in parts]
+              for ax in (side, top)}
+    edges = {ax: [ax.plot([], [], "k-", lw=0.6)[0] for _ in (EDGES if is_box else [])] for ax in (side, top)}
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     lines = {ax: {name: ax.plot([], [], "-o", ms=2, lw=1.5, color=colours[k % len(colours)])[0]
                   for k, name in enumerate(tethers)} for ax in (side, top)}
@@ -144,9 +153,11 @@ def main():
     def draw(k):
         i = frames[k]
         p, R = block_pose(i)
-        c = box_corners(p, R, half)
+        cs = placed(p, R)
+        c = cs[0]
         for ax, (u, v) in ((side, (0, 2)), (top, (0, 1))):
-            blocks[ax].set_xy(hull(c[:, [u, v]]))
+            for patch, cp in zip(blocks[ax], cs):
+                patch.set_xy(hull(cp[:, [u, v]]))
             for line, (a, b) in zip(edges[ax], EDGES):
                 line.set_data([c[a, u], c[b, u]], [c[a, v], c[b, v]])
             for name in tethers:
@@ -165,7 +176,7 @@ def main():
         if "block_yaw_rad" in d:
             pose += f"  roll {d['block_roll_rad'][i]:+.3f}  pitch {d['block_pitch_rad'][i]:+.3f}  yaw {d['block_yaw_rad'][i]:+.3f} rad"
         text.set_text(f"t = {t[i]:6.2f} s   {pose}\n{tens}")
-        return [text, *blocks.values()]
+        return [text, *(patch for patches in blocks.values() for patch in patches)]
 
     out = args.out or os.path.join(args.run_dir, "animation.gif")
     base = os.path.splitext(out)[0]
