@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "converge_check.h"
 #include "sim_fixture.h"
 #include "tethersim/app/simulation.h"
-#include "tethersim/control/task_feasibility.h"
 #include "tethersim/scenario/scenario_loader.h"
 
 namespace tethersim {
@@ -126,16 +126,7 @@ class ShapesConverge : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShapesConverge, AndStaysWithinItsTolerances) {
   const std::string file = "scenarios/shapes/" + GetParam() + ".yaml";
-  const auto r = RunAndRecord(file);
-  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
-  EXPECT_TRUE(AnalyzeTask(r.scenario).feasible);
-  const ControlMetrics& c = r.result.metrics.control;
-  const double rot = std::hypot(c.final_rotation_error_rad[0], c.final_rotation_error_rad[1], c.final_rotation_error_rad[2]);
-  const double pos = std::hypot(c.final_position_error_m[0], c.final_position_error_m[1]);
-  EXPECT_TRUE(c.converged) << file << ": rotation error " << rot << " rad, position error " << pos << " m";
-  EXPECT_LE(rot, r.scenario.control.angle_tolerance_rad);
-  EXPECT_LE(pos, r.scenario.control.x_tolerance_m);
-  EXPECT_LT(c.stall_s, 0.0) << file << ": stalled: " << c.stall_reason;
+  testing::ExpectConvergesAndStays(RunAndRecord(file), file);
 }
 
 const std::vector<std::string> kScenes = {"cylinder_tip_velocity", "cylinder_roll_velocity", "l_turn_torque"};

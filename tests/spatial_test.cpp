@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "converge_check.h"
 #include "sim_fixture.h"
 #include "tethersim/control/task_feasibility.h"
 #include "test_files.h"
@@ -23,21 +24,14 @@ class SpatialConverges : public ::testing::TestWithParam<std::string> {};
 TEST_P(SpatialConverges, AndStaysWithinItsTolerances) {
   const std::string file = "scenarios/spatial/" + GetParam() + ".yaml";
   const auto r = RunAndRecord(file);
-  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
-  EXPECT_TRUE(AnalyzeTask(r.scenario).feasible);
+  testing::ExpectConvergesAndStays(r, file);
   const ControlMetrics& c = r.result.metrics.control;
-  const double rot = std::hypot(c.final_rotation_error_rad[0], c.final_rotation_error_rad[1], c.final_rotation_error_rad[2]);
-  const double pos = std::hypot(c.final_position_error_m[0], c.final_position_error_m[1]);
-  EXPECT_TRUE(c.converged) << file << ": rotation error " << rot << " rad, position error " << pos << " m";
-  EXPECT_LE(rot, r.scenario.control.angle_tolerance_rad);
-  EXPECT_LE(pos, r.scenario.control.x_tolerance_m);
   // Every waypoint before the last was reached (held inside its settle band), in order.
   double last = -1.0;
   for (std::size_t k = 0; k + 1 < c.waypoint_reached_s.size(); ++k) {
     EXPECT_GT(c.waypoint_reached_s[k], last) << file << ": waypoint " << k;
     last = c.waypoint_reached_s[k];
   }
-  EXPECT_LT(c.stall_s, 0.0) << file << ": stalled: " << c.stall_reason;
 }
 
 const std::vector<std::string> kScenes = {"turn_three_velocity",       "turn_three_torque",      "tip_edge45_velocity",
