@@ -27,6 +27,8 @@ struct AtRest {
   double weight_error = 0;          // |sum of normal forces - m g| / m g, worst sample after settling
   double cop_error_m = 0;           // worst horizontal distance of the centre of pressure from the centre of mass
   double drift_m = 0, turn_rad = 0;  // the pose's largest change from its start
+  double mean_weight_error = 0;     // |mean of the sums - m g| / m g after settling
+  double mean_cop_error_m = 0;      // the force-weighted mean centre of pressure's distance from the mean centre of mass
 };
 
 // A body alone on the ground (no robots, no tethers) for `seconds`.
@@ -39,6 +41,9 @@ AtRest RestOf(const std::string& block_yaml, double seconds) {
   const BlockState b0 = w.Block();
   const double mg = s.block.mass_kg * s.gravity_m_s2;
   AtRest out;
+  double total_N = 0;
+  Eigen::Vector3d total_moment = Eigen::Vector3d::Zero(), com_sum = Eigen::Vector3d::Zero();
+  int samples = 0;
   sim.Run(
       [&](const std::vector<double>&) {
         const BlockState b = w.Block();
@@ -52,19 +57,34 @@ AtRest RestOf(const std::string& block_yaml, double seconds) {
           moment += c.normal_force_N * c.p_W_m;
         }
         out.weight_error = std::max(out.weight_error, std::abs(sum - mg) / mg);
+        total_N += sum;
+        total_moment += moment;
+        com_sum += b.p_WB_m;
+        ++samples;
         if (sum > 0) out.cop_error_m = std::max(out.cop_error_m, (moment / sum - b.p_WB_m).head<2>().norm());
       },
       {}, {});
+  if (samples > 0 && total_N > 0) {
+    out.mean_weight_error = std::abs(total_N / samples - mg) / mg;
+    out.mean_cop_error_m = (total_moment / total_N - com_sum / samples).head<2>().norm();
+  }
   return out;
 }
 
-// Measured (2 s at rest): pose drift 9.5e-7 m and 7.6e-7 m, turn 3.7e-6 and
-// 2.9e-6 rad, on the origin and off it.
-TEST(ShapesAtRest, StandingCylinderKeepsItsPose) {
-  for (const char* at : {"", ", x_m: 0.2, y_m: -0.1"}) {
-    const AtRest r = RestOf(std::string("block: {shape: cylinder, size_m: [0.3, 0.3, 0.5]") + at + "}\n", 2.0);
-    EXPECT_LT(r.drift_m, 1e-5) << at;
-    EXPECT_LT(r.turn_rad, 1e-5) << at;
+// Measured (2 s at rest, at the origin / off it / thinner and turned): the
+// mean support force off the weight by 1.5e-6 / 1.9e-4 / 7.4e-5, the mean
+// centre of pressure 2.1e-5 / 2.4e-4 / 1.7e-4 m from the axis; pose drift
+// below 1e-6 m, turn below 4e-6 rad. Step by step the forces are noisy (see
+// ShapesKnownFailing).
+TEST(ShapesAtRest, StandingCylinderCarriesItsWeightUnderItsAxis) {
+  for (const char* block : {"block: {shape: cylinder, size_m: [0.3, 0.3, 0.5]}\n",
+                            "block: {shape: cylinder, size_m: [0.3, 0.3, 0.5], x_m: 0.2, y_m: -0.1}\n",
+                            "block: {shape: cylinder, size_m: [0.2, 0.2, 0.6], yaw_rad: 1.0}\n"}) {
+    const AtRest r = RestOf(block, 2.0);
+    EXPECT_LT(r.mean_weight_error, 5e-4) << block;
+    EXPECT_LT(r.mean_cop_error_m, 5e-4) << block;
+    EXPECT_LT(r.drift_m, 1e-5) << block;
+    EXPECT_LT(r.turn_rad, 1e-5) << block;
   }
 }
 
@@ -89,7 +109,7 @@ TEST(ShapesAtRest, LShapedMeshKeepsItsPoseAndCentroid) {
 // - A lying cylinder starts to roll by itself: 5.2 mrad and 0.77 mm in 2 s,
 //   growing with t^2 (a constant torque, as if the contact normal were off
 //   the vertical by 6e-5 rad).
-TEST(ShapesKnownFailing, StandingCylinderReportsItsWeightUnderItsAxis) {
+TEST(ShapesKnownFailing, StandingCylinderReportsItsWeightUnderItsAxisAtEachStep) {
   for (const char* block : {"block: {shape: cylinder, size_m: [0.3, 0.3, 0.5]}\n",
                             "block: {shape: cylinder, size_m: [0.3, 0.3, 0.5], x_m: 0.2, y_m: -0.1}\n",
                             "block: {shape: cylinder, size_m: [0.2, 0.2, 0.6], yaw_rad: 1.0}\n"}) {
