@@ -135,6 +135,17 @@ TEST(ObjectShapeLoader, ShippedLMeshHasTheLsInertia) {
   EXPECT_GT(ObjectInertia_B(s.block)(0, 1), 0.0);
 }
 
+TEST(ObjectShapeLoader, GivenInertiaReplacesTheShapesAndIsChecked) {
+  const Scenario s = LoadScenarioText(kTwoRobots + "block: {inertia_kg_m2: [0.002, 0.003, 0.004]}\n", "test.yaml");
+  EXPECT_EQ(ObjectInertia_B(s.block), Eigen::Vector3d(0.002, 0.003, 0.004).asDiagonal().toDenseMatrix());
+  const Scenario box = LoadScenarioText(kTwoRobots, "test.yaml");
+  EXPECT_NEAR(ObjectInertia_B(box.block)(0, 0), 0.1 / 12 * (0.09 + 0.25), 1e-15);   // from the shape
+  EXPECT_EQ(ErrorOf(kTwoRobots + "block: {inertia_kg_m2: [0.002, 0, 0.004]}\n"),
+            "test.yaml:8:24: block.inertia_kg_m2: must be [0, 0, 0] (from the shape) or all > 0");
+  EXPECT_EQ(ErrorOf(kTwoRobots + "block: {inertia_kg_m2: [0.001, 0.001, 0.003]}\n"),
+            "test.yaml:8:24: block.inertia_kg_m2: is no body's inertia: the moment about z exceeds the sum of the other two");
+}
+
 TEST(ObjectShapeLoader, BadMeshesAreOneClearLine) {
   const fs::path d = TempDir("bad");
   const std::string cube = CubeObj("c", {0, 0, 0}, 0.2, 0);

@@ -16,3 +16,4 @@ block:
   cylinder_sides: 64          # shape cylinder: faces of the prism the controller plans on
   mesh_file: ""               # shape mesh: the file (OBJ, STL, PLY...), relative to the file that names it
   mesh_scale: 1.0             # shape mesh: the file's coordinates times this are metres
+  inertia_kg_m2: [0.0, 0.0, 0.0]  # about the centre of mass, body x, y, z; zero: from the shape and mass

@@ -28,6 +28,7 @@ std::vector<Eigen::Vector3d> ObjectVertices_B(const BlockConfig& b) {
 }
 
 Eigen::Matrix3d ObjectInertia_B(const BlockConfig& b) {
+  if (b.inertia_kg_m2 != Eigen::Vector3d::Zero()) return b.inertia_kg_m2.asDiagonal();
   const double m = b.mass_kg;
   switch (b.shape) {
     case ObjectShape::kBox: {

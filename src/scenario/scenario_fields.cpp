@@ -403,6 +403,10 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
         "object or group) is a closed convex part, and the parts do not overlap; the body frame's origin is the solid's "
         "centroid, its axes the file's",
         "config");
+  k.Vec3(b.inertia_kg_m2, "block.inertia_kg_m2", "kg m^2",
+         "the inertia about the centre of mass, as its moments about the body's x, y and z axes (no products of "
+         "inertia): [0, 0, 0] computes it from the shape and block.mass_kg (a mesh's with its products); else each > 0 "
+         "and each at most the sum of the other two");
   k.Pos(b.mesh_scale, "block.mesh_scale", "", "shape mesh: the file's coordinates times this are metres (0.001 for millimetres)");
 
   TetherModel& t = s.tether;

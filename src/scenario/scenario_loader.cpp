@@ -361,6 +361,13 @@ Scenario Build(const ScenarioSource& src) {
   if (const std::string why = NameProblem(s.name); !why.empty()) r.FailAt(P({"name"}), why);
   CheckNames(r, s);
   if (s.block.shape == ObjectShape::kMesh) LoadMesh(src, r, &s.block);
+  if (const Eigen::Vector3d& I = s.block.inertia_kg_m2; I != Eigen::Vector3d::Zero()) {
+    if (I.minCoeff() <= 0) r.FailAt(P({"block", "inertia_kg_m2"}), "must be [0, 0, 0] (from the shape) or all > 0");
+    for (int k = 0; k < 3; ++k)
+      if (I[k] > (I[(k + 1) % 3] + I[(k + 2) % 3]) * (1.0 + 1e-12))
+        r.FailAt(P({"block", "inertia_kg_m2"}), std::string("is no body's inertia: the moment about ") + "xyz"[k] +
+                                                    " exceeds the sum of the other two");
+  }
   if (s.block.shape == ObjectShape::kCylinder) {
     const int a = static_cast<int>(s.block.cylinder_axis);
     const double d1 = s.block.size_m[(a + 1) % 3], d2 = s.block.size_m[(a + 2) % 3];

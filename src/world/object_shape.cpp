@@ -35,7 +35,11 @@ ObjectShapeBt MakeObjectShape(const BlockConfig& b) {
   if (b.shape == ObjectShape::kBox) {
     out.shape = std::make_unique<btBoxShape>(ToBt(0.5 * b.size_m));
     out.shape->setMargin(margin);
-    out.shape->calculateLocalInertia(b.mass_kg, out.inertia_P);
+    if (b.inertia_kg_m2 == Eigen::Vector3d::Zero()) {
+      out.shape->calculateLocalInertia(b.mass_kg, out.inertia_P);
+    } else {
+      out.inertia_P = ToBt(b.inertia_kg_m2);
+    }
     return out;
   }
   // Principal axes of the inertia about the centre of mass.

@@ -17,8 +17,9 @@ std::vector<Polyhedron> ObjectParts_B(const BlockConfig& b);
 // Every vertex of the parts: the candidates for ground support.
 std::vector<Eigen::Vector3d> ObjectVertices_B(const BlockConfig& b);
 
-// The inertia about the centre of mass, in body axes (kg m^2): exact for the
-// box and the cylinder (not its prism), and for a mesh from its triangles.
+// The inertia about the centre of mass, in body axes (kg m^2): block.inertia_kg_m2
+// when given; else exact for the box and the cylinder (not its prism), and for
+// a mesh from its triangles.
 Eigen::Matrix3d ObjectInertia_B(const BlockConfig& b);
 
 // Whether p_B lies inside the solid or within tol_m of its surface.

@@ -60,6 +60,7 @@ struct BlockConfig {
   int cylinder_sides;      // kCylinder: faces of the prism that stands for it in support and planning
   std::string mesh_file;   // kMesh: OBJ, STL, PLY...; each mesh (object) in it is one convex part
   double mesh_scale;       // kMesh: the file's coordinates times this are metres
+  Eigen::Vector3d inertia_kg_m2;  // principal moments about body x, y, z through the centre of mass; zero: from the shape
   // kMesh, set by the loader: the parts in the body frame, whose origin is the
   // solid's centroid (the centre of mass) and whose axes are the file's; and
   // that centroid in the file's (scaled) coordinates.
