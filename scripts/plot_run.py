@@ -90,12 +90,35 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(out, "robots.png"), dpi=110)
     plt.close(fig)
-    TopView(d, summary, robots, os.path.join(out, "topview.png"), title)
+    scene_path = os.path.join(args.run_dir, "scene.json")
+    scene = json.load(open(scene_path)) if os.path.exists(scene_path) else {}
+    TopView(d, summary, scene, robots, os.path.join(out, "topview.png"), title)
     print(f"wrote tensions.png, block.png, robots.png, topview.png in {out}")
 
 
-def Footprint(d, i, size):
-    """The block's base corners in x-y at row i, from its pose (quaternion if logged)."""
+def Hull(points):
+    """Convex hull of 2-D points (monotone chain), counter-clockwise, closed."""
+    pts = sorted(map(tuple, points))
+    if len(pts) < 3:
+        return np.array(pts)
+
+    def half(seq):
+        out = []
+        for p in seq:
+            while len(out) >= 2 and ((out[-1][0] - out[-2][0]) * (p[1] - out[-2][1])
+                                     - (out[-1][1] - out[-2][1]) * (p[0] - out[-2][0])) <= 0:
+                out.pop()
+            out.append(p)
+        return out
+    lower, upper = half(pts), half(reversed(pts))
+    ring = lower[:-1] + upper[:-1]
+    return np.array(ring + ring[:1])
+
+
+def Footprint(d, i, size, parts=None):
+    """The block seen from above at row i, from its pose (quaternion if logged):
+    its base corners, or with parts (scene.json's convex parts, body frame) one
+    outline per part."""
     hx, hy, hz = (v / 2 for v in size)
     c = np.array([d["block_x_m"][i], d["block_y_m"][i], d["block_z_m"][i]])
     if "block_qw" in d:
@@ -106,19 +129,34 @@ def Footprint(d, i, size):
     else:
         a = d["block_angle_rad"][i]
         R = np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])
+    if parts:
+        return [Hull((np.array(q["vertices_m"]) @ R.T + c)[:, :2]) for q in parts]
     corners = np.array([[-hx, -hy, -hz], [hx, -hy, -hz], [hx, hy, -hz], [-hx, hy, -hz], [-hx, -hy, -hz]])
-    return (corners @ R.T + c)[:, :2]
+    return [(corners @ R.T + c)[:, :2]]
 
 
-def TopView(d, summary, robots, path, title):
+def TopView(d, summary, scene, robots, path, title):
     size = summary.get("block", {}).get("size_m", [0.3, 0.3, 0.5])
+    block = scene.get("block", {})
+    parts = block.get("parts") if block.get("shape", "box") != "box" else None
     fig, ax = plt.subplots(figsize=(7, 7))
     n = len(d["time_s"])
     for i, style, label in ((0, "-", "block at the start"), (n - 1, "-", "block at the end")):
-        f = Footprint(d, i, size)
-        ax.plot(f[:, 0], f[:, 1], style, lw=1.5 if i else 1.0, label=label)
+        for k, f in enumerate(Footprint(d, i, size, parts)):
+            line = ax.plot(f[:, 0], f[:, 1], style, lw=1.5 if i else 1.0, label=label if k == 0 else None,
+                           color=None if k == 0 else line[0].get_color())
     target = summary.get("control", {}).get("target_block_footprint_m")
-    if target:
+    target_pose = scene.get("control", {}).get("target")
+    if parts and target_pose:
+        # One outline per part at the target pose (the footprint's one hull would fill an L's notch).
+        w, x, y, z = target_pose["q_wxyz"]
+        R = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                      [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                      [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+        for k, q in enumerate(parts):
+            f = Hull((np.array(q["vertices_m"]) @ R.T + np.array(target_pose["p_m"]))[:, :2])
+            ax.plot(f[:, 0], f[:, 1], ":", color="k", lw=1.2, label="target" if k == 0 else None)
+    elif target:
         f = np.array(target + [target[0]])
         ax.plot(f[:, 0], f[:, 1], ":", color="k", lw=1.2, label="target")
     ax.plot(d["pivot_x_m"], d.get("pivot_y_m", d["block_y_m"] * 0), lw=0.8, color="0.4", label="pivot track")
