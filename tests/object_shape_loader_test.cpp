@@ -149,9 +149,8 @@ TEST(ObjectShapeLoader, GivenInertiaReplacesTheShapesAndIsChecked) {
 TEST(ObjectShapeLoader, BadMeshesAreOneClearLine) {
   const fs::path d = TempDir("bad");
   const std::string cube = CubeObj("c", {0, 0, 0}, 0.2, 0);
-  // Not convex: an L as one object (three cubes' outline would do; two
-  // overlapping-free cubes merged into one object are not convex as a whole
-  // only when they form an L).
+  // An L of three cubes, each its own (convex) part: it loads, and an
+  // attachment in its notch is refused (below).
   Write(d / "l.obj", CubeObj("l", {0, 0, 0}, 0.2, 0) + CubeObj("l2", {0.2, 0, 0}, 0.2, 8) +
                          CubeObj("l3", {0, 0.2, 0}, 0.2, 16));
   // Open: a cube missing its last face.
@@ -181,7 +180,8 @@ TEST(ObjectShapeLoader, BadMeshesAreOneClearLine) {
   EXPECT_EQ(error("open.obj"), at + "open.obj: part 'c' is not closed (an edge belongs to one triangle only)");
   EXPECT_EQ(error("flipped.obj"), at + "flipped.obj: part 'c' encloses no volume or is inside out (its triangles must run "
                                        "counter-clockwise seen from outside)");
-  EXPECT_EQ(error("junk.obj"), at + (d / "junk.obj").string() + " holds no triangles");
+  EXPECT_EQ(error("junk.obj").rfind(at + (d / "junk.obj").string() + " cannot be read as a mesh: Validation failed", 0), 0u)
+      << error("junk.obj");   // an OBJ of no faces: Open Asset Import's validation refuses it
   EXPECT_EQ(error("junk.qqq").rfind(at + (d / "junk.qqq").string() + " cannot be read as a mesh: ", 0), 0u) << error("junk.qqq");
   for (const std::string& file : {"open.obj", "flipped.obj", "junk.obj", "junk.qqq", "missing.obj"})
   {

@@ -14,6 +14,7 @@
 #include "converge_check.h"
 #include "sim_fixture.h"
 #include "tethersim/app/simulation.h"
+#include "tethersim/scenario/initial_pose.h"
 #include "tethersim/scenario/scenario_loader.h"
 
 namespace tethersim {
@@ -39,6 +40,10 @@ AtRest RestOf(const std::string& block_yaml, double seconds) {
   Simulation sim(s);
   World& w = sim.world();
   const BlockState b0 = w.Block();
+  // The world reports the body frame's pose (not Bullet's principal frame).
+  const Eigen::Isometry3d X0 = InitialBlockPose(s);
+  EXPECT_LT((b0.p_WB_m - X0.translation()).norm(), 1e-12);
+  EXPECT_LT(b0.R_WB.angularDistance(Eigen::Quaterniond(X0.linear())), 1e-9);
   const double mg = s.block.mass_kg * s.gravity_m_s2;
   AtRest out;
   double total_N = 0;

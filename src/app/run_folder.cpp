@@ -29,15 +29,17 @@ using Json = nlohmann::ordered_json;
 
 Json Num(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
-// The outline of the final target's base in x-y (a box's four corners), for plots.
+// The outline in x-y of what the final target puts on the ground (its lowest
+// vertices: a box's four corners, a tilted box's edge), for plots.
 Json TargetFootprint(const Scenario& s) {
   const Eigen::Isometry3d X = TargetBlockPose(s);
-  const std::vector<Eigen::Vector3d> vertices = ObjectVertices_B(s.block);
+  std::vector<Eigen::Vector3d> vertices_W;
+  for (const Eigen::Vector3d& v : ObjectVertices_B(s.block)) vertices_W.push_back(X * v);
   double bottom = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& v : vertices) bottom = std::min(bottom, v.z());
+  for (const Eigen::Vector3d& v : vertices_W) bottom = std::min(bottom, v.z());
   std::vector<Eigen::Vector3d> base;
-  for (const Eigen::Vector3d& v : vertices)
-    if (v.z() <= bottom + 1e-9 * s.block.size_m.maxCoeff()) base.push_back(X * v);
+  for (const Eigen::Vector3d& v : vertices_W)
+    if (v.z() <= bottom + 1e-6) base.push_back(v);
   Json out = Json::array();
   for (std::size_t i : ConvexHullXY(base)) out.push_back({base[i].x(), base[i].y()});
   return out;

@@ -16,8 +16,7 @@ ObjectEstimator::ObjectEstimator(const Eigen::Vector3d& p_pivot_B, const Eigen::
       filter_s_(filter_s),
       dt_s_(dt_s),
       contact_gap_m_(contact_gap_m),
-      rolling_radius_m_(rolling_radius_m),
-      ref_is_pivot_(p_ref_B == p_pivot_B) {}
+      rolling_radius_m_(rolling_radius_m) {}
 
 Eigen::Vector3d ObjectEstimator::Smooth(const Eigen::Vector3d& state, const Eigen::Vector3d& value) const {
   if (!started_ || filter_s_ <= 0) return value;
@@ -31,11 +30,8 @@ const ObjectEstimate& ObjectEstimator::Update(const BlockState& block, const std
   const bool rolls = rolling_radius_m_ > 0;
   e_.p_pivot_W = rolls ? Eigen::Vector3d(block.p_WB_m - rolling_radius_m_ * Eigen::Vector3d::UnitZ())
                        : Eigen::Vector3d(block.p_WB_m + e_.R_WB * p_pivot_B_);
-  e_.p_ref_W = rolls && ref_is_pivot_ ? e_.p_pivot_W : Eigen::Vector3d(block.p_WB_m + e_.R_WB * p_ref_B_);
-  // A rolling contact moves with the centre; a body point with the body.
-  const Eigen::Vector3d v_ref = rolls && ref_is_pivot_
-                                    ? block.v_WB_m_s
-                                    : Eigen::Vector3d(block.v_WB_m_s + block.w_WB_rad_s.cross(e_.p_ref_W - block.p_WB_m));
+  e_.p_ref_W = block.p_WB_m + e_.R_WB * p_ref_B_;
+  const Eigen::Vector3d v_ref = block.v_WB_m_s + block.w_WB_rad_s.cross(e_.p_ref_W - block.p_WB_m);
   e_.v_ref_W = Smooth(e_.v_ref_W, v_ref);
   e_.w_W = Smooth(e_.w_W, block.w_WB_rad_s);
   e_.support = GroundSupport(contacts, contact_gap_m_);

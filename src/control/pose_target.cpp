@@ -5,9 +5,6 @@
 #include <limits>
 
 namespace tethersim {
-Eigen::Vector3d TiltAxis_B(TiltAxis axis) {
-  return axis == TiltAxis::kX ? Eigen::Vector3d(0, 1, 0) : Eigen::Vector3d(-1, 0, 0);
-}
 
 Eigen::Matrix3d TiltedOrientation(double yaw_rad, TiltAxis axis, double tilt_rad) {
   return (Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(tilt_rad, TiltAxis_B(axis)))

@@ -46,7 +46,7 @@ Start StartOf(const Scenario& s, const Eigen::Isometry3d& X) {
   for (const Eigen::Vector3d& v : vertices) lowest = std::min(lowest, (X * v).z());
   for (const Eigen::Vector3d& v : vertices) {
     const Eigen::Vector3d c = X * v;
-    if (c.z() <= lowest + std::max(s.control.contact_gap_m, 1e-6)) st.support_W.push_back(c);
+    if (c.z() <= lowest + 1e-6) st.support_W.push_back(c);   // exact geometry: no contact gap
   }
   return st;
 }
@@ -172,11 +172,15 @@ struct TipEdge {
 };
 
 std::string EdgeName(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& out_W) {
-  const Eigen::Vector3d o = R_WB.transpose() * out_W;
+  // The body axis whose direction seen from above is out_W (a tilted body's too).
   const char* names[4] = {"+x", "-x", "+y", "-y"};
   const Eigen::Vector3d axes[4] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
-  for (int k = 0; k < 4; ++k)
-    if (o.dot(axes[k]) > 1.0 - 1e-9) return names[k];
+  for (int k = 0; k < 4; ++k) {
+    Eigen::Vector3d d = R_WB * axes[k];
+    d.z() = 0.0;
+    if (d.norm() > 1e-9 && d.normalized().dot(out_W) > 1.0 - 1e-9) return names[k];
+  }
+  const Eigen::Vector3d o = R_WB.transpose() * out_W;
   char buf[48];
   std::snprintf(buf, sizeof buf, "facing %+.0f deg", std::atan2(o.y(), o.x()) * 180.0 / M_PI);
   return buf;

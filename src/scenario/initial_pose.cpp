@@ -8,6 +8,10 @@
 
 namespace tethersim {
 
+Eigen::Vector3d TiltAxis_B(TiltAxis axis) {
+  return axis == TiltAxis::kX ? Eigen::Vector3d(0, 1, 0) : Eigen::Vector3d(-1, 0, 0);
+}
+
 double PivotSide(const Scenario& s) {
   const ControlConfig& c = s.control;
   std::vector<double> tilts;

@@ -28,6 +28,10 @@ void Collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
     for (unsigned f = 0; f < m.mNumFaces; ++f) {
       const aiFace& face = m.mFaces[f];
       if (face.mNumIndices != 3) continue;
+      if (face.mIndices[0] >= m.mNumVertices || face.mIndices[1] >= m.mNumVertices || face.mIndices[2] >= m.mNumVertices) {
+        out->error = "has a face with a vertex index out of range";
+        return;
+      }
       p.triangles.emplace_back(weld[face.mIndices[0]], weld[face.mIndices[1]], weld[face.mIndices[2]]);
     }
     if (p.triangles.empty()) continue;
@@ -43,13 +47,14 @@ MeshFileParts ReadMeshFile(const std::string& path, double scale) {
   MeshFileParts out;
   Assimp::Importer importer;
   // No smoothing, no normals: only the positions and the faces are used.
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode) {
     out.error = std::string("cannot be read as a mesh: ") + importer.GetErrorString();
     return out;
   }
   Collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, &out);
-  if (out.parts.empty()) out.error = "holds no triangles";
+  if (out.error.empty() && out.parts.empty()) out.error = "holds no triangles";
   return out;
 }
 

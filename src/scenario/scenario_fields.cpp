@@ -396,10 +396,11 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
            "shape cylinder: the body axis along the cylinder's axis: z stands it on its base, x or y lays it on its side "
            "(y rolls it along x when it tilts about y, tilt_axis x)");
   k.Int(b.cylinder_sides, "block.cylinder_sides", 8, 1024,
-        "shape cylinder: faces of the prism inscribed in the cylinder that stands for it where the controller plans on "
+        "shape cylinder: a multiple of 4: faces of the prism inscribed in the cylinder that stands for it where the controller plans on "
         "vertices (its support at the start, the feasibility check, the drawings); the physics uses the true cylinder");
   k.Str(b.mesh_file, "block.mesh_file",
-        "shape mesh: the mesh file (OBJ, STL, PLY, OFF...), relative to the file that names it; each mesh in it (an OBJ "
+        "shape mesh: the mesh file (OBJ, STL, PLY, OFF...), relative to the scenario file that names it (from --set or a "
+        "sweep file: to the working directory); each mesh in it (an OBJ "
         "object or group) is a closed convex part, and the parts do not overlap; the body frame's origin is the solid's "
         "centroid, its axes the file's",
         "config");

@@ -302,6 +302,10 @@ void CheckNames(const Reader& r, Scenario& s) {
   }
 }
 
+// Meshes above this are refused: the checks and the winding numbers take time
+// of triangles x vertices, and scene.json carries every triangle.
+constexpr std::size_t kMaxMeshTriangles = 20000;
+
 // Reads block.mesh_file (relative to the file that names it), checks each part
 // is a closed convex solid, and puts the parts in the body frame: origin at
 // the solid's centroid.
@@ -316,6 +320,11 @@ void LoadMesh(const ScenarioSource& src, const Reader& r, BlockConfig* b) {
   if (!fs::is_regular_file(file, ec)) r.FailAt(key, "no such file: " + file.string());
   const MeshFileParts m = ReadMeshFile(file.string(), b->mesh_scale);
   if (!m.error.empty()) r.FailAt(key, file.string() + " " + m.error);
+  std::size_t triangles = 0;
+  for (const Polyhedron& part : m.parts) triangles += part.triangles.size();
+  if (triangles > kMaxMeshTriangles)
+    r.FailAt(key, file.string() + " has " + std::to_string(triangles) + " triangles; at most " +
+                      std::to_string(kMaxMeshTriangles) + " (a convex part needs few: simplify it)");
   std::vector<MassProperties> props;
   for (std::size_t i = 0; i < m.parts.size(); ++i) {
     const Polyhedron& part = m.parts[i];
@@ -369,6 +378,9 @@ Scenario Build(const ScenarioSource& src) {
                                                     " exceeds the sum of the other two");
   }
   if (s.block.shape == ObjectShape::kCylinder) {
+    if (s.block.cylinder_sides % 4 != 0)
+      r.FailAt(P({"block", "cylinder_sides"}), "must be a multiple of 4, so that the prism has a vertex at the cylinder's "
+                                                "lowest and outermost points along the body axes");
     const int a = static_cast<int>(s.block.cylinder_axis);
     const double d1 = s.block.size_m[(a + 1) % 3], d2 = s.block.size_m[(a + 2) % 3];
     if (std::abs(d1 - d2) > 1e-12 * std::max(d1, d2))
@@ -377,6 +389,14 @@ Scenario Build(const ScenarioSource& src) {
   }
   const TetherModel& t = s.tether;
   const ControlConfig& c = s.control;
+  if (c.enabled && RollingRadius(s.block, TiltAxis_B(c.tilt_axis)) > 0) {
+    const std::string rolls = "a cylinder lying along the tilt's axis rolls as it tilts";
+    if (c.x_reference != XReference::kCentre)
+      r.FailAt(P({"control", "x_reference"}), "must be centre: " + rolls + ", so its pivot is its moving contact line, "
+                                              "no point of the body");
+    if (c.sequence != Sequence::kSimultaneous)
+      r.FailAt(P({"control", "sequence"}), "must be simultaneous: " + rolls + " and cannot slide first");
+  }
   if (s.robot.track_m <= s.robot.wheel_width_m)
     r.FailAt(P({"robot", "track_m"}), "must exceed robot.wheel_width_m so the wheels do not overlap");
   if (c.max_tension_N <= c.min_tension_N)

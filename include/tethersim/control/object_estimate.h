@@ -39,8 +39,8 @@ class ObjectEstimator {
   // p_pivot_B, p_ref_B: body-frame points; filter_s: low-pass time constant
   // (0: none); contact_gap_m: as GroundSupport(). rolling_radius_m > 0: the
   // body rolls on the ground (a lying cylinder), so its pivot is its contact
-  // line, that far below the centre of mass, not a point of the body; and a
-  // reference point at the pivot is that contact too.
+  // line, that far below the centre of mass, not a point of the body (its
+  // reference point is then its centre: the loader requires x_reference centre).
   ObjectEstimator(const Eigen::Vector3d& p_pivot_B, const Eigen::Vector3d& p_ref_B, double filter_s, double dt_s,
                   double contact_gap_m, double rolling_radius_m = 0.0);
 
@@ -54,7 +54,6 @@ class ObjectEstimator {
 
   Eigen::Vector3d p_pivot_B_, p_ref_B_;
   double filter_s_, dt_s_, contact_gap_m_, rolling_radius_m_;
-  bool ref_is_pivot_;
   bool started_ = false;
   std::vector<Eigen::Vector3d> u_state_;   // the low-passed directions before normalising
   ObjectEstimate e_;

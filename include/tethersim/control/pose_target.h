@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "tethersim/scenario/initial_pose.h"
 #include "tethersim/scenario/scenario.h"
 
 namespace tethersim {
@@ -27,9 +28,6 @@ struct PoseError {
   double tilt_rad = 0.0;      // the part of the rotation error about the pivot edge's axis (as the target's tilt)
   double yaw_rad = 0.0;       // the part about world +z
 };
-
-// The axis a tilt turns about, in the body frame: x tilts about body +y, y about body -x.
-Eigen::Vector3d TiltAxis_B(TiltAxis axis);
 
 // The orientation of a block turned by yaw about world +z and tilted by tilt
 // about its pivot edge (axis x: about its body y; axis y: about its body -x).

@@ -10,6 +10,9 @@
 
 namespace tethersim {
 
+// The axis a tilt turns about, in the body frame: x tilts about body +y, y about body -x.
+Eigen::Vector3d TiltAxis_B(TiltAxis axis);
+
 // The block's pivot: the midpoint of the bottom edge it tilts about, in the
 // block frame (origin at the centre of mass). For any shape: the point on the
 // body's centre line, at the height of its lowest vertex, as far out toward
