@@ -25,35 +25,9 @@ from matplotlib.patches import Polygon  # noqa: E402
 EDGES = [(a, b) for a in range(8) for b in range(a + 1, 8) if bin(a ^ b).count("1") == 1]
 
 
-def rotation(q):
-    """Rotation matrix of a unit quaternion (w, x, y, z)."""
-    w, x, y, z = q
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
-
-
 def box_corners(p, R, half):
     signs = np.array([[(1 if k & 1 else -1), (1 if k & 2 else -1), (1 if k & 4 else -1)] for k in range(8)])
     return (signs * half) @ R.T + p
-
-
-def hull(points):
-    """Convex hull of 2-D points (monotone chain), counter-clockwise."""
-    pts = sorted(map(tuple, points))
-    if len(pts) < 3:
-        return np.array(pts)
-
-    def half(seq):
-        out = []
-        for p in seq:
-            while len(out) >= 2 and ((out[-1][0] - out[-2][0]) * (p[1] - out[-2][1])
-                                     - (out[-1][1] - out[-2][1]) * (p[0] - out[-2][0])) <= 0:
-                out.pop()
-            out.append(p)
-        return out
-    lower, upper = half(pts), half(reversed(pts))
-    return np.array(lower[:-1] + upper[:-1])
 
 
 def main():
@@ -101,7 +75,7 @@ def main():
     def block_pose(i):
         p = np.array([d["block_x_m"][i], d.get("block_y_m", np.zeros(n))[i], d["block_z_m"][i]])
         if has_q:
-            R = rotation([d["block_qw"][i], d["block_qx"][i], d["block_qy"][i], d["block_qz"][i]])
+            R = _mpl.rotation([d["block_qw"][i], d["block_qx"][i], d["block_qy"][i], d["block_qz"][i]])
         else:
             a = d["block_angle_rad"][i]
             R = np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])
@@ -136,9 +110,9 @@ def main():
         ax.set_aspect("equal")
     target = scene.get("control", {}).get("target")
     if target:
-        for tc in placed(np.array(target["p_m"]), rotation(target["q_wxyz"])):
+        for tc in placed(np.array(target["p_m"]), _mpl.rotation(target["q_wxyz"])):
             for ax, (u, v) in ((side, (0, 2)), (top, (0, 1))):
-                ax.add_patch(Polygon(hull(tc[:, [u, v]]), closed=True, fill=False, ec="#3b6fd1", ls="--", lw=1))
+                ax.add_patch(Polygon(_mpl.hull(tc[:, [u, v]]), closed=True, fill=False, ec="#3b6fd1", ls="--", lw=1))
     blocks = {ax: [ax.add_patch(Polygon(np.zeros((4, 2)), closed=True, fc="#c9a66b", ec="k", alpha=0.9)) for _ in parts]
               for ax in (side, top)}
     edges = {ax: [ax.plot([], [], "k-", lw=0.6)[0] for _ in (EDGES if is_box else [])] for ax in (side, top)}
@@ -157,7 +131,7 @@ def main():
         c = cs[0]
         for ax, (u, v) in ((side, (0, 2)), (top, (0, 1))):
             for patch, cp in zip(blocks[ax], cs):
-                patch.set_xy(hull(cp[:, [u, v]]))
+                patch.set_xy(_mpl.hull(cp[:, [u, v]]))
             for line, (a, b) in zip(edges[ax], EDGES):
                 line.set_data([c[a, u], c[b, u]], [c[a, v], c[b, v]])
             for name in tethers:

@@ -97,22 +97,9 @@ def main():
 
 
 def Hull(points):
-    """Convex hull of 2-D points (monotone chain), counter-clockwise, closed."""
-    pts = sorted(map(tuple, points))
-    if len(pts) < 3:
-        return np.array(pts)
-
-    def half(seq):
-        out = []
-        for p in seq:
-            while len(out) >= 2 and ((out[-1][0] - out[-2][0]) * (p[1] - out[-2][1])
-                                     - (out[-1][1] - out[-2][1]) * (p[0] - out[-2][0])) <= 0:
-                out.pop()
-            out.append(p)
-        return out
-    lower, upper = half(pts), half(reversed(pts))
-    ring = lower[:-1] + upper[:-1]
-    return np.array(ring + ring[:1])
+    """Convex hull of 2-D points, counter-clockwise, closed (for plotting)."""
+    ring = _mpl.hull(points)
+    return np.vstack([ring, ring[:1]]) if len(ring) else ring
 
 
 def Footprint(d, i, size, parts=None):
@@ -149,10 +136,7 @@ def TopView(d, summary, scene, robots, path, title):
     target_pose = scene.get("control", {}).get("target")
     if parts and target_pose:
         # One outline per part at the target pose (the footprint's one hull would fill an L's notch).
-        w, x, y, z = target_pose["q_wxyz"]
-        R = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                      [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                      [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+        R = _mpl.rotation(target_pose["q_wxyz"])
         for k, q in enumerate(parts):
             f = Hull((np.array(q["vertices_m"]) @ R.T + np.array(target_pose["p_m"]))[:, :2])
             ax.plot(f[:, 0], f[:, 1], ":", color="k", lw=1.2, label="target" if k == 0 else None)
