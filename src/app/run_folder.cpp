@@ -2,12 +2,11 @@
 
 #include <unistd.h>
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -32,14 +31,7 @@ Json Num(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 // The outline in x-y of what the final target puts on the ground (its lowest
 // vertices: a box's four corners, a tilted box's edge), for plots.
 Json TargetFootprint(const Scenario& s) {
-  const Eigen::Isometry3d X = TargetBlockPose(s);
-  std::vector<Eigen::Vector3d> vertices_W;
-  for (const Eigen::Vector3d& v : ObjectVertices_B(s.block)) vertices_W.push_back(X * v);
-  double bottom = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& v : vertices_W) bottom = std::min(bottom, v.z());
-  std::vector<Eigen::Vector3d> base;
-  for (const Eigen::Vector3d& v : vertices_W)
-    if (v.z() <= bottom + 1e-6) base.push_back(v);
+  const std::vector<Eigen::Vector3d> base = BaseVertices_W(s.block, TargetBlockPose(s));
   Json out = Json::array();
   for (std::size_t i : ConvexHullXY(base)) out.push_back({base[i].x(), base[i].y()});
   return out;

@@ -41,13 +41,7 @@ Start StartOf(const Scenario& s, const Eigen::Isometry3d& X) {
   }
   st.min_N = Eigen::Map<Eigen::VectorXd>(lo.data(), static_cast<int>(lo.size()));
   st.max_N = Eigen::Map<Eigen::VectorXd>(hi.data(), static_cast<int>(hi.size()));
-  const std::vector<Eigen::Vector3d> vertices = ObjectVertices_B(s.block);
-  double lowest = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& v : vertices) lowest = std::min(lowest, (X * v).z());
-  for (const Eigen::Vector3d& v : vertices) {
-    const Eigen::Vector3d c = X * v;
-    if (c.z() <= lowest + 1e-6) st.support_W.push_back(c);   // exact geometry: no contact gap
-  }
+  st.support_W = BaseVertices_W(s.block, X);   // exact geometry: no contact gap
   return st;
 }
 
@@ -249,7 +243,6 @@ std::vector<TipEdge> TipEdges(const Scenario& s, const Start& st) {
   }
   return out;
 }
-
 
 }  // namespace
 

@@ -5,7 +5,6 @@
 #include "tethersim/scenario/initial_pose.h"
 #include "tethersim/scenario/object_geometry.h"
 
-
 namespace tethersim {
 namespace {
 
@@ -41,12 +40,7 @@ WrenchLawParams WrenchLawFromScenario(const Scenario& s) {
   // The caps use the inertia about the pivot edge, as the planar rule did.
   const Eigen::Vector3d r = PivotPoint_B(s);
   const Eigen::Vector3d& a = p.tilt_axis_B;
-  const Eigen::Vector3d h = 0.5 * s.block.size_m;
-  const double lever = c.tilt_axis == TiltAxis::kX ? h.x() : h.y();
-  // A box's in closed form (as before shapes, to the last bit); any shape's about the pivot's axis.
-  const double tip_inertia = s.block.shape == ObjectShape::kBox && s.block.inertia_kg_m2 == Eigen::Vector3d::Zero()
-                                 ? s.block.mass_kg * 4.0 * (lever * lever + h.z() * h.z()) / 3.0
-                                 : a.dot(p.inertia_com_B * a) + s.block.mass_kg * (r - r.dot(a) * a).squaredNorm();
+  const double tip_inertia = a.dot(p.inertia_com_B * a) + s.block.mass_kg * (r - r.dot(a) * a).squaredNorm();
   p.max_rotation_rad = ErrorCapForRate(tip_inertia, c.accel_time_s, c.angle_damping_N_m_s_rad, c.max_angle_rate_rad_s);
   p.max_position_m = ErrorCapForRate(s.block.mass_kg, c.accel_time_s, c.x_damping_N_s_m, c.max_x_speed_m_s);
   p.angle_damping_N_m_s_rad = c.angle_damping_N_m_s_rad;

@@ -1,6 +1,8 @@
 #include "tethersim/scenario/object_geometry.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tethersim {
 namespace {
@@ -25,6 +27,16 @@ std::vector<Eigen::Vector3d> ObjectVertices_B(const BlockConfig& b) {
   std::vector<Eigen::Vector3d> out;
   for (const Polyhedron& p : ObjectParts_B(b)) out.insert(out.end(), p.vertices.begin(), p.vertices.end());
   return out;
+}
+
+std::vector<Eigen::Vector3d> BaseVertices_W(const BlockConfig& b, const Eigen::Isometry3d& X_WB) {
+  std::vector<Eigen::Vector3d> all, base;
+  for (const Eigen::Vector3d& v : ObjectVertices_B(b)) all.push_back(X_WB * v);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& v : all) lowest = std::min(lowest, v.z());
+  for (const Eigen::Vector3d& v : all)
+    if (v.z() <= lowest + 1e-6) base.push_back(v);
+  return base;
 }
 
 Eigen::Matrix3d ObjectInertia_B(const BlockConfig& b) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "tethersim/math/polyhedron.h"
@@ -16,6 +17,10 @@ std::vector<Polyhedron> ObjectParts_B(const BlockConfig& b);
 
 // Every vertex of the parts: the candidates for ground support.
 std::vector<Eigen::Vector3d> ObjectVertices_B(const BlockConfig& b);
+
+// The vertices the body at pose X_WB rests on: those within 1e-6 m of the
+// lowest, in the world frame (a box's bottom corners, a tilted box's edge).
+std::vector<Eigen::Vector3d> BaseVertices_W(const BlockConfig& b, const Eigen::Isometry3d& X_WB);
 
 // The inertia about the centre of mass, in body axes (kg m^2): block.inertia_kg_m2
 // when given; else exact for the box and the cylinder (not its prism), and for
