@@ -47,7 +47,7 @@ find_package(Threads REQUIRED)
 # so that tethersim runs from any folder with the defaults it was built with.
 set(EMBEDDED_FILES
   config/world.yaml config/solver.yaml config/block.yaml config/tether.yaml
-  config/robot.yaml config/control.yaml config/run.yaml scenarios/default.yaml)
+  config/robot.yaml config/control.yaml config/run.yaml config/plan.yaml scenarios/default.yaml)
 set(EMBED_CPP ${CMAKE_BINARY_DIR}/generated/embedded_files.cpp)
 set(EMBED_INPUTS)
 foreach(f ${EMBEDDED_FILES})
@@ -132,6 +132,7 @@ add_library(tethersim_control STATIC
   src/control/robot_limits.cpp
   src/control/progress_monitor.cpp
   src/control/task_feasibility.cpp
+  src/control/attachment_planner.cpp
   src/control/grasp_controller.cpp
   src/control/tension_tracker.cpp
   src/control/controller_bank.cpp)
@@ -148,6 +149,7 @@ add_library(tethersim_app STATIC
   src/app/run_folder.cpp
   src/app/run_command.cpp
   src/app/analyze_command.cpp
+  src/app/plan_command.cpp
   src/app/sweep_folder.cpp
   src/app/sweep_command.cpp
   src/app/view_command.cpp

@@ -9,6 +9,7 @@
 
 #include "tethersim/app/analyze_command.h"
 #include "tethersim/app/build_info.h"
+#include "tethersim/app/plan_command.h"
 #include "tethersim/app/run_command.h"
 #include "tethersim/app/sweep_command.h"
 #include "tethersim/app/view_command.h"
@@ -63,6 +64,16 @@ int Main(int argc, char** argv) {
   analyze_cmd->add_option("scenario", analyze_path, "scenario YAML file (default: the embedded default)");
   analyze_cmd->add_option("--set", analyze_sets, "override a key (repeatable)");
 
+  tethersim::PlanOptions plan;
+  auto* plan_cmd = app.add_subcommand(
+      "plan-attachments",
+      "propose tether attachment points and robot starts for the scenario's task, and write a scenario that runs it "
+      "(exit 4 if no feasible set is found)");
+  plan_cmd->add_option("scenario", plan.scenario_path, "scenario YAML file (default: the embedded default)");
+  plan_cmd->add_option("--set", plan.overrides, "override a key, e.g. --set plan.robots=3 (repeatable)")
+      ->allow_extra_args(false);
+  auto* plan_out = plan_cmd->add_option("--out", plan.out_path, "the scenario file to write")->required();
+
   tethersim::SweepOptions sweep;
   std::string shard;
   auto* sweep_cmd = app.add_subcommand("sweep", "run every combination of a sweep file, in parallel, resumable");
@@ -89,6 +100,10 @@ int Main(int argc, char** argv) {
     return 0;
   }
   if (*analyze_cmd) return tethersim::AnalyzeCommand(analyze_path, analyze_sets);
+  if (*plan_cmd) {
+    RejectEmpty(plan_out, plan.out_path);
+    return tethersim::PlanCommand(plan);
+  }
   if (*sweep_cmd) {
     RejectEmpty(sweep_out, sweep.out_dir);
     if (sweep_cmd->count("--shard") > 0) tethersim::ParseShard(shard, &sweep.shard_k, &sweep.shard_n);

@@ -246,7 +246,7 @@ std::vector<TipEdge> TipEdges(const Scenario& s, const Start& st) {
 
 }  // namespace
 
-TaskFeasibility AnalyzeTask(const Scenario& s) {
+TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only) {
   TaskFeasibility out;
   const Start st = StartOf(s, InitialBlockPose(s));
   const double mu = s.block.ground_mu;
@@ -292,6 +292,7 @@ TaskFeasibility AnalyzeTask(const Scenario& s) {
   const char* slide_names[4] = {"slide +x", "slide -x", "slide +y", "slide -y"};
   const Eigen::Vector2d slide_dirs[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
   auto slide = [&](const std::string& name, const Eigen::Vector2d& dir, bool needed) {
+    if (needed_only && !needed) return;
     Wrench d = Wrench::Zero();
     d.head<2>() = dir;
     MotionMargin m = Margin(s, st, name, O, Sliding(st.support_W, O, dir, 0.0, mu), d, "N");
@@ -311,6 +312,7 @@ TaskFeasibility AnalyzeTask(const Scenario& s) {
     slide(name, step.normalized(), true);
   }
   for (int k = 0; k < 2; ++k) {
+    if (needed_only && !need[4 + k]) continue;
     const double sign = k == 0 ? 1.0 : -1.0;
     Wrench d = Wrench::Zero();
     d(5) = sign;
@@ -327,11 +329,13 @@ TaskFeasibility AnalyzeTask(const Scenario& s) {
     const bool is_pivot = DistanceToSegment(st.X_WB * pivot_B, e.a_W, e.b_W) < 1e-6;
     for (int sense : {1, -1}) {
       if (sense < 0 && !tilted) continue;   // upright: tipping back is no motion
+      const bool needed = is_pivot && (sense > 0 ? tip_further : tip_back);
+      if (needed_only && !needed) continue;
       Wrench d = Wrench::Zero();
       d.tail<3>() = sense * over;
       MotionMargin m = Margin(s, st, std::string(sense > 0 ? "tip over " : "tip back from ") + e.name + " edge", e.mid_W,
                               Sticking(e.on_W, e.mid_W, mu, c.friction_facets), d, "N m");
-      m.needed = is_pivot && (sense > 0 ? tip_further : tip_back);
+      m.needed = needed;
       out.motions.push_back(m);
     }
   }

@@ -17,7 +17,7 @@ std::string_view EmbeddedFile(const std::string& path) {
 const std::vector<std::string>& ConfigFiles() {
   static const std::vector<std::string> files = {
       "config/world.yaml", "config/solver.yaml", "config/block.yaml", "config/tether.yaml",
-      "config/robot.yaml", "config/control.yaml", "config/run.yaml"};
+      "config/robot.yaml", "config/control.yaml", "config/run.yaml", "config/plan.yaml"};
   return files;
 }
 

@@ -454,6 +454,34 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
   k.Pos(s.limits.max_distance_m, "limits.max_distance_m", "m", "a body farther than this from the origin stops the run (exit 3)");
 
   VisitControl(k, s.control);
+
+  PlanConfig& p = s.plan;
+  k.Int(p.robots, "plan.robots", 0, 64,
+        "plan-attachments: robots to place, each with one tether (0: as many as the scenario's tethers with a robot end)");
+  k.Pos(p.surface_spacing_m, "plan.surface_spacing_m", "m",
+        "plan-attachments: candidate attachment points lie on a grid of about this spacing on each face of the object");
+  k.NonNeg(p.min_height_m, "plan.min_height_m", "m",
+           "plan-attachments: candidate attachments are at least this high above the ground at the start");
+  k.Int(p.azimuths, "plan.azimuths", 1, 360,
+        "plan-attachments: robot directions tried around each attachment, evenly spaced from world +x");
+  k.Pos(p.robot_distance_min_m, "plan.robot_distance_min_m", "m",
+        "plan-attachments: the least horizontal distance from an attachment to its robot's hitch");
+  k.Pos(p.robot_distance_max_m, "plan.robot_distance_max_m", "m",
+        "plan-attachments: the greatest (at least plan.robot_distance_min_m)");
+  k.Int(p.robot_distance_steps, "plan.robot_distance_steps", 1, 100,
+        "plan-attachments: distances tried, evenly from the least to the greatest (1: the least)");
+  k.NonNeg(p.clearance_m, "plan.clearance_m", "m",
+           "plan-attachments: the gap kept between a robot's footprint (its bounding circle) and the object's, and "
+           "between two robots'");
+  k.NonNeg(p.tether_clearance_m, "plan.tether_clearance_m", "m",
+           "plan-attachments: a tether's straight line keeps this far from the object's surface, past its attachment");
+  k.Num(p.slack, "plan.slack", "", 0.0, 1.0, "plan-attachments: each tether's length is its straight distance x (1 + this)");
+  k.Int(p.restarts, "plan.restarts", 0, 1000,
+        "plan-attachments: random starting sets (from seed) searched besides the evenly spaced one");
+  k.Int(p.rounds, "plan.rounds", 1, 1000, "plan-attachments: passes over the robots at most, per starting set");
+  k.NonNeg(p.moment_arm_m, "plan.moment_arm_m", "m",
+           "plan-attachments: margins are compared as forces, a moment's divided by this arm (0: half the diagonal of the "
+           "object's bounding box)");
 }
 
 }  // namespace tethersim

@@ -397,6 +397,9 @@ Scenario Build(const ScenarioSource& src) {
     if (c.sequence != Sequence::kSimultaneous)
       r.FailAt(P({"control", "sequence"}), "must be simultaneous: " + rolls + " and cannot slide first");
   }
+  if (s.plan.robot_distance_max_m < s.plan.robot_distance_min_m)
+    r.FailAt(P({"plan", "robot_distance_max_m"}), "must be at least plan.robot_distance_min_m (" +
+                                                      Fmt(s.plan.robot_distance_min_m) + " m)");
   if (s.robot.track_m <= s.robot.wheel_width_m)
     r.FailAt(P({"robot", "track_m"}), "must exceed robot.wheel_width_m so the wheels do not overlap");
   if (c.max_tension_N <= c.min_tension_N)

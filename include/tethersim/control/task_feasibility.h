@@ -30,6 +30,8 @@ struct TaskFeasibility {
   std::string reason;      // the first needed motion that is not, in one line
 };
 
-TaskFeasibility AnalyzeTask(const Scenario& s);
+// needed_only: only the motions the target needs are computed and listed (a
+// planner scoring many candidates).
+TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only = false);
 
 }  // namespace tethersim

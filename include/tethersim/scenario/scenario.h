@@ -249,6 +249,24 @@ struct ControlConfig {
   TrackerConfig tracker;            // the default tracker of every robot (robots[].tracker overrides it)
 };
 
+// `tethersim plan-attachments`: the candidates it tries for where the robots'
+// tethers attach to the object and where the robots start (docs/planning.md).
+struct PlanConfig {
+  int robots;                     // robots to place (0: as many as the scenario's robot-end tethers)
+  double surface_spacing_m;       // candidate attachment points about this far apart on the surface
+  double min_height_m;            // attachments at least this high above the ground at the start
+  int azimuths;                   // robot directions tried around each attachment, evenly spaced
+  double robot_distance_min_m;    // horizontal distance from an attachment to its robot's hitch
+  double robot_distance_max_m;
+  int robot_distance_steps;       // distances tried from min to max
+  double clearance_m;             // between a robot's footprint and the object's, and between robots
+  double tether_clearance_m;      // a tether's line keeps this far from the object's surface
+  double slack;                   // tether length: the straight distance x (1 + slack)
+  int restarts;                   // random starting sets besides the evenly spaced one
+  int rounds;                     // passes of the search at most
+  double moment_arm_m;            // a moment counts as a force at this arm (0: the object's half diagonal)
+};
+
 struct Scenario {
   std::string name;
   std::string description;     // free text
@@ -267,6 +285,7 @@ struct Scenario {
   OutputConfig output;
   LimitsConfig limits;
   ControlConfig control;
+  PlanConfig plan;
 };
 
 const char* ToString(SolverType t);

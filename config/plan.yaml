@@ -1,0 +1,16 @@
+# tethersim plan-attachments: where it may attach the robots' tethers and put
+# the robots (docs/planning.md). Nothing here changes a run.
+plan:
+  robots: 0                   # robots to place (0: as many as the scenario's robot-end tethers)
+  surface_spacing_m: 0.05     # candidate attachment points on a grid of about this spacing on each face
+  min_height_m: 0.02          # attachments at least this high above the ground at the start
+  azimuths: 16                # robot directions tried around each attachment
+  robot_distance_min_m: 0.4   # horizontal distance from an attachment to its robot's hitch
+  robot_distance_max_m: 0.7
+  robot_distance_steps: 2
+  clearance_m: 0.05           # robot footprints from the object's and from each other
+  tether_clearance_m: 0.01    # a tether's line from the object's surface, past its attachment
+  slack: 0.01                 # tether length = straight distance x (1 + slack)
+  restarts: 3                 # random starting sets besides the evenly spaced one
+  rounds: 6                   # passes over the robots at most, per starting set
+  moment_arm_m: 0.0           # a moment counts as a force at this arm (0: half the object's bounding diagonal)

@@ -1,0 +1,556 @@
+#include "tethersim/control/attachment_planner.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <set>
+#include <stdexcept>
+
+#include "tethersim/math/convex_hull_xy.h"
+#include "tethersim/math/polyhedron.h"
+#include "tethersim/scenario/initial_pose.h"
+#include "tethersim/scenario/object_geometry.h"
+
+namespace tethersim {
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586;
+
+// Inside one of the convex parts, or within tol_m of its surface. The parts,
+// not the true shape: a cylinder's grid points lie on its inscribed prism.
+bool InParts(const std::vector<Polyhedron>& parts, const Eigen::Vector3d& p, double tol_m) {
+  for (const Polyhedron& part : parts)
+    if (WindingNumber(part, p) > 0.5 || DistanceToSurface(part, p) <= tol_m) return true;
+  return false;
+}
+
+Eigen::Vector3d Normal(const Polyhedron& p, const Eigen::Vector3i& t) {
+  const Eigen::Vector3d& a = p.vertices[static_cast<std::size_t>(t[0])];
+  const Eigen::Vector3d& b = p.vertices[static_cast<std::size_t>(t[1])];
+  const Eigen::Vector3d& c = p.vertices[static_cast<std::size_t>(t[2])];
+  const Eigen::Vector3d n = (b - a).cross(c - a);
+  return n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero();
+}
+
+bool InTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                const Eigen::Vector3d& n) {
+  const double tol = 1e-9;
+  return (b - a).cross(p - a).dot(n) >= -tol && (c - b).cross(p - b).dot(n) >= -tol &&
+         (a - c).cross(p - c).dot(n) >= -tol;
+}
+
+// The grid points of one planar face (its triangles share normal n): axes
+// along its longest boundary edge and across it, steps of at most spacing_m
+// that reach its ends exactly.
+void FaceGrid(const Polyhedron& part, const std::vector<std::size_t>& face, const Eigen::Vector3d& n, double spacing_m,
+              std::vector<Eigen::Vector3d>* out) {
+  std::map<std::pair<int, int>, int> edges;
+  for (std::size_t t : face)
+    for (int k = 0; k < 3; ++k) {
+      const int a = part.triangles[t][k], b = part.triangles[t][(k + 1) % 3];
+      ++edges[{std::min(a, b), std::max(a, b)}];
+    }
+  Eigen::Vector3d u = Eigen::Vector3d::Zero();
+  double longest = 0.0;
+  for (const auto& [e, count] : edges) {
+    if (count != 1) continue;
+    const Eigen::Vector3d d = part.vertices[static_cast<std::size_t>(e.second)] - part.vertices[static_cast<std::size_t>(e.first)];
+    if (d.norm() > longest + 1e-12) {
+      longest = d.norm();
+      u = d.normalized();
+    }
+  }
+  if (longest <= 0.0) return;
+  const Eigen::Vector3d v = n.cross(u);
+  const Eigen::Vector3d o = part.vertices[static_cast<std::size_t>(part.triangles[face.front()][0])];
+  double u0 = 0, u1 = 0, v0 = 0, v1 = 0;
+  for (std::size_t t : face)
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d d = part.vertices[static_cast<std::size_t>(part.triangles[t][k])] - o;
+      u0 = std::min(u0, d.dot(u));
+      u1 = std::max(u1, d.dot(u));
+      v0 = std::min(v0, d.dot(v));
+      v1 = std::max(v1, d.dot(v));
+    }
+  const int nu = std::max(1, static_cast<int>(std::ceil((u1 - u0) / spacing_m - 1e-9)));
+  const int nv = std::max(1, static_cast<int>(std::ceil((v1 - v0) / spacing_m - 1e-9)));
+  for (int i = 0; i <= nu; ++i)
+    for (int j = 0; j <= nv; ++j) {
+      const Eigen::Vector3d p = o + (u0 + (u1 - u0) * i / nu) * u + (v0 + (v1 - v0) * j / nv) * v;
+      for (std::size_t t : face) {
+        const Eigen::Vector3i& tri = part.triangles[t];
+        if (InTriangle(p, part.vertices[static_cast<std::size_t>(tri[0])], part.vertices[static_cast<std::size_t>(tri[1])],
+                       part.vertices[static_cast<std::size_t>(tri[2])], n)) {
+          out->push_back(p);
+          break;
+        }
+      }
+    }
+}
+
+double DistanceToHull(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& hull) {
+  if (hull.size() < 3) {
+    double d = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector2d& h : hull) d = std::min(d, (h - p).norm());
+    return d;
+  }
+  bool inside = true;
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d a = hull[i], b = hull[(i + 1) % hull.size()], ab = b - a;
+    const double cross = ab.x() * (p - a).y() - ab.y() * (p - a).x();
+    if (cross < 0) inside = false;
+    const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    d = std::min(d, (a + t * ab - p).norm());
+  }
+  return inside ? 0.0 : d;
+}
+
+// What the search needs of the start, computed once.
+struct Geometry {
+  Eigen::Isometry3d X_WB;
+  std::vector<Polyhedron> parts_B;
+  std::vector<Eigen::Vector2d> footprint_W;   // the object's hull seen from above
+  double ground_z = 0.0;                      // its lowest point
+  double robot_radius_m = 0.0;                // a robot's bounding circle
+};
+
+Geometry GeometryOf(const Scenario& s) {
+  Geometry g;
+  g.X_WB = InitialBlockPose(s);
+  g.parts_B = ObjectParts_B(s.block);
+  std::vector<Eigen::Vector3d> v_W;
+  g.ground_z = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& v : ObjectVertices_B(s.block)) {
+    v_W.push_back(g.X_WB * v);
+    g.ground_z = std::min(g.ground_z, v_W.back().z());
+  }
+  for (std::size_t i : ConvexHullXY(v_W)) g.footprint_W.push_back(v_W[i].head<2>());
+  const RobotModel& r = s.robot;
+  const double length = std::max(r.chassis_size_m.x(), r.wheelbase_m + 2.0 * r.wheel_radius_m);
+  const double width = std::max(r.chassis_size_m.y(), r.track_m + r.wheel_width_m);
+  g.robot_radius_m = 0.5 * std::hypot(length, width);
+  return g;
+}
+
+struct Placed {
+  Eigen::Vector3d attach_W, hitch_W;
+  Eigen::Vector2d robot_xy;
+};
+
+Placed Place(const Scenario& s, const Geometry& g, const AttachmentChoice& c) {
+  Placed p;
+  p.attach_W = g.X_WB * c.p_B;
+  const Eigen::Vector2d dir(std::cos(c.azimuth_rad), std::sin(c.azimuth_rad));
+  const Eigen::Vector2d hitch_xy = p.attach_W.head<2>() + c.distance_m * dir;
+  const Eigen::Matrix2d R = Eigen::Rotation2Dd(c.azimuth_rad).toRotationMatrix();
+  p.robot_xy = hitch_xy - R * s.robot.hitch_m.head<2>();
+  p.hitch_W = Eigen::Vector3d(hitch_xy.x(), hitch_xy.y(), s.robot.wheel_radius_m + s.robot.hitch_m.z());
+  return p;
+}
+
+bool AdmissibleIn(const Scenario& s, const Geometry& g, const AttachmentChoice& c, std::string* why) {
+  const Placed p = Place(s, g, c);
+  if (p.attach_W.z() - g.ground_z < s.plan.min_height_m) {
+    if (why) *why = "the attachment is lower than plan.min_height_m";
+    return false;
+  }
+  const double tol = s.plan.tether_clearance_m + s.tether.radius_m;
+  const Eigen::Isometry3d X_BW = g.X_WB.inverse();
+  const int samples = 64;
+  for (int k = 1; k <= samples; ++k) {
+    const Eigen::Vector3d q = p.attach_W + (p.hitch_W - p.attach_W) * (static_cast<double>(k) / samples);
+    if ((q - p.attach_W).norm() <= 2.0 * tol) continue;
+    if (InParts(g.parts_B, X_BW * q, tol)) {
+      if (why) *why = "the tether's line passes through the object or within plan.tether_clearance_m of it";
+      return false;
+    }
+  }
+  if (DistanceToHull(p.robot_xy, g.footprint_W) < g.robot_radius_m + s.plan.clearance_m) {
+    if (why) *why = "the robot is within plan.clearance_m of the object's footprint";
+    return false;
+  }
+  return true;
+}
+
+bool ApartFrom(const Scenario& s, const Geometry& g, const AttachmentChoice& c, const std::vector<AttachmentChoice>& set,
+               std::size_t skip) {
+  const Eigen::Vector2d xy = Place(s, g, c).robot_xy;
+  for (std::size_t j = 0; j < set.size(); ++j) {
+    if (j == skip) continue;
+    if ((Place(s, g, set[j]).robot_xy - xy).norm() < 2.0 * g.robot_radius_m + s.plan.clearance_m) return false;
+    if ((set[j].p_B - c.p_B).norm() < 1e-9) return false;   // one tether per point
+  }
+  return true;
+}
+
+std::vector<double> Distances(const PlanConfig& p) {
+  std::vector<double> d;
+  const int n = p.robot_distance_steps;
+  for (int k = 0; k < n; ++k)
+    d.push_back(n == 1 ? p.robot_distance_min_m
+                       : p.robot_distance_min_m + (p.robot_distance_max_m - p.robot_distance_min_m) * k / (n - 1));
+  return d;
+}
+
+// Candidates close to each other: attachments within 1.5 grid spacings, the
+// direction within one step and the distance within one step.
+std::vector<std::vector<int>> Neighbours(const Scenario& s, const std::vector<AttachmentChoice>& cands) {
+  const double da = kTwoPi / s.plan.azimuths + 1e-9;
+  const double dd = s.plan.robot_distance_steps > 1
+                        ? (s.plan.robot_distance_max_m - s.plan.robot_distance_min_m) / (s.plan.robot_distance_steps - 1) + 1e-9
+                        : 0.0;
+  std::vector<std::vector<int>> nb(cands.size());
+  for (std::size_t i = 0; i < cands.size(); ++i)
+    for (std::size_t j = 0; j < cands.size(); ++j)
+      if (i != j && (cands[i].p_B - cands[j].p_B).norm() <= 1.5 * s.plan.surface_spacing_m &&
+          std::abs(std::remainder(cands[i].azimuth_rad - cands[j].azimuth_rad, kTwoPi)) <= da &&
+          std::abs(cands[i].distance_m - cands[j].distance_m) <= dd)
+        nb[i].push_back(static_cast<int>(j));
+  return nb;
+}
+
+class Search {
+ public:
+  Search(const Scenario& s, PlanReport* report) : s_(s), g_(GeometryOf(s)), report_(report) {}
+
+  void SetCandidates(std::vector<AttachmentChoice> cands) {
+    cands_ = std::move(cands);
+    nb_ = Neighbours(s_, cands_);
+  }
+  const std::vector<AttachmentChoice>& candidates() const { return cands_; }
+
+  std::vector<AttachmentChoice> Choices(const std::vector<int>& set) const {
+    std::vector<AttachmentChoice> out;
+    for (int i : set) out.push_back(cands_[static_cast<std::size_t>(i)]);
+    return out;
+  }
+
+  bool Apart(int c, const std::vector<int>& set, std::size_t skip_a, std::size_t skip_b = static_cast<std::size_t>(-1)) const {
+    std::vector<AttachmentChoice> others;
+    for (std::size_t j = 0; j < set.size(); ++j)
+      if (j != skip_a && j != skip_b) others.push_back(cands_[static_cast<std::size_t>(set[j])]);
+    return ApartFrom(s_, g_, cands_[static_cast<std::size_t>(c)], others, others.size());
+  }
+
+  PlanScore Score(const std::vector<int>& set) {
+    ++report_->evaluations;
+    return ScoreOf(AnalyzeTask(WithAttachments(s_, Choices(set)), true), report_->moment_arm_m);
+  }
+
+  // Each robot in turn takes the candidate that scores best with the others
+  // kept; then each pair of robots moves together to the best pair of their
+  // neighbours (a symmetric pair of tethers leaves a balance only together);
+  // until a pass changes nothing.
+  std::vector<int> Improve(std::vector<int> set, PlanScore* score) {
+    *score = Score(set);
+    for (int round = 0; round < s_.plan.rounds; ++round) {
+      bool changed = false;
+      for (std::size_t k = 0; k < set.size(); ++k) {
+        const int kept = set[k];
+        int best = kept;
+        for (int c = 0; c < static_cast<int>(cands_.size()); ++c) {
+          if (c == kept || !Apart(c, set, k)) continue;
+          set[k] = c;
+          const PlanScore sc = Score(set);
+          if (Better(sc, *score)) {
+            *score = sc;
+            best = c;
+          }
+        }
+        set[k] = best;
+        changed = changed || best != kept;
+      }
+      for (std::size_t i = 0; i < set.size(); ++i)
+        for (std::size_t j = i + 1; j < set.size(); ++j) {
+          const int ki = set[i], kj = set[j];
+          int bi = ki, bj = kj;
+          std::vector<int> ai = nb_[static_cast<std::size_t>(ki)], aj = nb_[static_cast<std::size_t>(kj)];
+          ai.push_back(ki);
+          aj.push_back(kj);
+          for (int a : ai)
+            for (int b : aj) {
+              if (a == ki || b == kj || a == b) continue;
+              if (!Apart(a, set, i, j) || !Apart(b, set, i, j)) continue;
+              const std::vector<AttachmentChoice> pair{cands_[static_cast<std::size_t>(a)]};
+              if (!ApartFrom(s_, g_, cands_[static_cast<std::size_t>(b)], pair, 1)) continue;
+              set[i] = a;
+              set[j] = b;
+              const PlanScore sc = Score(set);
+              if (Better(sc, *score)) {
+                *score = sc;
+                bi = a;
+                bj = b;
+              }
+            }
+          set[i] = bi;
+          set[j] = bj;
+          changed = changed || bi != ki || bj != kj;
+        }
+      if (!changed) break;
+    }
+    return set;
+  }
+
+  const Geometry& geometry() const { return g_; }
+
+ private:
+  const Scenario& s_;
+  Geometry g_;
+  PlanReport* report_;
+  std::vector<AttachmentChoice> cands_;
+  std::vector<std::vector<int>> nb_;
+};
+
+int RobotEndTethers(const Scenario& s) {
+  int n = 0;
+  for (const TetherSpec& t : s.tethers) n += t.end.type == TetherEndType::kRobot ? 1 : 0;
+  return n;
+}
+
+AttachmentPlan PlanOf(const Scenario& s, const std::vector<AttachmentChoice>& set, double arm) {
+  AttachmentPlan p;
+  p.choices = set;
+  p.scenario = WithAttachments(s, set);
+  p.feasibility = AnalyzeTask(p.scenario);
+  p.score = ScoreOf(AnalyzeTask(p.scenario, true), arm);
+  return p;
+}
+
+}  // namespace
+
+bool Better(const PlanScore& a, const PlanScore& b) {
+  if (a.unbalanced != b.unbalanced) return a.unbalanced < b.unbalanced;
+  return a.margin_N > b.margin_N + 1e-9;
+}
+
+PlanScore ScoreOf(const TaskFeasibility& f, double moment_arm_m) {
+  PlanScore sc;
+  sc.margin_N = std::numeric_limits<double>::infinity();
+  for (const MotionMargin& m : f.motions) {
+    if (!m.needed) continue;
+    if (!std::isfinite(m.margin) && m.margin < 0) {
+      ++sc.unbalanced;
+      continue;
+    }
+    const double as_force = m.unit == "N m" ? m.margin / moment_arm_m : m.margin;
+    if (as_force < sc.margin_N) {
+      sc.margin_N = as_force;
+      sc.weakest = m.motion;
+    }
+  }
+  if (sc.unbalanced > 0 && !std::isfinite(sc.margin_N)) sc.margin_N = -std::numeric_limits<double>::infinity();
+  return sc;
+}
+
+double MomentArm_m(const Scenario& s) {
+  if (s.plan.moment_arm_m > 0) return s.plan.moment_arm_m;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const Eigen::Vector3d& v : ObjectVertices_B(s.block)) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  return 0.5 * (hi - lo).norm();
+}
+
+std::vector<Eigen::Vector3d> SurfacePoints_B(const BlockConfig& b, double spacing_m) {
+  const std::vector<Polyhedron> parts = ObjectParts_B(b);
+  std::vector<Eigen::Vector3d> grid;
+  for (const Polyhedron& part : parts) {
+    // Triangles grouped into planar faces by their normal (convex parts).
+    std::vector<bool> used(part.triangles.size(), false);
+    for (std::size_t t = 0; t < part.triangles.size(); ++t) {
+      if (used[t]) continue;
+      const Eigen::Vector3d n = Normal(part, part.triangles[t]);
+      if (n.isZero()) continue;
+      std::vector<std::size_t> face;
+      for (std::size_t u = t; u < part.triangles.size(); ++u)
+        if (!used[u] && Normal(part, part.triangles[u]).dot(n) > 1.0 - 1e-9) {
+          used[u] = true;
+          face.push_back(u);
+        }
+      std::vector<Eigen::Vector3d> pts;
+      FaceGrid(part, face, n, spacing_m, &pts);
+      for (const Eigen::Vector3d& p : pts)
+        if (!InParts(parts, p + 1e-4 * n, 0.0)) grid.push_back(p);
+    }
+  }
+  std::vector<Eigen::Vector3d> kept;
+  for (const Eigen::Vector3d& p : grid) {
+    bool near = false;
+    for (const Eigen::Vector3d& q : kept)
+      if ((q - p).norm() < 0.5 * spacing_m) {
+        near = true;
+        break;
+      }
+    if (!near) kept.push_back(p);
+  }
+  return kept;
+}
+
+Scenario WithAttachments(const Scenario& s, const std::vector<AttachmentChoice>& choices) {
+  Scenario out = s;
+  std::vector<int> ends;   // the robot-end tethers, in order
+  for (std::size_t i = 0; i < s.tethers.size(); ++i)
+    if (s.tethers[i].end.type == TetherEndType::kRobot) ends.push_back(static_cast<int>(i));
+  if (ends.empty()) throw std::invalid_argument("tethers: no tether has a robot end to take the robots' model from");
+  std::set<int> replaced;
+  for (int i : ends) replaced.insert(s.tethers[static_cast<std::size_t>(i)].end.robot_index);
+  out.robots.clear();
+  std::set<std::string> names;
+  for (std::size_t r = 0; r < s.robots.size(); ++r)
+    if (!replaced.count(static_cast<int>(r))) {
+      out.robots.push_back(s.robots[r]);
+      names.insert(s.robots[r].name);
+    }
+  std::vector<TetherSpec> kept;
+  for (const TetherSpec& t : s.tethers)
+    if (t.end.type != TetherEndType::kRobot) kept.push_back(t);
+  // Kept tethers' robots moved: none of them ends at a robot.
+  std::set<std::string> tether_names;
+  for (const TetherSpec& t : kept) tether_names.insert(t.name);
+  auto unique = [](std::set<std::string>& taken, std::string name, const std::string& stem, std::size_t k) {
+    if (name.empty() || taken.count(name)) {
+      int n = static_cast<int>(k) + 1;
+      do name = stem + std::to_string(n++);
+      while (taken.count(name));
+    }
+    taken.insert(name);
+    return name;
+  };
+  const Geometry g = GeometryOf(s);
+  out.tethers = kept;
+  for (std::size_t k = 0; k < choices.size(); ++k) {
+    const bool has = k < ends.size();
+    const TetherSpec& t0 = s.tethers[static_cast<std::size_t>(has ? ends[k] : ends.back())];
+    const RobotSpec& r0 = s.robots[static_cast<std::size_t>(t0.end.robot_index)];
+    const Placed p = Place(s, g, choices[k]);
+    RobotSpec r = r0;
+    r.name = unique(names, has ? r0.name : "", "robot", k);
+    r.x_m = p.robot_xy.x();
+    r.y_m = p.robot_xy.y();
+    r.heading_rad = std::remainder(choices[k].azimuth_rad, kTwoPi);
+    TetherSpec t = t0;
+    t.name = unique(tether_names, has ? t0.name : "", "tether", k);
+    t.block_point_m = choices[k].p_B;
+    t.length_m = (p.hitch_W - p.attach_W).norm() * (1.0 + s.plan.slack);
+    t.end.robot = r.name;
+    t.end.robot_index = static_cast<int>(out.robots.size());
+    out.robots.push_back(r);
+    out.tethers.push_back(t);
+  }
+  return out;
+}
+
+std::vector<AttachmentChoice> EvenlySpaced(const Scenario& s, int n) {
+  const Geometry g = GeometryOf(s);
+  const std::vector<double> d = Distances(s.plan);
+  const double reach = 2.0 * MomentArm_m(s) + 1.0;
+  const Eigen::Isometry3d X_BW = g.X_WB.inverse();
+  std::vector<AttachmentChoice> out;
+  for (int k = 0; k < n; ++k) {
+    AttachmentChoice c;
+    c.azimuth_rad = std::remainder(s.block.yaw_rad + kTwoPi * k / n, kTwoPi);
+    const Eigen::Vector3d o = g.X_WB.translation();
+    const Eigen::Vector3d dir(std::cos(c.azimuth_rad), std::sin(c.azimuth_rad), 0.0);
+    // From outside inward to the first point in the solid, then bisected.
+    double outside = reach, inside = 0.0;
+    const int steps = 2000;
+    for (int j = steps; j >= 0; --j) {
+      const double t = reach * j / steps;
+      if (InParts(g.parts_B, X_BW * (o + t * dir), 0.0)) {
+        inside = t;
+        outside = reach * (j + 1) / steps;
+        break;
+      }
+    }
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (inside + outside);
+      (InParts(g.parts_B, X_BW * (o + mid * dir), 0.0) ? inside : outside) = mid;
+    }
+    c.p_B = X_BW * (o + inside * dir);
+    c.distance_m = d[d.size() / 2];
+    out.push_back(c);
+  }
+  return out;
+}
+
+bool Admissible(const Scenario& s, const AttachmentChoice& c, std::string* why) {
+  return AdmissibleIn(s, GeometryOf(s), c, why);
+}
+
+PlanReport PlanAttachments(const Scenario& s) {
+  if (!s.control.enabled)
+    throw std::invalid_argument("control.enabled: is false; plan-attachments plans for the controller's target");
+  if (RobotEndTethers(s) == 0)
+    throw std::invalid_argument("tethers: no tether has a robot end to take the robots' model from");
+  PlanReport report;
+  report.moment_arm_m = MomentArm_m(s);
+  const int n = s.plan.robots > 0 ? s.plan.robots : RobotEndTethers(s);
+  Search search(s, &report);
+  const Geometry& g = search.geometry();
+
+  const std::vector<Eigen::Vector3d> points = SurfacePoints_B(s.block, s.plan.surface_spacing_m);
+  report.surface_points = static_cast<int>(points.size());
+  std::vector<AttachmentChoice> cands;
+  for (const Eigen::Vector3d& p : points)
+    for (int a = 0; a < s.plan.azimuths; ++a)
+      for (double d : Distances(s.plan)) {
+        AttachmentChoice c{p, std::remainder(s.block.yaw_rad + kTwoPi * a / s.plan.azimuths, kTwoPi), d};
+        if (AdmissibleIn(s, g, c, nullptr)) cands.push_back(c);
+      }
+  report.candidates = static_cast<int>(cands.size());
+  search.SetCandidates(cands);
+
+  const std::vector<AttachmentChoice> even = EvenlySpaced(s, n);
+  report.evenly_spaced = PlanOf(s, even, report.moment_arm_m);
+
+  // Starting sets: the evenly spaced one (each choice moved to its nearest
+  // admissible candidate), then random ones.
+  std::vector<std::vector<int>> starts;
+  if (!cands.empty()) {
+    std::vector<int> snapped;
+    for (const AttachmentChoice& e : even) {
+      int best = -1;
+      double best_d = std::numeric_limits<double>::infinity();
+      for (int c = 0; c < static_cast<int>(cands.size()); ++c) {
+        const AttachmentChoice& cc = cands[static_cast<std::size_t>(c)];
+        const double dd = (cc.p_B - e.p_B).norm() + 0.1 * std::abs(std::remainder(cc.azimuth_rad - e.azimuth_rad, kTwoPi)) +
+                          std::abs(cc.distance_m - e.distance_m);
+        if (dd < best_d && search.Apart(c, snapped, snapped.size())) {
+          best_d = dd;
+          best = c;
+        }
+      }
+      if (best >= 0) snapped.push_back(best);
+    }
+    if (snapped.size() == even.size()) starts.push_back(snapped);
+    std::mt19937_64 rng(s.seed);
+    for (int r = 0; r < s.plan.restarts; ++r) {
+      std::vector<int> set;
+      for (int tries = 0; tries < 1000 && static_cast<int>(set.size()) < n; ++tries) {
+        const int c = static_cast<int>(rng() % cands.size());
+        if (search.Apart(c, set, set.size())) set.push_back(c);
+      }
+      if (static_cast<int>(set.size()) == n) starts.push_back(set);
+    }
+  }
+  bool found = false;
+  std::vector<int> best_set;
+  PlanScore best_score;
+  for (const std::vector<int>& start : starts) {
+    PlanScore sc;
+    const std::vector<int> set = search.Improve(start, &sc);
+    if (!found || Better(sc, best_score)) {
+      found = true;
+      best_set = set;
+      best_score = sc;
+    }
+  }
+  report.best = found ? PlanOf(s, search.Choices(best_set), report.moment_arm_m) : report.evenly_spaced;
+  return report;
+}
+
+}  // namespace tethersim
