@@ -11,6 +11,6 @@ plan:
   clearance_m: 0.05           # robot footprints from the object's and from each other
   tether_clearance_m: 0.01    # a tether's line from the object's surface, past its attachment
   slack: 0.01                 # tether length = straight distance x (1 + slack)
-  restarts: 3                 # random starting sets besides the evenly spaced one
+  restarts: 2                 # random starting sets besides the evenly spaced one
   rounds: 6                   # passes over the robots at most, per starting set
   moment_arm_m: 0.0           # a moment counts as a force at this arm (0: half the object's bounding diagonal)

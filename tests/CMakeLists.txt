@@ -31,6 +31,7 @@ tethersim_test(wrench_allocation_test LABEL unit LIBS tethersim_math)
 target_include_directories(wrench_allocation_test PRIVATE ${CMAKE_SOURCE_DIR}/bench)   # the benchmark's problems
 tethersim_test(controller_test LABEL unit LIBS tethersim_control)
 tethersim_test(wrench_law_test LABEL unit LIBS tethersim_control)
+tethersim_test(attachment_planner_test LABEL unit LIBS tethersim_control)
 tethersim_test(scene_json_test LABEL unit LIBS tethersim_app nlohmann_json::nlohmann_json)
 
 # tethersim_scene_test(name LABEL label FILTER pattern KNOWN pattern): a
@@ -58,6 +59,8 @@ endfunction()
 tethersim_scene_test(paper_test LABEL paper FILTER "Paper.*:Paper/*" KNOWN "*KnownFailing*")
 tethersim_scene_test(spatial_test LABEL spatial FILTER "Spatial.*:Spatial/*")
 tethersim_scene_test(shapes_test LABEL shapes FILTER "ShapesAtRest.*:ShapesRoll.*:Shapes/*" KNOWN "ShapesKnownFailing.*")
+# What `tethersim plan-attachments` plans, run (`plan`).
+tethersim_scene_test(plan_test LABEL plan FILTER "Plan*")
 tethersim_scene_test(robustness_test LABEL robustness FILTER "Perturbed/*" KNOWN "PerturbedKnownFailing/*")
 # Block-ground friction turned about z (label `physics`; the cases off Coulomb's cone known_failing).
 tethersim_scene_test(ground_friction_test LABEL physics FILTER "Isotropic/*:BulletRows/*" KNOWN "Oblique/*")

@@ -27,9 +27,9 @@ struct Recorded {
   std::vector<Sample> samples;
 };
 
-inline Recorded RunAndRecord(const std::string& rel_path, const std::vector<std::string>& overrides = {}) {
+inline Recorded RunAndRecord(const Scenario& scenario) {
   Recorded r;
-  r.scenario = LoadScenario(SourcePath(rel_path), overrides);
+  r.scenario = scenario;
   Simulation sim(r.scenario);
   World& w = sim.world();
   r.result = sim.Run(
@@ -40,6 +40,10 @@ inline Recorded RunAndRecord(const std::string& rel_path, const std::vector<std:
       },
       {}, {});
   return r;
+}
+
+inline Recorded RunAndRecord(const std::string& rel_path, const std::vector<std::string>& overrides = {}) {
+  return RunAndRecord(LoadScenario(SourcePath(rel_path), overrides));
 }
 
 // Mean and std/mean of a quantity over samples with t >= t0.

@@ -195,6 +195,8 @@ std::vector<double> Distances(const PlanConfig& p) {
   return d;
 }
 
+Scenario WithAttachmentsIn(const Scenario& s, const Geometry& g, const std::vector<AttachmentChoice>& choices);
+
 // Candidates close to each other: attachments within 1.5 grid spacings, the
 // direction within one step and the distance within one step.
 std::vector<std::vector<int>> Neighbours(const Scenario& s, const std::vector<AttachmentChoice>& cands) {
@@ -237,7 +239,7 @@ class Search {
 
   PlanScore Score(const std::vector<int>& set) {
     ++report_->evaluations;
-    return ScoreOf(AnalyzeTask(WithAttachments(s_, Choices(set)), true), report_->moment_arm_m);
+    return ScoreOf(AnalyzeTask(WithAttachmentsIn(s_, g_, Choices(set)), true), report_->moment_arm_m);
   }
 
   // Each robot in turn takes the candidate that scores best with the others
@@ -323,7 +325,11 @@ AttachmentPlan PlanOf(const Scenario& s, const std::vector<AttachmentChoice>& se
 
 bool Better(const PlanScore& a, const PlanScore& b) {
   if (a.unbalanced != b.unbalanced) return a.unbalanced < b.unbalanced;
-  return a.margin_N > b.margin_N + 1e-9;
+  for (std::size_t i = 0; i < std::min(a.margins_N.size(), b.margins_N.size()); ++i) {
+    if (a.margins_N[i] > b.margins_N[i] + 1e-9) return true;
+    if (a.margins_N[i] < b.margins_N[i] - 1e-9) return false;
+  }
+  return false;
 }
 
 PlanScore ScoreOf(const TaskFeasibility& f, double moment_arm_m) {
@@ -336,12 +342,14 @@ PlanScore ScoreOf(const TaskFeasibility& f, double moment_arm_m) {
       continue;
     }
     const double as_force = m.unit == "N m" ? m.margin / moment_arm_m : m.margin;
+    sc.margins_N.push_back(as_force);
     if (as_force < sc.margin_N) {
       sc.margin_N = as_force;
       sc.weakest = m.motion;
     }
   }
   if (sc.unbalanced > 0 && !std::isfinite(sc.margin_N)) sc.margin_N = -std::numeric_limits<double>::infinity();
+  std::sort(sc.margins_N.begin(), sc.margins_N.end());
   return sc;
 }
 
@@ -391,6 +399,12 @@ std::vector<Eigen::Vector3d> SurfacePoints_B(const BlockConfig& b, double spacin
 }
 
 Scenario WithAttachments(const Scenario& s, const std::vector<AttachmentChoice>& choices) {
+  return WithAttachmentsIn(s, GeometryOf(s), choices);
+}
+
+namespace {
+
+Scenario WithAttachmentsIn(const Scenario& s, const Geometry& g, const std::vector<AttachmentChoice>& choices) {
   Scenario out = s;
   std::vector<int> ends;   // the robot-end tethers, in order
   for (std::size_t i = 0; i < s.tethers.size(); ++i)
@@ -420,7 +434,6 @@ Scenario WithAttachments(const Scenario& s, const std::vector<AttachmentChoice>&
     taken.insert(name);
     return name;
   };
-  const Geometry g = GeometryOf(s);
   out.tethers = kept;
   for (std::size_t k = 0; k < choices.size(); ++k) {
     const bool has = k < ends.size();
@@ -444,6 +457,8 @@ Scenario WithAttachments(const Scenario& s, const std::vector<AttachmentChoice>&
   return out;
 }
 
+}  // namespace
+
 std::vector<AttachmentChoice> EvenlySpaced(const Scenario& s, int n) {
   const Geometry g = GeometryOf(s);
   const std::vector<double> d = Distances(s.plan);
@@ -456,7 +471,7 @@ std::vector<AttachmentChoice> EvenlySpaced(const Scenario& s, int n) {
     const Eigen::Vector3d o = g.X_WB.translation();
     const Eigen::Vector3d dir(std::cos(c.azimuth_rad), std::sin(c.azimuth_rad), 0.0);
     // From outside inward to the first point in the solid, then bisected.
-    double outside = reach, inside = 0.0;
+    double outside = reach, inside = -1.0;
     const int steps = 2000;
     for (int j = steps; j >= 0; --j) {
       const double t = reach * j / steps;
@@ -466,11 +481,26 @@ std::vector<AttachmentChoice> EvenlySpaced(const Scenario& s, int n) {
         break;
       }
     }
-    for (int it = 0; it < 60; ++it) {
-      const double mid = 0.5 * (inside + outside);
-      (InParts(g.parts_B, X_BW * (o + mid * dir), 0.0) ? inside : outside) = mid;
+    if (inside >= 0.0) {
+      for (int it = 0; it < 60; ++it) {
+        const double mid = 0.5 * (inside + outside);
+        (InParts(g.parts_B, X_BW * (o + mid * dir), 0.0) ? inside : outside) = mid;
+      }
+      c.p_B = X_BW * (o + inside * dir);
+    } else {
+      // The ray misses the solid (its centre of mass lies outside it, as an
+      // L's can): the surface point nearest the ray's direction and height.
+      double best = std::numeric_limits<double>::infinity();
+      for (const Eigen::Vector3d& p_B : SurfacePoints_B(s.block, s.plan.surface_spacing_m)) {
+        const Eigen::Vector3d p = g.X_WB * p_B - o;
+        const double off = std::abs(std::remainder(std::atan2(p.y(), p.x()) - c.azimuth_rad, kTwoPi)) +
+                           std::abs(p.z()) / MomentArm_m(s);
+        if (off < best) {
+          best = off;
+          c.p_B = p_B;
+        }
+      }
     }
-    c.p_B = X_BW * (o + inside * dir);
     c.distance_m = d[d.size() / 2];
     out.push_back(c);
   }

@@ -26,13 +26,16 @@ struct AttachmentChoice {
 };
 
 // How well a set of choices does the task: first the number of needed motions
-// no tensions within the bounds can even balance, then the least margin among
-// the needed motions (tethersim analyze's "largest beyond breakaway"; a
-// moment's divided by the moment arm; holding at the target: the smallest gap
-// of a tension to its upper bound).
+// no tensions within the bounds can even balance, then the margins of the
+// needed motions from the least up, compared in turn (the least first, then
+// the next: a max-min order that also ranks what a binding motion leaves
+// equal). A margin is tethersim analyze's "largest beyond breakaway", a
+// moment's divided by the moment arm; holding at the target, the smallest gap
+// of a tension to its upper bound.
 struct PlanScore {
   int unbalanced = 0;
-  double margin_N = -std::numeric_limits<double>::infinity();
+  double margin_N = -std::numeric_limits<double>::infinity();   // the least
+  std::vector<double> margins_N;   // every balanced needed motion's, ascending
   std::string weakest;   // the motion with the least margin
   bool feasible() const { return unbalanced == 0 && margin_N > 0.0; }
 };
@@ -75,7 +78,9 @@ Scenario WithAttachments(const Scenario& s, const std::vector<AttachmentChoice>&
 
 // The naive set: n attachments at the height of the centre of mass, where the
 // horizontal rays from it at the block's yaw + 2 pi k / n leave the surface,
-// each robot straight out along its ray at the middle candidate distance.
+// each robot straight out along its ray at the middle candidate distance. A
+// ray that misses the solid (a centre of mass outside it) takes the surface
+// grid point nearest its direction and height.
 std::vector<AttachmentChoice> EvenlySpaced(const Scenario& s, int n);
 
 // Whether one choice can be built: the attachment at least plan.min_height_m
