@@ -78,6 +78,30 @@ TEST(Cli, SameScenarioGivesIdenticalBytes) {
   for (const auto& d : {a, b, c}) fs::remove_all(d);
 }
 
+// plan-attachments writes a scenario that loads and whose task is feasible,
+// the same bytes twice; with no feasible set it exits 4 and writes nothing.
+// A coarse grid keeps it short (docs/planning.md).
+TEST(Cli, PlanAttachmentsWritesAFeasibleScenarioOrNothing) {
+  const fs::path d = FreshDir("plan");
+  fs::create_directories(d);
+  const std::string scene = std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/plan/turn_two_velocity.yaml";
+  const std::string coarse = " --set plan.surface_spacing_m=0.1 --set plan.azimuths=8 --set plan.robot_distance_steps=1";
+  EXPECT_EQ(Tethersim("analyze " + scene).status, 4);   // the naive set cannot turn the block
+  const fs::path a = d / "a.yaml", b = d / "b.yaml";
+  ASSERT_EQ(Tethersim("plan-attachments " + scene + coarse + " --out " + a.string()).status, 0);
+  ASSERT_EQ(Tethersim("plan-attachments " + scene + coarse + " --out " + b.string()).status, 0);
+  const std::string text = Slurp(a);
+  EXPECT_EQ(text, Slurp(b));
+  EXPECT_EQ(text.rfind("# Planned by `tethersim plan-attachments`", 0), 0u) << text.substr(0, 200);
+  EXPECT_NE(text.find("name: \"turn_two_velocity_planned\""), std::string::npos);
+  EXPECT_EQ(Tethersim("analyze " + a.string()).status, 0);   // loads, and its task is feasible
+  // Four robots' pull cannot slide a 5 kg block: nothing is written.
+  const fs::path c = d / "c.yaml";
+  EXPECT_EQ(Tethersim("plan-attachments " + scene + coarse + " --set block.mass_kg=5 --set plan.robots=4 --out " + c.string()).status, 4);
+  EXPECT_FALSE(fs::exists(c));
+  fs::remove_all(d);
+}
+
 // Each run folder holds resolved_scenario.yaml; running it repeats the run's
 // timeseries.csv byte for byte: a scene with every kind of tether end (a
 // driving robot, a fixed point, a path, a force), overrides and noise, and

@@ -33,10 +33,10 @@ TEST(PlanTurnTwo, TheNaiveSetCannotTurnTheBlock) {
   EXPECT_FALSE(f.feasible);
   EXPECT_NE(f.reason.find("turn +z"), std::string::npos) << f.reason;
   // The planner's naive set is the scene's own.
-  const PlanReport& r = TurnTwoPlan();
-  ASSERT_EQ(r.evenly_spaced.choices.size(), 2u);
-  EXPECT_LT((r.evenly_spaced.choices[0].p_B - naive.tethers[0].block_point_m).norm(), 1e-12);
-  EXPECT_LT((r.evenly_spaced.choices[1].p_B - naive.tethers[1].block_point_m).norm(), 1e-12);
+  const std::vector<AttachmentChoice> even = EvenlySpaced(naive, 2);
+  ASSERT_EQ(even.size(), 2u);
+  EXPECT_LT((even[0].p_B - naive.tethers[0].block_point_m).norm(), 1e-12);
+  EXPECT_LT((even[1].p_B - naive.tethers[1].block_point_m).norm(), 1e-12);
   // Run anyway, the block does not turn: its yaw error stays near the whole 45 degrees.
   const testing::Recorded run = RunAndRecord(naive);
   ASSERT_FALSE(run.result.fault) << run.result.fault->ToString();

@@ -101,7 +101,8 @@ int Main(int argc, char** argv) {
   }
   if (*analyze_cmd) return tethersim::AnalyzeCommand(analyze_path, analyze_sets);
   if (*plan_cmd) {
-    RejectEmpty(plan_out, plan.out_path);
+    if (plan.out_path.empty())
+      throw tethersim::InputError(tethersim::Origin{plan_out->get_name() + " ''", 0, 0}, "", "names no file");
     return tethersim::PlanCommand(plan);
   }
   if (*sweep_cmd) {
