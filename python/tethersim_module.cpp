@@ -21,7 +21,9 @@
 #include "tethersim/app/build_info.h"
 #include "tethersim/app/run_folder.h"
 #include "tethersim/app/simulation.h"
+#include "tethersim/control/attachment_planner.h"
 #include "tethersim/control/object_estimate.h"
+#include "tethersim/control/task_feasibility.h"
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/scenario_fields.h"
 #include "tethersim/scenario/scenario_loader.h"
@@ -176,6 +178,46 @@ PyScenario Load(const py::object& what, const std::vector<std::string>& override
   }
   const std::string path = py::str(py::module_::import("os").attr("fspath")(what)).cast<std::string>();
   return {LoadScenario(path, overrides), overrides};
+}
+
+// tethersim analyze's report: every motion with its margin.
+py::dict FeasibilityDict(const TaskFeasibility& f) {
+  py::list motions;
+  for (const MotionMargin& m : f.motions) {
+    py::dict d;
+    d["motion"] = m.motion;
+    d["needed"] = m.needed;
+    d["feasible"] = m.feasible;
+    d["margin"] = m.margin;
+    d["unit"] = m.unit;
+    d["limit"] = m.limit;
+    motions.append(d);
+  }
+  py::dict out;
+  out["feasible"] = f.feasible;
+  out["reason"] = f.reason;
+  out["motions"] = motions;
+  return out;
+}
+
+py::dict PlanDict(const AttachmentPlan& p, const std::vector<std::string>& overrides) {
+  py::list choices;
+  for (const AttachmentChoice& c : p.choices) {
+    py::dict d;
+    d["p_B"] = std::vector<double>{c.p_B.x(), c.p_B.y(), c.p_B.z()};
+    d["azimuth_rad"] = c.azimuth_rad;
+    d["distance_m"] = c.distance_m;
+    choices.append(d);
+  }
+  py::dict d;
+  d["scenario"] = PyScenario{p.scenario, overrides};
+  d["choices"] = choices;
+  d["feasible"] = p.score.feasible() && p.feasibility.feasible;
+  d["unbalanced"] = p.score.unbalanced;
+  d["margin_N"] = p.score.margin_N;
+  d["weakest"] = p.score.weakest;
+  d["feasibility"] = FeasibilityDict(p.feasibility);
+  return d;
 }
 
 // Every key of a scenario as nested dicts and lists, built from the one
@@ -420,6 +462,29 @@ PYBIND11_MODULE(tethersim, m) {
   m.def("load", &Load, py::arg("path_or_dict"), py::arg("overrides") = std::vector<std::string>{},
         "Loads and validates a scenario from a file path (or a dict of the same keys), applying overrides\n"
         "(\"key.path=value\", as --set). Raises tethersim.InputError with the CLI's one-line message.");
+
+  m.def("analyze", [](const PyScenario& s) { return FeasibilityDict(AnalyzeTask(s.scenario)); }, py::arg("scenario"),
+        "Which motions the scenario's tethers can produce from its start (tethersim analyze): a dict with\n"
+        "'feasible', 'reason' and 'motions' (each: motion, needed, feasible, margin, unit, limit).");
+  m.def("plan_attachments", [](const PyScenario& s) {
+          PlanReport r;
+          {
+            py::gil_scoped_release release;
+            r = PlanAttachments(s.scenario);
+          }
+          py::dict out;
+          out["planned"] = PlanDict(r.best, s.overrides);
+          out["evenly_spaced"] = PlanDict(r.evenly_spaced, s.overrides);
+          out["surface_points"] = r.surface_points;
+          out["candidates"] = r.candidates;
+          out["evaluations"] = r.evaluations;
+          out["moment_arm_m"] = r.moment_arm_m;
+          return out;
+        }, py::arg("scenario"),
+        "Where to attach the robots' tethers and start the robots for the scenario's task (tethersim\n"
+        "plan-attachments, the plan.* keys; docs/planning.md): a dict with 'planned' and 'evenly_spaced', each\n"
+        "with its 'scenario' (a Scenario to run), 'choices', 'feasible', 'margin_N', 'weakest' and 'feasibility'.\n"
+        "Raises ValueError when the scenario has no task to plan for.");
 
   py::class_<PySimulation>(m, "Simulation",
                            "One simulation of a scenario: its own world, built-in controllers and metrics.")

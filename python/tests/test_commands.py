@@ -123,3 +123,30 @@ def test_a_two_argument_controller_gets_time_and_state():
     tethersim.Simulation(s).run(controller=lambda t, state: seen.append((t, state["block_position"][2])))
     assert [t for t, _ in seen] == pytest.approx([0.01 * k for k in range(10)], abs=1e-12)
     assert all(abs(z - 0.25) < 1e-3 for _, z in seen)
+
+
+def test_analyze_and_plan_attachments():
+    """The naive two-robot turn cannot be done; the planned set can, and runs."""
+    coarse = ["plan.surface_spacing_m=0.1", "plan.azimuths=8", "plan.robot_distance_steps=1"]
+    s = tethersim.load(scene("scenarios/plan/turn_two_velocity.yaml"), coarse)
+    a = tethersim.analyze(s)
+    assert not a["feasible"] and a["reason"].startswith("turn +z")
+    turn = [m for m in a["motions"] if m["motion"] == "turn +z"][0]
+    assert turn["needed"] and turn["unit"] == "N m" and turn["margin"] < 0
+    p = tethersim.plan_attachments(s)
+    assert not p["evenly_spaced"]["feasible"]
+    planned = p["planned"]
+    assert planned["feasible"] and planned["margin_N"] > 0
+    assert planned["scenario"]["name"] == "turn_two_velocity_planned"
+    assert tethersim.analyze(planned["scenario"])["feasible"]
+    assert len(planned["choices"]) == 2
+    for k, c in enumerate(planned["choices"]):
+        assert planned["scenario"][f"tethers[{k}].block_point_m"] == pytest.approx(c["p_B"], abs=0)
+    # The same plan twice; and the planned scenario runs.
+    again = tethersim.plan_attachments(s)["planned"]["choices"]
+    assert again == planned["choices"]
+    sim = tethersim.Simulation(planned["scenario"])
+    sim.step(200)
+    assert sim.time == pytest.approx(0.2)
+    with pytest.raises(ValueError, match="control.enabled"):
+        tethersim.plan_attachments(tethersim.load(scene("scenarios/plan/turn_two_velocity.yaml"), ["control.enabled=false"]))

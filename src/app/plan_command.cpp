@@ -44,8 +44,7 @@ std::string Choices(const AttachmentPlan& p) {
 
 // The planned scenario as a file: a header on what it is, then every key.
 std::string PlannedYaml(const PlanReport& r, const Scenario& in) {
-  Scenario s = r.best.scenario;
-  s.name = in.name + "_planned";
+  const Scenario& s = r.best.scenario;
   std::ostringstream header;
   header << "# Planned by `tethersim plan-attachments` from " << in.source << ":\n"
          << "# the robots' tethers and starting places chosen for the task (" << Score(r.best.score) << ";\n"

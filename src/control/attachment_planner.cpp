@@ -580,6 +580,7 @@ PlanReport PlanAttachments(const Scenario& s) {
     }
   }
   report.best = found ? PlanOf(s, search.Choices(best_set), report.moment_arm_m) : report.evenly_spaced;
+  report.best.scenario.name = s.name.substr(0, 56) + "_planned";
   return report;
 }
 

@@ -50,7 +50,7 @@ struct AttachmentPlan {
 };
 
 struct PlanReport {
-  AttachmentPlan best;
+  AttachmentPlan best;            // its scenario named after the input's, + "_planned"
   AttachmentPlan evenly_spaced;   // the naive set it is compared with
   int surface_points = 0;         // candidate attachments on the surface
   int candidates = 0;             // admissible (attachment, azimuth, distance) triples
