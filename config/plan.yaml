@@ -10,7 +10,10 @@ plan:
   robot_distance_steps: 2
   clearance_m: 0.05           # robot footprints from the object's and from each other
   tether_clearance_m: 0.01    # a tether's line from the object's surface, past its attachment
+  tether_departure_rad: 0.2618  # and leaves each face near its attachment at least this steeply (15 deg)
   slack: 0.01                 # tether length = straight distance x (1 + slack)
   restarts: 2                 # random starting sets besides the evenly spaced one
   rounds: 6                   # passes over the robots at most, per starting set
+  lp_solver: glpk             # the search's simplex code (the printed plan: control.lp_solver's)
+  path_samples: 3             # poses inside each leg of the task also scored (0: the start and the target only)
   moment_arm_m: 0.0           # a moment counts as a force at this arm (0: half the object's bounding diagonal)

@@ -473,7 +473,9 @@ PYBIND11_MODULE(tethersim, m) {
             r = PlanAttachments(s.scenario);
           }
           py::dict out;
+          out["found"] = r.found;
           out["planned"] = PlanDict(r.best, s.overrides);
+          if (!r.found) out["planned"]["feasible"] = false;
           out["evenly_spaced"] = PlanDict(r.evenly_spaced, s.overrides);
           out["surface_points"] = r.surface_points;
           out["candidates"] = r.candidates;

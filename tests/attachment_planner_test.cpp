@@ -65,7 +65,9 @@ TEST(SurfacePoints, StandingCylinderPointsAreOnItsPrism) {
   const Scenario s = LoadScenario(Src("scenarios/shapes/cylinder_tip_velocity.yaml"));
   const double r = 0.5 * s.block.size_m.x(), h = 0.5 * s.block.size_m.z();
   const double apothem = r * std::cos(M_PI / s.block.cylinder_sides);
-  for (const Eigen::Vector3d& p : SurfacePoints_B(s.block, 0.05)) {
+  const std::vector<Eigen::Vector3d> pts = SurfacePoints_B(s.block, 0.05);
+  ASSERT_GT(pts.size(), 100u);   // 0.94 m of rim by 0.5 m, and two caps, at 0.05 m
+  for (const Eigen::Vector3d& p : pts) {
     const double radial = p.head<2>().norm();
     const bool cap = std::abs(std::abs(p.z()) - h) < 1e-12 && radial <= r + 1e-12;
     const bool side = radial >= apothem - 1e-12 && radial <= r + 1e-12;
@@ -181,6 +183,54 @@ TEST(PlanAttachments, CoarseSearchTurnsTheBlockTheNaiveSetCannot) {
     EXPECT_EQ(again.best.choices[k].p_B, r.best.choices[k].p_B);
     EXPECT_EQ(again.best.choices[k].azimuth_rad, r.best.choices[k].azimuth_rad);
   }
+}
+
+// A spring at the block end adds its rest length to the chain's.
+TEST(WithAttachments, ASpringAddsItsRestLength) {
+  const Scenario s = TurnTwo({"tether.spring.enabled=true", "tether.spring.rest_length_m=0.05",
+                              "tethers[0].length_m=0.7", "tethers[1].length_m=0.7"});
+  const Scenario w = WithAttachments(s, {{Eigen::Vector3d(0.15, 0, 0), 0.0, 0.5}});
+  ASSERT_EQ(w.tethers.size(), 1u);
+  const double d = (InitialFarAttachment(w, 0) - InitialBlockAttachment(w, 0)).norm();
+  EXPECT_NEAR(w.tethers[0].length_m, d * (1.0 + s.plan.slack) + 0.05, 1e-12);
+  EXPECT_EQ(w.robots.size(), 1u);   // the second tether's robot is gone with it
+}
+
+const char* kWithIdleRobot = R"(name: idle
+robots:
+  - {name: robot1, x_m: 0.80, heading_rad: 0.0}
+  - {name: robot2, x_m: -0.80, heading_rad: 3.141592653589793}
+  - {name: idle, x_m: 0.55, y_m: 0.45}
+tethers:
+  - {name: tether1, length_m: 0.6, block_point_m: [0.15, 0.0, 0.0], end: {type: robot, robot: robot1}}
+  - {name: tether2, length_m: 0.6, block_point_m: [-0.15, 0.0, 0.0], end: {type: robot, robot: robot2}}
+  - {name: anchor, length_m: 0.5, block_point_m: [0.0, 0.15, 0.2], end: {type: fixed, point_m: [0.0, 0.6, 0.3]}}
+control: {enabled: true, x_reference: centre, target_yaw_rad: 0.7853981633974483}
+plan: {surface_spacing_m: 0.1, azimuths: 8, robot_distance_steps: 1, restarts: 0}
+)";
+
+// A robot no planned tether ends at stays, and the planned robots keep clear of it;
+// a fixed tether stays.
+TEST(PlanAttachments, KeepsOtherRobotsAndTethersAndKeepsClearOfThem) {
+  const Scenario s = LoadScenarioText(kWithIdleRobot, Src("scenarios/plan/idle.yaml"));
+  const PlanReport r = PlanAttachments(s);
+  ASSERT_TRUE(r.found);
+  const Scenario& w = r.best.scenario;
+  ASSERT_EQ(w.robots.size(), 3u);
+  EXPECT_EQ(w.robots[0].name, "idle");
+  EXPECT_EQ(w.tethers[0].name, "anchor");
+  EXPECT_EQ(w.tethers[0].end.type, TetherEndType::kFixed);
+  const double radius = 0.5 * std::hypot(0.14, 0.145);   // the default robot's bounding circle
+  for (std::size_t k = 1; k < 3; ++k)
+    EXPECT_GE(std::hypot(w.robots[k].x_m - 0.55, w.robots[k].y_m - 0.45), 2 * radius + s.plan.clearance_m - 1e-12)
+        << w.robots[k].name;
+}
+
+// No admissible candidate: nothing is found (the command exits 4).
+TEST(PlanAttachments, NoAdmissibleCandidateFindsNothing) {
+  const PlanReport r = PlanAttachments(TurnTwo({"plan.min_height_m=10", "plan.surface_spacing_m=0.1"}));
+  EXPECT_FALSE(r.found);
+  EXPECT_EQ(r.candidates, 0);
 }
 
 TEST(PlanAttachments, RefusesAScenarioWithNoTask) {

@@ -95,9 +95,12 @@ TEST(Cli, PlanAttachmentsWritesAFeasibleScenarioOrNothing) {
   EXPECT_EQ(text.rfind("# Planned by `tethersim plan-attachments`", 0), 0u) << text.substr(0, 200);
   EXPECT_NE(text.find("name: \"turn_two_velocity_planned\""), std::string::npos);
   EXPECT_EQ(Tethersim("analyze " + a.string()).status, 0);   // loads, and its task is feasible
-  // Four robots' pull cannot slide a 5 kg block: nothing is written.
+  // Four robots' pull cannot turn a 5 kg block: nothing is written.
   const fs::path c = d / "c.yaml";
   EXPECT_EQ(Tethersim("plan-attachments " + scene + coarse + " --set block.mass_kg=5 --set plan.robots=4 --out " + c.string()).status, 4);
+  EXPECT_FALSE(fs::exists(c));
+  // No attachment high enough: nothing is written either.
+  EXPECT_EQ(Tethersim("plan-attachments " + scene + coarse + " --set plan.min_height_m=10 --out " + c.string()).status, 4);
   EXPECT_FALSE(fs::exists(c));
   fs::remove_all(d);
 }

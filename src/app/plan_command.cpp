@@ -78,6 +78,11 @@ int PlanCommand(const PlanOptions& o) {
   std::printf("evenly spaced: %s\n\n%s\n", Score(r.evenly_spaced.score).c_str(), Choices(r.evenly_spaced).c_str());
   std::printf("planned: %s\n\n%s\n%s\n", Score(r.best.score).c_str(), Choices(r.best).c_str(),
               FeasibilityTable(r.best.feasibility).c_str());
+  if (!r.found) {
+    std::printf("no admissible set: %d candidates pass plan.min_height_m, plan.tether_clearance_m and plan.clearance_m "
+                "for %d robots; nothing written\n", r.candidates, s.plan.robots > 0 ? s.plan.robots : static_cast<int>(r.best.choices.size()));
+    return 4;
+  }
   if (!r.best.score.feasible() || !r.best.feasibility.feasible) {
     std::printf("no feasible set found: %s; nothing written\n",
                 r.best.feasibility.feasible ? Score(r.best.score).c_str() : r.best.feasibility.reason.c_str());

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <random>
 #include <set>
@@ -115,6 +116,8 @@ struct Geometry {
   std::vector<Eigen::Vector2d> footprint_W;   // the object's hull seen from above
   double ground_z = 0.0;                      // its lowest point
   double robot_radius_m = 0.0;                // a robot's bounding circle
+  double reach_m = 0.0;                       // the farthest vertex from the centre of mass
+  std::vector<Eigen::Vector2d> kept_robots_W; // robots the plan keeps (none of its tethers ends at them)
 };
 
 Geometry GeometryOf(const Scenario& s) {
@@ -128,6 +131,12 @@ Geometry GeometryOf(const Scenario& s) {
     g.ground_z = std::min(g.ground_z, v_W.back().z());
   }
   for (std::size_t i : ConvexHullXY(v_W)) g.footprint_W.push_back(v_W[i].head<2>());
+  for (const Eigen::Vector3d& v : ObjectVertices_B(s.block)) g.reach_m = std::max(g.reach_m, v.norm());
+  std::set<int> replaced;
+  for (const TetherSpec& t : s.tethers)
+    if (t.end.type == TetherEndType::kRobot) replaced.insert(t.end.robot_index);
+  for (std::size_t r = 0; r < s.robots.size(); ++r)
+    if (!replaced.count(static_cast<int>(r))) g.kept_robots_W.emplace_back(s.robots[r].x_m, s.robots[r].y_m);
   const RobotModel& r = s.robot;
   const double length = std::max(r.chassis_size_m.x(), r.wheelbase_m + 2.0 * r.wheel_radius_m);
   const double width = std::max(r.chassis_size_m.y(), r.track_m + r.wheel_width_m);
@@ -151,22 +160,38 @@ Placed Place(const Scenario& s, const Geometry& g, const AttachmentChoice& c) {
   return p;
 }
 
+// Whether a tether's straight line from its attachment (body frame, the block
+// at X_WB) to a hitch clears the object: a point at distance d along it keeps
+// min(clearance, d sin(plan.tether_departure_rad)) from the parts, so the line
+// leaves at least that steeply from every face near the attachment (a tether
+// may leave a corner along one face) and then keeps the clearance.
+bool TetherClear(const Scenario& s, const Geometry& g, const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_B,
+                 const Eigen::Vector3d& hitch_W) {
+  const double tol = s.plan.tether_clearance_m + s.tether.radius_m;
+  const double steep = std::sin(s.plan.tether_departure_rad);
+  const Eigen::Vector3d a = X_WB * p_B;
+  const Eigen::Isometry3d X_BW = X_WB.inverse();
+  // Samples no farther apart than half the clearance band (a tenth of a
+  // millimetre at the least), so that a line cannot cut a corner between two.
+  const double length = (hitch_W - a).norm();
+  const int samples = static_cast<int>(std::ceil(length / std::max(0.5 * tol, 1e-4))) + 1;
+  for (int k = 1; k <= samples; ++k) {
+    const double d = length * k / samples;
+    const Eigen::Vector3d q = a + (hitch_W - a) * (static_cast<double>(k) / samples);
+    if (InParts(g.parts_B, X_BW * q, std::min(tol, d * steep))) return false;
+  }
+  return true;
+}
+
 bool AdmissibleIn(const Scenario& s, const Geometry& g, const AttachmentChoice& c, std::string* why) {
   const Placed p = Place(s, g, c);
   if (p.attach_W.z() - g.ground_z < s.plan.min_height_m) {
     if (why) *why = "the attachment is lower than plan.min_height_m";
     return false;
   }
-  const double tol = s.plan.tether_clearance_m + s.tether.radius_m;
-  const Eigen::Isometry3d X_BW = g.X_WB.inverse();
-  const int samples = 64;
-  for (int k = 1; k <= samples; ++k) {
-    const Eigen::Vector3d q = p.attach_W + (p.hitch_W - p.attach_W) * (static_cast<double>(k) / samples);
-    if ((q - p.attach_W).norm() <= 2.0 * tol) continue;
-    if (InParts(g.parts_B, X_BW * q, tol)) {
-      if (why) *why = "the tether's line passes through the object or within plan.tether_clearance_m of it";
-      return false;
-    }
+  if (!TetherClear(s, g, g.X_WB, c.p_B, p.hitch_W)) {
+    if (why) *why = "the tether's line passes through the object or within plan.tether_clearance_m of it";
+    return false;
   }
   if (DistanceToHull(p.robot_xy, g.footprint_W) < g.robot_radius_m + s.plan.clearance_m) {
     if (why) *why = "the robot is within plan.clearance_m of the object's footprint";
@@ -178,6 +203,8 @@ bool AdmissibleIn(const Scenario& s, const Geometry& g, const AttachmentChoice& 
 bool ApartFrom(const Scenario& s, const Geometry& g, const AttachmentChoice& c, const std::vector<AttachmentChoice>& set,
                std::size_t skip) {
   const Eigen::Vector2d xy = Place(s, g, c).robot_xy;
+  for (const Eigen::Vector2d& k : g.kept_robots_W)
+    if ((k - xy).norm() < 2.0 * g.robot_radius_m + s.plan.clearance_m) return false;
   for (std::size_t j = 0; j < set.size(); ++j) {
     if (j == skip) continue;
     if ((Place(s, g, set[j]).robot_xy - xy).norm() < 2.0 * g.robot_radius_m + s.plan.clearance_m) return false;
@@ -196,6 +223,91 @@ std::vector<double> Distances(const PlanConfig& p) {
 }
 
 Scenario WithAttachmentsIn(const Scenario& s, const Geometry& g, const std::vector<AttachmentChoice>& choices);
+
+// A pose part of the way along the task, and the task that remains from it:
+// the block's start keys and the control targets to set.
+struct Waystation {
+  std::string label;           // "1/4 of the way to the target"
+  double x_m, y_m, yaw_rad, angle_rad;
+  double target_dx_m, target_dy_m, target_yaw_rad, target_angle_rad;
+  std::vector<PoseTarget> path;
+};
+
+// plan.path_samples poses evenly inside each leg of the task (linear in the
+// reference point's position, the yaw and the tilt), the robots where they
+// start. None for a body that rolls, whose start pose cannot be tilted.
+std::vector<Waystation> Waystations(const Scenario& s) {
+  std::vector<Waystation> out;
+  const int n = s.plan.path_samples;
+  const ControlConfig& c = s.control;
+  if (n <= 0 || RollingRadius(s.block, TiltAxis_B(c.tilt_axis)) > 0) return out;
+  std::vector<PoseTarget> path = c.path;
+  if (path.empty()) path.push_back({c.target_dx_m, c.target_dy_m, c.target_yaw_rad, c.target_angle_rad, 0.0});
+  const bool tilt_x = c.tilt_axis == TiltAxis::kX;
+  const Eigen::Vector3d ref0 = InitialBlockPose(s) * ReferencePoint_B(s);
+  PoseTarget prev;
+  prev.tilt_rad = tilt_x ? s.block.angle_rad : 0.0;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const PoseTarget& to = path[k];
+    // A tilt about the body's x axis is no start pose (block.angle_rad tilts about y).
+    const bool tilts = std::abs(to.tilt_rad - prev.tilt_rad) > 0.0;
+    if (!tilt_x && tilts) {
+      prev = to;
+      continue;
+    }
+    for (int j = 1; j <= n; ++j) {
+      const double f = static_cast<double>(j) / (n + 1);
+      PoseTarget at;
+      at.dx_m = prev.dx_m + f * (to.dx_m - prev.dx_m);
+      at.dy_m = prev.dy_m + f * (to.dy_m - prev.dy_m);
+      at.yaw_rad = prev.yaw_rad + f * (to.yaw_rad - prev.yaw_rad);
+      at.tilt_rad = prev.tilt_rad + f * (to.tilt_rad - prev.tilt_rad);
+      if (std::abs(at.tilt_rad) > 1.5) continue;   // past what a start pose can be
+      Scenario v = s;
+      v.block.yaw_rad = s.block.yaw_rad + at.yaw_rad;
+      if (tilt_x) v.block.angle_rad = at.tilt_rad;
+      Waystation w;
+      w.path.clear();
+      for (std::size_t r = k; r < path.size(); ++r) {
+        PoseTarget rest = path[r];
+        rest.dx_m -= at.dx_m;
+        rest.dy_m -= at.dy_m;
+        rest.yaw_rad -= at.yaw_rad;
+        w.path.push_back(rest);
+      }
+      if (c.path.empty()) {
+        w.target_dx_m = w.path.front().dx_m;
+        w.target_dy_m = w.path.front().dy_m;
+        w.target_yaw_rad = w.path.front().yaw_rad;
+        w.target_angle_rad = w.path.front().tilt_rad;
+        w.path.clear();
+      } else {
+        w.target_dx_m = c.target_dx_m;
+        w.target_dy_m = c.target_dy_m;
+        w.target_yaw_rad = c.target_yaw_rad;
+        w.target_angle_rad = c.target_angle_rad;
+      }
+      v.control.path = w.path;
+      v.control.target_dx_m = w.target_dx_m;
+      v.control.target_dy_m = w.target_dy_m;
+      v.control.target_yaw_rad = w.target_yaw_rad;
+      v.control.target_angle_rad = w.target_angle_rad;
+      // Move the block so that its reference point is where the leg has it.
+      const Eigen::Vector3d ref = InitialBlockPose(v) * ReferencePoint_B(v);
+      w.x_m = s.block.x_m + ref0.x() + at.dx_m - ref.x();
+      w.y_m = s.block.y_m + ref0.y() + at.dy_m - ref.y();
+      w.yaw_rad = v.block.yaw_rad;
+      w.angle_rad = v.block.angle_rad;
+      char label[96];
+      std::snprintf(label, sizeof label, "%d/%d of the way to %s", j, n + 1,
+                    c.path.empty() ? std::string("the target").c_str() : ("waypoint " + std::to_string(k)).c_str());
+      w.label = label;
+      out.push_back(w);
+    }
+    prev = to;
+  }
+  return out;
+}
 
 // Candidates close to each other: attachments within 1.5 grid spacings, the
 // direction within one step and the distance within one step.
@@ -216,7 +328,10 @@ std::vector<std::vector<int>> Neighbours(const Scenario& s, const std::vector<At
 
 class Search {
  public:
-  Search(const Scenario& s, PlanReport* report) : s_(s), g_(GeometryOf(s)), report_(report) {}
+  Search(const Scenario& s, PlanReport* report)
+      : s_(s), search_s_(s), g_(GeometryOf(s)), report_(report), stations_(Waystations(s)) {
+    search_s_.control.lp_solver = s.plan.lp_solver;
+  }
 
   void SetCandidates(std::vector<AttachmentChoice> cands) {
     cands_ = std::move(cands);
@@ -237,10 +352,62 @@ class Search {
     return ApartFrom(s_, g_, cands_[static_cast<std::size_t>(c)], others, others.size());
   }
 
-  PlanScore Score(const std::vector<int>& set) {
+  // The needed motions' margins at the start, then (unless the start alone
+  // already scores below bar) at each waystation: there a tether whose line
+  // would pass through the object counts as a motion no tension balances.
+  PlanScore Score(const std::vector<int>& set, const PlanScore* bar = nullptr) {
     ++report_->evaluations;
-    return ScoreOf(AnalyzeTask(WithAttachmentsIn(s_, g_, Choices(set)), true), report_->moment_arm_m);
+    return ScoreOfSet(search_s_, Choices(set), bar);
   }
+
+  // base: the scenario whose simplex code scores (the search's or the input's).
+  PlanScore ScoreOfSet(const Scenario& base, const std::vector<AttachmentChoice>& choices,
+                       const PlanScore* bar = nullptr) const {
+    const Scenario w = WithAttachmentsIn(base, g_, choices);
+    TaskFeasibility f = AnalyzeTask(w, true);
+    const PlanScore start = ScoreOf(f, report_->moment_arm_m);
+    if (bar && (start.unbalanced > bar->unbalanced ||
+                (start.unbalanced == bar->unbalanced && start.margin_N < bar->margin_N - 1e-9)))
+      return start;   // the waystations can only lower it
+    int wrapped = 0;
+    for (const Waystation& st : stations_) {
+      Scenario v = w;
+      v.block.x_m = st.x_m;
+      v.block.y_m = st.y_m;
+      v.block.yaw_rad = st.yaw_rad;
+      v.block.angle_rad = st.angle_rad;
+      v.control.target_dx_m = st.target_dx_m;
+      v.control.target_dy_m = st.target_dy_m;
+      v.control.target_yaw_rad = st.target_yaw_rad;
+      v.control.target_angle_rad = st.target_angle_rad;
+      v.control.path = st.path;
+      const Eigen::Isometry3d X = InitialBlockPose(v);
+      for (std::size_t i = 0; i < v.tethers.size(); ++i)
+        if (v.tethers[i].end.type == TetherEndType::kRobot &&
+            !TetherClear(s_, g_, X, v.tethers[i].block_point_m, InitialFarAttachment(v, static_cast<int>(i))))
+          ++wrapped;
+      for (MotionMargin m : AnalyzeTask(v, true).motions) {
+        if (m.motion == "hold at target") continue;   // the same target as at the start
+        m.motion = st.label + ": " + m.motion;
+        f.motions.push_back(m);
+      }
+    }
+    PlanScore sc = ScoreOf(f, report_->moment_arm_m);
+    sc.unbalanced += wrapped;
+    sc.infeasible += wrapped;
+    return sc;
+  }
+
+  AttachmentPlan PlanOf(const std::vector<AttachmentChoice>& set) const {
+    AttachmentPlan p;
+    p.choices = set;
+    p.scenario = WithAttachmentsIn(s_, g_, set);
+    p.feasibility = AnalyzeTask(p.scenario);
+    p.score = ScoreOfSet(s_, set);
+    return p;
+  }
+
+  int waystations() const { return static_cast<int>(stations_.size()); }
 
   // Each robot in turn takes the candidate that scores best with the others
   // kept; then each pair of robots moves together to the best pair of their
@@ -256,7 +423,7 @@ class Search {
         for (int c = 0; c < static_cast<int>(cands_.size()); ++c) {
           if (c == kept || !Apart(c, set, k)) continue;
           set[k] = c;
-          const PlanScore sc = Score(set);
+          const PlanScore sc = Score(set, score);
           if (Better(sc, *score)) {
             *score = sc;
             best = c;
@@ -280,7 +447,7 @@ class Search {
               if (!ApartFrom(s_, g_, cands_[static_cast<std::size_t>(b)], pair, 1)) continue;
               set[i] = a;
               set[j] = b;
-              const PlanScore sc = Score(set);
+              const PlanScore sc = Score(set, score);
               if (Better(sc, *score)) {
                 *score = sc;
                 bi = a;
@@ -300,8 +467,10 @@ class Search {
 
  private:
   const Scenario& s_;
+  Scenario search_s_;   // s_ with the search's simplex code
   Geometry g_;
   PlanReport* report_;
+  std::vector<Waystation> stations_;
   std::vector<AttachmentChoice> cands_;
   std::vector<std::vector<int>> nb_;
 };
@@ -312,14 +481,6 @@ int RobotEndTethers(const Scenario& s) {
   return n;
 }
 
-AttachmentPlan PlanOf(const Scenario& s, const std::vector<AttachmentChoice>& set, double arm) {
-  AttachmentPlan p;
-  p.choices = set;
-  p.scenario = WithAttachments(s, set);
-  p.feasibility = AnalyzeTask(p.scenario);
-  p.score = ScoreOf(AnalyzeTask(p.scenario, true), arm);
-  return p;
-}
 
 }  // namespace
 
@@ -337,7 +498,10 @@ PlanScore ScoreOf(const TaskFeasibility& f, double moment_arm_m) {
   sc.margin_N = std::numeric_limits<double>::infinity();
   for (const MotionMargin& m : f.motions) {
     if (!m.needed) continue;
-    if (!std::isfinite(m.margin) && m.margin < 0) {
+    if (!m.feasible) ++sc.infeasible;
+    // Unbalanced: a motion no tensions balance, or a hold that none can do
+    // (its margin is an unmet force, blind to an unmet moment).
+    if ((!std::isfinite(m.margin) && m.margin < 0) || (m.motion == "hold at target" && !m.feasible)) {
       ++sc.unbalanced;
       continue;
     }
@@ -448,7 +612,10 @@ Scenario WithAttachmentsIn(const Scenario& s, const Geometry& g, const std::vect
     TetherSpec t = t0;
     t.name = unique(tether_names, has ? t0.name : "", "tether", k);
     t.block_point_m = choices[k].p_B;
-    t.length_m = (p.hitch_W - p.attach_W).norm() * (1.0 + s.plan.slack);
+    // The chain spans the straight distance (with the slack); a spring at the
+    // block end adds its rest length.
+    t.length_m = (p.hitch_W - p.attach_W).norm() * (1.0 + s.plan.slack) +
+                 (s.tether.spring.enabled ? s.tether.spring.rest_length_m : 0.0);
     t.end.robot = r.name;
     t.end.robot_index = static_cast<int>(out.robots.size());
     out.robots.push_back(r);
@@ -462,7 +629,7 @@ Scenario WithAttachmentsIn(const Scenario& s, const Geometry& g, const std::vect
 std::vector<AttachmentChoice> EvenlySpaced(const Scenario& s, int n) {
   const Geometry g = GeometryOf(s);
   const std::vector<double> d = Distances(s.plan);
-  const double reach = 2.0 * MomentArm_m(s) + 1.0;
+  const double reach = 2.0 * g.reach_m + 1.0;
   const Eigen::Isometry3d X_BW = g.X_WB.inverse();
   std::vector<AttachmentChoice> out;
   for (int k = 0; k < n; ++k) {
@@ -494,7 +661,7 @@ std::vector<AttachmentChoice> EvenlySpaced(const Scenario& s, int n) {
       for (const Eigen::Vector3d& p_B : SurfacePoints_B(s.block, s.plan.surface_spacing_m)) {
         const Eigen::Vector3d p = g.X_WB * p_B - o;
         const double off = std::abs(std::remainder(std::atan2(p.y(), p.x()) - c.azimuth_rad, kTwoPi)) +
-                           std::abs(p.z()) / MomentArm_m(s);
+                           std::abs(p.z()) / g.reach_m;
         if (off < best) {
           best = off;
           c.p_B = p_B;
@@ -531,11 +698,16 @@ PlanReport PlanAttachments(const Scenario& s) {
         AttachmentChoice c{p, std::remainder(s.block.yaw_rad + kTwoPi * a / s.plan.azimuths, kTwoPi), d};
         if (AdmissibleIn(s, g, c, nullptr)) cands.push_back(c);
       }
+  // The naive set's own choices are candidates too (when admissible), so that
+  // the search starts from it exactly and ends no worse.
+  const std::vector<AttachmentChoice> even = EvenlySpaced(s, n);
+  for (const AttachmentChoice& e : even)
+    if (AdmissibleIn(s, g, e, nullptr)) cands.push_back(e);
   report.candidates = static_cast<int>(cands.size());
   search.SetCandidates(cands);
 
-  const std::vector<AttachmentChoice> even = EvenlySpaced(s, n);
-  report.evenly_spaced = PlanOf(s, even, report.moment_arm_m);
+  report.evenly_spaced = search.PlanOf(even);
+  report.waystations = search.waystations();
 
   // Starting sets: the evenly spaced one (each choice moved to its nearest
   // admissible candidate), then random ones.
@@ -579,7 +751,8 @@ PlanReport PlanAttachments(const Scenario& s) {
       best_score = sc;
     }
   }
-  report.best = found ? PlanOf(s, search.Choices(best_set), report.moment_arm_m) : report.evenly_spaced;
+  report.found = found;
+  report.best = found ? search.PlanOf(search.Choices(best_set)) : report.evenly_spaced;
   report.best.scenario.name = s.name.substr(0, 56) + "_planned";
   return report;
 }

@@ -463,7 +463,7 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
   k.NonNeg(p.min_height_m, "plan.min_height_m", "m",
            "plan-attachments: candidate attachments are at least this high above the ground at the start");
   k.Int(p.azimuths, "plan.azimuths", 1, 360,
-        "plan-attachments: robot directions tried around each attachment, evenly spaced from world +x");
+        "plan-attachments: robot directions tried around each attachment, evenly spaced from the block's yaw (block.yaw_rad)");
   k.Pos(p.robot_distance_min_m, "plan.robot_distance_min_m", "m",
         "plan-attachments: the least horizontal distance from an attachment to its robot's hitch");
   k.Pos(p.robot_distance_max_m, "plan.robot_distance_max_m", "m",
@@ -475,10 +475,23 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
            "between two robots'");
   k.NonNeg(p.tether_clearance_m, "plan.tether_clearance_m", "m",
            "plan-attachments: a tether's straight line keeps this far from the object's surface, past its attachment");
+  k.Num(p.tether_departure_rad, "plan.tether_departure_rad", "rad", 0.0, 1.5707963267948966,
+        "plan-attachments: near its attachment a tether's line leaves every face at least this steeply (a point at distance "
+        "d keeps d sin(this) from the object, up to plan.tether_clearance_m plus the tether's radius)");
   k.Num(p.slack, "plan.slack", "", 0.0, 1.0, "plan-attachments: each tether's length is its straight distance x (1 + this)");
   k.Int(p.restarts, "plan.restarts", 0, 1000,
         "plan-attachments: random starting sets (from seed) searched besides the evenly spaced one");
   k.Int(p.rounds, "plan.rounds", 1, 1000, "plan-attachments: passes over the robots at most, per starting set");
+  {
+    static const ChoiceTable<LpSolverType> lp_solvers = {{"clp", LpSolverType::kClp}, {"glpk", LpSolverType::kGlpk}};
+    k.Choice(p.lp_solver, "plan.lp_solver", lp_solvers,
+             "plan-attachments: the simplex code that scores the search's candidate sets (glpk: about twice as fast on "
+             "these small programmes, docs/planning.md); the plan it prints and writes is scored with control.lp_solver");
+  }
+  k.Int(p.path_samples, "plan.path_samples", 0, 100,
+        "plan-attachments: poses evenly inside each leg of the task (linear in position, yaw and tilt; the robots where "
+        "they start) at which a set is scored as at the start, and its tethers' lines must clear the object (0: the start "
+        "and the target only)");
   k.NonNeg(p.moment_arm_m, "plan.moment_arm_m", "m",
            "plan-attachments: margins are compared as forces, a moment's divided by this arm (0: half the diagonal of the "
            "object's bounding box)");

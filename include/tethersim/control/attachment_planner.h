@@ -25,19 +25,23 @@ struct AttachmentChoice {
   double distance_m = 0.0;    // horizontal distance from the attachment to the hitch
 };
 
-// How well a set of choices does the task: first the number of needed motions
-// no tensions within the bounds can even balance, then the margins of the
+// How well a set of choices does the task, at the start and at
+// plan.path_samples poses inside each leg of the task (the robots where they
+// start): first the number of needed motions no tensions within the bounds
+// can even balance (and of tethers whose line would pass through the object
+// at one of those poses), then the margins of the
 // needed motions from the least up, compared in turn (the least first, then
 // the next: a max-min order that also ranks what a binding motion leaves
 // equal). A margin is tethersim analyze's "largest beyond breakaway", a
 // moment's divided by the moment arm; holding at the target, the smallest gap
-// of a tension to its upper bound.
+// of a tension to its upper bound (a hold no tensions can do is unbalanced).
 struct PlanScore {
   int unbalanced = 0;
+  int infeasible = 0;   // needed motions the tethers cannot do (the unbalanced among them)
   double margin_N = -std::numeric_limits<double>::infinity();   // the least
   std::vector<double> margins_N;   // every balanced needed motion's, ascending
   std::string weakest;   // the motion with the least margin
-  bool feasible() const { return unbalanced == 0 && margin_N > 0.0; }
+  bool feasible() const { return unbalanced == 0 && infeasible == 0; }
 };
 // a does the task strictly better than b.
 bool Better(const PlanScore& a, const PlanScore& b);
@@ -45,16 +49,18 @@ bool Better(const PlanScore& a, const PlanScore& b);
 struct AttachmentPlan {
   std::vector<AttachmentChoice> choices;   // one per robot
   Scenario scenario;                       // the input with these tethers and robots
-  TaskFeasibility feasibility;             // every motion, as tethersim analyze reports it
-  PlanScore score;
+  TaskFeasibility feasibility;             // every motion at the start, as tethersim analyze reports it
+  PlanScore score;                         // at the start and along the task
 };
 
 struct PlanReport {
+  bool found = false;             // some admissible set was searched (else best is the naive set, unchecked)
   AttachmentPlan best;            // its scenario named after the input's, + "_planned"
   AttachmentPlan evenly_spaced;   // the naive set it is compared with
   int surface_points = 0;         // candidate attachments on the surface
   int candidates = 0;             // admissible (attachment, azimuth, distance) triples
   int evaluations = 0;            // sets scored
+  int waystations = 0;            // poses along the task each set is also scored at
   double moment_arm_m = 0.0;
 };
 
@@ -78,7 +84,8 @@ Scenario WithAttachments(const Scenario& s, const std::vector<AttachmentChoice>&
 
 // The naive set: n attachments at the height of the centre of mass, where the
 // horizontal rays from it at the block's yaw + 2 pi k / n leave the surface,
-// each robot straight out along its ray at the middle candidate distance. A
+// each robot straight out along its ray at the middle candidate distance (of
+// an even number, the greater of the middle two). A
 // ray that misses the solid (a centre of mass outside it) takes the surface
 // grid point nearest its direction and height.
 std::vector<AttachmentChoice> EvenlySpaced(const Scenario& s, int n);

@@ -261,9 +261,12 @@ struct PlanConfig {
   int robot_distance_steps;       // distances tried from min to max
   double clearance_m;             // between a robot's footprint and the object's, and between robots
   double tether_clearance_m;      // a tether's line keeps this far from the object's surface
+  double tether_departure_rad;    // and leaves every face near its attachment at least this steeply
   double slack;                   // tether length: the straight distance x (1 + slack)
   int restarts;                   // random starting sets besides the evenly spaced one
   int rounds;                     // passes of the search at most
+  int path_samples;               // poses inside each leg of the task a set is also scored at
+  LpSolverType lp_solver;         // the simplex code the search scores sets with
   double moment_arm_m;            // a moment counts as a force at this arm (0: the object's half diagonal)
 };
 
