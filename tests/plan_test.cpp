@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <string>
 
 #include "converge_check.h"
@@ -47,6 +48,8 @@ struct PlanCase {
   const char* scene;
   bool tight;   // tolerances five-fold tighter (0.02 rad, 0.01 m)
 };
+
+void PrintTo(const PlanCase& c, std::ostream* os) { *os << c.scene << (c.tight ? ", tight tolerances" : ", thesis tolerances"); }
 
 class PlanConverges : public ::testing::TestWithParam<PlanCase> {};
 
