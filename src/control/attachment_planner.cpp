@@ -229,13 +229,14 @@ Scenario WithAttachmentsIn(const Scenario& s, const Geometry& g, const std::vect
 struct Waystation {
   std::string label;           // "1/4 of the way to the target"
   double x_m, y_m, yaw_rad, angle_rad;
+  double shift_x_m, shift_y_m;   // the reference point's way so far: the robots move by it too
   double target_dx_m, target_dy_m, target_yaw_rad, target_angle_rad;
   std::vector<PoseTarget> path;
 };
 
 // plan.path_samples poses evenly inside each leg of the task (linear in the
-// reference point's position, the yaw and the tilt), the robots where they
-// start. None for a body that rolls, whose start pose cannot be tilted.
+// reference point's position, the yaw and the tilt), the robots moved as far
+// as the reference point but not turned with the block. None for a body that rolls, whose start pose cannot be tilted.
 std::vector<Waystation> Waystations(const Scenario& s) {
   std::vector<Waystation> out;
   const int n = s.plan.path_samples;
@@ -298,6 +299,8 @@ std::vector<Waystation> Waystations(const Scenario& s) {
       w.y_m = s.block.y_m + ref0.y() + at.dy_m - ref.y();
       w.yaw_rad = v.block.yaw_rad;
       w.angle_rad = v.block.angle_rad;
+      w.shift_x_m = at.dx_m;
+      w.shift_y_m = at.dy_m;
       char label[96];
       std::snprintf(label, sizeof label, "%d/%d of the way to %s", j, n + 1,
                     c.path.empty() ? std::string("the target").c_str() : ("waypoint " + std::to_string(k)).c_str());
@@ -381,6 +384,10 @@ class Search {
       v.control.target_yaw_rad = st.target_yaw_rad;
       v.control.target_angle_rad = st.target_angle_rad;
       v.control.path = st.path;
+      for (RobotSpec& r : v.robots) {
+        r.x_m += st.shift_x_m;
+        r.y_m += st.shift_y_m;
+      }
       const Eigen::Isometry3d X = InitialBlockPose(v);
       for (std::size_t i = 0; i < v.tethers.size(); ++i)
         if (v.tethers[i].end.type == TetherEndType::kRobot &&
