@@ -176,6 +176,7 @@ TEST(PlanAttachments, CoarseSearchTurnsTheBlockTheNaiveSetCannot) {
   EXPECT_TRUE(r.best.feasibility.feasible) << r.best.feasibility.reason;
   EXPECT_TRUE(r.best.score.feasible());
   EXPECT_TRUE(Better(r.best.score, r.evenly_spaced.score));
+  EXPECT_FALSE(Better(r.evenly_spaced.score, r.best.score));
   EXPECT_EQ(r.surface_points, 80);
   const PlanReport again = PlanAttachments(s);
   ASSERT_EQ(again.best.choices.size(), r.best.choices.size());
@@ -231,6 +232,15 @@ TEST(PlanAttachments, NoAdmissibleCandidateFindsNothing) {
   const PlanReport r = PlanAttachments(TurnTwo({"plan.min_height_m=10", "plan.surface_spacing_m=0.1"}));
   EXPECT_FALSE(r.found);
   EXPECT_EQ(r.candidates, 0);
+}
+
+TEST(PlanAttachments, RefusesAGridOfMoreThanTwentyThousandCandidates) {
+  try {
+    PlanAttachments(TurnTwo({"plan.surface_spacing_m=0.01"}));
+    ADD_FAILURE() << "planned";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("plan.surface_spacing_m: gives "), std::string::npos) << e.what();
+  }
 }
 
 TEST(PlanAttachments, RefusesAScenarioWithNoTask) {

@@ -711,6 +711,14 @@ PlanReport PlanAttachments(const Scenario& s) {
   for (const AttachmentChoice& e : even)
     if (AdmissibleIn(s, g, e, nullptr)) cands.push_back(e);
   report.candidates = static_cast<int>(cands.size());
+  // The neighbour lists grow with the square of the candidates, and each
+  // pass scores every one for every robot: refuse a grid that would take
+  // hours rather than run it.
+  constexpr int kMaxCandidates = 20000;
+  if (report.candidates > kMaxCandidates)
+    throw std::invalid_argument("plan.surface_spacing_m: gives " + std::to_string(report.candidates) +
+                                " candidates (with plan.azimuths and plan.robot_distance_steps), more than " +
+                                std::to_string(kMaxCandidates) + "; raise it or lower the others");
   search.SetCandidates(cands);
 
   report.evenly_spaced = search.PlanOf(even);

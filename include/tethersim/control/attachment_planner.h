@@ -65,8 +65,9 @@ struct PlanReport {
 };
 
 // The search. Throws std::invalid_argument (naming the key) when the scenario
-// has no task to plan for: control.enabled false, or no tether with a robot
-// end to take the robots' model from.
+// has no task to plan for (control.enabled false, or no tether with a robot
+// end to take the robots' model from), or when its grid gives more than
+// 20,000 candidates.
 PlanReport PlanAttachments(const Scenario& s);
 
 // The pieces, each testable alone.
