@@ -105,8 +105,11 @@ TEST(Admissible, RefusesLowAttachmentsTethersThroughTheBodyAndRobotsOnIt) {
   EXPECT_NE(why.find("passes through the object"), std::string::npos) << why;
   // Along the face it is on, at a grazing angle: within the tether clearance.
   EXPECT_FALSE(Admissible(s, {Eigen::Vector3d(0.15, 0, 0), M_PI / 2, 0.5}, &why));
-  // Low on the +x face, the robot's hitch 5 cm out: the robot is on the block.
-  EXPECT_FALSE(Admissible(s, {Eigen::Vector3d(0.15, 0, -0.2), 0.0, 0.05}, &why));
+  EXPECT_NE(why.find("passes through the object"), std::string::npos) << why;
+  // Low on the +x face, the robot's hitch 2 cm out: the tether leaves at 39
+  // degrees from the face, but the robot's bounding circle (0.101 m, centred
+  // 0.12 m out) is 0.02 m from the block, not 0.05.
+  EXPECT_FALSE(Admissible(s, {Eigen::Vector3d(0.15, 0, -0.2), 0.0, 0.02}, &why));
   EXPECT_NE(why.find("plan.clearance_m"), std::string::npos) << why;
 }
 
@@ -225,6 +228,18 @@ TEST(PlanAttachments, KeepsOtherRobotsAndTethersAndKeepsClearOfThem) {
   for (std::size_t k = 1; k < 3; ++k)
     EXPECT_GE(std::hypot(w.robots[k].x_m - 0.55, w.robots[k].y_m - 0.45), 2 * radius + s.plan.clearance_m - 1e-12)
         << w.robots[k].name;
+}
+
+// A standing cylinder tipped: its naive set can do it; the plan is then
+// feasible and no worse.
+TEST(PlanAttachments, NoWorseThanAFeasibleNaiveSet) {
+  const Scenario s = LoadScenario(Src("scenarios/shapes/cylinder_tip_velocity.yaml"),
+                                  {"plan.surface_spacing_m=0.1", "plan.azimuths=8", "plan.robot_distance_steps=1",
+                                   "plan.restarts=0"});
+  const PlanReport r = PlanAttachments(s);
+  ASSERT_TRUE(r.evenly_spaced.score.feasible()) << r.evenly_spaced.score.weakest << " " << r.evenly_spaced.score.margin_N;
+  EXPECT_TRUE(r.best.score.feasible()) << r.best.score.weakest;
+  EXPECT_FALSE(Better(r.evenly_spaced.score, r.best.score));
 }
 
 // No admissible candidate: nothing is found (the command exits 4).

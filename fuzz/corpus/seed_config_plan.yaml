@@ -3,13 +3,13 @@
 plan:
   robots: 0                   # robots to place (0: as many as the scenario's robot-end tethers)
   surface_spacing_m: 0.05     # candidate attachment points on a grid of about this spacing on each face
-  min_height_m: 0.02          # attachments at least this high above the ground at the start
+  min_height_m: 0.02          # attachments at least this high above the object's lowest point at the start
   azimuths: 16                # robot directions tried around each attachment
   robot_distance_min_m: 0.4   # horizontal distance from an attachment to its robot's hitch
   robot_distance_max_m: 0.7
   robot_distance_steps: 2
   clearance_m: 0.05           # robot footprints from the object's and from each other
-  tether_clearance_m: 0.01    # a tether's line from the object's surface, past its attachment
+  tether_clearance_m: 0.01    # a tether's line from the object's surface (plus tether.radius_m), past its attachment
   tether_departure_rad: 0.2618  # and leaves each face near its attachment at least this steeply (15 deg)
   slack: 0.01                 # tether length = straight distance x (1 + slack)
   restarts: 2                 # random starting sets besides the evenly spaced one

@@ -18,8 +18,8 @@ namespace {
 std::string Score(const PlanScore& s) {
   char buf[256];
   if (s.unbalanced > 0) {
-    std::snprintf(buf, sizeof buf, "%d needed motion%s cannot be balanced at all", s.unbalanced,
-                  s.unbalanced == 1 ? "" : "s");
+    std::snprintf(buf, sizeof buf, "%d needed motion%s cannot be balanced at all (or a tether would wrap the object)",
+                  s.unbalanced, s.unbalanced == 1 ? "" : "s");
   } else {
     std::snprintf(buf, sizeof buf, "weakest needed motion %s, margin %+.3f N%s", s.weakest.c_str(), s.margin_N,
                   s.feasible() ? "" : " (infeasible)");
@@ -76,13 +76,15 @@ int PlanCommand(const PlanOptions& o) {
               "moments compared as forces at %.3f m\n\n",
               s.name.c_str(), r.surface_points, r.candidates, r.evaluations, r.moment_arm_m);
   std::printf("evenly spaced: %s\n\n%s\n", Score(r.evenly_spaced.score).c_str(), Choices(r.evenly_spaced).c_str());
-  std::printf("planned: %s\n\n%s\n%s\n", Score(r.best.score).c_str(), Choices(r.best).c_str(),
-              FeasibilityTable(r.best.feasibility).c_str());
   if (!r.found) {
-    std::printf("no admissible set: %d candidates pass plan.min_height_m, plan.tether_clearance_m and plan.clearance_m "
-                "for %d robots; nothing written\n", r.candidates, s.plan.robots > 0 ? s.plan.robots : static_cast<int>(r.best.choices.size()));
+    std::printf("no admissible set: %d candidates pass plan.min_height_m, plan.tether_clearance_m, "
+                "plan.tether_departure_rad and plan.clearance_m, and no %d of them keep plan.clearance_m apart; nothing "
+                "written\n",
+                r.candidates, static_cast<int>(r.evenly_spaced.choices.size()));
     return 4;
   }
+  std::printf("planned: %s\n\n%s\n%s\n", Score(r.best.score).c_str(), Choices(r.best).c_str(),
+              FeasibilityTable(r.best.feasibility).c_str());
   if (!r.best.score.feasible() || !r.best.feasibility.feasible) {
     std::printf("no feasible set found: %s; nothing written\n",
                 r.best.feasibility.feasible ? Score(r.best.score).c_str() : r.best.feasibility.reason.c_str());

@@ -251,7 +251,7 @@ std::vector<Waystation> Waystations(const Scenario& s) {
   for (std::size_t k = 0; k < path.size(); ++k) {
     const PoseTarget& to = path[k];
     // A tilt about the body's x axis is no start pose (block.angle_rad tilts about y).
-    const bool tilts = std::abs(to.tilt_rad - prev.tilt_rad) > 0.0;
+    const bool tilts = to.tilt_rad != 0.0 || prev.tilt_rad != 0.0;
     if (!tilt_x && tilts) {
       prev = to;
       continue;
@@ -263,7 +263,7 @@ std::vector<Waystation> Waystations(const Scenario& s) {
       at.dy_m = prev.dy_m + f * (to.dy_m - prev.dy_m);
       at.yaw_rad = prev.yaw_rad + f * (to.yaw_rad - prev.yaw_rad);
       at.tilt_rad = prev.tilt_rad + f * (to.tilt_rad - prev.tilt_rad);
-      if (std::abs(at.tilt_rad) > 1.5) continue;   // past what a start pose can be
+      if (std::abs(at.tilt_rad) > 1.5) continue;   // past what a start pose can be (block.angle_rad: +-pi/2)
       Scenario v = s;
       v.block.yaw_rad = s.block.yaw_rad + at.yaw_rad;
       if (tilt_x) v.block.angle_rad = at.tilt_rad;
@@ -294,7 +294,9 @@ std::vector<Waystation> Waystations(const Scenario& s) {
       v.control.target_yaw_rad = w.target_yaw_rad;
       v.control.target_angle_rad = w.target_angle_rad;
       // Move the block so that its reference point is where the leg has it.
-      const Eigen::Vector3d ref = InitialBlockPose(v) * ReferencePoint_B(v);
+      // The start's reference point: the remaining targets may name the
+      // other pivot edge (a path that tilts back), the block's point does not change.
+      const Eigen::Vector3d ref = InitialBlockPose(v) * ReferencePoint_B(s);
       w.x_m = s.block.x_m + ref0.x() + at.dx_m - ref.x();
       w.y_m = s.block.y_m + ref0.y() + at.dy_m - ref.y();
       w.yaw_rad = v.block.yaw_rad;
@@ -394,7 +396,9 @@ class Search {
             !TetherClear(s_, g_, X, v.tethers[i].block_point_m, InitialFarAttachment(v, static_cast<int>(i))))
           ++wrapped;
       for (MotionMargin m : AnalyzeTask(v, true).motions) {
-        if (m.motion == "hold at target") continue;   // the same target as at the start
+        // Holding is scored once, with the robots at their starts (as
+        // tethersim analyze does), not again from each pose.
+        if (m.motion == "hold at target") continue;
         m.motion = st.label + ": " + m.motion;
         f.motions.push_back(m);
       }
@@ -443,9 +447,8 @@ class Search {
         for (std::size_t j = i + 1; j < set.size(); ++j) {
           const int ki = set[i], kj = set[j];
           int bi = ki, bj = kj;
-          std::vector<int> ai = nb_[static_cast<std::size_t>(ki)], aj = nb_[static_cast<std::size_t>(kj)];
-          ai.push_back(ki);
-          aj.push_back(kj);
+          const std::vector<int>& ai = nb_[static_cast<std::size_t>(ki)];
+          const std::vector<int>& aj = nb_[static_cast<std::size_t>(kj)];
           for (int a : ai)
             for (int b : aj) {
               if (a == ki || b == kj || a == b) continue;

@@ -461,7 +461,7 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
   k.Pos(p.surface_spacing_m, "plan.surface_spacing_m", "m",
         "plan-attachments: candidate attachment points lie on a grid of about this spacing on each face of the object");
   k.NonNeg(p.min_height_m, "plan.min_height_m", "m",
-           "plan-attachments: candidate attachments are at least this high above the ground at the start");
+           "plan-attachments: candidate attachments are at least this high above the object's lowest point at the start");
   k.Int(p.azimuths, "plan.azimuths", 1, 360,
         "plan-attachments: robot directions tried around each attachment, evenly spaced from the block's yaw (block.yaw_rad)");
   k.Pos(p.robot_distance_min_m, "plan.robot_distance_min_m", "m",
@@ -474,7 +474,8 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
            "plan-attachments: the gap kept between a robot's footprint (its bounding circle) and the object's, and "
            "between two robots'");
   k.NonNeg(p.tether_clearance_m, "plan.tether_clearance_m", "m",
-           "plan-attachments: a tether's straight line keeps this far from the object's surface, past its attachment");
+           "plan-attachments: a tether's straight line keeps this plus tether.radius_m from the object's surface, past the "
+           "cone of plan.tether_departure_rad at its attachment");
   k.Num(p.tether_departure_rad, "plan.tether_departure_rad", "rad", 0.0, 1.5707963267948966,
         "plan-attachments: near its attachment a tether's line leaves every face at least this steeply (a point at distance "
         "d keeps d sin(this) from the object, up to plan.tether_clearance_m plus the tether's radius)");
@@ -489,9 +490,9 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
              "these small programmes, docs/planning.md); the plan it prints and writes is scored with control.lp_solver");
   }
   k.Int(p.path_samples, "plan.path_samples", 0, 100,
-        "plan-attachments: poses evenly inside each leg of the task (linear in position, yaw and tilt; the robots where "
-        "they start) at which a set is scored as at the start, and its tethers' lines must clear the object (0: the start "
-        "and the target only)");
+        "plan-attachments: poses evenly inside each leg of the task (linear in the reference point's position, yaw and "
+        "tilt; the robots moved with the reference point, not turned) at which a set is scored as at the start, and its "
+        "tethers' lines must clear the object (0: the start and the target only)");
   k.NonNeg(p.moment_arm_m, "plan.moment_arm_m", "m",
            "plan-attachments: margins are compared as forces, a moment's divided by this arm (0: half the diagonal of the "
            "object's bounding box)");

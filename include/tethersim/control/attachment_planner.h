@@ -1,11 +1,12 @@
 // Where to attach the robots' tethers (`tethersim plan-attachments`): points
 // on the object's surface and the robots' starting places that make the
 // scenario's task wrench-feasible (control/task_feasibility.h) with the
-// largest margin within the tension and traction limits. A search over a grid
-// of candidates (the plan.* keys): each robot in turn takes the candidate that
-// raises the weakest needed motion's margin most, from the evenly spaced set
-// and from random sets. Body frame B (origin at the centre of mass), world
-// frame W at the start; metres, radians, newtons. Pure computation.
+// largest margin within the tension and traction limits. A local search over
+// a grid of candidates (the plan.* keys), scored with plan.lp_solver in a
+// max-min order: each robot in turn takes the best candidate, then each pair
+// of robots the best pair of neighbouring ones, from the evenly spaced set and
+// from random sets. Body frame B (origin at the centre of mass), world frame W
+// at the start; metres, radians, newtons. Pure computation.
 #pragma once
 
 #include <Eigen/Core>
@@ -26,10 +27,10 @@ struct AttachmentChoice {
 };
 
 // How well a set of choices does the task, at the start and at
-// plan.path_samples poses inside each leg of the task (the robots where they
-// start): first the number of needed motions no tensions within the bounds
-// can even balance (and of tethers whose line would pass through the object
-// at one of those poses), then the margins of the
+// plan.path_samples poses inside each leg of the task (the robots moved with
+// the block's reference point, not turned): first the number of needed
+// motions no tensions within the bounds can even balance (and, once per
+// tether and pose, of tethers whose line would pass through the object there), then the margins of the
 // needed motions from the least up, compared in turn (the least first, then
 // the next: a max-min order that also ranks what a binding motion leaves
 // equal). A margin is tethersim analyze's "largest beyond breakaway", a
@@ -50,11 +51,11 @@ struct AttachmentPlan {
   std::vector<AttachmentChoice> choices;   // one per robot
   Scenario scenario;                       // the input with these tethers and robots
   TaskFeasibility feasibility;             // every motion at the start, as tethersim analyze reports it
-  PlanScore score;                         // at the start and along the task
+  PlanScore score;                         // at the start and along the task, with control.lp_solver
 };
 
 struct PlanReport {
-  bool found = false;             // some admissible set was searched (else best is the naive set, unchecked)
+  bool found = false;             // some admissible set was searched (else best is the naive set, not checked for admissibility)
   AttachmentPlan best;            // its scenario named after the input's, + "_planned"
   AttachmentPlan evenly_spaced;   // the naive set it is compared with
   int surface_points = 0;         // candidate attachments on the surface
@@ -80,7 +81,8 @@ std::vector<Eigen::Vector3d> SurfacePoints_B(const BlockConfig& b, double spacin
 // The scenario with its robot-end tethers and their robots replaced by one
 // tether and robot per choice: the k-th keeps the k-th one's names, tracker and
 // drive (beyond those, the last one's, renamed), its length the straight
-// distance times 1 + plan.slack. Other tethers and robots stay.
+// distance times 1 + plan.slack (plus the spring's rest length when
+// tether.spring.enabled). Other tethers and robots stay.
 Scenario WithAttachments(const Scenario& s, const std::vector<AttachmentChoice>& choices);
 
 // The naive set: n attachments at the height of the centre of mass, where the
@@ -92,8 +94,10 @@ Scenario WithAttachments(const Scenario& s, const std::vector<AttachmentChoice>&
 std::vector<AttachmentChoice> EvenlySpaced(const Scenario& s, int n);
 
 // Whether one choice can be built: the attachment at least plan.min_height_m
-// up, its tether's line clear of the object, its robot's footprint clear of the
-// object's. why says what fails.
+// above the object's lowest point, its tether's line clear of the object (the
+// departure cone of plan.tether_departure_rad, then plan.tether_clearance_m plus
+// the tether's radius), its robot's footprint clear of the object's. why says
+// what fails.
 bool Admissible(const Scenario& s, const AttachmentChoice& c, std::string* why);
 
 PlanScore ScoreOf(const TaskFeasibility& f, double moment_arm_m);
