@@ -14,6 +14,7 @@ plan:
   slack: 0.01                 # tether length = straight distance x (1 + slack)
   restarts: 2                 # random starting sets besides the evenly spaced one
   rounds: 6                   # passes over the robots at most, per starting set
+  neighbour_spacings: 1.5     # pair moves: attachments within this many grid spacings are neighbours
   lp_solver: glpk             # the search's simplex code (the printed plan: control.lp_solver's)
   path_samples: 3             # poses inside each leg of the task also scored (0: the start and the target only)
   moment_arm_m: 0.0           # a moment counts as a force at this arm (0: half the object's bounding diagonal)

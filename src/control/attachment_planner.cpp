@@ -234,6 +234,24 @@ struct Waystation {
   std::vector<PoseTarget> path;
 };
 
+// The scenario from a waystation: the block started there, the task's rest as
+// its targets, the robots moved along (search scenarios keep their simplex code).
+void Apply(const Waystation& w, Scenario* v) {
+  v->block.x_m = w.x_m;
+  v->block.y_m = w.y_m;
+  v->block.yaw_rad = w.yaw_rad;
+  v->block.angle_rad = w.angle_rad;
+  v->control.target_dx_m = w.target_dx_m;
+  v->control.target_dy_m = w.target_dy_m;
+  v->control.target_yaw_rad = w.target_yaw_rad;
+  v->control.target_angle_rad = w.target_angle_rad;
+  v->control.path = w.path;
+  for (RobotSpec& r : v->robots) {
+    r.x_m += w.shift_x_m;
+    r.y_m += w.shift_y_m;
+  }
+}
+
 // plan.path_samples poses evenly inside each leg of the task (linear in the
 // reference point's position, the yaw and the tilt), the robots moved as far
 // as the reference point but not turned with the block. None for a body that rolls, whose start pose cannot be tilted.
@@ -264,11 +282,13 @@ std::vector<Waystation> Waystations(const Scenario& s) {
       at.yaw_rad = prev.yaw_rad + f * (to.yaw_rad - prev.yaw_rad);
       at.tilt_rad = prev.tilt_rad + f * (to.tilt_rad - prev.tilt_rad);
       if (std::abs(at.tilt_rad) > 1.5) continue;   // past what a start pose can be (block.angle_rad: +-pi/2)
-      Scenario v = s;
-      v.block.yaw_rad = s.block.yaw_rad + at.yaw_rad;
-      if (tilt_x) v.block.angle_rad = at.tilt_rad;
       Waystation w;
-      w.path.clear();
+      w.x_m = s.block.x_m;
+      w.y_m = s.block.y_m;
+      w.yaw_rad = s.block.yaw_rad + at.yaw_rad;
+      w.angle_rad = tilt_x ? at.tilt_rad : s.block.angle_rad;
+      w.shift_x_m = at.dx_m;
+      w.shift_y_m = at.dy_m;
       for (std::size_t r = k; r < path.size(); ++r) {
         PoseTarget rest = path[r];
         rest.dx_m -= at.dx_m;
@@ -288,21 +308,14 @@ std::vector<Waystation> Waystations(const Scenario& s) {
         w.target_yaw_rad = c.target_yaw_rad;
         w.target_angle_rad = c.target_angle_rad;
       }
-      v.control.path = w.path;
-      v.control.target_dx_m = w.target_dx_m;
-      v.control.target_dy_m = w.target_dy_m;
-      v.control.target_yaw_rad = w.target_yaw_rad;
-      v.control.target_angle_rad = w.target_angle_rad;
       // Move the block so that its reference point is where the leg has it.
       // The start's reference point: the remaining targets may name the
       // other pivot edge (a path that tilts back), the block's point does not change.
+      Scenario v = s;
+      Apply(w, &v);
       const Eigen::Vector3d ref = InitialBlockPose(v) * ReferencePoint_B(s);
-      w.x_m = s.block.x_m + ref0.x() + at.dx_m - ref.x();
-      w.y_m = s.block.y_m + ref0.y() + at.dy_m - ref.y();
-      w.yaw_rad = v.block.yaw_rad;
-      w.angle_rad = v.block.angle_rad;
-      w.shift_x_m = at.dx_m;
-      w.shift_y_m = at.dy_m;
+      w.x_m += ref0.x() + at.dx_m - ref.x();
+      w.y_m += ref0.y() + at.dy_m - ref.y();
       char label[96];
       std::snprintf(label, sizeof label, "%d/%d of the way to %s", j, n + 1,
                     c.path.empty() ? std::string("the target").c_str() : ("waypoint " + std::to_string(k)).c_str());
@@ -314,8 +327,8 @@ std::vector<Waystation> Waystations(const Scenario& s) {
   return out;
 }
 
-// Candidates close to each other: attachments within 1.5 grid spacings, the
-// direction within one step and the distance within one step.
+// Candidates close to each other: attachments within plan.neighbour_spacings
+// grid spacings, the direction within one step and the distance within one step.
 std::vector<std::vector<int>> Neighbours(const Scenario& s, const std::vector<AttachmentChoice>& cands) {
   const double da = kTwoPi / s.plan.azimuths + 1e-9;
   const double dd = s.plan.robot_distance_steps > 1
@@ -324,7 +337,7 @@ std::vector<std::vector<int>> Neighbours(const Scenario& s, const std::vector<At
   std::vector<std::vector<int>> nb(cands.size());
   for (std::size_t i = 0; i < cands.size(); ++i)
     for (std::size_t j = 0; j < cands.size(); ++j)
-      if (i != j && (cands[i].p_B - cands[j].p_B).norm() <= 1.5 * s.plan.surface_spacing_m &&
+      if (i != j && (cands[i].p_B - cands[j].p_B).norm() <= s.plan.neighbour_spacings * s.plan.surface_spacing_m &&
           std::abs(std::remainder(cands[i].azimuth_rad - cands[j].azimuth_rad, kTwoPi)) <= da &&
           std::abs(cands[i].distance_m - cands[j].distance_m) <= dd)
         nb[i].push_back(static_cast<int>(j));
@@ -342,7 +355,6 @@ class Search {
     cands_ = std::move(cands);
     nb_ = Neighbours(s_, cands_);
   }
-  const std::vector<AttachmentChoice>& candidates() const { return cands_; }
 
   std::vector<AttachmentChoice> Choices(const std::vector<int>& set) const {
     std::vector<AttachmentChoice> out;
@@ -377,19 +389,7 @@ class Search {
     int wrapped = 0;
     for (const Waystation& st : stations_) {
       Scenario v = w;
-      v.block.x_m = st.x_m;
-      v.block.y_m = st.y_m;
-      v.block.yaw_rad = st.yaw_rad;
-      v.block.angle_rad = st.angle_rad;
-      v.control.target_dx_m = st.target_dx_m;
-      v.control.target_dy_m = st.target_dy_m;
-      v.control.target_yaw_rad = st.target_yaw_rad;
-      v.control.target_angle_rad = st.target_angle_rad;
-      v.control.path = st.path;
-      for (RobotSpec& r : v.robots) {
-        r.x_m += st.shift_x_m;
-        r.y_m += st.shift_y_m;
-      }
+      Apply(st, &v);
       const Eigen::Isometry3d X = InitialBlockPose(v);
       for (std::size_t i = 0; i < v.tethers.size(); ++i)
         if (v.tethers[i].end.type == TetherEndType::kRobot &&

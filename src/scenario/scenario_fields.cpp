@@ -483,6 +483,9 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
   k.Int(p.restarts, "plan.restarts", 0, 1000,
         "plan-attachments: random starting sets (from seed) searched besides the evenly spaced one");
   k.Int(p.rounds, "plan.rounds", 1, 1000, "plan-attachments: passes over the robots at most, per starting set");
+  k.NonNeg(p.neighbour_spacings, "plan.neighbour_spacings", "",
+           "plan-attachments: a pair of robots moves together to attachments within this many plan.surface_spacing_m of "
+           "their own (and one step of direction and distance; 0: pair moves change direction and distance only)");
   {
     static const ChoiceTable<LpSolverType> lp_solvers = {{"clp", LpSolverType::kClp}, {"glpk", LpSolverType::kGlpk}};
     k.Choice(p.lp_solver, "plan.lp_solver", lp_solvers,

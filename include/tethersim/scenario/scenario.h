@@ -265,6 +265,7 @@ struct PlanConfig {
   double slack;                   // tether length: the straight distance x (1 + slack)
   int restarts;                   // random starting sets besides the evenly spaced one
   int rounds;                     // passes of the search at most
+  double neighbour_spacings;      // pair moves: attachments within this many grid spacings are neighbours
   int path_samples;               // poses inside each leg of the task a set is also scored at
   LpSolverType lp_solver;         // the simplex code the search scores sets with
   double moment_arm_m;            // a moment counts as a force at this arm (0: the object's half diagonal)
