@@ -13,3 +13,16 @@ tether:
     stiffness_N_m: 2000.0
     damping_N_s_m: 2.0
     rest_length_m: 0.01
+  winch:                      # the defaults of every winch end (end.type winch); tethers[].end.winch overrides each
+    drum_radius_m: 0.01       # the tether's radius on the drum: 1 rad reels in 1 cm
+    rotor_inertia_kg_m2: 1.0e-5   # drum and motor rotor (through the gearing) about the drum axis
+    max_torque_N_m: 0.05      # the motor's torque limit (5 N on the tether at 1 cm)
+    max_speed_rad_s: 20.0     # no-load speed (0.2 m/s of tether); the torque falls linearly to 0 at it
+    friction_N_m: 0.0005      # Coulomb friction of bearings and gearing (0.05 N on the tether)
+    brake_torque_N_m: 0.05    # the brake's slipping torque while on
+    brake: false              # the brake is on from the start
+    ratchet: false            # a pawl: reels in freely, never pays out
+    reel_in_max_m: 0.2        # the straight rope from the chain to the drum at the start: it reels in until the chain meets the drum
+    mode: speed               # open-loop command: torque | speed
+    torque_N_m: 0.0           # torque mode: motor torque, reel-in positive
+    speed_rad_s: 0.0          # speed mode: drum speed, reel-in positive (0: the motor holds the drum)

@@ -24,6 +24,7 @@ const char* EndType(TetherEndType t) {
     case TetherEndType::kFixed: return "fixed";
     case TetherEndType::kPath: return "path";
     case TetherEndType::kForce: return "force";
+    case TetherEndType::kWinch: return "winch";
   }
   return "unknown";
 }
@@ -72,6 +73,9 @@ std::string SceneJson(const Scenario& s) {
       end["robot_index"] = t.end.robot_index;
     } else if (t.end.type == TetherEndType::kFixed) {
       end["point_m"] = Vec(t.end.point_m);
+    } else if (t.end.type == TetherEndType::kWinch) {
+      end["point_m"] = Vec(t.end.point_m);
+      end["drum_radius_m"] = t.end.winch.drum_radius_m;
     } else if (t.end.type == TetherEndType::kPath) {
       Json path = Json::array();
       for (const Waypoint& w : t.end.path) path.push_back({w.t_s, w.p_m.x(), w.p_m.y(), w.p_m.z()});

@@ -74,6 +74,8 @@ Simulation::Simulation(const Scenario& s)
     for (const char* c : {"_tension_N", "_block_end_N", "_far_end_N", "_angle_rad", "_stretch"})
       columns_.push_back(t.name + c);
     if (control_) columns_.push_back(t.name + "_desired_N");
+    if (t.end.type == TetherEndType::kWinch)
+      for (const char* c : {"_winch_length_m", "_winch_speed_m_s", "_winch_torque_N_m"}) columns_.push_back(t.name + c);
   }
   for (const RobotSpec& r : s.robots) {
     for (const char* c : {"_x_m", "_y_m", "_heading_rad", "_speed_m_s", "_wheel_torque_N_m"})
@@ -113,6 +115,8 @@ void Simulation::Sample(std::vector<double>* row) const {
     row->insert(row->end(), {r.tension_N, r.block_end_N, r.far_end_N, std::atan2(r.u_block.z(), r.u_block.x()),
                              r.stretch});
     if (control_) row->push_back(control_->desired_N(i));
+    if (scenario_.tethers[static_cast<std::size_t>(i)].end.type == TetherEndType::kWinch)
+      row->insert(row->end(), {r.winch_length_m, r.winch_speed_m_s, r.winch_torque_N_m});
   }
   for (int i = 0; i < world_.num_robots(); ++i) {
     const RobotState r = world_.Robot(i);

@@ -40,8 +40,10 @@ class Keys {
   void Unsigned(std::uint64_t& x, std::string path, double min, double max, std::string desc) {
     v_.Unsigned(Take(IntInfo(std::move(path), min, max, std::move(desc))), x);
   }
-  void Bool(bool& x, std::string path, std::string desc) {
-    v_.Bool(Take(KeyInfo{std::move(path), ValueKind::kBool, "", 0, 0, false, false, {}, "config", std::move(desc)}), x);
+  void Bool(bool& x, std::string path, std::string desc, std::string fallback = "config") {
+    v_.Bool(Take(KeyInfo{std::move(path), ValueKind::kBool, "", 0, 0, false, false, {}, std::move(fallback),
+                         std::move(desc)}),
+            x);
   }
   void Str(std::string& x, std::string path, std::string desc, std::string fallback) {
     v_.String(Take(KeyInfo{std::move(path), ValueKind::kString, "", 0, 0, false, false, {}, std::move(fallback),
@@ -148,6 +150,39 @@ void VisitTracker(Keys& k, TrackerConfig& t, const std::string& at, bool per_rob
            fb("steer_kd_N_m_s_rad"));
 }
 
+// A winch's drum and motor: tether.winch (the default of every winch end) or
+// tethers[].end.winch (fallback: the same key of tether.winch). `only` says
+// whether the keys are in use (an end of another type does not read them).
+void VisitWinch(Keys& k, WinchConfig& w, const std::string& at, bool per_tether, bool only, const std::string& why) {
+  static const ChoiceTable<WinchMode> modes = {{"torque", WinchMode::kTorque}, {"speed", WinchMode::kSpeed}};
+  auto fb = [&](const char* key) { return per_tether ? "config:tether.winch." + std::string(key) : "config"; };
+  auto path = [&](const char* key) { return at + key; };
+  k.Only(only, why).Pos(w.drum_radius_m, path("drum_radius_m"), "m", "the tether's radius on the drum: one radian reels in this many metres",
+        fb("drum_radius_m"));
+  k.Only(only, why).Pos(w.rotor_inertia_kg_m2, path("rotor_inertia_kg_m2"), "kg m^2",
+        "the drum's and the motor rotor's inertia about the drum axis (the rotor's through the gearing)",
+        fb("rotor_inertia_kg_m2"));
+  k.Only(only, why).NonNeg(w.max_torque_N_m, path("max_torque_N_m"), "N m", "the motor's torque limit, both ways", fb("max_torque_N_m"));
+  k.Only(only, why).Pos(w.max_speed_rad_s, path("max_speed_rad_s"), "rad/s",
+        "the motor's no-load drum speed: its torque falls linearly from max_torque_N_m at rest to 0 at this speed",
+        fb("max_speed_rad_s"));
+  k.Only(only, why).NonNeg(w.friction_N_m, path("friction_N_m"), "N m", "Coulomb friction torque of the drum's bearings and gearing",
+           fb("friction_N_m"));
+  k.Only(only, why).NonNeg(w.brake_torque_N_m, path("brake_torque_N_m"), "N m", "the brake's slipping torque while it is on",
+           fb("brake_torque_N_m"));
+  k.Only(only, why).Bool(w.brake, path("brake"), "the brake is on from the start", fb("brake"));
+  k.Only(only, why).Bool(w.ratchet, path("ratchet"), "a pawl: the drum reels in freely and never pays out", fb("ratchet"));
+  k.Only(only, why).NonNeg(w.reel_in_max_m, path("reel_in_max_m"), "m",
+           "the straight rope from the chain's far end to the drum's centre at the start, taken from the tether's "
+           "length; the drum reels in until the chain's end reaches its rim (at least drum_radius_m)",
+           fb("reel_in_max_m"));
+  k.Only(only, why).Choice(w.mode, path("mode"), modes, "open-loop command: a motor torque or a drum speed", fb("mode"));
+  k.Only(only, why).Num(w.torque_N_m, path("torque_N_m"), "N m", -1e3, 1e3, "torque mode: the motor's torque, reel-in positive (clamped to its limits)",
+        false, fb("torque_N_m"));
+  k.Only(only, why).Num(w.speed_rad_s, path("speed_rad_s"), "rad/s", -1e4, 1e4,
+        "speed mode: the drum's speed, reel-in positive, held with up to max_torque_N_m", false, fb("speed_rad_s"));
+}
+
 void VisitRobot(Keys& k, RobotSpec& r) {
   static const ChoiceTable<DriveMode> drive_modes = {{"velocity", DriveMode::kVelocity}, {"torque", DriveMode::kTorque}};
   k.Str(r.name, "name", "unique robot name", "required");
@@ -167,24 +202,28 @@ void VisitTether(Keys& k, TetherSpec& t) {
   static const ChoiceTable<TetherEndType> end_types = {{"robot", TetherEndType::kRobot},
                                                        {"fixed", TetherEndType::kFixed},
                                                        {"path", TetherEndType::kPath},
-                                                       {"force", TetherEndType::kForce}};
+                                                       {"force", TetherEndType::kForce},
+                                                       {"winch", TetherEndType::kWinch}};
   TetherEnd& e = t.end;
   k.Str(t.name, "name", "unique tether name, used in CSV columns", "required");
   k.Pos(t.length_m, "length_m", "m", "nominal length", "required");
   k.Vec3(t.block_point_m, "block_point_m", "m", "attachment in the block frame, origin at the block centre", "required");
   k.Choice(e.type, "end.type", end_types,
-           "far end: a robot's hitch, a fixed world point, a world point moved along a path, or a prescribed force",
+           "far end: a robot's hitch, a fixed world point, a world point moved along a path, a prescribed force, or a "
+           "winch's drum at a fixed world point",
            "required");
   std::string why = "end.type ";
   for (const auto& [name, value] : end_types)
     if (value == e.type) why += name;
   k.Only(e.type == TetherEndType::kRobot, why).Str(e.robot, "end.robot", "end.type robot: the robot's name", "");
-  k.Only(e.type == TetherEndType::kFixed || e.type == TetherEndType::kForce, why)
-      .Vec3(e.point_m, "end.point_m", "m", "end.type fixed: world point; force: initial far-end position", "");
+  k.Only(e.type == TetherEndType::kFixed || e.type == TetherEndType::kForce || e.type == TetherEndType::kWinch, why)
+      .Vec3(e.point_m, "end.point_m", "m",
+            "end.type fixed: world point; force: initial far-end position; winch: the drum's centre", "");
   k.Only(e.type == TetherEndType::kPath, why)
       .Waypoints(e.path, "end.path", "s, m", "end.type path: list of [t_s, x_m, y_m, z_m], linear between, held after the last");
   k.Only(e.type == TetherEndType::kForce, why).Vec3(e.force_N, "end.force_N", "N", "end.type force: world force on the far end", "");
   k.NonNeg(e.ramp_s, "end.ramp_s", "s", "end.type force: linear ramp from zero over this time", "=0");
+  VisitWinch(k, e.winch, "end.winch.", true, e.type == TetherEndType::kWinch, why);
 }
 
 void VisitWaypoint(Keys& k, PoseTarget& w) {
@@ -428,6 +467,7 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
   k.Pos(t.spring.stiffness_N_m, "tether.spring.stiffness_N_m", "N/m", "spring stiffness");
   k.NonNeg(t.spring.damping_N_s_m, "tether.spring.damping_N_s_m", "N s/m", "spring damping");
   k.Pos(t.spring.rest_length_m, "tether.spring.rest_length_m", "m", "spring rest length, taken from the tether's length");
+  VisitWinch(k, t.winch, "tether.winch.", false, true, "");
 
   RobotModel& m = s.robot;
   k.Vec3(m.chassis_size_m, "robot.chassis_size_m", "m", "chassis length (forward), width, height; each > 0", "config", true);

@@ -447,6 +447,28 @@ Scenario Build(const ScenarioSource& src) {
   if (s.tether.construction != TetherConstruction::kRigidChain && s.solver.type == SolverType::kNncg)
     r.FailAt(P({"solver", "type"}), "nncg does not solve btMultiBody chains; use tether.construction rigid_chain or another solver");
   for (std::size_t i = 0; i < s.tethers.size(); ++i) {
+    const TetherSpec& ts = s.tethers[i];
+    if (ts.end.type != TetherEndType::kWinch) continue;
+    const WinchConfig& w = ts.end.winch;
+    if (t.construction == TetherConstruction::kRigidChain)
+      r.FailAt(Item("tethers", i, {"end", "type"}),
+               "winch needs tether.construction multibody or tree: its rope row joins the drum to a multibody chain");
+    const double chain = ts.length_m - (t.spring.enabled ? t.spring.rest_length_m : 0.0) - w.reel_in_max_m;
+    if (chain < t.links * 2.0 * t.radius_m)
+      r.FailAt(Item("tethers", i, {"end", "winch", "reel_in_max_m"}),
+               "leaves the chain " + Fmt(chain) + " m of tether " + Fmt(ts.length_m) + " m, less than its " +
+                   std::to_string(t.links) + " links of diameter " + Fmt(2.0 * t.radius_m) + " m");
+    if (w.reel_in_max_m < w.drum_radius_m)
+      r.FailAt(Item("tethers", i, {"end", "winch", "reel_in_max_m"}),
+               "is " + Fmt(w.reel_in_max_m) + " m, less than the drum's radius " + Fmt(w.drum_radius_m) +
+                   " m: the chain would start inside the drum");
+    const double gap = (ts.end.point_m - InitialBlockAttachment(s, static_cast<int>(i))).norm();
+    if (w.reel_in_max_m > gap)
+      r.FailAt(Item("tethers", i, {"end", "winch", "reel_in_max_m"}),
+               "is " + Fmt(w.reel_in_max_m) + " m, more than the " + Fmt(gap) +
+                   " m from the block attachment to the drum: the rope would start behind the block");
+  }
+  for (std::size_t i = 0; i < s.tethers.size(); ++i) {
     const double chain = s.tethers[i].length_m - (t.spring.enabled ? t.spring.rest_length_m : 0.0);
     const double gap = (InitialFarAttachment(s, static_cast<int>(i)) - InitialBlockAttachment(s, static_cast<int>(i))).norm();
     if (gap > chain * (1.0 + 1e-9)) {

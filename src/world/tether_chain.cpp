@@ -46,13 +46,23 @@ TetherChain::TetherChain(btDiscreteDynamicsWorld* world, btMultiBodyDynamicsWorl
   inertia_scale_ = s.tether.link_inertia_scale;
   collide_ = s.tether.collide_with_ground && s.ground_enabled;
   nominal_length_ = spec.length_m;
-  const double chain_len = spec.length_m - (spring_.enabled ? spring_.rest_length_m : 0.0);
+  const bool winch = end_.type == TetherEndType::kWinch;
+  winch_segment_m_ = winch ? end_.winch.reel_in_max_m : 0.0;
+  const double chain_len = spec.length_m - (spring_.enabled ? spring_.rest_length_m : 0.0) - winch_segment_m_;
+  chain_length_ = chain_len;
   link_len_ = chain_len / n_;
   link_mass_ = s.tether.mass_kg / n_;
 
   // The block attachment, in the block's centre-of-mass frame.
   const Eigen::Vector3d a = InitialBlockAttachment(s, index);
-  const Eigen::Vector3d b = InitialFarAttachment(s, index);
+  Eigen::Vector3d b = InitialFarAttachment(s, index);
+  if (winch) {
+    // The chain ends on the line from the drum to the block attachment, the
+    // rope's length from the drum.
+    winch_centre_ = ToBt(b);
+    const Eigen::Vector3d back = a - b;
+    b += winch_segment_m_ * (back.norm() > 1e-12 ? Eigen::Vector3d(back.normalized()) : Eigen::Vector3d(1, 0, 0));
+  }
   block_pivot_ = BlockTransform().inverse() * ToBt(a);
   Eigen::Vector3d chain_start = a;
   if (spring_.enabled) {
@@ -76,6 +86,13 @@ TetherChain::TetherChain(btDiscreteDynamicsWorld* world, btMultiBodyDynamicsWorl
   } else {
     BuildRigid(pts);
   }
+  if (winch && !branch_) AttachWinch();
+}
+
+void TetherChain::AttachWinch() {
+  const btVector3 half(0.5 * link_len_, 0, 0);
+  winch_ = std::make_unique<WinchDrum>(mb_world_, end_.winch, winch_centre_, mb_, MbLink(n_ - 1), half,
+                                       winch_segment_m_);
 }
 
 btTransform TetherChain::BlockTransform() const {
@@ -124,6 +141,7 @@ void TetherChain::AttachBranch() {
     mb_far_c_ = std::make_unique<btMultiBodyPoint2Point>(mb_, MbLink(n_ - 1), far_body_, half, far_pivot_);
     mb_world_->addMultiBodyConstraint(mb_far_c_.get());
   }
+  if (end_.type == TetherEndType::kWinch) AttachWinch();
 }
 
 void TetherChain::BuildMultibody(const std::vector<Eigen::Vector3d>& pts) {
@@ -221,6 +239,7 @@ void TetherChain::BuildRigid(const std::vector<Eigen::Vector3d>& pts) {
 }
 
 TetherChain::~TetherChain() {
+  winch_.reset();
   if (mb_) {
     if (mb_far_c_) mb_world_->removeMultiBodyConstraint(mb_far_c_.get());
     if (mb_block_c_) mb_world_->removeMultiBodyConstraint(mb_block_c_.get());
@@ -291,12 +310,31 @@ bool TetherChain::CommandEndPoint(const Eigen::Vector3d& p_m) {
   return true;
 }
 
+bool TetherChain::CommandWinchTorque(double torque_N_m) {
+  if (!winch_) return false;
+  winch_->CommandTorque(torque_N_m);
+  return true;
+}
+
+bool TetherChain::CommandWinchSpeed(double speed_rad_s) {
+  if (!winch_) return false;
+  winch_->CommandSpeed(speed_rad_s);
+  return true;
+}
+
+bool TetherChain::CommandWinchBrake(bool on) {
+  if (!winch_) return false;
+  winch_->CommandBrake(on);
+  return true;
+}
+
 btVector3 TetherChain::ForceAt(double t_s) const {
   const double w = end_.ramp_s > 0 ? std::min(1.0, t_s / end_.ramp_s) : 1.0;
   return ToBt(end_.force_N * w);
 }
 
 void TetherChain::PreStep(double t_s, double dt_s) {
+  if (winch_) winch_->PreStep(dt_s);
   if (end_.type == TetherEndType::kPath) {
     // The constraint pulls the end to where the path is at the end of the step.
     far_pivot_ = PathPoint(t_s + dt_s);
@@ -399,6 +437,7 @@ btVector3 TetherChain::BlockEndForceOnLink(double dt) const {
 }
 
 btVector3 TetherChain::FarEndForceOnLink(double dt) const {
+  if (winch_) return winch_->ForceOnChain(dt);
   if (mb_far_c_)
     return -btVector3(mb_far_c_->getAppliedImpulse(0), mb_far_c_->getAppliedImpulse(1),
                       mb_far_c_->getAppliedImpulse(2)) / dt;
@@ -438,12 +477,23 @@ void TetherChain::Read(double dt_s, double noise_std_N, std::mt19937_64& rng, Te
   for (int i = 1; i < n_; ++i) gaps += (LinkPoint(i, -1.0) - LinkPoint(i - 1, 1.0)).length();
   const btVector3 last = LinkPoint(n_ - 1, 1.0);
   btVector3 far = last;
+  double length = nominal_length_;
   if (far_body_ || world_anchor_) {
     far = far_body_ ? far_body_->getCenterOfMassTransform() * far_pivot_ : far_pivot_;
     gaps += (far - last).length();
   }
+  if (winch_) {
+    // The rope stretches only beyond its paid-out length; the tether's length
+    // is what the drum has paid out now.
+    far = winch_->centre();
+    gaps += std::max(0.0, winch_->Distance_m() - winch_->PaidOut_m());
+    length = nominal_length_ - winch_segment_m_ + winch_->PaidOut_m();
+    out->winch_length_m = length;
+    out->winch_speed_m_s = winch_->Speed_rad_s() * winch_->config().drum_radius_m;
+    out->winch_torque_N_m = winch_->MotorTorque_N_m(dt_s);
+  }
   out->p_far_attach_m = ToEigen(far);
-  out->stretch = gaps / nominal_length_;
+  out->stretch = gaps / length;
 }
 
 std::vector<Eigen::Vector3d> TetherChain::JointPoints() const {

@@ -2,7 +2,8 @@
 // pinned to the block and to its far end, with a force sensor at each end.
 // Built as its own Featherstone btMultiBody, as rigid bodies with
 // point-to-point constraints, or as a branch of the block's Featherstone tree
-// (scenario key tether.construction). Internal.
+// (scenario key tether.construction). A winch end (WinchDrum) pulls the
+// chain's far end through a straight rope of variable length. Internal.
 #pragma once
 
 #include <btBulletDynamicsCommon.h>
@@ -15,6 +16,7 @@
 
 #include "tethersim/scenario/scenario.h"
 #include "tethersim/state/sim_state.h"
+#include "world/winch_drum.h"
 
 class btMultiBody;
 class btMultiBodyDynamicsWorld;
@@ -63,6 +65,10 @@ class TetherChain {
   // Return false, changing nothing, for an end of another type.
   bool CommandEndForce(const Eigen::Vector3d& f_N);
   bool CommandEndPoint(const Eigen::Vector3d& p_m);
+  // A winch end's motor torque or drum speed (reel-in positive) and brake.
+  bool CommandWinchTorque(double torque_N_m);
+  bool CommandWinchSpeed(double speed_rad_s);
+  bool CommandWinchBrake(bool on);
 
  private:
   btVector3 LinkPoint(int i, double along) const;   // along in [-1, 1]: start to end of link i
@@ -76,6 +82,7 @@ class TetherChain {
   void BuildMultibody(const std::vector<Eigen::Vector3d>& pts);
   void BuildRigid(const std::vector<Eigen::Vector3d>& pts);
   void SetupBranch(const std::vector<Eigen::Vector3d>& pts);
+  void AttachWinch();
   int MbLink(int i) const { return branch_ ? first_link_ + i : i - 1; }   // -1: the base
   btTransform BlockTransform() const;
   void ApplyBlockForce(const btVector3& f, const btVector3& at);
@@ -92,7 +99,8 @@ class TetherChain {
   double ground_mu_;
   double damping_;   // mass-proportional drag on each link [1/s]
   double inertia_scale_;   // multiplies each link's rotational inertia
-  double nominal_length_;   // chain + spring rest length
+  double nominal_length_;   // chain + spring rest length (+ a winch's rope at the start)
+  double chain_length_;     // the links' length
   bool collide_;
 
   btDiscreteDynamicsWorld* world_;
@@ -110,6 +118,11 @@ class TetherChain {
   btVector3 applied_end_force_{0, 0, 0};
 
   std::unique_ptr<btCollisionShape> link_shape_;
+
+  // winch end: the drum, the rope's length at the start, the drum's config
+  std::unique_ptr<WinchDrum> winch_;
+  double winch_segment_m_ = 0.0;
+  btVector3 winch_centre_{0, 0, 0};
 
   // branch: initial link frames, the drag applied before the step, the
   // momentum after the last step, and the block-end force it gives

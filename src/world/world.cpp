@@ -45,6 +45,23 @@ void World::CommandFarEndPoint(int tether, const Eigen::Vector3d& p_m) {
   TetherChain& t = *scene_->tethers.at(static_cast<std::size_t>(tether));
   if (!t.CommandEndPoint(p_m)) throw std::invalid_argument(t.name() + ": its far end is not a fixed or path end");
 }
+namespace {
+TetherChain& WinchOf(BulletScene& scene, int tether, bool (TetherChain::*command)(double), double value) {
+  TetherChain& t = *scene.tethers.at(static_cast<std::size_t>(tether));
+  if (!(t.*command)(value)) throw std::invalid_argument(t.name() + ": its far end is not a winch");
+  return t;
+}
+}  // namespace
+void World::CommandWinchTorque(int tether, double torque_N_m) {
+  WinchOf(*scene_, tether, &TetherChain::CommandWinchTorque, torque_N_m);
+}
+void World::CommandWinchSpeed(int tether, double speed_rad_s) {
+  WinchOf(*scene_, tether, &TetherChain::CommandWinchSpeed, speed_rad_s);
+}
+void World::CommandWinchBrake(int tether, bool on) {
+  TetherChain& t = *scene_->tethers.at(static_cast<std::size_t>(tether));
+  if (!t.CommandWinchBrake(on)) throw std::invalid_argument(t.name() + ": its far end is not a winch");
+}
 const std::optional<Fault>& World::fault() const { return scene_->fault; }
 
 }  // namespace tethersim

@@ -17,7 +17,8 @@ enum class TetherConstruction { kMultibody, kRigidChain, kTree };
 // How Bullet holds the block: a rigid body, or the base of a Featherstone multibody.
 // kAuto is resolved by the loader: multibody unless tether.construction is rigid_chain.
 enum class BlockBody { kAuto, kRigid, kMultibody };
-enum class TetherEndType { kRobot, kFixed, kPath, kForce };
+enum class TetherEndType { kRobot, kFixed, kPath, kForce, kWinch };
+enum class WinchMode { kTorque, kSpeed };
 enum class DriveMode { kVelocity, kTorque };
 enum class TrackerType { kVelocity, kTorque };
 enum class XReference { kPivot, kCentre };
@@ -84,6 +85,26 @@ struct SpringConfig {
   double rest_length_m;
 };
 
+// A winch at a tether's far end (end.type winch): a drum at a fixed world
+// point whose motor reels the tether in or pays it out. The tether is its
+// chain of links and, between the chain's far end and the drum, a straight,
+// massless segment whose length the drum sets: it pulls when taut and never
+// pushes (docs/winches.md). Angles and torques are the drum's, reel-in positive.
+struct WinchConfig {
+  double drum_radius_m;          // the tether's radius on the drum: 1 rad reels in this many metres
+  double rotor_inertia_kg_m2;    // the drum's and the motor's rotor (through the gearing), about the drum axis
+  double max_torque_N_m;         // the motor's torque limit, both ways
+  double max_speed_rad_s;        // the motor's no-load speed: torque falls linearly to 0 at it
+  double friction_N_m;           // Coulomb friction torque of the drum's bearings and gearing
+  double brake_torque_N_m;       // the brake's slipping torque when it is on
+  bool brake;                    // the brake is on from the start
+  bool ratchet;                  // a pawl: the drum reels in freely and never pays out
+  double reel_in_max_m;          // the rope from the chain to the drum centre at the start; reeled in down to drum_radius_m
+  WinchMode mode;                // open-loop command: a motor torque or a drum speed
+  double torque_N_m;             // torque mode: motor torque, reel-in positive
+  double speed_rad_s;            // speed mode: drum speed, reel-in positive (held with up to max_torque_N_m)
+};
+
 struct TetherModel {
   TetherConstruction construction;
   int links;
@@ -94,6 +115,7 @@ struct TetherModel {
   double damping_1_s;          // mass-proportional drag on each link
   double link_inertia_scale;   // multiplies each link's rotational inertia (not its mass)
   SpringConfig spring;
+  WinchConfig winch;           // the defaults of every winch end (tethers[].end.winch overrides)
 };
 
 struct RobotModel {
@@ -161,10 +183,11 @@ struct TetherEnd {
   TetherEndType type;
   std::string robot;            // kRobot
   int robot_index = -1;         // resolved index into Scenario::robots
-  Eigen::Vector3d point_m;      // kFixed: world point
+  Eigen::Vector3d point_m;      // kFixed: world point; kWinch: the drum's
   std::vector<Waypoint> path;   // kPath: world points, linear in time, held after the last
   Eigen::Vector3d force_N;      // kForce: world force on the far end
   double ramp_s;                // kForce: linear ramp from zero over this time
+  WinchConfig winch;            // kWinch: its drum at point_m
 };
 
 struct TetherSpec {

@@ -38,6 +38,11 @@ struct TetherReading {
   Eigen::Vector3d p_far_attach_m;     // world position of the far attachment
   double stretch;                     // total joint separation / nominal length
   double spring_extension_m;          // spring in series (0 when there is none)
+  // winch end (0 for another end): the tether's length now (chain and the
+  // rope paid out), the rope's reel-in speed, the motor's torque (reel-in positive)
+  double winch_length_m = 0.0;
+  double winch_speed_m_s = 0.0;
+  double winch_torque_N_m = 0.0;
 };
 
 struct RobotState {

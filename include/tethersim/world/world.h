@@ -49,6 +49,12 @@ class World {
   // std::invalid_argument for a tether whose far end is of another type.
   void CommandFarEndForce(int tether, const Eigen::Vector3d& f_N);
   void CommandFarEndPoint(int tether, const Eigen::Vector3d& p_m);
+  // A winch end's motor torque [N m] or drum speed [rad/s] (reel-in positive,
+  // clamped to its limits) and its brake, from the next step on. Throw
+  // std::invalid_argument for a tether whose far end is not a winch.
+  void CommandWinchTorque(int tether, double torque_N_m);
+  void CommandWinchSpeed(int tether, double speed_rad_s);
+  void CommandWinchBrake(int tether, bool on);
 
   // The first limit the current state breaks, if any (checked by Step()).
   const std::optional<Fault>& fault() const;

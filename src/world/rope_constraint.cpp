@@ -1,0 +1,68 @@
+#include "world/rope_constraint.h"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+namespace tethersim {
+
+RopeConstraint::RopeConstraint(btMultiBody* body, int link, const btVector3& pivot, btMultiBody* drum, int drum_link,
+                               const btVector3& drum_centre, double drum_radius_m, double length_at_zero_m)
+    : btMultiBodyConstraint(body, drum, link, drum_link, 1, true, MULTIBODY_CONSTRAINT_LIMIT),
+      pivot_(pivot),
+      drum_link_(drum_link),
+      drum_centre_(drum_centre),
+      radius_(drum_radius_m),
+      length_at_zero_(length_at_zero_m) {
+  finalizeMultiDof();
+}
+
+void RopeConstraint::finalizeMultiDof() {
+  allocateJacobiansMultiDof();
+  // d(paid out)/dt = r theta_dot: the drum's part of the row's Jacobian.
+  jac_drum_.assign(static_cast<std::size_t>(6 + m_bodyB->getNumDofs()), 0.0);
+  jac_drum_[static_cast<std::size_t>(6 + m_bodyB->getLink(drum_link_).m_dofOffset)] = radius_;
+  m_numDofsFinalized = m_jacSizeBoth;
+}
+
+int RopeConstraint::IslandOf(btMultiBody* mb, int link) const {
+  const btMultiBodyLinkCollider* c = link < 0 ? mb->getBaseCollider() : mb->getLink(link).m_collider;
+  return c ? c->getIslandTag() : -1;
+}
+
+int RopeConstraint::getIslandIdA() const { return IslandOf(m_bodyA, m_linkA); }
+int RopeConstraint::getIslandIdB() const { return IslandOf(m_bodyB, m_linkB); }
+
+btVector3 RopeConstraint::PointWorld() const { return m_bodyA->localPosToWorld(m_linkA, pivot_); }
+
+double RopeConstraint::PaidOut_m() const { return length_at_zero_ + radius_ * m_bodyB->getJointPos(drum_link_); }
+
+void RopeConstraint::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                                          const btContactSolverInfo& info) {
+  if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
+  internalSetAppliedImpulse(0, 0);
+  const btVector3 p = PointWorld();
+  const btVector3 d = p - drum_centre_;
+  const double dist = d.length();
+  if (dist < 1e-9) return;
+  const btVector3 u = d / dist;
+  // slack = paid out - distance >= 0; its rate is r theta_dot - u . v_point.
+  const double slack = PaidOut_m() - dist;
+  const double dt = info.m_timeStep;
+  btMultiBodySolverConstraint& row = rows.expandNonInitializing();
+  row.m_orgConstraint = this;
+  row.m_orgDofIndex = 0;
+  row.m_multiBodyA = m_bodyA;
+  row.m_multiBodyB = m_bodyB;
+  row.m_linkA = m_linkA;
+  row.m_linkB = m_linkB;
+  row.m_solverBodyIdA = data.m_fixedBodyId;
+  row.m_solverBodyIdB = data.m_fixedBodyId;
+  // Slack: the row acts only if the point would close the gap within the
+  // step (as Bullet's joint limits do); taut: the error is corrected at erp.
+  const double pos_error = slack > 0 ? 0.0 : slack;
+  const double desired_velocity = slack > 0 ? -slack / dt : 0.0;
+  fillMultiBodyConstraint(row, data, nullptr, jac_drum_.data(), btVector3(0, 0, 0), -u, p, drum_centre_, pos_error,
+                          info, 0.0, m_maxAppliedImpulse, false, 1.0, false, desired_velocity);
+}
+
+}  // namespace tethersim

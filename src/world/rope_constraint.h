@@ -1,0 +1,48 @@
+// A rope between a point of a multibody link and a winch drum: the straight
+// distance d from the point to the drum's centre stays at most the paid-out
+// length l0 + r theta (theta the drum's joint angle, pay-out positive). One
+// unilateral row: it pulls the point toward the drum and turns the drum to
+// reel in, and never pushes. World frame, SI. Internal to the world library.
+#pragma once
+
+#include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
+
+#include <vector>
+
+namespace tethersim {
+
+class RopeConstraint : public btMultiBodyConstraint {
+ public:
+  // body/link: the rope's point (pivot, in the link's frame; link -1 the base);
+  // drum: a multibody whose link drum_link is the drum's revolute joint.
+  RopeConstraint(btMultiBody* body, int link, const btVector3& pivot, btMultiBody* drum, int drum_link,
+                 const btVector3& drum_centre, double drum_radius_m, double length_at_zero_m);
+
+  void finalizeMultiDof() override;
+  int getIslandIdA() const override;
+  int getIslandIdB() const override;
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override;
+  void debugDraw(btIDebugDraw*) override {}
+
+  // The rope's point in the world and the straight distance to the drum.
+  btVector3 PointWorld() const;
+  double Distance_m() const { return (PointWorld() - drum_centre_).length(); }
+  // The paid-out length l0 + r theta.
+  double PaidOut_m() const;
+  // The tension of the last step [N] (the row's impulse over the step).
+  double Tension_N(double dt_s) const { return const_cast<RopeConstraint*>(this)->getAppliedImpulse(0) / dt_s; }
+  const btVector3& drum_centre() const { return drum_centre_; }
+
+ private:
+  int IslandOf(btMultiBody* mb, int link) const;
+
+  btVector3 pivot_;
+  int drum_link_;
+  btVector3 drum_centre_;
+  double radius_;
+  double length_at_zero_;
+  std::vector<btScalar> jac_drum_;
+};
+
+}  // namespace tethersim

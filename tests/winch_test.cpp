@@ -1,0 +1,166 @@
+// The winch end against closed forms: a hanging block reeled in at a
+// constant speed, reeled in by a constant motor torque (the acceleration
+// term, with the drum's inertia), lowered on the brake, and held by the
+// ratchet. Each a real simulation through Simulation, as `tethersim run` does.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "sim_fixture.h"
+
+namespace tethersim {
+namespace {
+
+using testing::RunAndRecord;
+using testing::StatOf;
+
+// Measured at the defaults (multibody chain, 50 iterations): tensions within
+// 3e-5 of the closed forms, stretch 1.1e-5, no noise (docs/winches.md).
+constexpr double kTensionTol = 2e-4;     // relative, against the closed form
+constexpr double kNoiseTol = 1e-3;       // std/mean after the start
+constexpr double kStretchTol = 5e-5;     // of the tether's length
+constexpr double kStart_s = 0.2;         // samples before this are the start
+
+struct Masses {
+  double block_kg, tether_kg, reflected_kg, g;
+};
+Masses MassesOf(const Scenario& s) {
+  const WinchConfig& w = s.tethers[0].end.winch;
+  return {s.block.mass_kg, s.tether.mass_kg, w.rotor_inertia_kg_m2 / (w.drum_radius_m * w.drum_radius_m),
+          s.gravity_m_s2};
+}
+
+// Acceleration of the rising block from the block's vertical speed at two samples.
+double Acceleration(const testing::Recorded& r, double t0, double t1) {
+  const testing::Sample* a = nullptr;
+  const testing::Sample* b = nullptr;
+  for (const auto& s : r.samples) {
+    if (!a && s.t_s >= t0) a = &s;
+    if (!b && s.t_s >= t1) b = &s;
+  }
+  return (b->block.v_WB_m_s.z() - a->block.v_WB_m_s.z()) / (b->t_s - a->t_s);
+}
+
+TEST(Winch, HoistAtConstantSpeedReadsTheWeights) {
+  const auto r = RunAndRecord("scenarios/winch/hoist.yaml");
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  const Masses m = MassesOf(r.scenario);
+  const WinchConfig& w = r.scenario.tethers[0].end.winch;
+  const double v = w.speed_rad_s * w.drum_radius_m;
+  // At a constant speed the block end carries the block's weight; the drum
+  // end the tether's too and the links' drag (tether.damping_1_s x mass x v).
+  const auto block = StatOf(r, kStart_s, [](const auto& s) { return s.tethers[0].block_end_N; });
+  const auto drum = StatOf(r, kStart_s, [](const auto& s) { return s.tethers[0].far_end_N; });
+  const auto speed = StatOf(r, kStart_s, [](const auto& s) { return s.tethers[0].winch_speed_m_s; });
+  const auto rise = StatOf(r, kStart_s, [](const auto& s) { return s.block.v_WB_m_s.z(); });
+  const auto stretch = StatOf(r, 0.0, [](const auto& s) { return s.tethers[0].stretch; });
+  const double drum_exact = (m.block_kg + m.tether_kg) * m.g + r.scenario.tether.damping_1_s * m.tether_kg * speed.mean;
+  EXPECT_NEAR(block.mean, m.block_kg * m.g, kTensionTol * m.block_kg * m.g);
+  EXPECT_NEAR(drum.mean, drum_exact, kTensionTol * drum_exact);
+  EXPECT_LT(block.rel_std, kNoiseTol);
+  EXPECT_LT(drum.rel_std, kNoiseTol);
+  EXPECT_LT(stretch.max, kStretchTol);
+  // The speed servo is a solver row: at 50 iterations it holds 0.23 % below
+  // the command (0.0004 % at 200).
+  EXPECT_NEAR(speed.mean, v, 0.004 * v);
+  EXPECT_NEAR(rise.mean, speed.mean, 1e-4 * v);
+  // The tether is shorter by what was reeled in.
+  const auto& last = r.samples.back();
+  EXPECT_NEAR(last.tethers[0].winch_length_m, r.scenario.tethers[0].length_m - (last.block.p_WB_m.z() - r.samples.front().block.p_WB_m.z()),
+              1e-4);
+  // The motor's torque carries the drum-end tension and the friction.
+  const auto torque = StatOf(r, kStart_s, [](const auto& s) { return s.tethers[0].winch_torque_N_m; });
+  EXPECT_NEAR(torque.mean, drum.mean * w.drum_radius_m + w.friction_N_m, 1e-6);
+}
+
+TEST(Winch, ConstantTorqueAcceleratesAsTheClosedForm) {
+  // (m + J / r^2) a = tau / r - friction / r - m g, with m the block's and the
+  // tether's mass; the block end carries m_block (g + a).
+  const auto r = RunAndRecord("scenarios/winch/hoist.yaml",
+                              {"duration_s=0.3", "tether.damping_1_s=0", "tethers[0].end.winch.mode=torque",
+                               "tethers[0].end.winch.torque_N_m=0.02", "tethers[0].end.winch.max_speed_rad_s=1000"});
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  const Masses m = MassesOf(r.scenario);
+  const WinchConfig& w = r.scenario.tethers[0].end.winch;
+  const double mass = m.block_kg + m.tether_kg;
+  const double a = (w.torque_N_m / w.drum_radius_m - w.friction_N_m / w.drum_radius_m - mass * m.g) / (mass + m.reflected_kg);
+  EXPECT_NEAR(Acceleration(r, 0.05, 0.3), a, kTensionTol * a);
+  const auto block = StatOf(r, 0.05, [](const auto& s) { return s.tethers[0].block_end_N; });
+  const auto drum = StatOf(r, 0.05, [](const auto& s) { return s.tethers[0].far_end_N; });
+  EXPECT_NEAR(block.mean, m.block_kg * (m.g + a), kTensionTol * m.block_kg * (m.g + a));
+  EXPECT_NEAR(drum.mean, mass * (m.g + a), kTensionTol * mass * (m.g + a));
+  EXPECT_LT(block.rel_std, kNoiseTol);
+}
+
+TEST(Winch, BrakeLowersAsTheClosedForm) {
+  // (m + J / r^2) a_down = m g - (brake + friction) / r.
+  const auto r = RunAndRecord("scenarios/winch/lower_on_brake.yaml");
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  const Masses m = MassesOf(r.scenario);
+  const WinchConfig& w = r.scenario.tethers[0].end.winch;
+  const double mass = m.block_kg + m.tether_kg;
+  const double a_down = (mass * m.g - (w.brake_torque_N_m + w.friction_N_m) / w.drum_radius_m) / (mass + m.reflected_kg);
+  EXPECT_NEAR(-Acceleration(r, 0.05, 0.6), a_down, kTensionTol * a_down);
+  const auto block = StatOf(r, 0.05, [](const auto& s) { return s.tethers[0].block_end_N; });
+  EXPECT_NEAR(block.mean, m.block_kg * (m.g - a_down), kTensionTol * m.block_kg * (m.g - a_down));
+  const auto& last = r.samples.back();
+  EXPECT_GT(last.tethers[0].winch_length_m, r.scenario.tethers[0].length_m + 0.05) << "paid out as it lowered";
+  const auto stretch = StatOf(r, 0.0, [](const auto& s) { return s.tethers[0].stretch; });
+  EXPECT_LT(stretch.max, kStretchTol);
+}
+
+// The block's sinking speed over [t0, end] of a run.
+double SinkRate_m_s(const testing::Recorded& r, double t0) {
+  const testing::Sample* a = nullptr;
+  for (const auto& s : r.samples)
+    if (!a && s.t_s >= t0) a = &s;
+  const testing::Sample& b = r.samples.back();
+  return (a->block.p_WB_m.z() - b.block.p_WB_m.z()) / (b.t_s - a->t_s);
+}
+
+TEST(Winch, RatchetHoldsWithTheMotorOffAndReleasesWithout) {
+  const std::vector<std::string> off = {"duration_s=5", "tethers[0].end.winch.mode=torque",
+                                        "tethers[0].end.winch.torque_N_m=0", "tethers[0].end.winch.friction_N_m=0"};
+  std::vector<std::string> held = off;
+  held.push_back("tethers[0].end.winch.ratchet=true");
+  const auto r = RunAndRecord("scenarios/winch/hoist.yaml", held);
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  const Masses m = MassesOf(r.scenario);
+  const auto block = StatOf(r, kStart_s, [](const auto& s) { return s.tethers[0].block_end_N; });
+  EXPECT_NEAR(block.mean, m.block_kg * m.g, kTensionTol * m.block_kg * m.g);
+  // The pawl is a solver row: under the load the iterations leave a creep,
+  // measured 0.117 mm/s at the default 50 and 0.16 um/s at 200 (the held
+  // block's and the standing robot's creep, issue 10, is the same residual).
+  EXPECT_LT(SinkRate_m_s(r, 0.5), 1.5e-4);
+  held.push_back("solver.iterations=200");
+  const auto strict = RunAndRecord("scenarios/winch/hoist.yaml", held);
+  ASSERT_FALSE(strict.result.fault) << strict.result.fault->ToString();
+  EXPECT_LT(SinkRate_m_s(strict, 0.5), 1e-6);
+  // Without the pawl the block falls, turning the free drum: a = m g / (m + J / r^2).
+  std::vector<std::string> free = off;
+  free[0] = "duration_s=0.3";
+  free.push_back("tether.damping_1_s=0");
+  const auto f = RunAndRecord("scenarios/winch/hoist.yaml", free);
+  ASSERT_FALSE(f.result.fault) << f.result.fault->ToString();
+  const double mass = m.block_kg + m.tether_kg;
+  const double a = mass * m.g / (mass + m.reflected_kg);
+  EXPECT_NEAR(-Acceleration(f, 0.05, 0.3), a, kTensionTol * a);
+}
+
+TEST(Winch, EndStopHoldsTheChainAtTheDrum) {
+  // Reeled in past its rope: the drum stops with the chain's end at its rim
+  // and the motor stalls, holding the block.
+  const auto r = RunAndRecord("scenarios/winch/hoist.yaml", {"duration_s=10"});
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  const auto& s = r.scenario;
+  const WinchConfig& w = s.tethers[0].end.winch;
+  const auto& last = r.samples.back();
+  EXPECT_NEAR(last.tethers[0].winch_length_m, s.tethers[0].length_m - w.reel_in_max_m + w.drum_radius_m, 1e-4);
+  EXPECT_NEAR(last.tethers[0].winch_speed_m_s, 0.0, 1e-3);
+  EXPECT_NEAR(last.tethers[0].block_end_N, s.block.mass_kg * s.gravity_m_s2, 1e-3);
+}
+
+}  // namespace
+}  // namespace tethersim
