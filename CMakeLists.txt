@@ -137,6 +137,7 @@ add_library(tethersim_control STATIC
   src/control/attachment_planner.cpp
   src/control/grasp_controller.cpp
   src/control/tension_tracker.cpp
+  src/control/winch_tracker.cpp
   src/control/controller_bank.cpp)
 target_include_directories(tethersim_control PUBLIC include)
 target_link_libraries(tethersim_control PUBLIC tethersim_math tethersim_scenario)

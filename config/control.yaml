@@ -61,3 +61,11 @@ control:
     steer_gain_1_s: 2.0       # velocity: turn rate asked per rad of heading error (skid steer)
     steer_kp_N_m_rad: 0.01    # torque: wheel torque difference per rad of heading error
     steer_kd_N_m_s_rad: 0.002 # torque: minus this x the turning rate
+  winch_tracker:              # every winch the grasp controller commands (docs/winches.md)
+    type: torque              # torque (drum torque = desired tension x drum radius, plus PI) | speed (drum speed from the error)
+    kp: 0.0                   # torque: extra pull per N of tension error (0: the direct force source alone; docs/winches.md)
+    ki_1_s: 0.0               # torque: extra pull per N s of integrated error
+    integral_limit_N: 0.5     # torque: the integral's pull stays within +- this
+    speed_gain_rad_s_N: 20.0  # speed: drum speed (reel-in) per N of tension error
+    max_accel_rad_s2: 50.0    # speed: the commanded drum speed changes no faster than this (0.5 m/s^2 at 1 cm, as the robots)
+    error_filter_s: 0.02      # low-pass time constant on the measured tension

@@ -322,6 +322,9 @@ py::dict State(const Simulation& sim) {
   d["tether_block_end"] = Each(nt, [&](std::size_t i) { return tether(i).block_end_N; });
   d["tether_far_end"] = Each(nt, [&](std::size_t i) { return tether(i).far_end_N; });
   d["tether_stretch"] = Each(nt, [&](std::size_t i) { return tether(i).stretch; });
+  d["tether_winch_length"] = Each(nt, [&](std::size_t i) { return tether(i).winch_length_m; });
+  d["tether_winch_speed"] = Each(nt, [&](std::size_t i) { return tether(i).winch_speed_m_s; });
+  d["tether_winch_torque"] = Each(nt, [&](std::size_t i) { return tether(i).winch_torque_N_m; });
   d["tether_force_on_block"] = Rows(nt, 3, [&](std::size_t i, double* p) { Put3(p, tether(i).f_block_N); });
   d["tether_direction"] = Rows(nt, 3, [&](std::size_t i, double* p) { Put3(p, tether(i).u_block); });
   d["tether_block_attach"] = Rows(nt, 3, [&](std::size_t i, double* p) { Put3(p, tether(i).p_block_attach_m); });
@@ -572,6 +575,27 @@ PYBIND11_MODULE(tethersim, m) {
              p.sim->world().CommandFarEndPoint(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), Point3(x, "position"));
            }, py::arg("tether"), py::arg("position"),
            "A fixed or path end's anchor [m], world frame, from the next step on (a path is no longer followed).")
+      .def("set_winch_torque", [](PySimulation& p, const py::object& tether, double torque) {
+             const InUse in_use(p);
+             Note(p, "commands from Python");
+             if (!std::isfinite(torque)) throw py::value_error("set_winch_torque: the torque must be finite");
+             p.sim->CommandWinchTorque(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), torque);
+           }, py::arg("tether"), py::arg("torque"),
+           "A winch end's motor torque [N m], reel-in positive, clamped to its limits, from the next step on; "
+           "the winch leaves its built-in tracker.")
+      .def("set_winch_speed", [](PySimulation& p, const py::object& tether, double speed) {
+             const InUse in_use(p);
+             Note(p, "commands from Python");
+             if (!std::isfinite(speed)) throw py::value_error("set_winch_speed: the speed must be finite");
+             p.sim->CommandWinchSpeed(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), speed);
+           }, py::arg("tether"), py::arg("speed"),
+           "A winch end's drum speed [rad/s], reel-in positive, held with up to its torque limit, from the next "
+           "step on; the winch leaves its built-in tracker.")
+      .def("set_winch_brake", [](PySimulation& p, const py::object& tether, bool on) {
+             const InUse in_use(p);
+             Note(p, "commands from Python");
+             p.sim->world().CommandWinchBrake(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), on);
+           }, py::arg("tether"), py::arg("on"), "A winch end's brake on or off, from the next step on.")
       .def("run", [](py::object self, py::object until, py::object out, py::object controller) {
              PySimulation& p = self.cast<PySimulation&>();
              const InUse in_use(p);

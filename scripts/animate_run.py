@@ -19,7 +19,7 @@ import _mpl  # noqa: E402
 
 plt, np = _mpl.load()
 from matplotlib import animation  # noqa: E402
-from matplotlib.patches import Polygon  # noqa: E402
+from matplotlib.patches import Circle, Polygon  # noqa: E402
 
 # The box's 12 edges as pairs of corner indices (corner k has signs from its bits).
 EDGES = [(a, b) for a in range(8) for b in range(a + 1, 8) if bin(a ^ b).count("1") == 1]
@@ -81,11 +81,13 @@ def main():
             R = np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])
         return p, R
 
-    # Extents over the whole run: links, robots, block corners.
+    # Extents over the whole run: links, robots, winch drums, block corners.
+    drum_p = [np.array(t["end"]["point_m"]) for t in scene.get("tethers", []) if t.get("end", {}).get("type") == "winch"]
     pts = [np.column_stack([links[c] for c in cols]).reshape(-1) for name in tethers for cols in [link_cols[name][0]]]
-    xs = np.concatenate(pts + [d[r + "_x_m"] for r in robots])
-    ys = np.concatenate([links[c] for name in tethers for c in link_cols[name][1]] + [d[r + "_y_m"] for r in robots])
-    zs = np.concatenate([links[c] for name in tethers for c in link_cols[name][2]])
+    xs = np.concatenate(pts + [d[r + "_x_m"] for r in robots] + [p[:1] for p in drum_p])
+    ys = np.concatenate([links[c] for name in tethers for c in link_cols[name][1]] + [d[r + "_y_m"] for r in robots]
+                        + [p[1:2] for p in drum_p])
+    zs = np.concatenate([links[c] for name in tethers for c in link_cols[name][2]] + [p[2:] for p in drum_p])
     def placed(p, R):
         return [v @ R.T + p for v in parts]
 
@@ -119,6 +121,14 @@ def main():
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     lines = {ax: {name: ax.plot([], [], "-o", ms=2, lw=1.5, color=colours[k % len(colours)])[0]
                   for k, name in enumerate(tethers)} for ax in (side, top)}
+    # Winches: the drum (a circle at its centre, its radius) and the straight
+    # rope from the chain's far end to it.
+    drums = {t["name"]: t["end"] for t in scene.get("tethers", []) if t.get("end", {}).get("type") == "winch"}
+    for end in drums.values():
+        for ax, (u, v) in ((side, (0, 2)), (top, (0, 1))):
+            ax.add_patch(Circle((end["point_m"][u], end["point_m"][v]), end["drum_radius_m"], fc="#8a6d3b", ec="k"))
+    ropes = {ax: {name: ax.plot([], [], "-", lw=0.8, color=lines[ax][name].get_color())[0] for name in drums if name in tethers}
+             for ax in (side, top)}
     bots_side = {r: side.add_patch(Polygon(np.zeros((4, 2)), closed=True, fc="#4a78b5", ec="k")) for r in robots}
     bots_top = {r: top.add_patch(Polygon(np.zeros((4, 2)), closed=True, fc="#4a78b5", ec="k")) for r in robots}
     text = fig.text(0.01, 0.02, "", va="bottom", family="monospace", fontsize=9)
@@ -137,6 +147,9 @@ def main():
             for name in tethers:
                 cols = link_cols[name]
                 lines[ax][name].set_data([links[col][i] for col in cols[u]], [links[col][i] for col in cols[v]])
+            for name, rope in ropes[ax].items():
+                cols, drum = link_cols[name], drums[name]["point_m"]
+                rope.set_data([links[cols[u][-1]][i], drum[u]], [links[cols[v][-1]][i], drum[v]])
         for r in robots:
             x, y, h = d[r + "_x_m"][i], d[r + "_y_m"][i], d[r + "_heading_rad"][i]
             lx, ly = chassis[0] / 2, chassis[1] / 2

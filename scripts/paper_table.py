@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Runs every scenario in scenarios/paper/ (the thesis's section 4.2
 experiments) and prints a Markdown table comparing the velocity and the
-torque controllers: convergence, settle time, final errors, overshoot and the
-RMS tension-tracking error of each tether. Standard library only.
+torque controllers: convergence, settle time, final errors, overshoot, the
+RMS tension-tracking error of each tether and its tension's std over the
+last 20 s (the hold). With --scenarios scenarios/winch, the same experiments
+with two fixed winches (their torque and speed trackers). Standard library only.
 
     scripts/paper_table.py [--binary build/tethersim] [--jobs N] [--out DIR] [--set key=value ...]
 
@@ -11,9 +13,11 @@ tolerances: --set control.angle_tolerance_rad=0.02 --set control.x_tolerance_m=0
 """
 import argparse
 import concurrent.futures
+import csv
 import glob
 import json
 import os
+import statistics
 import subprocess
 import time
 import sys
@@ -33,6 +37,22 @@ def run_one(binary, scenario, out_dir, sets):
     if not os.path.exists(summary_path):
         return name, {"error": proc.stderr.strip() or f"exit {proc.returncode}"}
     return name, json.load(open(summary_path))
+
+
+def hold_noise(out_dir, name, tethers, window_s=20.0):
+    """Each tether's tension std over the run's last window_s (the hold), in N."""
+    path = os.path.join(out_dir, name, "timeseries.csv")
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError:
+        return [None] * len(tethers)
+    end = float(rows[-1]["time_s"]) if rows else 0.0
+    out = []
+    for t in tethers:
+        v = [float(r[t + "_tension_N"]) for r in rows if float(r["time_s"]) >= end - window_s]
+        out.append(statistics.pstdev(v) if len(v) > 1 else None)
+    return out
 
 
 def fmt(v, spec):
@@ -56,25 +76,27 @@ def main():
     wall_s = time.monotonic() - t0
 
     print("| case | controller | converged | settle time (s) | final angle error (rad) | final x error (m) | "
-          "angle overshoot (rad) | x overshoot (m) | tension RMS error t1 / t2 (N) | infeasible steps | real-time factor |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+          "angle overshoot (rad) | x overshoot (m) | tension RMS error t1 / t2 (N) | tension std, last 20 s, t1 / t2 (N) | "
+          "infeasible steps | real-time factor |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     failures = 0
     for case, label in CASES:
-        for ctl in ("velocity", "torque"):
+        for ctl in ("velocity", "torque", "speed"):
             s = results.get(f"{case}_{ctl}")
             if s is None:
                 continue
             if "error" in s or "control" not in s:
                 failures += 1
                 msg = s.get("error") or s.get("failure", {}).get("message", "no control summary")
-                print(f"| {label} | {ctl} | failed: {msg} | | | | | | | | |")
+                print(f"| {label} | {ctl} | failed: {msg} | | | | | | | | | |")
                 continue
             c = s["control"]
             rms = " / ".join(fmt(t.get("tracking_rms_error_N"), ".3f") for t in s["tethers"])
+            noise = " / ".join(fmt(v, ".4f") for v in hold_noise(args.out, f"{case}_{ctl}", [t["name"] for t in s["tethers"]]))
             failures += 0 if c["converged"] else 1
             print(f"| {label} | {ctl} | {'yes' if c['converged'] else 'no'} | {fmt(c['settle_time_s'], '.1f')} | "
                   f"{c['final_angle_error_rad']:+.3f} | {c['final_x_error_m']:+.3f} | {c['angle_overshoot_rad']:.3f} | "
-                  f"{c['x_overshoot_m']:.3f} | {rms} | {c['infeasible_steps']} | {s['real_time_factor']:.1f} |")
+                  f"{c['x_overshoot_m']:.3f} | {rms} | {noise} | {c['infeasible_steps']} | {s['real_time_factor']:.1f} |")
     print(f"\n{len(files)} runs in {wall_s:.0f} s of wall time with {args.jobs} jobs")
     sys.exit(1 if failures else 0)
 

@@ -147,6 +147,11 @@ def TopView(d, summary, scene, robots, path, title):
     for r in robots:
         ax.plot(d[r + "_x_m"], d[r + "_y_m"], lw=1.0, label=f"{r} track")
         ax.plot(d[r + "_x_m"][-1], d[r + "_y_m"][-1], "o", ms=4, color=ax.lines[-1].get_color())
+    # Winch drums: a circle of the drum's radius at its centre.
+    for k, t in enumerate(t for t in scene.get("tethers", []) if t.get("end", {}).get("type") == "winch"):
+        p, rad = t["end"]["point_m"], t["end"]["drum_radius_m"]
+        ax.add_patch(plt.Circle((p[0], p[1]), rad, fc="#8a6d3b", ec="k", label="winch drum" if k == 0 else None))
+        ax.annotate(t["name"], (p[0], p[1]), textcoords="offset points", xytext=(4, 4), fontsize=7)
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")

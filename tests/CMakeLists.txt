@@ -90,3 +90,5 @@ if(TETHERSIM_BUILD_PYTHON)
       ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:tethersim_python>;TETHERSIM_BINARY=$<TARGET_FILE:tethersim>;PYTHONDONTWRITEBYTECODE=1")
   endforeach()
 endif()
+# The report's experiments with winches, a mixed team and a 1 kg block (`winch`).
+tethersim_scene_test(winch_scenes_test LABEL winch FILTER "Winch*")

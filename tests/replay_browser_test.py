@@ -240,6 +240,21 @@ class Replay(unittest.TestCase):
                     else:
                         self.assertEqual(share, 0, (name, (on + off)[k]))
 
+    def test_winch_drums_are_drawn(self):
+        # Two winches: a drum object each, drawn at the drum's centre (its
+        # screen point is drum-coloured), with the links and the rope.
+        source = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+        run = fresh("run_winch")
+        scenario = os.path.join(source, "scenarios", "winch", "rotate_torque.yaml")
+        status, err = tethersim("run", scenario, "--quiet", "--set", "duration_s=0.05", "--set", "output.tether_links=true",
+                                "--view", "--out", run)
+        self.assertEqual(status, 0, err)
+        with Browser() as d:
+            self.assertTrue(open_page(d, os.path.join(run, "replay.html"), "replay"))
+            self.assertEqual(console_errors(d), [])
+            self.assertEqual(d.execute_script("return replay.drumObjects()"), 2)
+            self.assertEqual(d.execute_script("return replay.tetherObjects()"), 2)
+
 
 class Sweep(unittest.TestCase):
     def test_sweep_index_lists_sorts_and_links(self):

@@ -32,6 +32,7 @@ tethers:
   - {name: t2, length_m: 0.6, block_point_m: [0.15, 0, 0.25], end: {type: fixed, point_m: [0.6, 0, 0.4]}}
   - {name: t3, length_m: 0.6, block_point_m: [0.15, 0.1, 0.25], end: {type: path, path: [[0, 0.6, 0.1, 0.4], [1, 0.62, 0.1, 0.4]]}}
   - {name: t4, length_m: 0.6, block_point_m: [0.15, -0.1, 0.25], end: {type: force, force_N: [0.1, 0, 0], point_m: [0.6, -0.1, 0.4], ramp_s: 0.5}}
+  - {name: t5, length_m: 0.6, block_point_m: [-0.15, -0.1, 0.25], end: {type: winch, point_m: [-0.6, -0.1, 0.4], winch: {reel_in_max_m: 0.2}}}
 control:
   path:
     - {dx_m: 0.1, hold_s: 1}
@@ -125,6 +126,7 @@ std::string ConcretePath(const std::string& pattern) {
   };
   put("tethers[].end.point_m", "tethers.1.end.point_m");
   put("tethers[].end.force_N", "tethers.3.end.force_N");
+  put("tethers[].end.winch.", "tethers.4.end.winch.");
   put("robots[].", "robots.0.");
   put("tethers[].", "tethers.0.");
   put("control.path[].", "control.path.0.");
@@ -168,9 +170,12 @@ TEST(ResolvedScenario, EachKeyIsBoundToItsOwnField) {
         continue;  // a cross-check refuses this value; try another
       }
       const std::map<std::string, std::string> after = ResolvedLeaves(s);
-      // A robot's tracker keys follow control.tracker.* (the robot sets none).
-      const std::string follower =
-          k.path.rfind("control.tracker.", 0) == 0 ? "robots.0.tracker." + k.path.substr(16) : std::string();
+      // A robot's tracker keys follow control.tracker.* (the robot sets none),
+      // a winch end's tether.winch.* (t5 sets reel_in_max_m only).
+      std::string follower;
+      if (k.path.rfind("control.tracker.", 0) == 0) follower = "robots.0.tracker." + k.path.substr(16);
+      if (k.path.rfind("tether.winch.", 0) == 0 && k.path != "tether.winch.reel_in_max_m")
+        follower = "tethers.4.end.winch." + k.path.substr(13);
       for (const auto& [p, text] : after) {
         if (p == path || p == follower) {
           if (k.kind == ValueKind::kBool) {
@@ -227,11 +232,10 @@ TEST(ResolvedScenario, ConfigIsTheOneSourceOfDefaults) {
 TEST(ResolvedScenario, AutoBlockBodyFollowsTheConstruction) {
   EXPECT_EQ(LoadScenarioText(kEveryKind, "every.yaml", {}).block.body, BlockBody::kMultibody);
   EXPECT_EQ(LoadScenarioText(kEveryKind, "every.yaml", {"tether.construction=tree"}).block.body, BlockBody::kMultibody);
-  EXPECT_EQ(LoadScenarioText(kEveryKind, "every.yaml", {"tether.construction=rigid_chain", "solver.type=nncg"}).block.body,
-            BlockBody::kRigid);
-  EXPECT_EQ(ResolvedLeaves(LoadScenarioText(kEveryKind, "every.yaml", {"tether.construction=rigid_chain", "solver.type=nncg"}))
-                .at("block.body"),
-            "rigid");
+  // rigid_chain has no winch ends: t5's made fixed.
+  const std::vector<std::string> rigid = {"tether.construction=rigid_chain", "solver.type=nncg", "tethers[4].end.type=fixed"};
+  EXPECT_EQ(LoadScenarioText(kEveryKind, "every.yaml", rigid).block.body, BlockBody::kRigid);
+  EXPECT_EQ(ResolvedLeaves(LoadScenarioText(kEveryKind, "every.yaml", rigid)).at("block.body"), "rigid");
 }
 
 // Every choice is rejected when unknown and read into the value it names

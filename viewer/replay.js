@@ -164,8 +164,24 @@
     if (links) {
       for (let k = 0; k <= t.links; ++k) cols.push(linkIndex[t.name + '_p' + k + '_x_m']);
     }
+    // A winch: its drum at its point, and (with the links drawn) the straight
+    // rope from the chain's far end to it.
+    let rope = null;
+    if (t.end.type === 'winch') {
+      const dr = t.end.drum_radius_m;
+      const drum = new THREE.Mesh(new THREE.CylinderBufferGeometry(dr, dr, 3 * dr, 24),
+                                  new THREE.MeshLambertMaterial({ color: 0x8a6d3b }));
+      drum.name = 'drum:' + t.name;
+      drum.position.fromArray(t.end.point_m);
+      world.add(drum);
+      if (links) {
+        rope = new THREE.Mesh(linkGeo, new THREE.MeshBasicMaterial({ color: 0x999999 }));
+        rope.scale.set(0.5 * r, 1, 0.5 * r);
+        g.add(rope);
+      }
+    }
     const ends = has(t.name + '_block_end_N') && has(t.name + '_far_end_N');
-    return { spec: t, group: g, segs: segs, linkCols: cols, tension: t.name + '_tension_N',
+    return { spec: t, group: g, segs: segs, linkCols: cols, rope: rope, tension: t.name + '_tension_N',
              blockEnd: ends ? t.name + '_block_end_N' : null, farEnd: ends ? t.name + '_far_end_N' : null,
              desired: t.name + '_desired_N', drawn: true, reversed: false };
   });
@@ -244,13 +260,20 @@
           pb.set(lk(c1), lk(c1 + 1), lk(c1 + 2));
           placeSegment(t.segs[k], pa, pb);
         }
+        if (t.rope) {
+          const cFar = t.linkCols[t.reversed ? 0 : t.linkCols.length - 1];
+          pa.set(lk(cFar), lk(cFar + 1), lk(cFar + 2));
+          pb.fromArray(t.spec.end.point_m);
+          placeSegment(t.rope, pa, pb);
+          t.rope.material.color.copy(tensionColor(t.farEnd ? at(t.farEnd) : mean, tmpColor));
+        }
         continue;
       }
       pa.fromArray(t.spec.block_point_m).applyMatrix4(block.matrixWorld);
       const e = t.spec.end;
       t.drawn = true;
       if (e.type === 'robot') pb.fromArray(rm.hitch_m).applyMatrix4(robots[e.robot_index].group.matrixWorld);
-      else if (e.type === 'fixed') pb.fromArray(e.point_m);
+      else if (e.type === 'fixed' || e.type === 'winch') pb.fromArray(e.point_m);
       else if (e.type === 'path') pathPoint(e.path_t_s_xyz_m, tNow, pb);
       else t.drawn = false;   // a force end: its position is not recorded
       t.group.visible = t.drawn;
@@ -438,6 +461,7 @@
     robotObjects: () => world.children.filter((o) => o.name.startsWith('robot:')).length,
     wheelObjects: () => world.children.reduce((n, o) => n + o.children.filter((c) => c.name === 'wheel').length, 0),
     linkSegments: () => tethers.reduce((n, t) => n + t.segs.length, 0),
+    drumObjects: () => world.children.filter((o) => o.name.startsWith('drum:')).length,
     blockPose: () => ({ x_m: block.position.x, y_m: block.position.y, z_m: block.position.z,
                         q_wxyz: [block.quaternion.w, block.quaternion.x, block.quaternion.y, block.quaternion.z],
                         angle_rad: tiltAboutY(block.quaternion) }),

@@ -150,3 +150,33 @@ def test_analyze_and_plan_attachments():
     assert sim.time == pytest.approx(0.2)
     with pytest.raises(ValueError, match="control.enabled"):
         tethersim.plan_attachments(tethersim.load(scene("scenarios/plan/turn_two_velocity.yaml"), ["control.enabled=false"]))
+
+
+def test_winch_commands():
+    # The hoist's winch holds its drum (speed mode, 0) until told to reel in.
+    sim = tethersim.Simulation(tethersim.load(scene("scenarios/winch/hoist.yaml")))
+    sim.set_winch_speed("line", 0.0)
+    sim.step(500)
+    s0 = sim.state()
+    assert s0["tether_winch_length"][0] == pytest.approx(0.75, abs=1e-4)
+    sim.set_winch_speed("line", 4.0)   # 0.04 m/s of rope at the 1 cm drum
+    sim.step(1000)
+    s1 = sim.state()
+    assert s1["tether_winch_speed"][0] == pytest.approx(0.04, rel=0.005)
+    assert s1["tether_winch_length"][0] == pytest.approx(0.75 - 0.04, abs=2e-3)
+    # Motor torque off, the brake (5 N at the drum) on: held; off: it falls, paying out.
+    sim.set_winch_torque("line", 0.0)
+    sim.set_winch_brake("line", True)
+    sim.step(300)
+    assert abs(sim.state()["tether_winch_speed"][0]) < 1e-3
+    assert sim.state()["tether_winch_torque"][0] == 0.0
+    sim.set_winch_brake("line", False)
+    sim.step(100)
+    assert sim.state()["tether_winch_speed"][0] < -0.1
+    with pytest.raises(ValueError, match="set_winch_torque: the torque must be finite"):
+        sim.set_winch_torque("line", float("nan"))
+    fixed = tethersim.Simulation(tethersim.load(scene("scenarios/statics/hanging.yaml")))
+    with pytest.raises(ValueError, match="not a winch"):
+        fixed.set_winch_speed("line", 1.0)
+    with pytest.raises(ValueError, match="not a winch"):
+        fixed.set_winch_brake("line", True)

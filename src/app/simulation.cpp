@@ -58,6 +58,7 @@ Simulation::Simulation(const Scenario& s)
       pivot_B_(PivotPoint_B(s)),
       control_every_(ControlEvery(s)),
       external_(s.robots.size()),
+      winch_external_(s.tethers.size(), false),
       readings_(s.tethers.size()),
       robots_(s.robots.size()) {
   if (s.control.enabled) control_ = std::make_unique<ControllerBank>(s);
@@ -167,6 +168,14 @@ bool Simulation::Step(const ControlHook& after_control) {
         world_.CommandWheelSpeeds(c.robot, c.wheel.left, c.wheel.right);
       }
     }
+    for (const WinchCommand& c : control_->winch_commands()) {
+      if (winch_external_[static_cast<std::size_t>(c.tether)]) continue;
+      if (c.torque) {
+        world_.CommandWinchTorque(c.tether, c.value);
+      } else {
+        world_.CommandWinchSpeed(c.tether, c.value);
+      }
+    }
     const GraspCommand& g = control_->last();
     if (g.status == AllocationStatus::kOk) ++cm.ok_steps;
     if (g.status == AllocationStatus::kInfeasible) ++cm.infeasible_steps;
@@ -268,6 +277,16 @@ void Simulation::CommandWheelTorques(int robot, double left_N_m, double right_N_
   external_.at(static_cast<std::size_t>(robot)) = {true, true, left_N_m, right_N_m};
 }
 
+void Simulation::CommandWinchTorque(int tether, double torque_N_m) {
+  world_.CommandWinchTorque(tether, torque_N_m);
+  winch_external_.at(static_cast<std::size_t>(tether)) = true;
+}
+
+void Simulation::CommandWinchSpeed(int tether, double speed_rad_s) {
+  world_.CommandWinchSpeed(tether, speed_rad_s);
+  winch_external_.at(static_cast<std::size_t>(tether)) = true;
+}
+
 void Simulation::CommandDesiredTension(int tether, double desired_N) {
   if (!control_) throw std::invalid_argument("control.enabled is false: no tension tracker follows a desired tension");
   if (tether < 0 || tether >= world_.num_tethers()) throw std::out_of_range("no tether " + std::to_string(tether));
@@ -275,7 +294,7 @@ void Simulation::CommandDesiredTension(int tether, double desired_N) {
   control_->OverrideDesired(tether, desired_N);
   const auto& ts = control_->tethers();
   const auto k = static_cast<std::size_t>(std::find(ts.begin(), ts.end(), tether) - ts.begin());
-  external_.at(static_cast<std::size_t>(control_->robots()[k])).on = false;
+  if (const int robot = control_->robots()[k]; robot >= 0) external_.at(static_cast<std::size_t>(robot)).on = false;
 }
 
 void Simulation::UseBuiltin(int robot, bool on) {

@@ -20,10 +20,15 @@ ControllerBank::ControllerBank(const Scenario& s)
   const double control_dt = every_ * s.solver.time_step_s;
   for (std::size_t i = 0; i < s.tethers.size(); ++i) {
     const TetherEnd& e = s.tethers[i].end;
-    if (e.type != TetherEndType::kRobot) continue;
-    tethers_.push_back(static_cast<int>(i));
-    robots_.push_back(e.robot_index);
-    trackers_.emplace_back(s.robots[static_cast<std::size_t>(e.robot_index)].tracker, s.robot, control_dt);
+    if (e.type == TetherEndType::kRobot) {
+      tethers_.push_back(static_cast<int>(i));
+      robots_.push_back(e.robot_index);
+      trackers_.emplace_back(s.robots[static_cast<std::size_t>(e.robot_index)].tracker, s.robot, control_dt);
+    } else if (e.type == TetherEndType::kWinch) {
+      tethers_.push_back(static_cast<int>(i));
+      robots_.push_back(-1);
+      winch_trackers_.emplace_back(s.control.winch_tracker, e.winch, control_dt);
+    }
   }
   grasp_ = std::make_unique<GraspController>(s, tethers_, control_dt);
   last_.desired_N = Eigen::VectorXd::Zero(static_cast<int>(tethers_.size()));
@@ -35,21 +40,30 @@ std::vector<RobotCommand> ControllerBank::Update(double t_s, const BlockState& b
                                                  const std::vector<RobotState>& robots) {
   last_ = grasp_->Update(t_s, block, contacts, readings);
   std::vector<RobotCommand> out;
+  winch_commands_.clear();
+  std::size_t robot_k = 0, winch_k = 0;
   for (std::size_t k = 0; k < tethers_.size(); ++k) {
     const int t = tethers_[k];
     const std::optional<double>& o = override_by_tether_[static_cast<std::size_t>(t)];
     const double desired = o ? *o : last_.desired_N(static_cast<int>(k));
     desired_by_tether_[static_cast<std::size_t>(t)] = desired;
     const TetherReading& r = readings[static_cast<std::size_t>(t)];
+    const double measured = track_block_end_ ? r.block_end_N : r.tension_N;
+    if (robots_[k] < 0) {
+      WinchCommand c = winch_trackers_[winch_k++].Update(desired, measured);
+      c.tether = t;
+      winch_commands_.push_back(c);
+      continue;
+    }
     const RobotState& robot = robots.at(static_cast<std::size_t>(robots_[k]));
     TrackerInput in;
     in.desired_N = desired;
-    in.measured_N = track_block_end_ ? r.block_end_N : r.tension_N;
+    in.measured_N = measured;
     in.speed_m_s = robot.forward_speed_m_s;
     in.heading_error_rad = TetherHeadingError(robot.heading_rad, r.p_block_attach_m.x(), r.p_block_attach_m.y(),
                                               robot.p_hitch_m.x(), robot.p_hitch_m.y());
     in.yaw_rate_rad_s = robot.yaw_rate_rad_s;
-    const WheelCommand w = trackers_[k].Update(in);
+    const WheelCommand w = trackers_[robot_k++].Update(in);
     command_by_robot_[static_cast<std::size_t>(robots_[k])] = w.value;
     out.push_back({robots_[k], w});
   }
@@ -64,7 +78,7 @@ int ControllerBank::TetherOfRobot(int robot) const {
 
 void ControllerBank::OverrideDesired(int tether, std::optional<double> desired_N) {
   if (std::find(tethers_.begin(), tethers_.end(), tether) == tethers_.end())
-    throw std::invalid_argument("tether " + std::to_string(tether) + " is not held by a robot's tension tracker");
+    throw std::invalid_argument("tether " + std::to_string(tether) + " is not held by a robot's or a winch's tension tracker");
   override_by_tether_.at(static_cast<std::size_t>(tether)) = desired_N;
 }
 

@@ -40,14 +40,11 @@ GraspController::GraspController(const Scenario& s, std::vector<int> tethers, do
   const int n = static_cast<int>(tethers_.size());
   upper_N_ = Eigen::VectorXd::Constant(n, cfg_.max_tension_N);
   traction_bound_.assign(static_cast<std::size_t>(n), false);
-  const double pull = cfg_.traction_use * MaxPull_N(s.robot, s.gravity_m_s2);
   for (int k = 0; k < n; ++k) {
-    const TetherSpec& t = s.tethers[static_cast<std::size_t>(tethers_[static_cast<std::size_t>(k)])];
-    names_.push_back(t.name);
-    if (t.end.type == TetherEndType::kRobot && pull < upper_N_(k)) {
-      upper_N_(k) = pull;
-      traction_bound_[static_cast<std::size_t>(k)] = true;
-    }
+    const int i = tethers_[static_cast<std::size_t>(k)];
+    names_.push_back(s.tethers[static_cast<std::size_t>(i)].name);
+    upper_N_(k) = AllocationLimit_N(s, i);
+    traction_bound_[static_cast<std::size_t>(k)] = upper_N_(k) < cfg_.max_tension_N;
   }
   const Eigen::Isometry3d X0 = InitialBlockPose(s);
   targets_ = ControlTargets(cfg_, s.block.yaw_rad, (X0 * ReferencePoint_B(s)).head<2>());

@@ -20,7 +20,7 @@ namespace {
 
 struct Start {
   Eigen::Isometry3d X_WB;
-  std::vector<int> tethers;                  // the controlled (robot-end) tethers
+  std::vector<int> tethers;                  // the controlled (robot- and winch-end) tethers
   std::vector<Eigen::Vector3d> attach_W, far_W;
   Eigen::VectorXd min_N, max_N;
   std::vector<Eigen::Vector3d> support_W;    // the body's lowest vertices, on the ground
@@ -29,15 +29,14 @@ struct Start {
 Start StartOf(const Scenario& s, const Eigen::Isometry3d& X) {
   Start st;
   st.X_WB = X;
-  const double pull = s.control.traction_use * MaxPull_N(s.robot, s.gravity_m_s2);
   std::vector<double> lo, hi;
   for (std::size_t i = 0; i < s.tethers.size(); ++i) {
-    if (s.tethers[i].end.type != TetherEndType::kRobot) continue;
+    if (!IsControlledEnd(s.tethers[i].end.type)) continue;
     st.tethers.push_back(static_cast<int>(i));
     st.attach_W.push_back(X * s.tethers[i].block_point_m);
     st.far_W.push_back(InitialFarAttachment(s, static_cast<int>(i)));
     lo.push_back(s.control.min_tension_N);
-    hi.push_back(std::min(s.control.max_tension_N, pull));
+    hi.push_back(AllocationLimit_N(s, static_cast<int>(i)));
   }
   st.min_N = Eigen::Map<Eigen::VectorXd>(lo.data(), static_cast<int>(lo.size()));
   st.max_N = Eigen::Map<Eigen::VectorXd>(hi.data(), static_cast<int>(hi.size()));

@@ -331,6 +331,20 @@ void VisitControl(Keys& k, ControlConfig& c) {
   k.NonNeg(c.integral_torque_limit_N_m, "control.integral_torque_limit_N_m", "N m", "bound on the integral torque (anti-windup)");
   k.NonNeg(c.integral_force_limit_N, "control.integral_force_limit_N", "N", "bound on the integral force (anti-windup)");
   VisitTracker(k, c.tracker, "control.tracker.", false);
+  static const ChoiceTable<WinchTrackerType> winch_trackers = {{"torque", WinchTrackerType::kTorque},
+                                                               {"speed", WinchTrackerType::kSpeed}};
+  WinchTrackerConfig& wt = c.winch_tracker;
+  k.Choice(wt.type, "control.winch_tracker.type", winch_trackers,
+           "winch tension tracker: the drum torque (desired tension x drum radius, plus PI on the error) or the drum "
+           "speed (proportional to the error)");
+  k.NonNeg(wt.kp, "control.winch_tracker.kp", "N/N", "torque: extra pull per N of tension error");
+  k.NonNeg(wt.ki_1_s, "control.winch_tracker.ki_1_s", "1/s", "torque: extra pull per N s of integrated tension error");
+  k.NonNeg(wt.integral_limit_N, "control.winch_tracker.integral_limit_N", "N", "torque: the integral's pull stays within +- this");
+  k.NonNeg(wt.speed_gain_rad_s_N, "control.winch_tracker.speed_gain_rad_s_N", "rad/(s N)",
+           "speed: drum speed, reel-in, per N of tension error");
+  k.Pos(wt.max_accel_rad_s2, "control.winch_tracker.max_accel_rad_s2", "rad/s^2",
+        "speed: the commanded drum speed changes no faster than this (as robot.max_wheel_accel_rad_s2)");
+  k.NonNeg(wt.error_filter_s, "control.winch_tracker.error_filter_s", "s", "low-pass time constant on the measured tension");
 }
 
 }  // namespace

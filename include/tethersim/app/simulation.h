@@ -82,6 +82,12 @@ class Simulation {
   // wheels hold their last command until one comes from outside.
   void UseBuiltin(int robot, bool on);
   bool UsesBuiltin(int robot) const;
+  // A winch end's motor torque [N m] or drum speed [rad/s] (reel-in positive,
+  // clamped to its limits), held until replaced: the winch leaves its
+  // built-in tracker for the rest of the run. Throws std::invalid_argument for
+  // a tether whose far end is not a winch.
+  void CommandWinchTorque(int tether, double torque_N_m);
+  void CommandWinchSpeed(int tether, double speed_rad_s);
 
   // The desired tension [N] each tether's tracker follows (0 without control
   // or for a tether it does not command).
@@ -115,6 +121,7 @@ class Simulation {
   long control_every_;
   RunMetrics metrics_;
   std::vector<External> external_;   // per robot
+  std::vector<bool> winch_external_;  // per tether: its winch commanded from outside
   std::vector<TetherReading> readings_;
   std::vector<RobotState> robots_;
   bool in_hook_ = false;       // inside after_control: Step refuses to recurse

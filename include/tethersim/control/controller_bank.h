@@ -1,5 +1,5 @@
-// Everything that controls a run: the grasp controller and one tension
-// tracker per robot that holds a tether, updated at the control rate.
+// Everything that controls a run: the grasp controller, one tension tracker
+// per robot that holds a tether and one per winch, updated at the control rate.
 #pragma once
 
 #include <memory>
@@ -8,6 +8,7 @@
 
 #include "tethersim/control/grasp_controller.h"
 #include "tethersim/control/tension_tracker.h"
+#include "tethersim/control/winch_tracker.h"
 #include "tethersim/scenario/scenario.h"
 #include "tethersim/state/sim_state.h"
 
@@ -33,13 +34,16 @@ class ControllerBank {
   std::vector<RobotCommand> Update(double t_s, const BlockState& block, const std::vector<GroundContact>& contacts,
                                    const std::vector<TetherReading>& readings, const std::vector<RobotState>& robots);
 
+  // The winches' commands of the last Update, one per winch-end tether.
+  const std::vector<WinchCommand>& winch_commands() const { return winch_commands_; }
   const GraspCommand& last() const { return last_; }
   const GraspController& grasp() const { return *grasp_; }
   // desired tension of each scenario tether (0 for those it does not command)
   double desired_N(int tether) const;
   double command(int robot) const;   // last forward wheel command of each robot
   const std::vector<int>& tethers() const { return tethers_; }
-  // The scenario robot index holding each controlled tether (as tethers()).
+  // The scenario robot index holding each controlled tether (as tethers();
+  // -1 for a winch's).
   const std::vector<int>& robots() const { return robots_; }
   // The controlled tether a robot holds, or -1.
   int TetherOfRobot(int robot) const;
@@ -47,13 +51,15 @@ class ControllerBank {
   // grasp controller's from the next update (nullopt: the grasp
   // controller's again). The grasp controller still runs; desired_N() then
   // reports the override. Throws std::invalid_argument for a tether no
-  // robot's tracker controls.
+  // robot's or winch's tracker controls.
   void OverrideDesired(int tether, std::optional<double> desired_N);
 
  private:
   std::vector<int> tethers_;       // controlled tethers
-  std::vector<int> robots_;        // their robots
-  std::vector<TensionTracker> trackers_;
+  std::vector<int> robots_;        // their robots (-1: a winch)
+  std::vector<TensionTracker> trackers_;          // the robots', in the order of tethers_
+  std::vector<WinchTracker> winch_trackers_;      // the winches', in the order of tethers_
+  std::vector<WinchCommand> winch_commands_;
   std::unique_ptr<GraspController> grasp_;
   GraspCommand last_;
   std::vector<double> desired_by_tether_;

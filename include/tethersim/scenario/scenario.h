@@ -19,6 +19,7 @@ enum class TetherConstruction { kMultibody, kRigidChain, kTree };
 enum class BlockBody { kAuto, kRigid, kMultibody };
 enum class TetherEndType { kRobot, kFixed, kPath, kForce, kWinch };
 enum class WinchMode { kTorque, kSpeed };
+enum class WinchTrackerType { kTorque, kSpeed };
 enum class DriveMode { kVelocity, kTorque };
 enum class TrackerType { kVelocity, kTorque };
 enum class XReference { kPivot, kCentre };
@@ -165,6 +166,20 @@ struct TrackerConfig {
   double steer_kd_N_m_s_rad;   // torque tracker: the same per rad/s of turning rate (minus)
 };
 
+// The tension tracker of every winch the grasp controller commands
+// (docs/winches.md). Torque: the drum's torque is the desired tension times
+// the drum's radius (a direct force source, the report's ideal) plus PI on
+// the error; speed: the drum reels in at a speed proportional to the error.
+struct WinchTrackerConfig {
+  WinchTrackerType type;
+  double kp;                  // torque: extra pull per N of tension error [N/N]
+  double ki_1_s;              // torque: extra pull per N s of integrated error
+  double integral_limit_N;    // torque: the integral's pull stays within +- this
+  double speed_gain_rad_s_N;  // speed: drum speed (reel-in) per N of tension error
+  double max_accel_rad_s2;    // speed: the commanded drum speed changes no faster than this
+  double error_filter_s;      // low-pass time constant on the measured tension
+};
+
 struct RobotSpec {
   std::string name;
   double x_m;
@@ -270,6 +285,7 @@ struct ControlConfig {
   double integral_torque_limit_N_m; // anti-windup bound on the integral torque
   double integral_force_limit_N;    // anti-windup bound on the integral force
   TrackerConfig tracker;            // the default tracker of every robot (robots[].tracker overrides it)
+  WinchTrackerConfig winch_tracker; // the tracker of every winch
 };
 
 // `tethersim plan-attachments`: the candidates it tries for where the robots'

@@ -1,0 +1,26 @@
+# Thesis section 4.2, 0.3 m with -0.08 rad, with two fixed winches where the paper
+# scene's robots hitch their tethers, and the winches' torque tracker:
+# drum torque = desired tension x drum radius (a direct force source). Written by scripts/make_winch_scenes.py.
+name: translate_torque
+duration_s: 200.0
+solver:
+  iterations: 100             # as scenarios/paper/: at the default 50 the contacts creep under load
+tethers:
+  - name: tether1
+    length_m: 0.7419
+    block_point_m: [-0.15, 0.0, 0.25]
+    end: {type: winch, point_m: [-0.6500, 0.0000, 0.0250], winch: {reel_in_max_m: 0.3}}
+  - name: tether2
+    length_m: 0.5527
+    block_point_m: [0.15, 0.0, -0.25]
+    end: {type: winch, point_m: [0.7000, 0.0000, 0.0250], winch: {reel_in_max_m: 0.36}}
+control:
+  enabled: true
+  target_angle_rad: -0.08
+  target_dx_m: 0.3
+  winch_tracker: {type: torque}
+  # Winches deliver the asked tensions, so nothing but the rule moves the
+  # block: integral action on x over a wide window takes it the last way
+  # against the friction the allocation's model misses (docs/winches.md).
+  x_integral_N_m_s: 0.5
+  integral_window_m: 0.5

@@ -1,0 +1,64 @@
+// The report's ten experiments with two fixed winches (scenarios/winch/,
+// written by scripts/make_winch_scenes.py), a mixed team, and a 1 kg block
+// that the winches tip and the robots cannot, through the same code as `run`.
+// Label `winch`; docs/winches.md has the numbers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "sim_fixture.h"
+#include "tethersim/control/task_feasibility.h"
+
+namespace tethersim {
+namespace {
+
+using testing::RunAndRecord;
+
+// Converged: entered the tolerances and stayed (the run's own scorer), and
+// the last sample is inside them.
+void ExpectConvergesAndStays(const std::string& file, const std::vector<std::string>& sets = {}) {
+  const auto r = RunAndRecord(file, sets);
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  const ControlMetrics& c = r.result.metrics.control;
+  EXPECT_TRUE(c.converged) << file << ": final angle error " << c.final_angle_error_rad << " rad, x error "
+                           << c.final_x_error_m << " m";
+  EXPECT_LE(std::abs(c.final_angle_error_rad), r.scenario.control.angle_tolerance_rad);
+  EXPECT_LE(std::abs(c.final_x_error_m), r.scenario.control.x_tolerance_m);
+}
+
+const std::vector<std::string> kTight = {"control.angle_tolerance_rad=0.02", "control.x_tolerance_m=0.01"};
+
+std::string Name(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
+
+const std::vector<std::string> kAll = {"rotate_torque", "rotate_speed", "translate_torque", "translate_speed",
+                                       "rotate_translate_05_torque", "rotate_translate_05_speed",
+                                       "rotate_translate_06_torque", "rotate_translate_06_speed",
+                                       "rotate_translate_04_torque", "rotate_translate_04_speed",
+                                       "mixed_rotate_translate_04"};
+
+class WinchConverges : public ::testing::TestWithParam<std::string> {};
+TEST_P(WinchConverges, AtTheThesisTolerances) { ExpectConvergesAndStays("scenarios/winch/" + GetParam() + ".yaml"); }
+TEST_P(WinchConverges, WithTolerancesTightenedFiveFold) {
+  ExpectConvergesAndStays("scenarios/winch/" + GetParam() + ".yaml", kTight);
+}
+INSTANTIATE_TEST_SUITE_P(Winch, WinchConverges, ::testing::ValuesIn(kAll), Name);
+
+TEST(WinchHeavy, WinchesTipTheOneKilogramBlockThatTheRobotsCannot) {
+  // The robots' traction cannot tip it: the analysis refuses the task...
+  const Scenario robots = LoadScenario(testing::SourcePath("scenarios/winch/heavy_rotate_robots.yaml"));
+  EXPECT_FALSE(AnalyzeTask(robots).feasible);
+  // ...and run anyway, the block stays near upright.
+  const auto r = RunAndRecord(robots);
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  for (const auto& s : r.samples) ASSERT_GT(s.block.angle_rad, -0.1) << "t = " << s.t_s;
+  // The winches tip it and hold it, at both tolerance sets.
+  const Scenario winches = LoadScenario(testing::SourcePath("scenarios/winch/heavy_rotate_winches.yaml"));
+  EXPECT_TRUE(AnalyzeTask(winches).feasible);
+  ExpectConvergesAndStays("scenarios/winch/heavy_rotate_winches.yaml");
+  ExpectConvergesAndStays("scenarios/winch/heavy_rotate_winches.yaml", kTight);
+}
+
+}  // namespace
+}  // namespace tethersim
