@@ -16,9 +16,12 @@ namespace {
 using testing::RunAndRecord;
 using testing::StatOf;
 
-// Measured at the defaults (multibody chain, 50 iterations): tensions within
-// 3e-5 of the closed forms, stretch 1.1e-5, no noise (docs/winches.md).
-constexpr double kTensionTol = 2e-4;     // relative, against the closed form
+// Measured at the defaults (multibody chain, 50 iterations): at a constant
+// speed the drum-end tension within 2.3e-5 of the closed form (the speed
+// row's residual), under a constant torque or the brake the accelerations
+// and tensions within 5e-9; stretch 1.1e-5, no noise (docs/winches.md).
+constexpr double kTensionTol = 2e-4;     // relative, against the closed form at a constant speed
+constexpr double kExactTol = 1e-6;       // relative, accelerating under a torque or the brake
 constexpr double kNoiseTol = 1e-3;       // std/mean after the start
 constexpr double kStretchTol = 5e-5;     // of the tether's length
 constexpr double kStart_s = 0.2;         // samples before this are the start
@@ -86,11 +89,11 @@ TEST(Winch, ConstantTorqueAcceleratesAsTheClosedForm) {
   const WinchConfig& w = r.scenario.tethers[0].end.winch;
   const double mass = m.block_kg + m.tether_kg;
   const double a = (w.torque_N_m / w.drum_radius_m - w.friction_N_m / w.drum_radius_m - mass * m.g) / (mass + m.reflected_kg);
-  EXPECT_NEAR(Acceleration(r, 0.05, 0.3), a, kTensionTol * a);
+  EXPECT_NEAR(Acceleration(r, 0.05, 0.3), a, kExactTol * a);
   const auto block = StatOf(r, 0.05, [](const auto& s) { return s.tethers[0].block_end_N; });
   const auto drum = StatOf(r, 0.05, [](const auto& s) { return s.tethers[0].far_end_N; });
-  EXPECT_NEAR(block.mean, m.block_kg * (m.g + a), kTensionTol * m.block_kg * (m.g + a));
-  EXPECT_NEAR(drum.mean, mass * (m.g + a), kTensionTol * mass * (m.g + a));
+  EXPECT_NEAR(block.mean, m.block_kg * (m.g + a), kExactTol * m.block_kg * (m.g + a));
+  EXPECT_NEAR(drum.mean, mass * (m.g + a), kExactTol * mass * (m.g + a));
   EXPECT_LT(block.rel_std, kNoiseTol);
 }
 
@@ -102,9 +105,9 @@ TEST(Winch, BrakeLowersAsTheClosedForm) {
   const WinchConfig& w = r.scenario.tethers[0].end.winch;
   const double mass = m.block_kg + m.tether_kg;
   const double a_down = (mass * m.g - (w.brake_torque_N_m + w.friction_N_m) / w.drum_radius_m) / (mass + m.reflected_kg);
-  EXPECT_NEAR(-Acceleration(r, 0.05, 0.6), a_down, kTensionTol * a_down);
+  EXPECT_NEAR(-Acceleration(r, 0.05, 0.6), a_down, kExactTol * a_down);
   const auto block = StatOf(r, 0.05, [](const auto& s) { return s.tethers[0].block_end_N; });
-  EXPECT_NEAR(block.mean, m.block_kg * (m.g - a_down), kTensionTol * m.block_kg * (m.g - a_down));
+  EXPECT_NEAR(block.mean, m.block_kg * (m.g - a_down), kExactTol * m.block_kg * (m.g - a_down));
   const auto& last = r.samples.back();
   EXPECT_GT(last.tethers[0].winch_length_m, r.scenario.tethers[0].length_m + 0.05) << "paid out as it lowered";
   const auto stretch = StatOf(r, 0.0, [](const auto& s) { return s.tethers[0].stretch; });
@@ -146,7 +149,7 @@ TEST(Winch, RatchetHoldsWithTheMotorOffAndReleasesWithout) {
   ASSERT_FALSE(f.result.fault) << f.result.fault->ToString();
   const double mass = m.block_kg + m.tether_kg;
   const double a = mass * m.g / (mass + m.reflected_kg);
-  EXPECT_NEAR(-Acceleration(f, 0.05, 0.3), a, kTensionTol * a);
+  EXPECT_NEAR(-Acceleration(f, 0.05, 0.3), a, kExactTol * a);
 }
 
 TEST(Winch, EndStopHoldsTheChainAtTheDrum) {
