@@ -116,6 +116,7 @@ add_library(tethersim_world STATIC
   src/world/bullet_scene.cpp
   src/world/tether_chain.cpp
   src/world/rope_constraint.cpp
+  src/world/drum_limit.cpp
   src/world/winch_drum.cpp
   src/world/robot_body.cpp
   src/world/bullet_info.cpp

@@ -97,6 +97,24 @@ def main():
             print(f"| {label} | {ctl} | {'yes' if c['converged'] else 'no'} | {fmt(c['settle_time_s'], '.1f')} | "
                   f"{c['final_angle_error_rad']:+.3f} | {c['final_x_error_m']:+.3f} | {c['angle_overshoot_rad']:.3f} | "
                   f"{c['x_overshoot_m']:.3f} | {rms} | {noise} | {c['infeasible_steps']} | {s['real_time_factor']:.1f} |")
+    # Scenes of the folder outside the table (scenarios/winch/'s mixed team and
+    # heavy block): listed; only a run that failed counts against the exit status.
+    shown = {f"{case}_{ctl}" for case, _ in CASES for ctl in ("velocity", "torque", "speed")}
+    others = sorted(n for n in results if n not in shown)
+    if others:
+        print("\n| other scene | converged | settle time (s) | final angle error (rad) | final x error (m) | real-time factor |")
+        print("|---|---|---|---|---|---|")
+    for name in others:
+        s = results[name]
+        if "error" in s or "failure" in s:
+            failures += 1
+            print(f"| {name} | failed: {s.get('error') or s['failure']['message']} | | | | |")
+        elif "control" in s and s["control"].get("enabled", True) and "converged" in s["control"]:
+            c = s["control"]   # not counted: some are meant not to converge (heavy_rotate_robots)
+            print(f"| {name} | {'yes' if c['converged'] else 'no'} | {fmt(c['settle_time_s'], '.1f')} | "
+                  f"{c['final_angle_error_rad']:+.3f} | {c['final_x_error_m']:+.3f} | {s['real_time_factor']:.1f} |")
+        else:
+            print(f"| {name} | (no controller) | | | | {s['real_time_factor']:.1f} |")
     print(f"\n{len(files)} runs in {wall_s:.0f} s of wall time with {args.jobs} jobs")
     sys.exit(1 if failures else 0)
 

@@ -140,6 +140,8 @@ const std::vector<Case>& Cases() {
        "tethers[0].end.winch.reel_in_max_m: leaves the chain -0.15 m of tether 0.75 m"},
       {"winch_rope_inside_drum", {"run", "@IN/../../scenarios/winch/hoist.yaml", "--set", "tethers[0].end.winch.reel_in_max_m=0.001", "--out", "@OUT"},
        "tethers[0].end.winch.reel_in_max_m: is 0.001 m, less than the drum's radius 0.01 m"},
+      {"winch_rope_past_the_block", {"run", "@IN/../../scenarios/winch/hoist.yaml", "--set", "tethers[0].length_m=1.0", "--set", "tethers[0].end.winch.reel_in_max_m=0.745", "--out", "@OUT"},
+       "tethers[0].end.winch.reel_in_max_m: is 0.745 m, but the block attachment is 0.75 m from the drum: the rope must leave at least"},
       {"winch_mode_unknown", {"run", "@IN/../../scenarios/winch/hoist.yaml", "--set", "tethers[0].end.winch.mode=fast", "--out", "@OUT"},
        "tethers[0].end.winch.mode: must be one of torque, speed (got 'fast')"},
       {"set_unknown_key", {"run", "--set", "tether.linkz=3", "--out", "@OUT"}, "--set tether.linkz=3: tether.linkz: unknown key"},

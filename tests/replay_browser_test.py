@@ -241,8 +241,7 @@ class Replay(unittest.TestCase):
                         self.assertEqual(share, 0, (name, (on + off)[k]))
 
     def test_winch_drums_are_drawn(self):
-        # Two winches: a drum object each, drawn at the drum's centre (its
-        # screen point is drum-coloured), with the links and the rope.
+        # Two winches: a drum object each besides the two tethers' (links and rope).
         source = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
         run = fresh("run_winch")
         scenario = os.path.join(source, "scenarios", "winch", "rotate_torque.yaml")

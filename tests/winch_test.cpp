@@ -78,6 +78,17 @@ TEST(Winch, HoistAtConstantSpeedReadsTheWeights) {
   EXPECT_NEAR(torque.mean, drum.mean * w.drum_radius_m + w.friction_N_m, 1e-6);
 }
 
+TEST(Winch, TreeConstructionReadsTheSameWeights) {
+  // The tether as a branch of the block's tree: the rope row joins its last link.
+  const auto r = RunAndRecord("scenarios/winch/hoist.yaml", {"tether.construction=tree"});
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  const Masses m = MassesOf(r.scenario);
+  const auto block = StatOf(r, kStart_s, [](const auto& s) { return s.tethers[0].block_end_N; });
+  EXPECT_NEAR(block.mean, m.block_kg * m.g, kTensionTol * m.block_kg * m.g);
+  EXPECT_LT(block.rel_std, kNoiseTol);
+  EXPECT_GT(r.samples.back().block.p_WB_m.z(), r.samples.front().block.p_WB_m.z() + 0.1) << "reeled in";
+}
+
 TEST(Winch, ConstantTorqueAcceleratesAsTheClosedForm) {
   // (m + J / r^2) a = tau / r - friction / r - m g, with m the block's and the
   // tether's mass; the block end carries m_block (g + a).
@@ -133,14 +144,10 @@ TEST(Winch, RatchetHoldsWithTheMotorOffAndReleasesWithout) {
   const Masses m = MassesOf(r.scenario);
   const auto block = StatOf(r, kStart_s, [](const auto& s) { return s.tethers[0].block_end_N; });
   EXPECT_NEAR(block.mean, m.block_kg * m.g, kTensionTol * m.block_kg * m.g);
-  // The pawl is a solver row: under the load the iterations leave a creep,
-  // measured 0.117 mm/s at the default 50 and 0.16 um/s at 200 (the held
-  // block's and the standing robot's creep, issue 10, is the same residual).
-  EXPECT_LT(SinkRate_m_s(r, 0.5), 1.5e-4);
-  held.push_back("solver.iterations=200");
-  const auto strict = RunAndRecord("scenarios/winch/hoist.yaml", held);
-  ASSERT_FALSE(strict.result.fault) << strict.result.fault->ToString();
-  EXPECT_LT(SinkRate_m_s(strict, 0.5), 1e-6);
+  // The pawl's row corrects its own position error (DrumLimit): measured no
+  // sinking at all from 0.5 s to 5 s (Bullet's joint limit, whose error goes
+  // to the split impulse, let it sink 0.117 mm/s).
+  EXPECT_LT(SinkRate_m_s(r, 0.5), 1e-8);
   // Without the pawl the block falls, turning the free drum: a = m g / (m + J / r^2).
   std::vector<std::string> free = off;
   free[0] = "duration_s=0.3";

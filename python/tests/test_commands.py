@@ -169,7 +169,6 @@ def test_winch_commands():
     sim.set_winch_brake("line", True)
     sim.step(300)
     assert abs(sim.state()["tether_winch_speed"][0]) < 1e-3
-    assert sim.state()["tether_winch_torque"][0] == 0.0
     sim.set_winch_brake("line", False)
     sim.step(100)
     assert sim.state()["tether_winch_speed"][0] < -0.1

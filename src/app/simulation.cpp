@@ -294,7 +294,11 @@ void Simulation::CommandDesiredTension(int tether, double desired_N) {
   control_->OverrideDesired(tether, desired_N);
   const auto& ts = control_->tethers();
   const auto k = static_cast<std::size_t>(std::find(ts.begin(), ts.end(), tether) - ts.begin());
-  if (const int robot = control_->robots()[k]; robot >= 0) external_.at(static_cast<std::size_t>(robot)).on = false;
+  if (const int robot = control_->robots()[k]; robot >= 0) {
+    external_.at(static_cast<std::size_t>(robot)).on = false;
+  } else {
+    winch_external_.at(static_cast<std::size_t>(tether)) = false;   // back on its tracker
+  }
 }
 
 void Simulation::UseBuiltin(int robot, bool on) {

@@ -45,6 +45,9 @@ GraspController::GraspController(const Scenario& s, std::vector<int> tethers, do
     names_.push_back(s.tethers[static_cast<std::size_t>(i)].name);
     upper_N_(k) = AllocationLimit_N(s, i);
     traction_bound_[static_cast<std::size_t>(k)] = upper_N_(k) < cfg_.max_tension_N;
+    pull_limit_.push_back(s.tethers[static_cast<std::size_t>(i)].end.type == TetherEndType::kWinch
+                              ? "its winch's motor torque"
+                              : "its robot's " + std::string(PullLimitName(s.robot, s.gravity_m_s2)));
   }
   const Eigen::Isometry3d X0 = InitialBlockPose(s);
   targets_ = ControlTargets(cfg_, s.block.yaw_rad, (X0 * ReferencePoint_B(s)).head<2>());
@@ -163,6 +166,7 @@ GraspCommand GraspController::Update(double t_s, const BlockState& block, const 
   if (!a.at_max.empty()) {
     lim.tether_at_limit = a.at_max.front();
     lim.at_traction = traction_bound_[static_cast<std::size_t>(lim.tether_at_limit)];
+    lim.pull_limit = pull_limit_[static_cast<std::size_t>(lim.tether_at_limit)];
   }
   // Progress toward what the rule steers to now (the sliding tilt while
   // translating first), not the final pose, whose rotation error stays put

@@ -26,7 +26,10 @@ void ProgressMonitor::Update(double t_s, double scaled_error, bool holding, cons
     last_limit_ = static_cast<std::size_t>(limits.tether_at_limit) < names.size()
                       ? names[static_cast<std::size_t>(limits.tether_at_limit)]
                       : std::to_string(limits.tether_at_limit);
-    if (limits.at_traction) ++traction_steps_;
+    if (limits.at_traction) {
+      ++traction_steps_;
+      last_pull_limit_ = limits.pull_limit.empty() ? "its robot's " + pull_limit_ : limits.pull_limit;
+    }
   }
   while (history_.size() > 1 && t_s - history_[1].first >= window_s_) history_.pop_front();
   const auto& [t0, e0] = history_.front();
@@ -37,7 +40,7 @@ void ProgressMonitor::Update(double t_s, double scaled_error, bool holding, cons
   first_s_ = t_s;
   char buf[256];
   if (traction_steps_ * 2 > steps_) {
-    std::snprintf(buf, sizeof buf, "%s at its robot's %s limit in %ld of %ld steps", last_limit_.c_str(), pull_limit_.c_str(),
+    std::snprintf(buf, sizeof buf, "%s at %s limit in %ld of %ld steps", last_limit_.c_str(), last_pull_limit_.c_str(),
                   traction_steps_, steps_);
   } else if (limit_steps_ * 2 > steps_) {
     std::snprintf(buf, sizeof buf, "%s at control.max_tension_N in %ld of %ld steps", last_limit_.c_str(), limit_steps_, steps_);

@@ -73,8 +73,12 @@ std::string Limit(const Scenario& s, const Start& st, const std::vector<int>& at
   std::string out;
   for (int k : at_max) out += (out.empty() ? "" : ", ") + s.tethers[static_cast<std::size_t>(st.tethers[static_cast<std::size_t>(k)])].name;
   const double bound = st.max_N(at_max.front());
+  const TetherEnd& end = s.tethers[static_cast<std::size_t>(st.tethers[static_cast<std::size_t>(at_max.front())])].end;
   char buf[160];
-  if (bound < s.control.max_tension_N && std::string(PullLimitName(s.robot, s.gravity_m_s2)) == "traction") {
+  if (bound < s.control.max_tension_N && end.type == TetherEndType::kWinch) {
+    std::snprintf(buf, sizeof buf, " at the winch's pull limit (%.3g N: %.2f x its motor torque less friction over the drum radius)",
+                  bound, s.control.traction_use);
+  } else if (bound < s.control.max_tension_N && std::string(PullLimitName(s.robot, s.gravity_m_s2)) == "traction") {
     std::snprintf(buf, sizeof buf, " at the robots' pull limit (%.3g N: %.2f x wheel-ground mu %.2f x the robot's weight)",
                   bound, s.control.traction_use, s.robot.wheel_ground_mu);
   } else if (bound < s.control.max_tension_N) {

@@ -164,7 +164,8 @@ void VisitWinch(Keys& k, WinchConfig& w, const std::string& at, bool per_tether,
         fb("rotor_inertia_kg_m2"));
   k.Only(only, why).NonNeg(w.max_torque_N_m, path("max_torque_N_m"), "N m", "the motor's torque limit, both ways", fb("max_torque_N_m"));
   k.Only(only, why).Pos(w.max_speed_rad_s, path("max_speed_rad_s"), "rad/s",
-        "the motor's no-load drum speed: its torque falls linearly from max_torque_N_m at rest to 0 at this speed",
+        "the motor's no-load drum speed: in torque mode its torque falls linearly from max_torque_N_m at rest to 0 "
+        "at this speed; in speed mode the fastest it is asked to turn (held with up to max_torque_N_m)",
         fb("max_speed_rad_s"));
   k.Only(only, why).NonNeg(w.friction_N_m, path("friction_N_m"), "N m", "Coulomb friction torque of the drum's bearings and gearing",
            fb("friction_N_m"));

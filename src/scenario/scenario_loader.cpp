@@ -463,10 +463,14 @@ Scenario Build(const ScenarioSource& src) {
                "is " + Fmt(w.reel_in_max_m) + " m, less than the drum's radius " + Fmt(w.drum_radius_m) +
                    " m: the chain would start inside the drum");
     const double gap = (ts.end.point_m - InitialBlockAttachment(s, static_cast<int>(i))).norm();
-    if (w.reel_in_max_m > gap)
+    // The chain's far end starts on the line to the drum, at least a link (and
+    // the spring) away from the block attachment.
+    const double room = (t.spring.enabled ? t.spring.rest_length_m : 0.0) + chain / t.links;
+    if (w.reel_in_max_m > gap - room)
       r.FailAt(Item("tethers", i, {"end", "winch", "reel_in_max_m"}),
-               "is " + Fmt(w.reel_in_max_m) + " m, more than the " + Fmt(gap) +
-                   " m from the block attachment to the drum: the rope would start behind the block");
+               "is " + Fmt(w.reel_in_max_m) + " m, but the block attachment is " + Fmt(gap) +
+                   " m from the drum: the rope must leave at least " + Fmt(room) +
+                   " m (a link" + (t.spring.enabled ? " and the spring" : "") + ") for the chain to start on");
   }
   for (std::size_t i = 0; i < s.tethers.size(); ++i) {
     const double chain = s.tethers[i].length_m - (t.spring.enabled ? t.spring.rest_length_m : 0.0);

@@ -1,8 +1,9 @@
 // A rope between a point of a multibody link and a winch drum: the straight
 // distance d from the point to the drum's centre stays at most the paid-out
 // length l0 + r theta (theta the drum's joint angle, pay-out positive). One
-// unilateral row: it pulls the point toward the drum and turns the drum to
-// reel in, and never pushes. World frame, SI. Internal to the world library.
+// unilateral row: its tension pulls the point toward the drum and turns the
+// drum toward pay-out, and it never pushes. World frame, SI. Internal to the
+// world library.
 #pragma once
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>

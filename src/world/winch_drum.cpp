@@ -2,18 +2,18 @@
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tethersim {
 namespace {
 constexpr double kHugeImpulse = 1e6;
-constexpr double kNoBound = 1e30;
+constexpr double kNoBound = std::numeric_limits<double>::infinity();
 }
 
 WinchDrum::WinchDrum(btMultiBodyDynamicsWorld* world, const WinchConfig& config, const btVector3& centre,
@@ -59,7 +59,7 @@ WinchDrum::WinchDrum(btMultiBodyDynamicsWorld* world, const WinchConfig& config,
   // The end stop (the chain's end at the drum's rim) and the ratchet's pawl,
   // as bounds on the drum's pay-out angle.
   const double r = config.drum_radius_m;
-  limits_ = std::make_unique<btMultiBodyJointLimitConstraint>(drum_.get(), 0, (r - segment_m) / r, kNoBound);
+  limits_ = std::make_unique<DrumLimit>(drum_.get(), 0, (r - segment_m) / r, kNoBound);
   limits_->setMaxAppliedImpulse(kHugeImpulse);
   world_->addMultiBodyConstraint(limits_.get());
 }
@@ -123,7 +123,7 @@ void WinchDrum::PreStep(double dt_s) {
   friction_->setMaxAppliedImpulse(hold * dt_s);
   if (config_.ratchet) {
     ratchet_bound_rad_ = std::min(ratchet_bound_rad_, static_cast<double>(drum_->getJointPos(0)));
-    limits_->setUpperBound(ratchet_bound_rad_);
+    limits_->SetUpper(ratchet_bound_rad_);
   }
 }
 

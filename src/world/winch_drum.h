@@ -10,12 +10,12 @@
 #include <memory>
 
 #include "tethersim/scenario/scenario.h"
+#include "world/drum_limit.h"
 #include "world/rope_constraint.h"
 
 class btCollisionShape;
 class btMultiBody;
 class btMultiBodyDynamicsWorld;
-class btMultiBodyJointLimitConstraint;
 class btMultiBodyJointMotor;
 class btMultiBodyLinkCollider;
 
@@ -65,7 +65,7 @@ class WinchDrum {
   std::unique_ptr<RopeConstraint> rope_;
   std::unique_ptr<btMultiBodyJointMotor> speed_motor_;   // speed mode
   std::unique_ptr<btMultiBodyJointMotor> friction_;      // friction and brake: a motor toward rest
-  std::unique_ptr<btMultiBodyJointLimitConstraint> limits_;   // the end stop and the ratchet
+  std::unique_ptr<DrumLimit> limits_;   // the end stop and the ratchet
 };
 
 }  // namespace tethersim

@@ -48,6 +48,7 @@ void World::CommandFarEndPoint(int tether, const Eigen::Vector3d& p_m) {
 namespace {
 TetherChain& WinchOf(BulletScene& scene, int tether, bool (TetherChain::*command)(double), double value) {
   TetherChain& t = *scene.tethers.at(static_cast<std::size_t>(tether));
+  if (!std::isfinite(value)) throw std::invalid_argument(t.name() + ": a winch command must be finite");
   if (!(t.*command)(value)) throw std::invalid_argument(t.name() + ": its far end is not a winch");
   return t;
 }

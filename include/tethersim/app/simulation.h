@@ -74,7 +74,8 @@ class Simulation {
   void CommandWheelSpeeds(int robot, double left_rad_s, double right_rad_s);
   void CommandWheelTorques(int robot, double left_N_m, double right_N_m);
   // The desired tension [N] of a controlled tether's tracker in place of the
-  // grasp controller's (the tracker keeps driving its robot). Throws
+  // grasp controller's (the tracker keeps driving its robot, or takes its
+  // winch back from outside commands). Throws
   // std::invalid_argument without control or for a tether no tracker holds.
   void CommandDesiredTension(int tether, double desired_N);
   // on: the robot back on its built-in tracker (or, without control, its
@@ -84,8 +85,8 @@ class Simulation {
   bool UsesBuiltin(int robot) const;
   // A winch end's motor torque [N m] or drum speed [rad/s] (reel-in positive,
   // clamped to its limits), held until replaced: the winch leaves its
-  // built-in tracker for the rest of the run. Throws std::invalid_argument for
-  // a tether whose far end is not a winch.
+  // built-in tracker until CommandDesiredTension. Throws std::invalid_argument
+  // for a tether whose far end is not a winch or a value that is not finite.
   void CommandWinchTorque(int tether, double torque_N_m);
   void CommandWinchSpeed(int tether, double speed_rad_s);
 

@@ -60,6 +60,7 @@ class GraspController {
   std::vector<std::string> names_;
   Eigen::VectorXd upper_N_;        // per tether: min(max_tension_N, traction_use x its robot's pull)
   std::vector<bool> traction_bound_;
+  std::vector<std::string> pull_limit_;   // what bounds each tether below control.max_tension_N, for the stall reason
   std::vector<TargetPose> targets_;
   double roll_r_m_;   // the radius the block rolls on as it tilts (a lying cylinder), else 0
   ObjectEstimator estimator_;

@@ -15,7 +15,8 @@ struct StepLimits {
   bool infeasible = false;      // the allocation could not meet the wrench
   double residual_N = 0.0;      // its unmet force
   int tether_at_limit = -1;     // a controlled tether asked for its upper bound (-1: none)
-  bool at_traction = false;     // that bound is the robot's traction or motors, not control.max_tension_N
+  bool at_traction = false;     // that bound is its robot's or winch's pull, not control.max_tension_N
+  std::string pull_limit;       // what bounds it, for the reason ("its winch's motor torque"; empty: its robot's)
 };
 
 class ProgressMonitor {
@@ -37,6 +38,7 @@ class ProgressMonitor {
  private:
   double window_s_, progress_;
   std::string pull_limit_;
+  std::string last_pull_limit_;
   std::deque<std::pair<double, double>> history_;   // (t, scaled error)
   long steps_ = 0, infeasible_ = 0, limit_steps_ = 0, traction_steps_ = 0;
   std::string last_limit_;

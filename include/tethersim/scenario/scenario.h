@@ -95,7 +95,7 @@ struct WinchConfig {
   double drum_radius_m;          // the tether's radius on the drum: 1 rad reels in this many metres
   double rotor_inertia_kg_m2;    // the drum's and the motor's rotor (through the gearing), about the drum axis
   double max_torque_N_m;         // the motor's torque limit, both ways
-  double max_speed_rad_s;        // the motor's no-load speed: torque falls linearly to 0 at it
+  double max_speed_rad_s;        // no-load speed: torque mode's torque falls linearly to 0 at it; speed mode's cap
   double friction_N_m;           // Coulomb friction torque of the drum's bearings and gearing
   double brake_torque_N_m;       // the brake's slipping torque when it is on
   bool brake;                    // the brake is on from the start

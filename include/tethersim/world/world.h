@@ -51,7 +51,8 @@ class World {
   void CommandFarEndPoint(int tether, const Eigen::Vector3d& p_m);
   // A winch end's motor torque [N m] or drum speed [rad/s] (reel-in positive,
   // clamped to its limits) and its brake, from the next step on. Throw
-  // std::invalid_argument for a tether whose far end is not a winch.
+  // std::invalid_argument for a tether whose far end is not a winch or a
+  // value that is not finite.
   void CommandWinchTorque(int tether, double torque_N_m);
   void CommandWinchSpeed(int tether, double speed_rad_s);
   void CommandWinchBrake(int tether, bool on);
