@@ -33,6 +33,7 @@ target_include_directories(wrench_allocation_test PRIVATE ${CMAKE_SOURCE_DIR}/be
 tethersim_test(controller_test LABEL unit LIBS tethersim_control)
 tethersim_test(wrench_law_test LABEL unit LIBS tethersim_control)
 tethersim_test(attachment_planner_test LABEL unit LIBS tethersim_control)
+tethersim_test(winch_tracker_test LABEL unit LIBS tethersim_control)
 tethersim_test(scene_json_test LABEL unit LIBS tethersim_app nlohmann_json::nlohmann_json)
 
 # tethersim_scene_test(name LABEL label FILTER pattern KNOWN pattern): a

@@ -1,6 +1,6 @@
 // The check every scene test makes of a controlled run: no fault, a feasible
 // task, converged (entered the tolerances and stayed to the end), the final
-// errors within them, and no stall.
+// errors within them, and (unless check_stall is false) no stall.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -13,7 +13,7 @@
 
 namespace tethersim::testing {
 
-inline void ExpectConvergesAndStays(const Recorded& r, const std::string& file) {
+inline void ExpectConvergesAndStays(const Recorded& r, const std::string& file, bool check_stall = true) {
   ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
   EXPECT_TRUE(AnalyzeTask(r.scenario).feasible) << file;
   const ControlMetrics& c = r.result.metrics.control;
@@ -22,7 +22,7 @@ inline void ExpectConvergesAndStays(const Recorded& r, const std::string& file) 
   EXPECT_TRUE(c.converged) << file << ": rotation error " << rot << " rad, position error " << pos << " m";
   EXPECT_LE(rot, r.scenario.control.angle_tolerance_rad) << file;
   EXPECT_LE(pos, r.scenario.control.x_tolerance_m) << file;
-  EXPECT_LT(c.stall_s, 0.0) << file << ": stalled: " << c.stall_reason;
+  if (check_stall) EXPECT_LT(c.stall_s, 0.0) << file << ": stalled: " << c.stall_reason;
 }
 
 }  // namespace tethersim::testing

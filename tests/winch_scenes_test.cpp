@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "converge_check.h"
 #include "sim_fixture.h"
 #include "tethersim/control/task_feasibility.h"
 
@@ -16,16 +17,12 @@ namespace {
 
 using testing::RunAndRecord;
 
-// Converged: entered the tolerances and stayed (the run's own scorer), and
-// the last sample is inside them.
+// The scene check of converge_check.h, the stall monitor aside: it flags
+// three of the tight runs (translate_torque, translate_speed, the heavy block)
+// whose approach slows below 5 % per 20 s before they converge
+// (docs/winches.md).
 void ExpectConvergesAndStays(const std::string& file, const std::vector<std::string>& sets = {}) {
-  const auto r = RunAndRecord(file, sets);
-  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
-  const ControlMetrics& c = r.result.metrics.control;
-  EXPECT_TRUE(c.converged) << file << ": final angle error " << c.final_angle_error_rad << " rad, x error "
-                           << c.final_x_error_m << " m";
-  EXPECT_LE(std::abs(c.final_angle_error_rad), r.scenario.control.angle_tolerance_rad);
-  EXPECT_LE(std::abs(c.final_x_error_m), r.scenario.control.x_tolerance_m);
+  testing::ExpectConvergesAndStays(RunAndRecord(file, sets), file, false);
 }
 
 const std::vector<std::string> kTight = {"control.angle_tolerance_rad=0.02", "control.x_tolerance_m=0.01"};

@@ -17,7 +17,7 @@ tether:
     drum_radius_m: 0.01       # the tether's radius on the drum: 1 rad reels in 1 cm
     rotor_inertia_kg_m2: 1.0e-5   # drum and motor rotor (through the gearing) about the drum axis
     max_torque_N_m: 0.05      # the motor's torque limit (5 N on the tether at 1 cm)
-    max_speed_rad_s: 20.0     # no-load speed (0.2 m/s of tether); the torque falls linearly to 0 at it
+    max_speed_rad_s: 20.0     # no-load speed (0.2 m/s of tether): torque mode falls linearly to 0 torque at it; speed mode's cap
     friction_N_m: 0.0005      # Coulomb friction of bearings and gearing (0.05 N on the tether)
     brake_torque_N_m: 0.05    # the brake's slipping torque while on
     brake: false              # the brake is on from the start
