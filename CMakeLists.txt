@@ -117,6 +117,7 @@ add_library(tethersim_world STATIC
   src/world/tether_chain.cpp
   src/world/rope_constraint.cpp
   src/world/drum_limit.cpp
+  src/world/unilateral_row.cpp
   src/world/winch_drum.cpp
   src/world/robot_body.cpp
   src/world/bullet_info.cpp

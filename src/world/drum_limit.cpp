@@ -8,7 +8,7 @@
 namespace tethersim {
 
 DrumLimit::DrumLimit(btMultiBody* drum, int link, double lower_rad, double upper_rad)
-    : btMultiBodyConstraint(drum, drum, link, link, 2, true, MULTIBODY_CONSTRAINT_LIMIT),
+    : UnilateralRowConstraint(drum, drum, link, link, 2, true, MULTIBODY_CONSTRAINT_LIMIT),
       lower_(lower_rad),
       upper_(upper_rad) {
   finalizeMultiDof();
@@ -36,27 +36,14 @@ void DrumLimit::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBo
                                      const btContactSolverInfo& info) {
   if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
   const double theta = m_bodyA->getJointPos(m_linkA);
-  const double dt = info.m_timeStep;
   for (int row = 0; row < 2; ++row) {
     internalSetAppliedImpulse(row, 0);
     const double bound = row == 0 ? lower_ : upper_;
     if (!std::isfinite(bound)) continue;
     // gap >= 0: the drum on the allowed side, by this much.
     const double gap = row == 0 ? theta - bound : bound - theta;
-    btMultiBodySolverConstraint& r = rows.expandNonInitializing();
-    r.m_orgConstraint = this;
-    r.m_orgDofIndex = row;
-    r.m_multiBodyA = m_bodyA;
-    r.m_multiBodyB = m_bodyB;
-    r.m_linkA = m_linkA;
-    r.m_linkB = m_linkB;
-    r.m_solverBodyIdA = data.m_fixedBodyId;
-    r.m_solverBodyIdB = data.m_fixedBodyId;
-    // As the rope's row: apart, it acts only if the drum would reach the bound
-    // within the step; past it, the error is corrected at erp.
-    fillMultiBodyConstraint(r, data, row == 0 ? jac_up_.data() : jac_down_.data(), zero_.data(), btVector3(0, 0, 0),
-                            btVector3(0, 0, 0), btVector3(0, 0, 0), btVector3(0, 0, 0), gap > 0 ? 0.0 : gap, info, 0.0,
-                            m_maxAppliedImpulse, false, 1.0, false, gap > 0 ? -gap / dt : 0.0);
+    AddRow(rows, data, info, row, row == 0 ? jac_up_.data() : jac_down_.data(), zero_.data(), btVector3(0, 0, 0),
+           btVector3(0, 0, 0), btVector3(0, 0, 0), gap);
   }
 }
 

@@ -1,17 +1,17 @@
 // Bounds on a winch drum's angle (pay-out positive, rad): the end stop below
-// and the ratchet's pawl above. Unilateral solver rows whose position error
-// goes into the velocity target (Bullet's btMultiBodyJointLimitConstraint puts
-// it into the split-impulse term, which multibody rows never apply, so a
-// loaded limit drifts). Internal to the world library.
+// and the ratchet's pawl above, as UnilateralRowConstraint rows (Bullet's
+// btMultiBodyJointLimitConstraint puts its position error into the
+// split-impulse term, which multibody rows never apply, so a loaded limit
+// drifted). Internal to the world library.
 #pragma once
 
-#include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
+#include "world/unilateral_row.h"
 
 #include <vector>
 
 namespace tethersim {
 
-class DrumLimit : public btMultiBodyConstraint {
+class DrumLimit : public UnilateralRowConstraint {
  public:
   // No bound on a side: +-infinity.
   DrumLimit(btMultiBody* drum, int link, double lower_rad, double upper_rad);
@@ -21,7 +21,6 @@ class DrumLimit : public btMultiBodyConstraint {
   int getIslandIdB() const override;
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override;
-  void debugDraw(btIDebugDraw*) override {}
 
   void SetUpper(double upper_rad) { upper_ = upper_rad; }
 

@@ -7,7 +7,7 @@ namespace tethersim {
 
 RopeConstraint::RopeConstraint(btMultiBody* body, int link, const btVector3& pivot, btMultiBody* drum, int drum_link,
                                const btVector3& drum_centre, double drum_radius_m, double length_at_zero_m)
-    : btMultiBodyConstraint(body, drum, link, drum_link, 1, true, MULTIBODY_CONSTRAINT_LIMIT),
+    : UnilateralRowConstraint(body, drum, link, drum_link, 1, true, MULTIBODY_CONSTRAINT_LIMIT),
       pivot_(pivot),
       drum_link_(drum_link),
       drum_centre_(drum_centre),
@@ -46,23 +46,7 @@ void RopeConstraint::createConstraintRows(btMultiBodyConstraintArray& rows, btMu
   if (dist < 1e-9) return;
   const btVector3 u = d / dist;
   // slack = paid out - distance >= 0; its rate is r theta_dot - u . v_point.
-  const double slack = PaidOut_m() - dist;
-  const double dt = info.m_timeStep;
-  btMultiBodySolverConstraint& row = rows.expandNonInitializing();
-  row.m_orgConstraint = this;
-  row.m_orgDofIndex = 0;
-  row.m_multiBodyA = m_bodyA;
-  row.m_multiBodyB = m_bodyB;
-  row.m_linkA = m_linkA;
-  row.m_linkB = m_linkB;
-  row.m_solverBodyIdA = data.m_fixedBodyId;
-  row.m_solverBodyIdB = data.m_fixedBodyId;
-  // Slack: the row acts only if the point would close the gap within the
-  // step (as Bullet's joint limits do); taut: the error is corrected at erp.
-  const double pos_error = slack > 0 ? 0.0 : slack;
-  const double desired_velocity = slack > 0 ? -slack / dt : 0.0;
-  fillMultiBodyConstraint(row, data, nullptr, jac_drum_.data(), btVector3(0, 0, 0), -u, p, drum_centre_, pos_error,
-                          info, 0.0, m_maxAppliedImpulse, false, 1.0, false, desired_velocity);
+  AddRow(rows, data, info, 0, nullptr, jac_drum_.data(), -u, p, drum_centre_, PaidOut_m() - dist);
 }
 
 }  // namespace tethersim

@@ -6,13 +6,13 @@
 // world library.
 #pragma once
 
-#include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
+#include "world/unilateral_row.h"
 
 #include <vector>
 
 namespace tethersim {
 
-class RopeConstraint : public btMultiBodyConstraint {
+class RopeConstraint : public UnilateralRowConstraint {
  public:
   // body/link: the rope's point (pivot, in the link's frame; link -1 the base);
   // drum: a multibody whose link drum_link is the drum's revolute joint.
@@ -24,7 +24,6 @@ class RopeConstraint : public btMultiBodyConstraint {
   int getIslandIdB() const override;
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override;
-  void debugDraw(btIDebugDraw*) override {}
 
   // The rope's point in the world and the straight distance to the drum.
   btVector3 PointWorld() const;
