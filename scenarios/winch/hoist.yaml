@@ -1,4 +1,4 @@
-# A winch 1 m above the block's top reels it up at a constant speed: after
+# A winch 0.75 m above the block's top reels it up at a constant speed: after
 # the start, the drum-end sensor reads the weight of block and tether and the
 # block-end sensor the block's (docs/winches.md).
 name: hoist
