@@ -49,7 +49,6 @@ TetherChain::TetherChain(btDiscreteDynamicsWorld* world, btMultiBodyDynamicsWorl
   const bool winch = end_.type == TetherEndType::kWinch;
   winch_segment_m_ = winch ? end_.winch.reel_in_max_m : 0.0;
   const double chain_len = spec.length_m - (spring_.enabled ? spring_.rest_length_m : 0.0) - winch_segment_m_;
-  chain_length_ = chain_len;
   link_len_ = chain_len / n_;
   link_mass_ = s.tether.mass_kg / n_;
 

@@ -100,7 +100,6 @@ class TetherChain {
   double damping_;   // mass-proportional drag on each link [1/s]
   double inertia_scale_;   // multiplies each link's rotational inertia
   double nominal_length_;   // chain + spring rest length (+ a winch's rope at the start)
-  double chain_length_;     // the links' length
   bool collide_;
 
   btDiscreteDynamicsWorld* world_;

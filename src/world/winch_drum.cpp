@@ -47,9 +47,6 @@ WinchDrum::WinchDrum(btMultiBodyDynamicsWorld* world, const WinchConfig& config,
   rope_->setMaxAppliedImpulse(kHugeImpulse);
   world_->addMultiBodyConstraint(rope_.get());
   if (config.mode == WinchMode::kSpeed) {
-    speed_motor_ = std::make_unique<btMultiBodyJointMotor>(drum_.get(), 0, 0.0, 0.0);
-    speed_motor_->finalizeMultiDof();   // its impulse is read before the first step
-    world_->addMultiBodyConstraint(speed_motor_.get());
     CommandSpeed(config.speed_rad_s);
   } else {
     CommandTorque(config.torque_N_m);
@@ -101,7 +98,7 @@ void WinchDrum::CommandTorque(double torque_N_m) {
 void WinchDrum::CommandSpeed(double speed_rad_s) {
   if (!speed_motor_) {
     speed_motor_ = std::make_unique<btMultiBodyJointMotor>(drum_.get(), 0, 0.0, 0.0);
-    speed_motor_->finalizeMultiDof();
+    speed_motor_->finalizeMultiDof();   // its impulse is read before the first step
     world_->addMultiBodyConstraint(speed_motor_.get());
   }
   config_.mode = WinchMode::kSpeed;
