@@ -18,6 +18,7 @@ struct Sample {
   double t_s;
   BlockState block;
   std::vector<TetherReading> tethers;
+  std::vector<RobotState> robots;
 };
 
 // Runs the scenario, sampling every `every` output rows (output.rate_hz sets the row rate).
@@ -36,6 +37,7 @@ inline Recorded RunAndRecord(const Scenario& scenario) {
       [&](const std::vector<double>&) {
         Sample s{w.time_s(), w.Block(), {}};
         for (int i = 0; i < w.num_tethers(); ++i) s.tethers.push_back(w.Tether(i));
+        for (int i = 0; i < w.num_robots(); ++i) s.robots.push_back(w.Robot(i));
         r.samples.push_back(s);
       },
       {}, {});

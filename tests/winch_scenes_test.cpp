@@ -1,5 +1,6 @@
 // The report's ten experiments with two fixed winches (scenarios/winch/,
-// written by scripts/make_winch_scenes.py), a mixed team, and a 1 kg block
+// written by scripts/make_winch_scenes.py), a mixed team, drums on the paper
+// robots (rotate_on_robots), and a 1 kg block
 // that the winches tip and the robots cannot, through the same code as `run`.
 // Label `winch`; docs/winches.md has the numbers.
 #include <gtest/gtest.h>
@@ -33,7 +34,7 @@ const std::vector<std::string> kAll = {"rotate_torque", "rotate_speed", "transla
                                        "rotate_translate_05_torque", "rotate_translate_05_speed",
                                        "rotate_translate_06_torque", "rotate_translate_06_speed",
                                        "rotate_translate_04_torque", "rotate_translate_04_speed",
-                                       "mixed_rotate_translate_04"};
+                                       "mixed_rotate_translate_04", "rotate_on_robots"};
 
 class WinchConverges : public ::testing::TestWithParam<std::string> {};
 TEST_P(WinchConverges, AtTheThesisTolerances) { ExpectConvergesAndStays("scenarios/winch/" + GetParam() + ".yaml"); }

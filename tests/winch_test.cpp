@@ -172,5 +172,35 @@ TEST(Winch, EndStopHoldsTheChainAtTheDrum) {
   EXPECT_NEAR(last.tethers[0].block_end_N, s.block.mass_kg * s.gravity_m_s2, 1e-3);
 }
 
+TEST(Winch, DrumOnARobotReelsItInAsTheClosedForm) {
+  // A drum on a robot on free wheels, its chain straight on frictionless
+  // ground to a block too heavy to move: the robot is the load. With M the
+  // robot's and the housing's mass and the wheels' rolling inertia
+  // (4 x m_w r_w^2 / 2 / r_w^2), (M + J / r^2) a = tau / r, and the rope
+  // carries M a. Measured: both within 1e-7 (docs/winches.md).
+  const auto r = RunAndRecord("scenarios/winch/robot_reel.yaml");
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  const Scenario& s = r.scenario;
+  const WinchConfig& w = s.tethers[0].end.winch;
+  const double M = s.robot.chassis_mass_kg + 4.0 * s.robot.wheel_mass_kg + w.mount_mass_kg + 2.0 * s.robot.wheel_mass_kg;
+  const double a = (w.torque_N_m / w.drum_radius_m) / (M + w.rotor_inertia_kg_m2 / (w.drum_radius_m * w.drum_radius_m));
+  const testing::Sample* s0 = nullptr;
+  for (const auto& x : r.samples)
+    if (!s0 && x.t_s >= 0.05) s0 = &x;
+  const testing::Sample& s1 = r.samples.back();
+  // The robot faces away from the block: it is pulled backwards.
+  const double accel = -(s1.robots[0].forward_speed_m_s - s0->robots[0].forward_speed_m_s) / (s1.t_s - s0->t_s);
+  EXPECT_NEAR(accel, a, kExactTol * a);
+  const auto drum = StatOf(r, 0.05, [](const auto& x) { return x.tethers[0].far_end_N; });
+  const auto block = StatOf(r, 0.05, [](const auto& x) { return x.tethers[0].block_end_N; });
+  EXPECT_NEAR(drum.mean, M * a, kExactTol * M * a);
+  EXPECT_NEAR(block.mean, M * a, kExactTol * M * a);
+  EXPECT_LT(drum.rel_std, kNoiseTol);
+  // The rope is reeled in as fast as the robot comes: the chain stays put.
+  EXPECT_NEAR(s1.tethers[0].winch_speed_m_s, -s1.robots[0].forward_speed_m_s, 1e-6);
+  const auto stretch = StatOf(r, 0.0, [](const auto& x) { return x.tethers[0].stretch; });
+  EXPECT_LT(stretch.max, kStretchTol);
+}
+
 }  // namespace
 }  // namespace tethersim

@@ -172,8 +172,14 @@
       const drum = new THREE.Mesh(new THREE.CylinderBufferGeometry(dr, dr, 3 * dr, 24),
                                   new THREE.MeshLambertMaterial({ color: 0x8a6d3b }));
       drum.name = 'drum:' + t.name;
-      drum.position.fromArray(t.end.point_m);
-      world.add(drum);
+      if (t.end.robot_index !== undefined) {
+        // A drum on a robot rides at its hitch, its axis the robot's y.
+        drum.position.fromArray(rm.hitch_m);
+        robots[t.end.robot_index].group.add(drum);
+      } else {
+        drum.position.fromArray(t.end.point_m);
+        world.add(drum);
+      }
       if (links) {
         rope = new THREE.Mesh(linkGeo, new THREE.MeshBasicMaterial({ color: 0x999999 }));
         rope.scale.set(0.5 * r, 1, 0.5 * r);
@@ -263,7 +269,11 @@
         if (t.rope) {
           const cFar = t.linkCols[t.reversed ? 0 : t.linkCols.length - 1];
           pa.set(lk(cFar), lk(cFar + 1), lk(cFar + 2));
-          pb.fromArray(t.spec.end.point_m);
+          if (t.spec.end.robot_index !== undefined) {
+            pb.fromArray(rm.hitch_m).applyMatrix4(robots[t.spec.end.robot_index].group.matrixWorld);
+          } else {
+            pb.fromArray(t.spec.end.point_m);
+          }
           placeSegment(t.rope, pa, pb);
           t.rope.material.color.copy(tensionColor(t.farEnd ? at(t.farEnd) : mean, tmpColor));
         }

@@ -26,3 +26,4 @@ tether:
     mode: speed               # open-loop command: torque | speed
     torque_N_m: 0.0           # torque mode: motor torque, reel-in positive
     speed_rad_s: 0.0          # speed mode: drum speed, reel-in positive (0: the motor holds the drum)
+    mount_mass_kg: 0.02       # a drum on a robot (end.winch_robot): housing, drum and motor, welded at the hitch

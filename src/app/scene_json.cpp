@@ -74,8 +74,13 @@ std::string SceneJson(const Scenario& s) {
     } else if (t.end.type == TetherEndType::kFixed) {
       end["point_m"] = Vec(t.end.point_m);
     } else if (t.end.type == TetherEndType::kWinch) {
-      end["point_m"] = Vec(t.end.point_m);
+      // A drum on a robot: its centre at the start (it rides at the hitch).
+      end["point_m"] = Vec(InitialFarAttachment(s, static_cast<int>(&t - s.tethers.data())));
       end["drum_radius_m"] = t.end.winch.drum_radius_m;
+      if (t.end.robot_index >= 0) {
+        end["robot"] = t.end.robot;
+        end["robot_index"] = t.end.robot_index;
+      }
     } else if (t.end.type == TetherEndType::kPath) {
       Json path = Json::array();
       for (const Waypoint& w : t.end.path) path.push_back({w.t_s, w.p_m.x(), w.p_m.y(), w.p_m.z()});

@@ -45,9 +45,10 @@ GraspController::GraspController(const Scenario& s, std::vector<int> tethers, do
     names_.push_back(s.tethers[static_cast<std::size_t>(i)].name);
     upper_N_(k) = AllocationLimit_N(s, i);
     traction_bound_[static_cast<std::size_t>(k)] = upper_N_(k) < cfg_.max_tension_N;
-    pull_limit_.push_back(s.tethers[static_cast<std::size_t>(i)].end.type == TetherEndType::kWinch
-                              ? "its winch's motor torque"
-                              : "its robot's " + std::string(PullLimitName(s.robot, s.gravity_m_s2)));
+    const TetherEnd& e = s.tethers[static_cast<std::size_t>(i)].end;
+    const std::string limit = EndPullLimitName(s, e);
+    pull_limit_.push_back(limit == "winch torque" ? "its winch's motor torque"
+                                                  : "its " + std::string(e.type == TetherEndType::kWinch ? "winch's robot's " : "robot's ") + limit);
   }
   const Eigen::Isometry3d X0 = InitialBlockPose(s);
   targets_ = ControlTargets(cfg_, s.block.yaw_rad, (X0 * ReferencePoint_B(s)).head<2>());

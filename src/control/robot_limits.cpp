@@ -24,8 +24,27 @@ bool IsControlledEnd(TetherEndType t) { return t == TetherEndType::kRobot || t =
 
 double AllocationLimit_N(const Scenario& s, int tether) {
   const TetherEnd& e = s.tethers.at(static_cast<std::size_t>(tether)).end;
-  const double pull = e.type == TetherEndType::kWinch ? WinchPull_N(e.winch) : MaxPull_N(s.robot, s.gravity_m_s2);
-  return std::min(s.control.max_tension_N, s.control.traction_use * pull);
+  return std::min(s.control.max_tension_N, s.control.traction_use * EndPull_N(s, e));
+}
+
+RobotModel CarryingWinch(const RobotModel& robot, const WinchConfig& winch) {
+  RobotModel m = robot;
+  m.chassis_mass_kg += winch.mount_mass_kg;
+  return m;
+}
+
+double EndPull_N(const Scenario& s, const TetherEnd& e) {
+  if (e.type != TetherEndType::kWinch) return MaxPull_N(s.robot, s.gravity_m_s2);
+  if (e.robot_index < 0) return WinchPull_N(e.winch);
+  return std::min(WinchPull_N(e.winch), MaxPull_N(CarryingWinch(s.robot, e.winch), s.gravity_m_s2));
+}
+
+const char* EndPullLimitName(const Scenario& s, const TetherEnd& e) {
+  if (e.type != TetherEndType::kWinch) return PullLimitName(s.robot, s.gravity_m_s2);
+  const RobotModel carrier = CarryingWinch(s.robot, e.winch);
+  if (e.robot_index >= 0 && MaxPull_N(carrier, s.gravity_m_s2) < WinchPull_N(e.winch))
+    return PullLimitName(carrier, s.gravity_m_s2);
+  return "winch torque";
 }
 
 }  // namespace tethersim

@@ -75,15 +75,18 @@ std::string Limit(const Scenario& s, const Start& st, const std::vector<int>& at
   const double bound = st.max_N(at_max.front());
   const TetherEnd& end = s.tethers[static_cast<std::size_t>(st.tethers[static_cast<std::size_t>(at_max.front())])].end;
   char buf[160];
-  if (bound < s.control.max_tension_N && end.type == TetherEndType::kWinch) {
+  const std::string limit = EndPullLimitName(s, end);
+  const char* whose = end.type == TetherEndType::kWinch ? "the winch's robot's" : "the robots'";
+  if (bound < s.control.max_tension_N && limit == "winch torque") {
     std::snprintf(buf, sizeof buf, " at the winch's pull limit (%.3g N: %.2f x its motor torque less friction over the drum radius)",
                   bound, s.control.traction_use);
-  } else if (bound < s.control.max_tension_N && std::string(PullLimitName(s.robot, s.gravity_m_s2)) == "traction") {
-    std::snprintf(buf, sizeof buf, " at the robots' pull limit (%.3g N: %.2f x wheel-ground mu %.2f x the robot's weight)",
-                  bound, s.control.traction_use, s.robot.wheel_ground_mu);
+  } else if (bound < s.control.max_tension_N && limit == "traction") {
+    std::snprintf(buf, sizeof buf, " at %s pull limit (%.3g N: %.2f x wheel-ground mu %.2f x the robot's weight%s)",
+                  whose, bound, s.control.traction_use, s.robot.wheel_ground_mu,
+                  end.type == TetherEndType::kWinch ? " with its winch" : "");
   } else if (bound < s.control.max_tension_N) {
-    std::snprintf(buf, sizeof buf, " at the robots' pull limit (%.3g N: %.2f x the motors' torque %.3g N m over the wheel radius, x4)",
-                  bound, s.control.traction_use, s.robot.max_wheel_torque_N_m);
+    std::snprintf(buf, sizeof buf, " at %s pull limit (%.3g N: %.2f x the motors' torque %.3g N m over the wheel radius, x4)",
+                  whose, bound, s.control.traction_use, s.robot.max_wheel_torque_N_m);
   } else {
     std::snprintf(buf, sizeof buf, " at control.max_tension_N (%.3g N)", bound);
   }

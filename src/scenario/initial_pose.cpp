@@ -77,7 +77,7 @@ Eigen::Vector3d InitialBlockAttachment(const Scenario& s, int tether) {
 
 Eigen::Vector3d InitialFarAttachment(const Scenario& s, int tether) {
   const TetherEnd& e = s.tethers.at(static_cast<std::size_t>(tether)).end;
-  if (e.type == TetherEndType::kRobot) return InitialRobotPose(s, e.robot_index) * s.robot.hitch_m;
+  if (e.robot_index >= 0) return InitialRobotPose(s, e.robot_index) * s.robot.hitch_m;
   return e.point_m;
 }
 

@@ -182,6 +182,10 @@ void VisitWinch(Keys& k, WinchConfig& w, const std::string& at, bool per_tether,
         false, fb("torque_N_m"));
   k.Only(only, why).Num(w.speed_rad_s, path("speed_rad_s"), "rad/s", -1e4, 1e4,
         "speed mode: the drum's speed, reel-in positive, held with up to max_torque_N_m", false, fb("speed_rad_s"));
+  k.Only(only, why).NonNeg(w.mount_mass_kg, path("mount_mass_kg"), "kg",
+           "a drum on a robot (end.winch_robot): the mass of its housing, drum and motor, welded to the chassis at the "
+           "hitch (the robot carries it: it adds to its weight and so its traction)",
+           fb("mount_mass_kg"));
 }
 
 void VisitRobot(Keys& k, RobotSpec& r) {
@@ -211,13 +215,20 @@ void VisitTether(Keys& k, TetherSpec& t) {
   k.Vec3(t.block_point_m, "block_point_m", "m", "attachment in the block frame, origin at the block centre", "required");
   k.Choice(e.type, "end.type", end_types,
            "far end: a robot's hitch, a fixed world point, a world point moved along a path, a prescribed force, or a "
-           "winch's drum at a fixed world point",
+           "winch's drum (at a fixed world point or mounted on a robot)",
            "required");
   std::string why = "end.type ";
   for (const auto& [name, value] : end_types)
     if (value == e.type) why += name;
   k.Only(e.type == TetherEndType::kRobot, why).Str(e.robot, "end.robot", "end.type robot: the robot's name", "");
-  k.Only(e.type == TetherEndType::kFixed || e.type == TetherEndType::kForce || e.type == TetherEndType::kWinch, why)
+  k.Only(e.type == TetherEndType::kWinch, "")
+      .Str(e.robot, "end.winch_robot",
+           "end.type winch: the robot the drum is mounted on, centred at its hitch (end.point_m is then not read); "
+           "absent: the drum stands at end.point_m",
+           "");
+  const bool fixed_drum = e.type == TetherEndType::kWinch && e.robot.empty();
+  k.Only(e.type == TetherEndType::kFixed || e.type == TetherEndType::kForce || fixed_drum,
+         fixed_drum ? why + " without end.winch_robot" : why)
       .Vec3(e.point_m, "end.point_m", "m",
             "end.type fixed: world point; force: initial far-end position; winch: the drum's centre", "");
   k.Only(e.type == TetherEndType::kPath, why)

@@ -286,8 +286,8 @@ void CheckNames(const Reader& r, Scenario& s) {
     if (!tether_names.insert(ts.name).second)
       r.FailAt(Item("tethers", i, {"name"}), "duplicate tether name '" + ts.name + "'");
     TetherEnd& e = ts.end;
-    if (e.type == TetherEndType::kRobot) {
-      const KeyPath p = Item("tethers", i, {"end", "robot"});
+    if (e.type == TetherEndType::kRobot || (e.type == TetherEndType::kWinch && !e.robot.empty())) {
+      const KeyPath p = Item("tethers", i, {"end", e.type == TetherEndType::kRobot ? "robot" : "winch_robot"});
       auto it = robot_index.find(e.robot);
       if (it == robot_index.end()) {
         std::string names;
@@ -462,7 +462,8 @@ Scenario Build(const ScenarioSource& src) {
       r.FailAt(Item("tethers", i, {"end", "winch", "reel_in_max_m"}),
                "is " + Fmt(w.reel_in_max_m) + " m, less than the drum's radius " + Fmt(w.drum_radius_m) +
                    " m: the chain would start inside the drum");
-    const double gap = (ts.end.point_m - InitialBlockAttachment(s, static_cast<int>(i))).norm();
+    const double gap =
+        (InitialFarAttachment(s, static_cast<int>(i)) - InitialBlockAttachment(s, static_cast<int>(i))).norm();
     // The chain's far end starts on the line to the drum, at least a link (and
     // the spring) away from the block attachment.
     const double room = (t.spring.enabled ? t.spring.rest_length_m : 0.0) + chain / t.links;

@@ -139,7 +139,7 @@ void BulletScene::AddRobots(const Scenario& s) {
 btRigidBody* BulletScene::FarBody(const Scenario& s, int i, btVector3* pivot) {
   const TetherEnd& e = s.tethers[static_cast<std::size_t>(i)].end;
   pivot->setZero();
-  if (e.type != TetherEndType::kRobot) return nullptr;
+  if (e.robot_index < 0) return nullptr;
   RobotBody& r = *robots[static_cast<std::size_t>(e.robot_index)];
   *pivot = r.hitch_local();
   return r.chassis();

@@ -6,11 +6,10 @@
 namespace tethersim {
 
 RopeConstraint::RopeConstraint(btMultiBody* body, int link, const btVector3& pivot, btMultiBody* drum, int drum_link,
-                               const btVector3& drum_centre, double drum_radius_m, double length_at_zero_m)
+                               double drum_radius_m, double length_at_zero_m)
     : UnilateralRowConstraint(body, drum, link, drum_link, 1, true, MULTIBODY_CONSTRAINT_LIMIT),
       pivot_(pivot),
       drum_link_(drum_link),
-      drum_centre_(drum_centre),
       radius_(drum_radius_m),
       length_at_zero_(length_at_zero_m) {
   finalizeMultiDof();
@@ -34,6 +33,8 @@ int RopeConstraint::getIslandIdB() const { return IslandOf(m_bodyB, m_linkB); }
 
 btVector3 RopeConstraint::PointWorld() const { return m_bodyA->localPosToWorld(m_linkA, pivot_); }
 
+btVector3 RopeConstraint::DrumCentre() const { return m_bodyB->getBasePos(); }
+
 double RopeConstraint::PaidOut_m() const { return length_at_zero_ + radius_ * m_bodyB->getJointPos(drum_link_); }
 
 void RopeConstraint::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
@@ -41,12 +42,21 @@ void RopeConstraint::createConstraintRows(btMultiBodyConstraintArray& rows, btMu
   if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
   internalSetAppliedImpulse(0, 0);
   const btVector3 p = PointWorld();
-  const btVector3 d = p - drum_centre_;
+  const btVector3 c = DrumCentre();
+  const btVector3 d = p - c;
   const double dist = d.length();
   if (dist < 1e-9) return;
   const btVector3 u = d / dist;
-  // slack = paid out - distance >= 0; its rate is r theta_dot - u . v_point.
-  AddRow(rows, data, info, 0, nullptr, jac_drum_.data(), -u, p, drum_centre_, PaidOut_m() - dist);
+  // slack = paid out - distance >= 0; its rate is r theta_dot - u . v_point
+  // + u . v_centre (the last zero on a fixed base).
+  if (!m_bodyB->hasFixedBase()) {
+    const std::size_t n = jac_drum_.size();
+    jac_base_.assign(n, 0.0);
+    m_bodyB->fillContactJacobianMultiDof(-1, c, u, jac_base_.data(), data.scratch_r, data.scratch_v, data.scratch_m);
+    for (std::size_t i = 0; i < n; ++i) jac_base_[i] += jac_drum_[i];
+  }
+  btScalar* jac_b = m_bodyB->hasFixedBase() ? jac_drum_.data() : jac_base_.data();
+  AddRow(rows, data, info, 0, nullptr, jac_b, -u, p, c, PaidOut_m() - dist);
 }
 
 }  // namespace tethersim

@@ -1,8 +1,9 @@
 // A rope between a point of a multibody link and a winch drum: the straight
-// distance d from the point to the drum's centre stays at most the paid-out
-// length l0 + r theta (theta the drum's joint angle, pay-out positive). One
-// unilateral row: its tension pulls the point toward the drum and turns the
-// drum toward pay-out, and it never pushes. World frame, SI. Internal to the
+// distance d from the point to the drum's centre (the drum multibody's base,
+// fixed or moving) stays at most the paid-out length l0 + r theta (theta the
+// drum's joint angle relative to its base, pay-out positive). One unilateral
+// row: its tension pulls the point toward the drum, the drum's base toward
+// the point, turns the drum toward pay-out, and it never pushes. World frame, SI. Internal to the
 // world library.
 #pragma once
 
@@ -15,9 +16,10 @@ namespace tethersim {
 class RopeConstraint : public UnilateralRowConstraint {
  public:
   // body/link: the rope's point (pivot, in the link's frame; link -1 the base);
-  // drum: a multibody whose link drum_link is the drum's revolute joint.
+  // drum: a multibody whose base is at the drum's centre and whose link
+  // drum_link is the drum's revolute joint.
   RopeConstraint(btMultiBody* body, int link, const btVector3& pivot, btMultiBody* drum, int drum_link,
-                 const btVector3& drum_centre, double drum_radius_m, double length_at_zero_m);
+                 double drum_radius_m, double length_at_zero_m);
 
   void finalizeMultiDof() override;
   int getIslandIdA() const override;
@@ -27,22 +29,22 @@ class RopeConstraint : public UnilateralRowConstraint {
 
   // The rope's point in the world and the straight distance to the drum.
   btVector3 PointWorld() const;
-  double Distance_m() const { return (PointWorld() - drum_centre_).length(); }
+  btVector3 DrumCentre() const;
+  double Distance_m() const { return (PointWorld() - DrumCentre()).length(); }
   // The paid-out length l0 + r theta.
   double PaidOut_m() const;
   // The tension of the last step [N] (the row's impulse over the step).
   double Tension_N(double dt_s) const { return const_cast<RopeConstraint*>(this)->getAppliedImpulse(0) / dt_s; }
-  const btVector3& drum_centre() const { return drum_centre_; }
 
  private:
   int IslandOf(btMultiBody* mb, int link) const;
 
   btVector3 pivot_;
   int drum_link_;
-  btVector3 drum_centre_;
   double radius_;
   double length_at_zero_;
-  std::vector<btScalar> jac_drum_;
+  std::vector<btScalar> jac_drum_;   // the drum joint's part: r at its dof
+  std::vector<btScalar> jac_base_;   // a moving base's: u at the centre, plus jac_drum_
 };
 
 }  // namespace tethersim

@@ -38,6 +38,11 @@ TetherChain::TetherChain(btDiscreteDynamicsWorld* world, btMultiBodyDynamicsWorl
   const TetherSpec& spec = s.tethers.at(static_cast<std::size_t>(index));
   name_ = spec.name;
   end_ = spec.end;
+  if (end_.type == TetherEndType::kWinch) {
+    // A drum on a robot: the chassis carries the drum; no pin joins the chain to it.
+    winch_mount_ = far_body_;
+    far_body_ = nullptr;
+  }
   spring_ = s.tether.spring;
   n_ = s.tether.links;
   radius_ = s.tether.radius_m;
@@ -91,7 +96,7 @@ TetherChain::TetherChain(btDiscreteDynamicsWorld* world, btMultiBodyDynamicsWorl
 void TetherChain::AttachWinch() {
   const btVector3 half(0.5 * link_len_, 0, 0);
   winch_ = std::make_unique<WinchDrum>(mb_world_, end_.winch, winch_centre_, mb_, MbLink(n_ - 1), half,
-                                       winch_segment_m_);
+                                       winch_segment_m_, winch_mount_, far_pivot_);
 }
 
 btTransform TetherChain::BlockTransform() const {

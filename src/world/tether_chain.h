@@ -27,8 +27,8 @@ namespace tethersim {
 
 class TetherChain {
  public:
-  // far_body: the robot chassis for a robot end (pivot in its frame), null
-  // otherwise; fixed and path ends are pinned to world points.
+  // far_body: the robot chassis for a robot end or a drum on a robot (pivot
+  // in its frame), null otherwise; fixed and path ends are pinned to world points.
   // tree: the block's multibody (the block is its base; block is then null).
   // In the tree construction a tether without a spring becomes the tree's
   // links first_link .. first_link + links - 1 (set up here, before the tree
@@ -121,7 +121,8 @@ class TetherChain {
   // winch end: the drum, the rope's length at the start, the drum's config
   std::unique_ptr<WinchDrum> winch_;
   double winch_segment_m_ = 0.0;
-  btVector3 winch_centre_{0, 0, 0};
+  btVector3 winch_centre_{0, 0, 0};   // at the start
+  btRigidBody* winch_mount_ = nullptr;   // the chassis a drum is on (pivot far_pivot_), or null
 
   // branch: initial link frames, the drag applied before the step, the
   // momentum after the last step, and the block-end force it gives

@@ -2,6 +2,7 @@
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
@@ -17,16 +18,26 @@ constexpr double kNoBound = std::numeric_limits<double>::infinity();
 }
 
 WinchDrum::WinchDrum(btMultiBodyDynamicsWorld* world, const WinchConfig& config, const btVector3& centre,
-                     btMultiBody* chain, int link, const btVector3& pivot, double segment_m)
+                     btMultiBody* chain, int link, const btVector3& pivot, double segment_m, btRigidBody* mount,
+                     const btVector3& mount_pivot)
     : world_(world), config_(config), brake_(config.brake) {
   const double J = config.rotor_inertia_kg_m2;
-  // A fixed base at the drum's centre and the drum on a revolute joint about
-  // world z (the axis does not change the rope's length; only J does).
-  drum_ = std::make_unique<btMultiBody>(1, 1.0, btVector3(1, 1, 1), true, false);
+  // The base: fixed at the drum's centre, or the housing, oriented as the
+  // chassis it is welded to, with the inertia of a solid sphere of twice the
+  // drum's radius. The drum turns about the base's z axis on a fixed base
+  // (the axis does not change the rope's length; only J does), about the
+  // chassis's y axis (its wheels' axis) on a robot.
+  // On a robot the housing and the drum each carry half of mount_mass_kg (on
+  // a fixed base the drum's mass, on its axis, does nothing).
+  const bool fixed = mount == nullptr;
+  const double m_h = fixed ? 1.0 : 0.5 * config.mount_mass_kg;
+  const double I_h = 0.4 * m_h * std::pow(2.0 * config.drum_radius_m, 2);
+  drum_ = std::make_unique<btMultiBody>(1, m_h, btVector3(I_h, I_h, I_h), fixed, false);
+  const btQuaternion q = fixed ? btQuaternion::getIdentity() : mount->getCenterOfMassTransform().getRotation();
   drum_->setBasePos(centre);
-  drum_->setWorldToBaseRot(btQuaternion::getIdentity());
-  drum_->setupRevolute(0, 1.0, btVector3(J, J, J), -1, btQuaternion::getIdentity(), btVector3(0, 0, 1),
-                       btVector3(0, 0, 0), btVector3(0, 0, 0), true);
+  drum_->setWorldToBaseRot(q.inverse());
+  drum_->setupRevolute(0, m_h, btVector3(J, J, J), -1, btQuaternion::getIdentity(),
+                       fixed ? btVector3(0, 0, 1) : btVector3(0, 1, 0), btVector3(0, 0, 0), btVector3(0, 0, 0), true);
   drum_->finalizeMultiDof();
   drum_->setLinearDamping(0);
   drum_->setAngularDamping(0);
@@ -43,7 +54,13 @@ WinchDrum::WinchDrum(btMultiBodyDynamicsWorld* world, const WinchConfig& config,
   world_->addCollisionObject(collider_.get(), 0, 0);
   drum_->getLink(0).m_collider = collider_.get();
 
-  rope_ = std::make_unique<RopeConstraint>(chain, link, pivot, drum_.get(), 0, centre, config.drum_radius_m, segment_m);
+  if (!fixed) {
+    weld_ = std::make_unique<btMultiBodyFixedConstraint>(drum_.get(), -1, mount, btVector3(0, 0, 0), mount_pivot,
+                                                         btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
+    weld_->setMaxAppliedImpulse(kHugeImpulse);
+    world_->addMultiBodyConstraint(weld_.get());
+  }
+  rope_ = std::make_unique<RopeConstraint>(chain, link, pivot, drum_.get(), 0, config.drum_radius_m, segment_m);
   rope_->setMaxAppliedImpulse(kHugeImpulse);
   world_->addMultiBodyConstraint(rope_.get());
   if (config.mode == WinchMode::kSpeed) {
@@ -66,6 +83,7 @@ WinchDrum::~WinchDrum() {
   world_->removeMultiBodyConstraint(friction_.get());
   if (speed_motor_) world_->removeMultiBodyConstraint(speed_motor_.get());
   world_->removeMultiBodyConstraint(rope_.get());
+  if (weld_) world_->removeMultiBodyConstraint(weld_.get());
   world_->removeCollisionObject(collider_.get());
   world_->removeMultiBody(drum_.get());
 }

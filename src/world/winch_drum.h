@@ -1,7 +1,8 @@
-// A winch at a tether's far end: a drum on a revolute joint at a fixed world
-// point (its own fixed-base multibody), its motor (a torque, or a speed held
-// with a limited torque), Coulomb friction, a brake and a ratchet, and the
-// rope from the drum to the chain's last link (RopeConstraint). The drum's
+// A winch at a tether's far end: a drum on a revolute joint, its own
+// multibody, whose base is fixed at a world point or is a housing welded to a
+// robot's chassis (btMultiBodyFixedConstraint); its motor (a torque, or a
+// speed held with a limited torque), Coulomb friction, a brake and a ratchet,
+// and the rope from the drum to the chain's last link (RopeConstraint). The drum's
 // angle is pay-out positive inside; commands and read-outs are reel-in
 // positive, as the scenario's keys. The drum stops when the chain's end
 // reaches its rim. Internal to the world library.
@@ -16,7 +17,9 @@
 class btCollisionShape;
 class btMultiBody;
 class btMultiBodyDynamicsWorld;
+class btMultiBodyFixedConstraint;
 class btMultiBodyJointMotor;
+class btRigidBody;
 class btMultiBodyLinkCollider;
 
 namespace tethersim {
@@ -25,8 +28,12 @@ class WinchDrum {
  public:
   // chain/link/pivot: the rope's point on the tether's last link; segment_m
   // the rope's straight length at the start (its paid-out length then).
+  // mount: null for a drum at the world point `centre`; else the chassis the
+  // drum's housing is welded to, at mount_pivot (its centre-of-mass frame),
+  // the drum turning about the chassis's y axis.
   WinchDrum(btMultiBodyDynamicsWorld* world, const WinchConfig& config, const btVector3& centre, btMultiBody* chain,
-            int link, const btVector3& pivot, double segment_m);
+            int link, const btVector3& pivot, double segment_m, btRigidBody* mount = nullptr,
+            const btVector3& mount_pivot = btVector3(0, 0, 0));
   ~WinchDrum();
   WinchDrum(const WinchDrum&) = delete;
   WinchDrum& operator=(const WinchDrum&) = delete;
@@ -48,7 +55,7 @@ class WinchDrum {
   double Distance_m() const { return rope_->Distance_m(); }
   // The drum's speed [rad/s, reel-in positive].
   double Speed_rad_s() const;
-  const btVector3& centre() const { return rope_->drum_centre(); }
+  btVector3 centre() const { return rope_->DrumCentre(); }
   const WinchConfig& config() const { return config_; }
 
  private:
@@ -66,6 +73,7 @@ class WinchDrum {
   std::unique_ptr<btMultiBodyJointMotor> speed_motor_;   // speed mode
   std::unique_ptr<btMultiBodyJointMotor> friction_;      // friction and brake: a motor toward rest
   std::unique_ptr<DrumLimit> limits_;   // the end stop and the ratchet
+  std::unique_ptr<btMultiBodyFixedConstraint> weld_;   // a robot's drum: its housing on the chassis
 };
 
 }  // namespace tethersim

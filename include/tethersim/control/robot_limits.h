@@ -15,9 +15,16 @@ const char* PullLimitName(const RobotModel& robot, double gravity_m_s2);
 
 // Whether the grasp controller commands a tether's far end: a robot's or a winch's.
 bool IsControlledEnd(TetherEndType t);
+// The robot model with a winch's housing on its chassis.
+RobotModel CarryingWinch(const RobotModel& robot, const WinchConfig& winch);
+// What a controlled end can pull [N]: its robot (MaxPull_N), its winch
+// (WinchPull_N), or for a winch on a robot the smaller of the winch and the
+// robot carrying it, which must hold the pull with its wheels.
+double EndPull_N(const Scenario& s, const TetherEnd& e);
+// Which limit EndPull_N is: "traction", "motor torque" or "winch torque".
+const char* EndPullLimitName(const Scenario& s, const TetherEnd& e);
 // What the allocation may ask of a controlled tether [N]: control.traction_use
-// times what its robot (MaxPull_N) or its winch (WinchPull_N) can pull, at
-// most control.max_tension_N.
+// times EndPull_N, at most control.max_tension_N.
 double AllocationLimit_N(const Scenario& s, int tether);
 
 }  // namespace tethersim

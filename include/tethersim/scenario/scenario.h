@@ -104,6 +104,7 @@ struct WinchConfig {
   WinchMode mode;                // open-loop command: a motor torque or a drum speed
   double torque_N_m;             // torque mode: motor torque, reel-in positive
   double speed_rad_s;            // speed mode: drum speed, reel-in positive (held with up to max_torque_N_m)
+  double mount_mass_kg;          // a drum on a robot: its housing's mass, welded to the chassis
 };
 
 struct TetherModel {
@@ -196,13 +197,13 @@ struct Waypoint {
 
 struct TetherEnd {
   TetherEndType type;
-  std::string robot;            // kRobot
-  int robot_index = -1;         // resolved index into Scenario::robots
-  Eigen::Vector3d point_m;      // kFixed: world point; kWinch: the drum's
+  std::string robot;            // kRobot: the robot at the end; kWinch: the robot the drum is on ("" fixed)
+  int robot_index = -1;         // resolved index into Scenario::robots; -1: the end is on no robot
+  Eigen::Vector3d point_m;      // kFixed: world point; kWinch on no robot: the drum's centre
   std::vector<Waypoint> path;   // kPath: world points, linear in time, held after the last
   Eigen::Vector3d force_N;      // kForce: world force on the far end
   double ramp_s;                // kForce: linear ramp from zero over this time
-  WinchConfig winch;            // kWinch: its drum at point_m
+  WinchConfig winch;            // kWinch: its drum (at point_m, or at the robot's hitch)
 };
 
 struct TetherSpec {
