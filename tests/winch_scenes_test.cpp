@@ -5,6 +5,7 @@
 // Label `winch`; docs/winches.md has the numbers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -42,6 +43,30 @@ TEST_P(WinchConverges, WithTolerancesTightenedFiveFold) {
   ExpectConvergesAndStays("scenarios/winch/" + GetParam() + ".yaml", kTight);
 }
 INSTANTIATE_TEST_SUITE_P(Winch, WinchConverges, ::testing::ValuesIn(kAll), Name);
+
+// The largest distance any robot's chassis centre strays from its start.
+double MaxStray_m(const testing::Recorded& r) {
+  double worst = 0.0;
+  for (const auto& x : r.samples)
+    for (std::size_t i = 0; i < x.robots.size(); ++i) {
+      const RobotSpec& spec = r.scenario.robots[i];
+      worst = std::max(worst, std::hypot(x.robots[i].p_m.x() - spec.x_m, x.robots[i].p_m.y() - spec.y_m));
+    }
+  return worst;
+}
+
+TEST(WinchOnRobots, CarriersHoldTheirPlaceWhileTheirDrumsPull) {
+  // Over the first 20 s of rotate_on_robots (settled at 7.6 s), measured:
+  // held by control.winch_robot_hold 0.29 mm at most; on wheels held at zero
+  // speed alone (gain 0) 2.0 mm (docs/winches.md).
+  const auto held = RunAndRecord("scenarios/winch/rotate_on_robots.yaml", {"duration_s=20"});
+  const auto standing =
+      RunAndRecord("scenarios/winch/rotate_on_robots.yaml", {"duration_s=20", "control.winch_robot_hold.gain_1_s=0"});
+  ASSERT_FALSE(held.result.fault);
+  ASSERT_FALSE(standing.result.fault);
+  EXPECT_LT(MaxStray_m(held), 0.5e-3);
+  EXPECT_LT(MaxStray_m(held), 0.25 * MaxStray_m(standing));
+}
 
 TEST(WinchHeavy, WinchesTipTheOneKilogramBlockThatTheRobotsCannot) {
   // The robots' traction cannot tip it: the analysis refuses the task...

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "tethersim/control/robot_limits.h"
+#include "tethersim/control/station_keeping.h"
 #include "tethersim/control/winch_tracker.h"
 #include "tethersim/scenario/scenario_loader.h"
 
@@ -61,6 +62,54 @@ TEST(AllocationLimit, WinchesByTheirMotorRobotsByTheirTraction) {
   EXPECT_DOUBLE_EQ(AllocationLimit_N(s, 0), std::min(s.control.max_tension_N, s.control.traction_use * WinchPull_N(w)));
   EXPECT_DOUBLE_EQ(AllocationLimit_N(s, 1),
                    std::min(s.control.max_tension_N, s.control.traction_use * MaxPull_N(s.robot, s.gravity_m_s2)));
+}
+
+TEST(AllocationLimit, AWinchOnARobotByTheSmallerOfWinchAndTraction) {
+  Scenario s = LoadScenario(std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/winch/rotate_on_robots.yaml");
+  const TetherEnd& e = s.tethers[0].end;
+  ASSERT_GE(e.robot_index, 0);
+  const RobotModel carrier = CarryingWinch(s.robot, e.winch);
+  EXPECT_DOUBLE_EQ(carrier.total_mass_kg(), s.robot.total_mass_kg() + e.winch.mount_mass_kg);
+  EXPECT_DOUBLE_EQ(EndPull_N(s, e), std::min(WinchPull_N(e.winch), MaxPull_N(carrier, s.gravity_m_s2)));
+  EXPECT_LT(EndPull_N(s, e), WinchPull_N(e.winch)) << "the default robot's traction is the smaller";
+  EXPECT_STREQ(EndPullLimitName(s, e), "traction");
+  // Mounted on no robot, the same winch is bound by its motor alone.
+  TetherEnd fixed = e;
+  fixed.robot_index = -1;
+  EXPECT_DOUBLE_EQ(EndPull_N(s, fixed), WinchPull_N(e.winch));
+  EXPECT_STREQ(EndPullLimitName(s, fixed), "winch torque");
+}
+
+RobotState At(double x, double y, double heading) {
+  RobotState r{};
+  r.p_m = Eigen::Vector3d(x, y, 0.025);
+  r.heading_rad = heading;
+  return r;
+}
+
+TEST(StationKeeper, DrivesBackToWhereItStarted) {
+  Scenario s = LoadScenario(std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/winch/rotate_on_robots.yaml");
+  const StationKeepingConfig c{2.0, 3.0};
+  const RobotModel& m = s.robot;
+  const StationKeeper k(c, m, Eigen::Vector2d(0.8, 0.0), M_PI);
+  const WheelCommand home = k.Update(At(0.8, 0.0, M_PI));
+  EXPECT_FALSE(home.torque);
+  EXPECT_DOUBLE_EQ(home.left, 0.0);
+  EXPECT_DOUBLE_EQ(home.right, 0.0);
+  // Facing -x and pulled 1 cm toward -x (forward): it backs up at 2 x 1 cm/s.
+  const WheelCommand ahead = k.Update(At(0.79, 0.0, M_PI));
+  EXPECT_NEAR(ahead.value, -2.0 * 0.01 / m.wheel_radius_m, 1e-12);
+  EXPECT_DOUBLE_EQ(ahead.left, ahead.right);
+  // Sideways displacement is not along its heading: it cannot drive it back.
+  EXPECT_NEAR(k.Update(At(0.8, 0.05, M_PI)).value, 0.0, 1e-12);
+  // Turned clockwise by 0.1 rad: it turns back counter-clockwise (right side faster).
+  const WheelCommand turned = k.Update(At(0.8, 0.0, M_PI - 0.1));
+  EXPECT_NEAR(turned.right - turned.left, 2.0 * 3.0 * 0.1 * 0.5 * m.track_m / m.wheel_radius_m, 1e-9);
+  // Far away: each side within the wheels' speed limit.
+  const WheelCommand far = k.Update(At(0.0, 0.0, M_PI - 1.0));
+  EXPECT_DOUBLE_EQ(far.value, -m.max_wheel_speed_rad_s);
+  EXPECT_GE(far.left, -m.max_wheel_speed_rad_s);
+  EXPECT_LE(far.right, m.max_wheel_speed_rad_s);
 }
 
 }  // namespace

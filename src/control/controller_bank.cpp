@@ -28,6 +28,11 @@ ControllerBank::ControllerBank(const Scenario& s)
       tethers_.push_back(static_cast<int>(i));
       robots_.push_back(-1);
       winch_trackers_.emplace_back(s.control.winch_tracker, e.winch, control_dt);
+      if (e.robot_index >= 0 && s.control.winch_robot_hold.gain_1_s > 0) {
+        const RobotSpec& r = s.robots[static_cast<std::size_t>(e.robot_index)];
+        keepers_.emplace_back(e.robot_index, StationKeeper(s.control.winch_robot_hold, s.robot,
+                                                           Eigen::Vector2d(r.x_m, r.y_m), r.heading_rad));
+      }
     }
   }
   grasp_ = std::make_unique<GraspController>(s, tethers_, control_dt);
@@ -66,6 +71,11 @@ std::vector<RobotCommand> ControllerBank::Update(double t_s, const BlockState& b
     const WheelCommand w = trackers_[robot_k++].Update(in);
     command_by_robot_[static_cast<std::size_t>(robots_[k])] = w.value;
     out.push_back({robots_[k], w});
+  }
+  for (const auto& [robot, keeper] : keepers_) {
+    const WheelCommand w = keeper.Update(robots.at(static_cast<std::size_t>(robot)));
+    command_by_robot_[static_cast<std::size_t>(robot)] = w.value;
+    out.push_back({robot, w});
   }
   return out;
 }

@@ -357,6 +357,11 @@ void VisitControl(Keys& k, ControlConfig& c) {
   k.Pos(wt.max_accel_rad_s2, "control.winch_tracker.max_accel_rad_s2", "rad/s^2",
         "speed: the commanded drum speed changes no faster than this (as robot.max_wheel_accel_rad_s2)");
   k.NonNeg(wt.error_filter_s, "control.winch_tracker.error_filter_s", "s", "low-pass time constant on the measured tension");
+  k.NonNeg(c.winch_robot_hold.gain_1_s, "control.winch_robot_hold.gain_1_s", "1/s",
+           "a robot carrying a winch (end.winch_robot) drives back to where it started: forward speed = this x its "
+           "displacement along its heading (0: it keeps robots[].drive)");
+  k.NonNeg(c.winch_robot_hold.steer_gain_1_s, "control.winch_robot_hold.steer_gain_1_s", "1/s",
+           "and turns back to its starting heading: turning rate = this x the heading error");
 }
 
 }  // namespace

@@ -1,12 +1,15 @@
 // Everything that controls a run: the grasp controller, one tension tracker
-// per robot that holds a tether and one per winch, updated at the control rate.
+// per robot that holds a tether and one per winch, and a station keeper per
+// robot that carries a winch, updated at the control rate.
 #pragma once
 
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "tethersim/control/grasp_controller.h"
+#include "tethersim/control/station_keeping.h"
 #include "tethersim/control/tension_tracker.h"
 #include "tethersim/control/winch_tracker.h"
 #include "tethersim/scenario/scenario.h"
@@ -30,7 +33,8 @@ class ControllerBank {
   // Whether the controllers act at this step number (the control rate).
   bool Due(long step) const { return step % every_ == 0; }
   // New commands from the current state; robots: every scenario robot's
-  // state (each tracker reads only its own robot's).
+  // state (each tracker reads only its own robot's). The robots' commands:
+  // their trackers', then the winch carriers' station keepers'.
   std::vector<RobotCommand> Update(double t_s, const BlockState& block, const std::vector<GroundContact>& contacts,
                                    const std::vector<TetherReading>& readings, const std::vector<RobotState>& robots);
 
@@ -60,6 +64,7 @@ class ControllerBank {
   std::vector<TensionTracker> trackers_;          // the robots', in the order of tethers_
   std::vector<WinchTracker> winch_trackers_;      // the winches', in the order of tethers_
   std::vector<WinchCommand> winch_commands_;
+  std::vector<std::pair<int, StationKeeper>> keepers_;   // robots carrying a winch
   std::unique_ptr<GraspController> grasp_;
   GraspCommand last_;
   std::vector<double> desired_by_tether_;

@@ -240,6 +240,12 @@ struct PoseTarget {
 };
 
 // The grasp controller (thesis ch. 3.2 and Example 4, made spatial).
+// A robot carrying a winch (end.winch_robot) held where it started.
+struct StationKeepingConfig {
+  double gain_1_s;         // forward speed per m of displacement along the heading (0: robots[].drive instead)
+  double steer_gain_1_s;   // turning rate per rad of heading error
+};
+
 struct ControlConfig {
   bool enabled;
   double rate_hz;
@@ -287,6 +293,7 @@ struct ControlConfig {
   double integral_force_limit_N;    // anti-windup bound on the integral force
   TrackerConfig tracker;            // the default tracker of every robot (robots[].tracker overrides it)
   WinchTrackerConfig winch_tracker; // the tracker of every winch
+  StationKeepingConfig winch_robot_hold;   // every robot that carries a winch
 };
 
 // `tethersim plan-attachments`: the candidates it tries for where the robots'
