@@ -110,7 +110,7 @@ def main():
     top.set_title("top")
     for ax in (side, top):
         ax.set_aspect("equal")
-    target = scene.get("control", {}).get("target")
+    target = (scene.get("control") or {}).get("target")
     if target:
         for tc in placed(np.array(target["p_m"]), _mpl.rotation(target["q_wxyz"])):
             for ax, (u, v) in ((side, (0, 2)), (top, (0, 1))):
@@ -122,17 +122,30 @@ def main():
     lines = {ax: {name: ax.plot([], [], "-o", ms=2, lw=1.5, color=colours[k % len(colours)])[0]
                   for k, name in enumerate(tethers)} for ax in (side, top)}
     # Winches: the drum (a circle at its centre, its radius) and the straight
-    # rope from the chain's far end to it.
+    # rope from the chain's far end to it. A drum on a robot rides at its hitch.
     drums = {t["name"]: t["end"] for t in scene.get("tethers", []) if t.get("end", {}).get("type") == "winch"}
-    for end in drums.values():
-        for ax, (u, v) in ((side, (0, 2)), (top, (0, 1))):
-            ax.add_patch(Circle((end["point_m"][u], end["point_m"][v]), end["drum_radius_m"], fc="#8a6d3b", ec="k"))
+    drum_patches = {ax: {name: ax.add_patch(Circle((end["point_m"][u], end["point_m"][v]), end["drum_radius_m"],
+                                                   fc="#8a6d3b", ec="k"))
+                         for name, end in drums.items()}
+                    for ax, (u, v) in ((side, (0, 2)), (top, (0, 1)))}
     ropes = {ax: {name: ax.plot([], [], "-", lw=0.8, color=lines[ax][name].get_color())[0] for name in drums if name in tethers}
              for ax in (side, top)}
     bots_side = {r: side.add_patch(Polygon(np.zeros((4, 2)), closed=True, fc="#4a78b5", ec="k")) for r in robots}
     bots_top = {r: top.add_patch(Polygon(np.zeros((4, 2)), closed=True, fc="#4a78b5", ec="k")) for r in robots}
     text = fig.text(0.01, 0.02, "", va="bottom", family="monospace", fontsize=9)
     fig.suptitle(summary.get("scenario", ""))
+
+    hitch = np.array(scene.get("robot", {}).get("hitch_m", [0.0, 0.0, 0.0]))
+    wheel_r = scene.get("robot", {}).get("wheel_radius_m", 0.0)
+
+    def drum_at(name, i):
+        end = drums[name]
+        if "robot" not in end or end["robot"] not in robots:
+            return end["point_m"]
+        r = end["robot"]
+        x, y, h = d[r + "_x_m"][i], d[r + "_y_m"][i], d[r + "_heading_rad"][i]
+        return [x + hitch[0] * np.cos(h) - hitch[1] * np.sin(h), y + hitch[0] * np.sin(h) + hitch[1] * np.cos(h),
+                wheel_r + hitch[2]]
 
     def draw(k):
         i = frames[k]
@@ -147,8 +160,10 @@ def main():
             for name in tethers:
                 cols = link_cols[name]
                 lines[ax][name].set_data([links[col][i] for col in cols[u]], [links[col][i] for col in cols[v]])
+            for name, patch in drum_patches[ax].items():
+                patch.set_center((drum_at(name, i)[u], drum_at(name, i)[v]))
             for name, rope in ropes[ax].items():
-                cols, drum = link_cols[name], drums[name]["point_m"]
+                cols, drum = link_cols[name], drum_at(name, i)
                 rope.set_data([links[cols[u][-1]][i], drum[u]], [links[cols[v][-1]][i], drum[v]])
         for r in robots:
             x, y, h = d[r + "_x_m"][i], d[r + "_y_m"][i], d[r + "_heading_rad"][i]

@@ -132,8 +132,8 @@ def TopView(d, summary, scene, robots, path, title):
         for k, f in enumerate(Footprint(d, i, size, parts)):
             line = ax.plot(f[:, 0], f[:, 1], style, lw=1.5 if i else 1.0, label=label if k == 0 else None,
                            color=None if k == 0 else line[0].get_color())
-    target = summary.get("control", {}).get("target_block_footprint_m")
-    target_pose = scene.get("control", {}).get("target")
+    target = (summary.get("control") or {}).get("target_block_footprint_m")
+    target_pose = (scene.get("control") or {}).get("target")
     if parts and target_pose:
         # One outline per part at the target pose (the footprint's one hull would fill an L's notch).
         R = _mpl.rotation(target_pose["q_wxyz"])
@@ -147,9 +147,15 @@ def TopView(d, summary, scene, robots, path, title):
     for r in robots:
         ax.plot(d[r + "_x_m"], d[r + "_y_m"], lw=1.0, label=f"{r} track")
         ax.plot(d[r + "_x_m"][-1], d[r + "_y_m"][-1], "o", ms=4, color=ax.lines[-1].get_color())
-    # Winch drums: a circle of the drum's radius at its centre.
+    # Winch drums: a circle of the drum's radius at its centre; a drum on a
+    # robot where its robot's hitch ends.
+    hitch = scene.get("robot", {}).get("hitch_m", [0.0, 0.0, 0.0])
     for k, t in enumerate(t for t in scene.get("tethers", []) if t.get("end", {}).get("type") == "winch"):
         p, rad = t["end"]["point_m"], t["end"]["drum_radius_m"]
+        if t["end"].get("robot") in robots:
+            r = t["end"]["robot"]
+            x, y, h = d[r + "_x_m"][-1], d[r + "_y_m"][-1], d[r + "_heading_rad"][-1]
+            p = [x + hitch[0] * np.cos(h) - hitch[1] * np.sin(h), y + hitch[0] * np.sin(h) + hitch[1] * np.cos(h)]
         ax.add_patch(plt.Circle((p[0], p[1]), rad, fc="#8a6d3b", ec="k", label="winch drum" if k == 0 else None))
         ax.annotate(t["name"], (p[0], p[1]), textcoords="offset points", xytext=(4, 4), fontsize=7)
     ax.set_aspect("equal")

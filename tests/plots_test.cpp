@@ -47,6 +47,20 @@ TEST(Plots, RunFiguresAndAnimation) {
   fs::remove_all(d);
 }
 
+TEST(Plots, AWinchOnARobotWithControlOff) {
+  // scene.json's control is null and the drum rides on its robot.
+  const fs::path d = fs::temp_directory_path() / ("tethersim_plots_reel_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  ASSERT_EQ(Sh(kBin + " run " + TETHERSIM_SOURCE_DIR + "/scenarios/winch/robot_reel.yaml --quiet "
+               "--set output.tether_links=true --out " + d.string()),
+            0);
+  ASSERT_EQ(Sh("python3 " + kScripts + "plot_run.py " + d.string()), 0);
+  ExpectImage(d / "topview.png", kPng, 10000);
+  ASSERT_EQ(Sh("python3 " + kScripts + "animate_run.py " + d.string() + " --fps 10"), 0);
+  ExpectImage(d / "animation.gif", "GIF8", 10000);
+  fs::remove_all(d);
+}
+
 TEST(Plots, SweepLineAndHeatMap) {
   const fs::path d = fs::temp_directory_path() / ("tethersim_plots_sweep_" + std::to_string(::getpid()));
   fs::remove_all(d);

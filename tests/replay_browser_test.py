@@ -11,6 +11,7 @@ with TETHERSIM_BINARY and TETHERSIM_WORK set; TETHERSIM_SCREENSHOTS names a
 folder to keep the screenshots in (docs/images/replay.png comes from there).
 """
 import colorsys
+import csv
 import json
 import math
 import os
@@ -253,6 +254,28 @@ class Replay(unittest.TestCase):
             self.assertEqual(console_errors(d), [])
             self.assertEqual(d.execute_script("return replay.drumObjects()"), 2)
             self.assertEqual(d.execute_script("return replay.tetherObjects()"), 2)
+
+
+    def test_a_drum_on_a_robot_rides_with_it(self):
+        # robot_reel: the robot is reeled 0.07 m toward the block; its drum follows its hitch.
+        source = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+        run = fresh("run_winch_robot")
+        scenario = os.path.join(source, "scenarios", "winch", "robot_reel.yaml")
+        status, err = tethersim("run", scenario, "--quiet", "--set", "output.tether_links=true", "--view", "--out", run)
+        self.assertEqual(status, 0, err)
+        with open(os.path.join(run, "timeseries.csv")) as f:
+            rows = list(csv.DictReader(f))
+        with Browser() as d:
+            self.assertTrue(open_page(d, os.path.join(run, "replay.html"), "replay"))
+            self.assertEqual(console_errors(d), [])
+            self.assertEqual(d.execute_script("return replay.drumObjects()"), 1)
+            first = d.execute_script("return replay.drumAt('line')")
+            self.assertEqual(first["on"], "robot:carrier")
+            d.execute_script("replay.setFrame(replay.frames - 1)")
+            last = d.execute_script("return replay.drumAt('line')")
+            # The hitch is 0.10 m behind the chassis centre (the robot faces +x).
+            self.assertAlmostEqual(last["x_m"], float(rows[-1]["carrier_x_m"]) - 0.10, delta=1e-3)
+            self.assertLess(last["x_m"], first["x_m"] - 0.05)
 
 
 class Sweep(unittest.TestCase):

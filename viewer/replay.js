@@ -467,11 +467,24 @@
     frames: nFrames,
     setView: setView,
     frame: () => frame,
+    setFrame: (f) => { showFrame(f); dirty = true; },
     tetherObjects: () => world.children.filter((o) => o.name.startsWith('tether:')).length,
     robotObjects: () => world.children.filter((o) => o.name.startsWith('robot:')).length,
     wheelObjects: () => world.children.reduce((n, o) => n + o.children.filter((c) => c.name === 'wheel').length, 0),
     linkSegments: () => tethers.reduce((n, t) => n + t.segs.length, 0),
-    drumObjects: () => world.children.filter((o) => o.name.startsWith('drum:')).length,
+    drumObjects: () => {
+      let n = 0;
+      world.traverse((o) => { if (o.name.startsWith('drum:')) ++n; });
+      return n;
+    },
+    // A drum's world position [m] at the frame shown, and what carries it ('world' or 'robot:<name>').
+    drumAt: (tether) => {
+      const drum = world.getObjectByName('drum:' + tether);
+      if (!drum) return null;
+      world.updateMatrixWorld(true);
+      const p = new THREE.Vector3().setFromMatrixPosition(drum.matrixWorld);
+      return { x_m: p.x, y_m: p.y, z_m: p.z, on: drum.parent === world ? 'world' : drum.parent.name };
+    },
     blockPose: () => ({ x_m: block.position.x, y_m: block.position.y, z_m: block.position.z,
                         q_wxyz: [block.quaternion.w, block.quaternion.x, block.quaternion.y, block.quaternion.z],
                         angle_rad: tiltAboutY(block.quaternion) }),
