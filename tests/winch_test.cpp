@@ -200,6 +200,14 @@ TEST(Winch, DrumOnARobotReelsItInAsTheClosedForm) {
   EXPECT_NEAR(s1.tethers[0].winch_speed_m_s, -s1.robots[0].forward_speed_m_s, 1e-6);
   const auto stretch = StatOf(r, 0.0, [](const auto& x) { return x.tethers[0].stretch; });
   EXPECT_LT(stretch.max, kStretchTol);
+
+  // The tether as a branch of the block's tree: the same motion; the block
+  // end, from the branch's momentum balance, within 1.2e-5.
+  const auto tree = RunAndRecord("scenarios/winch/robot_reel.yaml", {"tether.construction=tree"});
+  ASSERT_FALSE(tree.result.fault) << tree.result.fault->ToString();
+  EXPECT_NEAR(-tree.samples.back().robots[0].forward_speed_m_s, -s1.robots[0].forward_speed_m_s, kExactTol * a);
+  const auto tree_block = StatOf(tree, 0.05, [](const auto& x) { return x.tethers[0].block_end_N; });
+  EXPECT_NEAR(tree_block.mean, M * a, kTensionTol * M * a);
 }
 
 }  // namespace

@@ -182,7 +182,7 @@ void VisitWinch(Keys& k, WinchConfig& w, const std::string& at, bool per_tether,
         false, fb("torque_N_m"));
   k.Only(only, why).Num(w.speed_rad_s, path("speed_rad_s"), "rad/s", -1e4, 1e4,
         "speed mode: the drum's speed, reel-in positive, held with up to max_torque_N_m", false, fb("speed_rad_s"));
-  k.Only(only, why).NonNeg(w.mount_mass_kg, path("mount_mass_kg"), "kg",
+  k.Only(only, why).Pos(w.mount_mass_kg, path("mount_mass_kg"), "kg",
            "a drum on a robot (end.winch_robot): the mass of its housing, drum and motor, welded to the chassis at the "
            "hitch (the robot carries it: it adds to its weight and so its traction)",
            fb("mount_mass_kg"));

@@ -22,22 +22,29 @@ WinchDrum::WinchDrum(btMultiBodyDynamicsWorld* world, const WinchConfig& config,
                      const btVector3& mount_pivot)
     : world_(world), config_(config), brake_(config.brake) {
   const double J = config.rotor_inertia_kg_m2;
-  // The base: fixed at the drum's centre, or the housing, oriented as the
-  // chassis it is welded to, with the inertia of a solid sphere of twice the
-  // drum's radius. The drum turns about the base's z axis on a fixed base
-  // (the axis does not change the rope's length; only J does), about the
-  // chassis's y axis (its wheels' axis) on a robot.
-  // On a robot the housing and the drum each carry half of mount_mass_kg (on
-  // a fixed base the drum's mass, on its axis, does nothing).
+  // The base: fixed at the drum's centre (its mass and inertia then do
+  // nothing), or the housing welded to a chassis, oriented as the chassis,
+  // with the inertia of a solid sphere of twice the drum's radius. The drum
+  // turns about the base's z axis on a fixed base (the axis does not change
+  // the rope's length; only J does), about the chassis's y axis (its wheels')
+  // on a robot. On a robot the housing and the drum each carry half of
+  // mount_mass_kg; on a fixed base the drum's mass is on its axis.
   const bool fixed = mount == nullptr;
-  const double m_h = fixed ? 1.0 : 0.5 * config.mount_mass_kg;
-  const double I_h = 0.4 * m_h * std::pow(2.0 * config.drum_radius_m, 2);
-  drum_ = std::make_unique<btMultiBody>(1, m_h, btVector3(I_h, I_h, I_h), fixed, false);
-  const btQuaternion q = fixed ? btQuaternion::getIdentity() : mount->getCenterOfMassTransform().getRotation();
-  drum_->setBasePos(centre);
-  drum_->setWorldToBaseRot(q.inverse());
-  drum_->setupRevolute(0, m_h, btVector3(J, J, J), -1, btQuaternion::getIdentity(),
-                       fixed ? btVector3(0, 0, 1) : btVector3(0, 1, 0), btVector3(0, 0, 0), btVector3(0, 0, 0), true);
+  if (fixed) {
+    drum_ = std::make_unique<btMultiBody>(1, 1.0, btVector3(1, 1, 1), true, false);
+    drum_->setBasePos(centre);
+    drum_->setWorldToBaseRot(btQuaternion::getIdentity());
+    drum_->setupRevolute(0, 1.0, btVector3(J, J, J), -1, btQuaternion::getIdentity(), btVector3(0, 0, 1),
+                         btVector3(0, 0, 0), btVector3(0, 0, 0), true);
+  } else {
+    const double m_h = 0.5 * config.mount_mass_kg;
+    const double I_h = 0.4 * m_h * std::pow(2.0 * config.drum_radius_m, 2);
+    drum_ = std::make_unique<btMultiBody>(1, m_h, btVector3(I_h, I_h, I_h), false, false);
+    drum_->setBasePos(centre);
+    drum_->setWorldToBaseRot(mount->getCenterOfMassTransform().getRotation().inverse());
+    drum_->setupRevolute(0, m_h, btVector3(J, J, J), -1, btQuaternion::getIdentity(), btVector3(0, 1, 0),
+                         btVector3(0, 0, 0), btVector3(0, 0, 0), true);
+  }
   drum_->finalizeMultiDof();
   drum_->setLinearDamping(0);
   drum_->setAngularDamping(0);
