@@ -455,9 +455,9 @@ PYBIND11_MODULE(tethersim, m) {
            }, py::arg("key"), "A key's value by path, as --set names it: s['block.mass_kg'], s['robots[0].x_m'].")
       .def("tether_robot", [](const PyScenario& s, const py::object& tether) -> py::object {
              const TetherSpec& t = s.scenario.tethers[static_cast<std::size_t>(IndexOf(TetherNames(s.scenario), tether, "tether"))];
-             if (t.end.type != TetherEndType::kRobot) return py::none();
+             if (t.end.robot_index < 0) return py::none();
              return py::int_(t.end.robot_index);
-           }, py::arg("tether"), "The index of the robot holding a tether's far end, or None.")
+           }, py::arg("tether"), "The index of the robot holding a tether's far end (or carrying its winch), or None.")
       .def("__repr__", [](const PyScenario& s) { return "<tethersim.Scenario '" + s.scenario.name + "' from " + s.scenario.source + ">"; });
 
   m.def("schema", &SchemaList,
@@ -548,6 +548,9 @@ PYBIND11_MODULE(tethersim, m) {
                for (std::size_t r = 0; r < s.robots.size(); ++r)
                  if (s.robots[r].name == name) {
                    tether = p.sim->TetherOfRobot(static_cast<int>(r));
+                   for (std::size_t i = 0; tether < 0 && i < s.tethers.size(); ++i)   // the winch it carries
+                     if (s.tethers[i].end.type == TetherEndType::kWinch && s.tethers[i].end.robot_index == static_cast<int>(r))
+                       tether = static_cast<int>(i);
                    if (tether < 0) throw py::value_error("robot " + name + " holds no controlled tether");
                  }
              }

@@ -230,6 +230,28 @@ TEST(PlanAttachments, KeepsOtherRobotsAndTethersAndKeepsClearOfThem) {
         << w.robots[k].name;
 }
 
+// A robot carrying a winch is kept, and its drum's tether follows it to its
+// new index among the robots (the planned robots come after the kept ones).
+TEST(WithAttachments, AWinchOnAKeptRobotFollowsItsRobot) {
+  const std::string text = R"(name: carrier
+robots:
+  - {name: robot1, x_m: 0.80, heading_rad: 0.0}
+  - {name: carrier, x_m: -0.80, heading_rad: 3.141592653589793}
+tethers:
+  - {name: tether1, length_m: 0.6, block_point_m: [0.15, 0.0, 0.0], end: {type: robot, robot: robot1}}
+  - {name: drum, length_m: 0.6, block_point_m: [-0.15, 0.0, 0.0], end: {type: winch, winch_robot: carrier}}
+)";
+  const Scenario s = LoadScenarioText(text, Src("scenarios/plan/carrier.yaml"));
+  ASSERT_EQ(s.tethers[1].end.robot_index, 1);
+  const Scenario w = WithAttachments(s, {{Eigen::Vector3d(0.15, 0, 0), 0.0, 0.5}});
+  ASSERT_EQ(w.robots.size(), 2u);
+  EXPECT_EQ(w.robots[0].name, "carrier");
+  ASSERT_EQ(w.tethers[0].name, "drum");
+  EXPECT_EQ(w.tethers[0].end.robot_index, 0);
+  EXPECT_EQ(w.tethers[1].end.robot_index, 1);
+  EXPECT_EQ(w.robots[1].name, "robot1");
+}
+
 // A standing cylinder tipped: its naive set can do it; the plan is then
 // feasible and no worse.
 TEST(PlanAttachments, NoWorseThanAFeasibleNaiveSet) {

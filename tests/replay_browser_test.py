@@ -276,6 +276,16 @@ class Replay(unittest.TestCase):
             # The hitch is 0.10 m behind the chassis centre (the robot faces +x).
             self.assertAlmostEqual(last["x_m"], float(rows[-1]["carrier_x_m"]) - 0.10, delta=1e-3)
             self.assertLess(last["x_m"], first["x_m"] - 0.05)
+        # Without the links, the tether is drawn straight to the drum where its robot is.
+        plain = fresh("run_winch_robot_plain")
+        status, err = tethersim("run", scenario, "--quiet", "--view", "--out", plain)
+        self.assertEqual(status, 0, err)
+        with Browser() as d:
+            self.assertTrue(open_page(d, os.path.join(plain, "replay.html"), "replay"))
+            self.assertEqual(console_errors(d), [])
+            d.execute_script("replay.setFrame(replay.frames - 1)")
+            end = d.execute_script("return replay.tetherFarEnd('line')")
+            self.assertAlmostEqual(end[0], float(rows[-1]["carrier_x_m"]) - 0.10, delta=1e-3)
 
 
 class Sweep(unittest.TestCase):

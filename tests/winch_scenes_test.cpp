@@ -57,8 +57,8 @@ double MaxStray_m(const testing::Recorded& r) {
 
 TEST(WinchOnRobots, CarriersHoldTheirPlaceWhileTheirDrumsPull) {
   // Over the first 20 s of rotate_on_robots (settled at 7.6 s), measured:
-  // held by control.winch_robot_hold 0.29 mm at most; on wheels held at zero
-  // speed alone (gain 0) 2.0 mm (docs/winches.md).
+  // held by control.winch_robot_hold 0.25 mm at most; on wheels held at zero
+  // speed alone (gain 0) 1.8 mm (docs/winches.md).
   const auto held = RunAndRecord("scenarios/winch/rotate_on_robots.yaml", {"duration_s=20"});
   const auto standing =
       RunAndRecord("scenarios/winch/rotate_on_robots.yaml", {"duration_s=20", "control.winch_robot_hold.gain_1_s=0"});

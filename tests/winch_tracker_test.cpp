@@ -72,12 +72,13 @@ TEST(AllocationLimit, AWinchOnARobotByTheSmallerOfWinchAndTraction) {
   EXPECT_DOUBLE_EQ(carrier.total_mass_kg(), s.robot.total_mass_kg() + e.winch.mount_mass_kg);
   EXPECT_DOUBLE_EQ(EndPull_N(s, e), std::min(WinchPull_N(e.winch), MaxPull_N(carrier, s.gravity_m_s2)));
   EXPECT_LT(EndPull_N(s, e), WinchPull_N(e.winch)) << "the default robot's traction is the smaller";
-  EXPECT_STREQ(EndPullLimitName(s, e), "traction");
+  EXPECT_EQ(EndPullLimit(s, e), PullLimit::kTraction);
+  EXPECT_STREQ(PullLimitText(EndPullLimit(s, e)), "traction");
   // Mounted on no robot, the same winch is bound by its motor alone.
   TetherEnd fixed = e;
   fixed.robot_index = -1;
   EXPECT_DOUBLE_EQ(EndPull_N(s, fixed), WinchPull_N(e.winch));
-  EXPECT_STREQ(EndPullLimitName(s, fixed), "winch torque");
+  EXPECT_EQ(EndPullLimit(s, fixed), PullLimit::kWinchTorque);
 }
 
 RobotState At(double x, double y, double heading) {

@@ -143,6 +143,12 @@
     return { name: r.name, group: g, x: r.name + '_x_m', y: r.name + '_y_m', heading: r.name + '_heading_rad' };
   });
 
+  // Robot i's hitch (where a drum on it sits) in the world, into out.
+  function hitchOf(i, out) {
+    robots[i].group.updateMatrixWorld(true);
+    return out.fromArray(rm.hitch_m).applyMatrix4(robots[i].group.matrixWorld);
+  }
+
   // Tethers: one cylinder per link, coloured by the tension, from the
   // block-end sensor's reading to the far end's along the chain when the run
   // has both, else by the tether's mean tension.
@@ -269,11 +275,8 @@
         if (t.rope) {
           const cFar = t.linkCols[t.reversed ? 0 : t.linkCols.length - 1];
           pa.set(lk(cFar), lk(cFar + 1), lk(cFar + 2));
-          if (t.spec.end.robot_index !== undefined) {
-            pb.fromArray(rm.hitch_m).applyMatrix4(robots[t.spec.end.robot_index].group.matrixWorld);
-          } else {
-            pb.fromArray(t.spec.end.point_m);
-          }
+          if (t.spec.end.robot_index !== undefined) hitchOf(t.spec.end.robot_index, pb);
+          else pb.fromArray(t.spec.end.point_m);
           placeSegment(t.rope, pa, pb);
           t.rope.material.color.copy(tensionColor(t.farEnd ? at(t.farEnd) : mean, tmpColor));
         }
@@ -282,12 +285,15 @@
       pa.fromArray(t.spec.block_point_m).applyMatrix4(block.matrixWorld);
       const e = t.spec.end;
       t.drawn = true;
-      if (e.type === 'robot') pb.fromArray(rm.hitch_m).applyMatrix4(robots[e.robot_index].group.matrixWorld);
+      if (e.robot_index !== undefined) hitchOf(e.robot_index, pb);   // a robot's hitch, or its drum
       else if (e.type === 'fixed' || e.type === 'winch') pb.fromArray(e.point_m);
       else if (e.type === 'path') pathPoint(e.path_t_s_xyz_m, tNow, pb);
       else t.drawn = false;   // a force end: its position is not recorded
       t.group.visible = t.drawn;
-      if (t.drawn) placeSegment(t.segs[0], pa, pb);
+      if (t.drawn) {
+        placeSegment(t.segs[0], pa, pb);
+        t.far = pb.toArray();
+      }
     }
     slider.value = String(frame);
     timeLabel.textContent = 't = ' + tNow.toFixed(2) + ' / ' + times[nFrames - 1].toFixed(2) + ' s';
@@ -477,6 +483,8 @@
       world.traverse((o) => { if (o.name.startsWith('drum:')) ++n; });
       return n;
     },
+    // Without the links: the far end [m] of a tether's straight line at the frame shown.
+    tetherFarEnd: (name) => { const t = tethers.find((x) => x.spec.name === name); return t && t.far ? t.far : null; },
     // A drum's world position [m] at the frame shown, and what carries it ('world' or 'robot:<name>').
     drumAt: (tether) => {
       const drum = world.getObjectByName('drum:' + tether);

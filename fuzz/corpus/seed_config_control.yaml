@@ -69,6 +69,6 @@ control:
     speed_gain_rad_s_N: 20.0  # speed: drum speed (reel-in) per N of tension error
     max_accel_rad_s2: 50.0    # speed: the commanded drum speed changes no faster than this (0.5 m/s^2 at 1 cm, as the robots)
     error_filter_s: 0.02      # low-pass time constant on the measured tension
-  winch_robot_hold:           # every robot carrying a winch (end.winch_robot) holds where it started
+  winch_robot_hold:           # under control, every robot carrying a winch (end.winch_robot) holds where it started
     gain_1_s: 2.0             # forward speed per m of displacement along its heading (0: it keeps robots[].drive)
     steer_gain_1_s: 2.0       # turning rate per rad of heading error

@@ -11,6 +11,19 @@
 #include "tethersim/scenario/initial_pose.h"
 
 namespace tethersim {
+namespace {
+
+// Whether a robot's built-in commands are wheel torques: its tether's tracker
+// is a torque tracker. A station keeper (a robot carrying a winch) sends
+// wheel speeds.
+bool TorqueCommanded(const Scenario& s, int robot) {
+  for (const TetherSpec& t : s.tethers)
+    if (t.end.type == TetherEndType::kRobot && t.end.robot_index == robot)
+      return s.robots[static_cast<std::size_t>(robot)].tracker.type == TrackerType::kTorque;
+  return false;
+}
+
+}  // namespace
 
 // Scores the block's pose against the final target at each control step:
 // converged means inside both tolerances from the settle time to the end.
@@ -82,7 +95,7 @@ Simulation::Simulation(const Scenario& s)
     for (const char* c : {"_x_m", "_y_m", "_heading_rad", "_speed_m_s", "_wheel_torque_N_m"})
       columns_.push_back(r.name + c);
     if (control_)
-      columns_.push_back(r.name + (r.tracker.type == TrackerType::kTorque ? "_command_N_m" : "_command_rad_s"));
+      columns_.push_back(r.name + (TorqueCommanded(s, static_cast<int>(&r - s.robots.data())) ? "_command_N_m" : "_command_rad_s"));
   }
   if (control_) {
     for (const char* c : {"control_holding", "control_status", "control_residual_N", "control_residual_N_m",
@@ -92,6 +105,7 @@ Simulation::Simulation(const Scenario& s)
 }
 
 Simulation::~Simulation() = default;
+
 
 std::vector<std::string> Simulation::link_columns() const {
   std::vector<std::string> c = {"time_s"};
@@ -147,7 +161,7 @@ void Simulation::SampleLinks(std::vector<double>* row) const {
 double Simulation::CommandColumn(int robot) const {
   const External& x = external_.at(static_cast<std::size_t>(robot));
   if (!x.on) return control_->command(robot);
-  const bool torque_column = scenario_.robots[static_cast<std::size_t>(robot)].tracker.type == TrackerType::kTorque;
+  const bool torque_column = TorqueCommanded(scenario_, robot);
   return x.torque == torque_column ? 0.5 * (x.left + x.right) : std::numeric_limits<double>::quiet_NaN();
 }
 
@@ -306,9 +320,11 @@ void Simulation::UseBuiltin(int robot, bool on) {
   const int tether = TetherOfRobot(robot);
   if (!on) {
     if (x.on) return;
-    const bool torque = tether >= 0 ? scenario_.robots[static_cast<std::size_t>(robot)].tracker.type == TrackerType::kTorque
-                                    : scenario_.robots[static_cast<std::size_t>(robot)].drive.mode == DriveMode::kTorque;
-    const double value = tether >= 0 ? control_->command(robot) : 0.0;
+    // Its last command stays on: its tracker's or station keeper's, or its drive.
+    const bool builtin = tether >= 0 || (control_ && control_->Keeps(robot));
+    const bool torque = builtin ? TorqueCommanded(scenario_, robot)
+                                : scenario_.robots[static_cast<std::size_t>(robot)].drive.mode == DriveMode::kTorque;
+    const double value = builtin ? control_->command(robot) : 0.0;
     x = {true, torque, value, value};
     return;
   }

@@ -596,7 +596,12 @@ Scenario WithAttachmentsIn(const Scenario& s, const Geometry& g, const std::vect
   std::vector<TetherSpec> kept;
   for (const TetherSpec& t : s.tethers)
     if (t.end.type != TetherEndType::kRobot) kept.push_back(t);
-  // Kept tethers' robots moved: none of them ends at a robot.
+  // A kept tether on a robot (a winch's drum) follows its robot to its new index.
+  for (TetherSpec& t : kept) {
+    if (t.end.robot_index < 0) continue;
+    for (std::size_t r = 0; r < out.robots.size(); ++r)
+      if (out.robots[r].name == t.end.robot) t.end.robot_index = static_cast<int>(r);
+  }
   std::set<std::string> tether_names;
   for (const TetherSpec& t : kept) tether_names.insert(t.name);
   auto unique = [](std::set<std::string>& taken, std::string name, const std::string& stem, std::size_t k) {

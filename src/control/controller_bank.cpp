@@ -86,6 +86,12 @@ int ControllerBank::TetherOfRobot(int robot) const {
   return -1;
 }
 
+bool ControllerBank::Keeps(int robot) const {
+  for (const auto& k : keepers_)
+    if (k.first == robot) return true;
+  return false;
+}
+
 void ControllerBank::OverrideDesired(int tether, std::optional<double> desired_N) {
   if (std::find(tethers_.begin(), tethers_.end(), tether) == tethers_.end())
     throw std::invalid_argument("tether " + std::to_string(tether) + " is not held by a robot's or a winch's tension tracker");

@@ -46,9 +46,9 @@ GraspController::GraspController(const Scenario& s, std::vector<int> tethers, do
     upper_N_(k) = AllocationLimit_N(s, i);
     traction_bound_[static_cast<std::size_t>(k)] = upper_N_(k) < cfg_.max_tension_N;
     const TetherEnd& e = s.tethers[static_cast<std::size_t>(i)].end;
-    const std::string limit = EndPullLimitName(s, e);
-    pull_limit_.push_back(limit == "winch torque" ? "its winch's motor torque"
-                                                  : "its " + std::string(e.type == TetherEndType::kWinch ? "winch's robot's " : "robot's ") + limit);
+    const PullLimit limit = EndPullLimit(s, e);
+    const std::string whose = e.type == TetherEndType::kWinch ? "its winch's robot's " : "its robot's ";
+    pull_limit_.push_back(limit == PullLimit::kWinchTorque ? "its winch's motor torque" : whose + PullLimitText(limit));
   }
   const Eigen::Isometry3d X0 = InitialBlockPose(s);
   targets_ = ControlTargets(cfg_, s.block.yaw_rad, (X0 * ReferencePoint_B(s)).head<2>());

@@ -39,12 +39,23 @@ double EndPull_N(const Scenario& s, const TetherEnd& e) {
   return std::min(WinchPull_N(e.winch), MaxPull_N(CarryingWinch(s.robot, e.winch), s.gravity_m_s2));
 }
 
-const char* EndPullLimitName(const Scenario& s, const TetherEnd& e) {
-  if (e.type != TetherEndType::kWinch) return PullLimitName(s.robot, s.gravity_m_s2);
+PullLimit EndPullLimit(const Scenario& s, const TetherEnd& e) {
+  auto robot = [&](const RobotModel& m) {
+    return TractionLimit_N(m, s.gravity_m_s2) <= MotorLimit_N(m) ? PullLimit::kTraction : PullLimit::kMotorTorque;
+  };
+  if (e.type != TetherEndType::kWinch) return robot(s.robot);
   const RobotModel carrier = CarryingWinch(s.robot, e.winch);
-  if (e.robot_index >= 0 && MaxPull_N(carrier, s.gravity_m_s2) < WinchPull_N(e.winch))
-    return PullLimitName(carrier, s.gravity_m_s2);
-  return "winch torque";
+  if (e.robot_index >= 0 && MaxPull_N(carrier, s.gravity_m_s2) < WinchPull_N(e.winch)) return robot(carrier);
+  return PullLimit::kWinchTorque;
+}
+
+const char* PullLimitText(PullLimit l) {
+  switch (l) {
+    case PullLimit::kTraction: return "traction";
+    case PullLimit::kMotorTorque: return "motor torque";
+    case PullLimit::kWinchTorque: return "winch torque";
+  }
+  return "";
 }
 
 }  // namespace tethersim

@@ -68,19 +68,15 @@ AllocationProblem Holding(const Scenario& s, const Start& st, const Eigen::Vecto
   return p;
 }
 
-std::string Limit(const Scenario& s, const Start& st, const std::vector<int>& at_max) {
-  if (at_max.empty()) return "";
-  std::string out;
-  for (int k : at_max) out += (out.empty() ? "" : ", ") + s.tethers[static_cast<std::size_t>(st.tethers[static_cast<std::size_t>(k)])].name;
-  const double bound = st.max_N(at_max.front());
-  const TetherEnd& end = s.tethers[static_cast<std::size_t>(st.tethers[static_cast<std::size_t>(at_max.front())])].end;
+// What holds one tether at its bound: " at <the limit> (<value and why>)".
+std::string LimitOf(const Scenario& s, const TetherEnd& end, double bound) {
   char buf[160];
-  const std::string limit = EndPullLimitName(s, end);
+  const PullLimit limit = EndPullLimit(s, end);
   const char* whose = end.type == TetherEndType::kWinch ? "the winch's robot's" : "the robots'";
-  if (bound < s.control.max_tension_N && limit == "winch torque") {
+  if (bound < s.control.max_tension_N && limit == PullLimit::kWinchTorque) {
     std::snprintf(buf, sizeof buf, " at the winch's pull limit (%.3g N: %.2f x its motor torque less friction over the drum radius)",
                   bound, s.control.traction_use);
-  } else if (bound < s.control.max_tension_N && limit == "traction") {
+  } else if (bound < s.control.max_tension_N && limit == PullLimit::kTraction) {
     std::snprintf(buf, sizeof buf, " at %s pull limit (%.3g N: %.2f x wheel-ground mu %.2f x the robot's weight%s)",
                   whose, bound, s.control.traction_use, s.robot.wheel_ground_mu,
                   end.type == TetherEndType::kWinch ? " with its winch" : "");
@@ -90,7 +86,26 @@ std::string Limit(const Scenario& s, const Start& st, const std::vector<int>& at
   } else {
     std::snprintf(buf, sizeof buf, " at control.max_tension_N (%.3g N)", bound);
   }
-  return out + buf;
+  return buf;
+}
+
+// The tethers at their bounds, those with the same limit together:
+// "tether1, tether2 at <limit>; tether3 at <another>".
+std::string Limit(const Scenario& s, const Start& st, const std::vector<int>& at_max) {
+  std::vector<std::pair<std::string, std::string>> groups;   // limit, names
+  for (int k : at_max) {
+    const TetherSpec& t = s.tethers[static_cast<std::size_t>(st.tethers[static_cast<std::size_t>(k)])];
+    const std::string why = LimitOf(s, t.end, st.max_N(k));
+    auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& x) { return x.first == why; });
+    if (g == groups.end()) {
+      groups.emplace_back(why, t.name);
+    } else {
+      g->second += ", " + t.name;
+    }
+  }
+  std::string out;
+  for (const auto& [why, names] : groups) out += (out.empty() ? "" : "; ") + names + why;
+  return out;
 }
 
 MotionMargin Margin(const Scenario& s, const Start& st, const std::string& name, const Eigen::Vector3d& O,

@@ -230,7 +230,8 @@ void VisitTether(Keys& k, TetherSpec& t) {
   k.Only(e.type == TetherEndType::kFixed || e.type == TetherEndType::kForce || fixed_drum,
          fixed_drum ? why + " without end.winch_robot" : why)
       .Vec3(e.point_m, "end.point_m", "m",
-            "end.type fixed: world point; force: initial far-end position; winch: the drum's centre", "");
+            "end.type fixed: world point; force: initial far-end position; winch (without end.winch_robot): the "
+            "drum's centre", "");
   k.Only(e.type == TetherEndType::kPath, why)
       .Waypoints(e.path, "end.path", "s, m", "end.type path: list of [t_s, x_m, y_m, z_m], linear between, held after the last");
   k.Only(e.type == TetherEndType::kForce, why).Vec3(e.force_N, "end.force_N", "N", "end.type force: world force on the far end", "");

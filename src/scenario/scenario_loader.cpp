@@ -279,7 +279,7 @@ void CheckNames(const Reader& r, Scenario& s) {
       r.FailAt(Item("robots", i, {"name"}), "duplicate robot name '" + name + "'");
   }
   std::set<std::string> tether_names;
-  std::set<int> robots_used;
+  std::map<int, std::string> robots_used;   // robot index: the tether on it
   for (std::size_t i = 0; i < s.tethers.size(); ++i) {
     TetherSpec& ts = s.tethers[i];
     if (const std::string why = NameProblem(ts.name); !why.empty()) r.FailAt(Item("tethers", i, {"name"}), why);
@@ -295,8 +295,15 @@ void CheckNames(const Reader& r, Scenario& s) {
         r.FailAt(p, "no robot named '" + e.robot + "' (robots: " + (names.empty() ? "none" : names) + ")");
       }
       e.robot_index = it->second;
-      if (!robots_used.insert(e.robot_index).second)
-        r.FailAt(p, "robot '" + e.robot + "' already holds another tether (one tether per robot)");
+      if (const auto [at, fresh] = robots_used.emplace(e.robot_index, ts.name); !fresh)
+        r.FailAt(p, "robot '" + e.robot + "' already holds tether '" + at->second + "' (one tether per robot)");
+    }
+    if (e.type == TetherEndType::kWinch) {
+      // Keys an end of this type would silently not read, and that look as if they placed the drum.
+      if (const KeyPath p = Item("tethers", i, {"end", "robot"}); r.Has(p))
+        r.FailAt(p, "is not read by end.type winch: a drum on a robot is end.winch_robot");
+      if (const KeyPath p = Item("tethers", i, {"end", "point_m"}); !e.robot.empty() && r.Has(p))
+        r.FailAt(p, "is not read for a drum on robot '" + e.robot + "' (end.winch_robot): the drum sits at its hitch");
     }
     if (e.type == TetherEndType::kPath) e.point_m = e.path.front().p_m;
   }

@@ -3,6 +3,8 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include <cmath>
+
 namespace tethersim {
 
 RopeConstraint::RopeConstraint(btMultiBody* body, int link, const btVector3& pivot, btMultiBody* drum, int drum_link,
@@ -11,7 +13,8 @@ RopeConstraint::RopeConstraint(btMultiBody* body, int link, const btVector3& piv
       pivot_(pivot),
       drum_link_(drum_link),
       radius_(drum_radius_m),
-      length_at_zero_(length_at_zero_m) {
+      length_at_zero_(length_at_zero_m),
+      base_at_start_(drum->getWorldToBaseRot()) {
   finalizeMultiDof();
 }
 
@@ -35,7 +38,24 @@ btVector3 RopeConstraint::PointWorld() const { return m_bodyA->localPosToWorld(m
 
 btVector3 RopeConstraint::DrumCentre() const { return m_bodyB->getBasePos(); }
 
-double RopeConstraint::PaidOut_m() const { return length_at_zero_ + radius_ * m_bodyB->getJointPos(drum_link_); }
+double RopeConstraint::PaidOut_m() const {
+  double turned_rad = m_bodyB->getJointPos(drum_link_);
+  if (!m_bodyB->hasFixedBase()) turned_rad += BaseTwist_rad();
+  return length_at_zero_ + radius_ * turned_rad;
+}
+
+double RopeConstraint::BaseTwist_rad() const {
+  // The base's rotation since the start, in its own frame, and its twist
+  // about the drum's axis (the swing-twist split).
+  const btQuaternion q = base_at_start_ * m_bodyB->getWorldToBaseRot().inverse();
+  const btVector3 a = m_bodyB->getLink(drum_link_).getAxisTop(0);
+  double s = btVector3(q.x(), q.y(), q.z()).dot(a), w = q.w();
+  if (w < 0) {
+    s = -s;
+    w = -w;
+  }
+  return 2.0 * std::atan2(s, w);
+}
 
 void RopeConstraint::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                                           const btContactSolverInfo& info) {
@@ -47,12 +67,15 @@ void RopeConstraint::createConstraintRows(btMultiBodyConstraintArray& rows, btMu
   const double dist = d.length();
   if (dist < 1e-9) return;
   const btVector3 u = d / dist;
-  // slack = paid out - distance >= 0; its rate is r theta_dot - u . v_point
-  // + u . v_centre (the last zero on a fixed base).
+  // slack = paid out - distance >= 0; its rate is r theta_dot - u . v_point,
+  // on a moving base also + u . v_centre + r (omega_base . axis): the drum
+  // winds by its turn in the world, the joint's and the base's.
   if (!m_bodyB->hasFixedBase()) {
     const std::size_t n = jac_drum_.size();
+    const btVector3 axis = m_bodyB->localDirToWorld(drum_link_, m_bodyB->getLink(drum_link_).getAxisTop(0));
     jac_base_.assign(n, 0.0);
-    m_bodyB->fillContactJacobianMultiDof(-1, c, u, jac_base_.data(), data.scratch_r, data.scratch_v, data.scratch_m);
+    m_bodyB->fillConstraintJacobianMultiDof(-1, c, radius_ * axis, u, jac_base_.data(), data.scratch_r,
+                                            data.scratch_v, data.scratch_m);
     for (std::size_t i = 0; i < n; ++i) jac_base_[i] += jac_drum_[i];
   }
   btScalar* jac_b = m_bodyB->hasFixedBase() ? jac_drum_.data() : jac_base_.data();

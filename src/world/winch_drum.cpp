@@ -62,6 +62,12 @@ WinchDrum::WinchDrum(btMultiBodyDynamicsWorld* world, const WinchConfig& config,
   drum_->getLink(0).m_collider = collider_.get();
 
   if (!fixed) {
+    // The housing's collider touches nothing either: the weld's island is the chassis's.
+    base_collider_ = std::make_unique<btMultiBodyLinkCollider>(drum_.get(), -1);
+    base_collider_->setCollisionShape(shape_.get());
+    base_collider_->setWorldTransform(drum_->getBaseWorldTransform());
+    world_->addCollisionObject(base_collider_.get(), 0, 0);
+    drum_->setBaseCollider(base_collider_.get());
     weld_ = std::make_unique<btMultiBodyFixedConstraint>(drum_.get(), -1, mount, btVector3(0, 0, 0), mount_pivot,
                                                          btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
     weld_->setMaxAppliedImpulse(kHugeImpulse);
@@ -91,6 +97,7 @@ WinchDrum::~WinchDrum() {
   if (speed_motor_) world_->removeMultiBodyConstraint(speed_motor_.get());
   world_->removeMultiBodyConstraint(rope_.get());
   if (weld_) world_->removeMultiBodyConstraint(weld_.get());
+  if (base_collider_) world_->removeCollisionObject(base_collider_.get());
   world_->removeCollisionObject(collider_.get());
   world_->removeMultiBody(drum_.get());
 }

@@ -73,6 +73,7 @@ class WinchDrum {
   std::unique_ptr<btMultiBodyJointMotor> speed_motor_;   // speed mode
   std::unique_ptr<btMultiBodyJointMotor> friction_;      // friction and brake: a motor toward rest
   std::unique_ptr<DrumLimit> limits_;   // the end stop and the ratchet
+  std::unique_ptr<btMultiBodyLinkCollider> base_collider_;   // a robot's drum: the housing's
   std::unique_ptr<btMultiBodyFixedConstraint> weld_;   // a robot's drum: its housing on the chassis
 };
 

@@ -51,6 +51,8 @@ class ControllerBank {
   const std::vector<int>& robots() const { return robots_; }
   // The controlled tether a robot holds, or -1.
   int TetherOfRobot(int robot) const;
+  // Whether a station keeper drives the robot (it carries a winch).
+  bool Keeps(int robot) const;
   // A desired tension [N] for a controlled tether's tracker that replaces the
   // grasp controller's from the next update (nullopt: the grasp
   // controller's again). The grasp controller still runs; desired_N() then

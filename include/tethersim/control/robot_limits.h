@@ -21,8 +21,10 @@ RobotModel CarryingWinch(const RobotModel& robot, const WinchConfig& winch);
 // (WinchPull_N), or for a winch on a robot the smaller of the winch and the
 // robot carrying it, which must hold the pull with its wheels.
 double EndPull_N(const Scenario& s, const TetherEnd& e);
-// Which limit EndPull_N is: "traction", "motor torque" or "winch torque".
-const char* EndPullLimitName(const Scenario& s, const TetherEnd& e);
+// Which limit EndPull_N is, and its name ("traction", "motor torque", "winch torque").
+enum class PullLimit { kTraction, kMotorTorque, kWinchTorque };
+PullLimit EndPullLimit(const Scenario& s, const TetherEnd& e);
+const char* PullLimitText(PullLimit l);
 // What the allocation may ask of a controlled tether [N]: control.traction_use
 // times EndPull_N, at most control.max_tension_N.
 double AllocationLimit_N(const Scenario& s, int tether);

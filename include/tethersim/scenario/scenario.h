@@ -239,13 +239,13 @@ struct PoseTarget {
   double hold_s = 0.0;
 };
 
-// The grasp controller (thesis ch. 3.2 and Example 4, made spatial).
 // A robot carrying a winch (end.winch_robot) held where it started.
 struct StationKeepingConfig {
   double gain_1_s;         // forward speed per m of displacement along the heading (0: robots[].drive instead)
   double steer_gain_1_s;   // turning rate per rad of heading error
 };
 
+// The grasp controller (thesis ch. 3.2 and Example 4, made spatial).
 struct ControlConfig {
   bool enabled;
   double rate_hz;
