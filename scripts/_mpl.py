@@ -66,3 +66,12 @@ def hull(points):
         return out
     lower, upper = half(pts), half(reversed(pts))
     return np.array(lower[:-1] + upper[:-1])
+
+
+def hitch_world(x_m, y_m, heading_rad, hitch_m, wheel_radius_m):
+    """A robot's hitch (where a drum on it sits) in the world, from its
+    chassis centre's x, y and heading and robot.hitch_m (robot frame; the
+    chassis centre rides at the wheel radius)."""
+    _, np = load()
+    c, s = np.cos(heading_rad), np.sin(heading_rad)
+    return [x_m + hitch_m[0] * c - hitch_m[1] * s, y_m + hitch_m[0] * s + hitch_m[1] * c, wheel_radius_m + hitch_m[2]]

@@ -143,9 +143,7 @@ def main():
         if "robot" not in end or end["robot"] not in robots:
             return end["point_m"]
         r = end["robot"]
-        x, y, h = d[r + "_x_m"][i], d[r + "_y_m"][i], d[r + "_heading_rad"][i]
-        return [x + hitch[0] * np.cos(h) - hitch[1] * np.sin(h), y + hitch[0] * np.sin(h) + hitch[1] * np.cos(h),
-                wheel_r + hitch[2]]
+        return _mpl.hitch_world(d[r + "_x_m"][i], d[r + "_y_m"][i], d[r + "_heading_rad"][i], hitch, wheel_r)
 
     def draw(k):
         i = frames[k]

@@ -154,8 +154,7 @@ def TopView(d, summary, scene, robots, path, title):
         p, rad = t["end"]["point_m"], t["end"]["drum_radius_m"]
         if t["end"].get("robot") in robots:
             r = t["end"]["robot"]
-            x, y, h = d[r + "_x_m"][-1], d[r + "_y_m"][-1], d[r + "_heading_rad"][-1]
-            p = [x + hitch[0] * np.cos(h) - hitch[1] * np.sin(h), y + hitch[0] * np.sin(h) + hitch[1] * np.cos(h)]
+            p = _mpl.hitch_world(d[r + "_x_m"][-1], d[r + "_y_m"][-1], d[r + "_heading_rad"][-1], hitch, 0.0)
         ax.add_patch(plt.Circle((p[0], p[1]), rad, fc="#8a6d3b", ec="k", label="winch drum" if k == 0 else None))
         ax.annotate(t["name"], (p[0], p[1]), textcoords="offset points", xytext=(4, 4), fontsize=7)
     ax.set_aspect("equal")

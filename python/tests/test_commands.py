@@ -152,6 +152,18 @@ def test_analyze_and_plan_attachments():
         tethersim.plan_attachments(tethersim.load(scene("scenarios/plan/turn_two_velocity.yaml"), ["control.enabled=false"]))
 
 
+def test_a_winch_on_a_robot_is_found_by_its_robot():
+    sc = tethersim.load(scene("scenarios/winch/rotate_on_robots.yaml"))
+    assert sc.tether_robot("tether1") == 0
+    assert sc.tether_robot("tether2") == 1
+    sim = tethersim.Simulation(sc)
+    sim.set_desired_tension("robot2", 0.3)   # the winch robot2 carries
+    sim.step(200)
+    s = sim.state()
+    assert s["desired_tension"][1] == pytest.approx(0.3)
+    assert s["tether_winch_torque"][1] == pytest.approx(0.3 * 0.01, abs=1e-9)
+
+
 def test_winch_commands():
     # The hoist's winch holds its drum (speed mode, 0) until told to reel in.
     sim = tethersim.Simulation(tethersim.load(scene("scenarios/winch/hoist.yaml")))
