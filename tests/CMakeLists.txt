@@ -11,6 +11,9 @@ function(tethersim_test name)
   target_compile_definitions(${name} PRIVATE TETHERSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              TETHERSIM_BINARY="$<TARGET_FILE:tethersim>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${T_LABEL} TIMEOUT 1500)
+  if(T_LABEL STREQUAL "unit" OR T_LABEL STREQUAL "cli")
+    set_property(GLOBAL APPEND PROPERTY TETHERSIM_UNIT_CLI_TESTS ${name})
+  endif()
 endfunction()
 
 tethersim_test(statics_test LABEL physics LIBS tethersim_app)
@@ -93,3 +96,9 @@ if(TETHERSIM_BUILD_PYTHON)
 endif()
 # The report's experiments with winches, a mixed team and a 1 kg block (`winch`).
 tethersim_scene_test(winch_scenes_test LABEL winch FILTER "Winch*")
+
+# `unit_cli_tests`: what `ctest -L "unit|cli"` runs, and the tethersim binary
+# the cli tests call; CI builds only these under the sanitizers.
+get_property(unit_cli GLOBAL PROPERTY TETHERSIM_UNIT_CLI_TESTS)
+add_custom_target(unit_cli_tests)
+add_dependencies(unit_cli_tests tethersim ${unit_cli})
