@@ -106,7 +106,6 @@ Simulation::Simulation(const Scenario& s)
 
 Simulation::~Simulation() = default;
 
-
 std::vector<std::string> Simulation::link_columns() const {
   std::vector<std::string> c = {"time_s"};
   for (const TetherSpec& t : scenario_.tethers)

@@ -16,8 +16,12 @@ double MaxPull_N(const RobotModel& robot, double gravity_m_s2) {
   return std::min(TractionLimit_N(robot, gravity_m_s2), MotorLimit_N(robot));
 }
 
+PullLimit RobotPullLimit(const RobotModel& robot, double gravity_m_s2) {
+  return TractionLimit_N(robot, gravity_m_s2) <= MotorLimit_N(robot) ? PullLimit::kTraction : PullLimit::kMotorTorque;
+}
+
 const char* PullLimitName(const RobotModel& robot, double gravity_m_s2) {
-  return TractionLimit_N(robot, gravity_m_s2) <= MotorLimit_N(robot) ? "traction" : "motor torque";
+  return PullLimitText(RobotPullLimit(robot, gravity_m_s2));
 }
 
 bool IsControlledEnd(TetherEndType t) { return t == TetherEndType::kRobot || t == TetherEndType::kWinch; }
@@ -40,12 +44,10 @@ double EndPull_N(const Scenario& s, const TetherEnd& e) {
 }
 
 PullLimit EndPullLimit(const Scenario& s, const TetherEnd& e) {
-  auto robot = [&](const RobotModel& m) {
-    return TractionLimit_N(m, s.gravity_m_s2) <= MotorLimit_N(m) ? PullLimit::kTraction : PullLimit::kMotorTorque;
-  };
-  if (e.type != TetherEndType::kWinch) return robot(s.robot);
+  if (e.type != TetherEndType::kWinch) return RobotPullLimit(s.robot, s.gravity_m_s2);
   const RobotModel carrier = CarryingWinch(s.robot, e.winch);
-  if (e.robot_index >= 0 && MaxPull_N(carrier, s.gravity_m_s2) < WinchPull_N(e.winch)) return robot(carrier);
+  if (e.robot_index >= 0 && MaxPull_N(carrier, s.gravity_m_s2) < WinchPull_N(e.winch))
+    return RobotPullLimit(carrier, s.gravity_m_s2);
   return PullLimit::kWinchTorque;
 }
 

@@ -10,7 +10,12 @@ namespace tethersim {
 double TractionLimit_N(const RobotModel& robot, double gravity_m_s2);
 double MotorLimit_N(const RobotModel& robot);
 double MaxPull_N(const RobotModel& robot, double gravity_m_s2);
-// Which of the two MaxPull_N is: "traction" or "motor torque".
+
+// Which limit a pull meets, and its name ("traction", "motor torque", "winch torque").
+enum class PullLimit { kTraction, kMotorTorque, kWinchTorque };
+const char* PullLimitText(PullLimit l);
+// Which of the two MaxPull_N is: traction or motor torque (and its name).
+PullLimit RobotPullLimit(const RobotModel& robot, double gravity_m_s2);
 const char* PullLimitName(const RobotModel& robot, double gravity_m_s2);
 
 // Whether the grasp controller commands a tether's far end: a robot's or a winch's.
@@ -21,10 +26,8 @@ RobotModel CarryingWinch(const RobotModel& robot, const WinchConfig& winch);
 // (WinchPull_N), or for a winch on a robot the smaller of the winch and the
 // robot carrying it, which must hold the pull with its wheels.
 double EndPull_N(const Scenario& s, const TetherEnd& e);
-// Which limit EndPull_N is, and its name ("traction", "motor torque", "winch torque").
-enum class PullLimit { kTraction, kMotorTorque, kWinchTorque };
+// Which limit EndPull_N is.
 PullLimit EndPullLimit(const Scenario& s, const TetherEnd& e);
-const char* PullLimitText(PullLimit l);
 // What the allocation may ask of a controlled tether [N]: control.traction_use
 // times EndPull_N, at most control.max_tension_N.
 double AllocationLimit_N(const Scenario& s, int tether);
