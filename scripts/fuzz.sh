@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-600}
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DTETHERSIM_FUZZ=ON -DTETHERSIM_BUILD_TESTS=OFF \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" >/dev/null
 cmake --build build-fuzz -j "$(nproc)" --target scenario_fuzzer
 mkdir -p build-fuzz/corpus build-fuzz/artifacts
 build-fuzz/scenario_fuzzer -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \

@@ -51,7 +51,10 @@ function(tethersim_scene_test name)
   target_compile_definitions(${name} PRIVATE TETHERSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              TETHERSIM_BINARY="$<TARGET_FILE:tethersim>")
   add_dependencies(${name} tethersim)
-  gtest_discover_tests(${name} TEST_FILTER "${T_FILTER}" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${T_LABEL} TIMEOUT 1500)
+  # COST: ctest -j starts these long runs before the short tests, so that the
+  # short ones fill the cores at the end rather than one long run alone.
+  gtest_discover_tests(${name} TEST_FILTER "${T_FILTER}" DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${T_LABEL} TIMEOUT 1500 COST 100)
   if(T_KNOWN)
     gtest_discover_tests(${name} TEST_FILTER "${T_KNOWN}" TEST_SUFFIX .known DISCOVERY_TIMEOUT 60
                          PROPERTIES LABELS known_failing TIMEOUT 1500)

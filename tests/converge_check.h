@@ -22,7 +22,9 @@ inline void ExpectConvergesAndStays(const Recorded& r, const std::string& file, 
   EXPECT_TRUE(c.converged) << file << ": rotation error " << rot << " rad, position error " << pos << " m";
   EXPECT_LE(rot, r.scenario.control.angle_tolerance_rad) << file;
   EXPECT_LE(pos, r.scenario.control.x_tolerance_m) << file;
-  if (check_stall) EXPECT_LT(c.stall_s, 0.0) << file << ": stalled: " << c.stall_reason;
+  if (check_stall) {
+    EXPECT_LT(c.stall_s, 0.0) << file << ": stalled: " << c.stall_reason;
+  }
 }
 
 }  // namespace tethersim::testing

@@ -35,7 +35,7 @@ inline Recorded RunAndRecord(const Scenario& scenario) {
   World& w = sim.world();
   r.result = sim.Run(
       [&](const std::vector<double>&) {
-        Sample s{w.time_s(), w.Block(), {}};
+        Sample s{w.time_s(), w.Block(), {}, {}};
         for (int i = 0; i < w.num_tethers(); ++i) s.tethers.push_back(w.Tether(i));
         for (int i = 0; i < w.num_robots(); ++i) s.robots.push_back(w.Robot(i));
         r.samples.push_back(s);

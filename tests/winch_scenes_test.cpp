@@ -68,18 +68,25 @@ TEST(WinchOnRobots, CarriersHoldTheirPlaceWhileTheirDrumsPull) {
   EXPECT_LT(MaxStray_m(held), 0.25 * MaxStray_m(standing));
 }
 
-TEST(WinchHeavy, WinchesTipTheOneKilogramBlockThatTheRobotsCannot) {
-  // The robots' traction cannot tip it: the analysis refuses the task...
+// A 1 kg block that the winches tip and the robots cannot, in three tests so
+// that its three 200 s runs share the cores.
+TEST(WinchHeavy, TheRobotsCannotTipTheOneKilogramBlock) {
+  // Their traction cannot tip it: the analysis refuses the task...
   const Scenario robots = LoadScenario(testing::SourcePath("scenarios/winch/heavy_rotate_robots.yaml"));
   EXPECT_FALSE(AnalyzeTask(robots).feasible);
   // ...and run anyway, the block stays near upright.
   const auto r = RunAndRecord(robots);
   ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
   for (const auto& s : r.samples) ASSERT_GT(s.block.angle_rad, -0.1) << "t = " << s.t_s;
-  // The winches tip it and hold it, at both tolerance sets.
+}
+
+TEST(WinchHeavy, WinchesTipAndHoldItAtTheThesisTolerances) {
   const Scenario winches = LoadScenario(testing::SourcePath("scenarios/winch/heavy_rotate_winches.yaml"));
   EXPECT_TRUE(AnalyzeTask(winches).feasible);
   ExpectConvergesAndStays("scenarios/winch/heavy_rotate_winches.yaml");
+}
+
+TEST(WinchHeavy, WinchesTipAndHoldItWithTolerancesTightenedFiveFold) {
   ExpectConvergesAndStays("scenarios/winch/heavy_rotate_winches.yaml", kTight);
 }
 

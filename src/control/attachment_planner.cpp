@@ -706,12 +706,20 @@ PlanReport PlanAttachments(const Scenario& s) {
 
   const std::vector<Eigen::Vector3d> points = SurfacePoints_B(s.block, s.plan.surface_spacing_m);
   report.surface_points = static_cast<int>(points.size());
+  // The neighbour lists grow with the square of the candidates, and each
+  // pass scores every one for every robot: refuse a grid that would take
+  // hours rather than run it, as soon as it is known to be one.
+  constexpr std::size_t kMaxCandidates = 20000;
   std::vector<AttachmentChoice> cands;
   for (const Eigen::Vector3d& p : points)
     for (int a = 0; a < s.plan.azimuths; ++a)
       for (double d : Distances(s.plan)) {
         AttachmentChoice c{p, std::remainder(s.block.yaw_rad + kTwoPi * a / s.plan.azimuths, kTwoPi), d};
         if (AdmissibleIn(s, g, c, nullptr)) cands.push_back(c);
+        if (cands.size() > kMaxCandidates)
+          throw std::invalid_argument("plan.surface_spacing_m: gives more than " + std::to_string(kMaxCandidates) +
+                                      " candidates (with plan.azimuths and plan.robot_distance_steps) from its " +
+                                      std::to_string(points.size()) + " surface points; raise it or lower the others");
       }
   // The naive set's own choices are candidates too (when admissible), so that
   // the search starts from it exactly and ends no worse.
@@ -719,14 +727,6 @@ PlanReport PlanAttachments(const Scenario& s) {
   for (const AttachmentChoice& e : even)
     if (AdmissibleIn(s, g, e, nullptr)) cands.push_back(e);
   report.candidates = static_cast<int>(cands.size());
-  // The neighbour lists grow with the square of the candidates, and each
-  // pass scores every one for every robot: refuse a grid that would take
-  // hours rather than run it.
-  constexpr int kMaxCandidates = 20000;
-  if (report.candidates > kMaxCandidates)
-    throw std::invalid_argument("plan.surface_spacing_m: gives " + std::to_string(report.candidates) +
-                                " candidates (with plan.azimuths and plan.robot_distance_steps), more than " +
-                                std::to_string(kMaxCandidates) + "; raise it or lower the others");
   search.SetCandidates(cands);
 
   report.evenly_spaced = search.PlanOf(even);
