@@ -32,9 +32,11 @@ def scene(task, words, angle, dx, tracker):
 # scene's robots hitch their tethers, and the winches' {tracker} tracker:
 # {TRACKERS[tracker]}. Written by scripts/make_winch_scenes.py.
 name: {task}_{tracker}
-duration_s: 200.0
+# 120 s, not the paper scenes' 200: the slowest of these settles in 45.4 s
+# at the tightened tolerances, and 75 s more show that it stays (docs/winches.md).
+duration_s: 120.0
 solver:
-  iterations: 100             # as scenarios/paper/: at the default 50 the contacts creep under load
+  iterations: 100             # as scenarios/paper/: at the default 50 the block creeps in yaw under load (docs/winches.md)
 tethers:
   - name: tether1
     length_m: 0.7419
