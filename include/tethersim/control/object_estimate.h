@@ -14,8 +14,8 @@
 namespace tethersim {
 
 struct TetherEstimate {
-  Eigen::Vector3d p_attach_W;   // attachment on the block
-  Eigen::Vector3d u_W;          // unit direction of the pull on the block, low-passed
+  Eigen::Vector3d p_attach_W = Eigen::Vector3d::Zero();   // attachment on the block
+  Eigen::Vector3d u_W = Eigen::Vector3d::Zero();          // unit direction of the pull on the block, low-passed
   double tension_N = 0.0;       // as measured (the mean of the end sensors)
 };
 

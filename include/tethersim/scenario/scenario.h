@@ -57,12 +57,12 @@ struct SolverConfig {
 
 struct BlockConfig {
   ObjectShape shape;
-  Eigen::Vector3d size_m;  // x, y, z extents (a mesh: its bounding box, set by the loader)
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  // x, y, z extents (a mesh: its bounding box, set by the loader)
   BodyAxis cylinder_axis;  // kCylinder: the body axis the cylinder's axis lies along
   int cylinder_sides;      // kCylinder: faces of the prism that stands for it in support and planning
   std::string mesh_file;   // kMesh: OBJ, STL, PLY...; each mesh (object) in it is one convex part
   double mesh_scale;       // kMesh: the file's coordinates times this are metres
-  Eigen::Vector3d inertia_kg_m2;  // principal moments about body x, y, z through the centre of mass; zero: from the shape
+  Eigen::Vector3d inertia_kg_m2 = Eigen::Vector3d::Zero();  // principal moments about body x, y, z through the centre of mass; zero: from the shape
   // kMesh, set by the loader: the parts in the body frame, whose origin is the
   // solid's centroid (the centre of mass) and whose axes are the file's; and
   // that centroid in the file's (scaled) coordinates.
@@ -121,7 +121,7 @@ struct TetherModel {
 };
 
 struct RobotModel {
-  Eigen::Vector3d chassis_size_m;
+  Eigen::Vector3d chassis_size_m = Eigen::Vector3d::Zero();
   double chassis_mass_kg;
   double wheel_mass_kg;
   double wheel_radius_m;
@@ -129,7 +129,7 @@ struct RobotModel {
   double wheelbase_m;
   double track_m;
   double wheel_ground_mu;
-  Eigen::Vector3d hitch_m;   // in the robot frame (x forward, z up), from the chassis centre
+  Eigen::Vector3d hitch_m = Eigen::Vector3d::Zero();   // in the robot frame (x forward, z up), from the chassis centre
   double max_wheel_torque_N_m;
   double max_wheel_speed_rad_s;
   double max_wheel_accel_rad_s2;   // wheel speed targets change no faster than this
@@ -192,16 +192,16 @@ struct RobotSpec {
 
 struct Waypoint {
   double t_s;
-  Eigen::Vector3d p_m;
+  Eigen::Vector3d p_m = Eigen::Vector3d::Zero();
 };
 
 struct TetherEnd {
   TetherEndType type;
   std::string robot;            // kRobot: the robot at the end; kWinch: the robot the drum is on ("" fixed)
   int robot_index = -1;         // resolved index into Scenario::robots; -1: the end is on no robot
-  Eigen::Vector3d point_m;      // kFixed: world point; kWinch on no robot: the drum's centre
+  Eigen::Vector3d point_m = Eigen::Vector3d::Zero();      // kFixed: world point; kWinch on no robot: the drum's centre
   std::vector<Waypoint> path;   // kPath: world points, linear in time, held after the last
-  Eigen::Vector3d force_N;      // kForce: world force on the far end
+  Eigen::Vector3d force_N = Eigen::Vector3d::Zero();      // kForce: world force on the far end
   double ramp_s;                // kForce: linear ramp from zero over this time
   WinchConfig winch;            // kWinch: its drum (at point_m, or at the robot's hitch)
 };
@@ -209,7 +209,7 @@ struct TetherEnd {
 struct TetherSpec {
   std::string name;
   double length_m;
-  Eigen::Vector3d block_point_m;   // attachment in the block frame (origin at the centre)
+  Eigen::Vector3d block_point_m = Eigen::Vector3d::Zero();   // attachment in the block frame (origin at the centre)
   TetherEnd end;
 };
 
