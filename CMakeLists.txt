@@ -25,7 +25,11 @@ if(TETHERSIM_SANITIZE)
 endif()
 
 if(TETHERSIM_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TETHERSIM_FUZZ needs clang (libFuzzer): configure a fresh build folder with CXX=clang++")
+  endif()
+  # A sanitizer report stops the fuzzer, so that it fails the run.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

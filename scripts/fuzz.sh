@@ -8,12 +8,16 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-600}
-# BUILD_DIR (default build-fuzz, configured here): a build folder configured
-# with -DTETHERSIM_FUZZ=ON (CI passes its sanitizer build, which is).
+# BUILD_DIR (default build-fuzz, configured here), relative to the repository
+# root: a build folder configured with -DTETHERSIM_FUZZ=ON (CI passes its
+# sanitizer build, which is).
 build=${2:-build-fuzz}
 if [ "$build" = build-fuzz ]; then
   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DTETHERSIM_FUZZ=ON -DTETHERSIM_BUILD_TESTS=OFF \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" >/dev/null
+elif ! grep -qx 'TETHERSIM_FUZZ:BOOL=ON' "$build/CMakeCache.txt" 2>/dev/null; then
+  echo "fuzz.sh: $build (from the repository root) is not a build folder configured with -DTETHERSIM_FUZZ=ON" >&2
+  exit 2
 fi
 cmake --build "$build" -j "$(nproc)" --target scenario_fuzzer
 mkdir -p "$build"/corpus "$build"/artifacts

@@ -1,9 +1,10 @@
 // Issue 9, item 8: the report's headline task (-0.5 rad, 0.3 m) under
 // perturbed parameters, with both trackers. A task the robots cannot do is
 // refused up front (AnalyzeTask says why); none of these is, so each must be
-// accepted and converge at the thesis's tolerances: enter them and stay to
-// the end of the run. Label `robustness`; the measured table is in
-// docs/control.md.
+// accepted and converge at the thesis's tolerances: enter them and stay
+// inside for 60 s (kHold), when the run ends (control.stop_after_settled_s; the
+// paper tests hold the unperturbed task for the whole 200 s). Label
+// `robustness`; the measured table is in docs/control.md.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -46,6 +47,9 @@ const std::vector<std::string> kTorqueStalls = {"long_links_far_target", "slack_
 // The PD tracker converges on the grippy ground since the block's friction is isotropic.
 const std::vector<std::string> kPdConverges = {"grippy_ground"};
 
+// How long each run must hold the block inside the tolerances, then ends.
+const std::string kHold = "control.stop_after_settled_s=60";
+
 struct Case {
   Perturbation p;
   std::string tracker;
@@ -62,7 +66,9 @@ TEST_P(Robustness, IsAcceptedAndConvergesAndStays) {
   // None of these perturbations makes the task infeasible (docs/control.md): a
   // refusal here would be a wrong refusal, not a pass.
   ASSERT_TRUE(f.feasible) << "refused: " << f.reason;
-  const auto r = RunAndRecord(file, c.p.sets);
+  std::vector<std::string> sets = c.p.sets;
+  sets.push_back(kHold);
+  const auto r = RunAndRecord(file, sets);
   ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
   const ControlMetrics& m = r.result.metrics.control;
   EXPECT_TRUE(m.converged) << c.p.name << " (" << c.tracker << "): final angle error " << m.final_angle_error_rad

@@ -74,8 +74,11 @@ TEST(WinchHeavy, TheRobotsCannotTipTheOneKilogramBlock) {
   // Their traction cannot tip it: the analysis refuses the task...
   const Scenario robots = LoadScenario(testing::SourcePath("scenarios/winch/heavy_rotate_robots.yaml"));
   EXPECT_FALSE(AnalyzeTask(robots).feasible);
-  // ...and run anyway, the block stays near upright.
-  const auto r = RunAndRecord(robots);
+  // ...and run anyway, the block stays near upright: over 60 s, three times
+  // as long as the stall monitor takes to report that it does not move.
+  Scenario first_minute = robots;
+  first_minute.duration_s = 60.0;
+  const auto r = RunAndRecord(first_minute);
   ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
   for (const auto& s : r.samples) ASSERT_GT(s.block.angle_rad, -0.1) << "t = " << s.t_s;
 }

@@ -4,7 +4,7 @@
 # The allocation bounds each tether by the smaller of the winch's pull and its
 # robot's traction with the winch on board (docs/winches.md).
 name: rotate_on_robots
-duration_s: 200.0
+duration_s: 120.0                # as the fixed-winch scenes: it settles in under 25 s at the tightened tolerances
 solver:
   iterations: 100             # as scenarios/paper/: at the default 50 the contacts creep under load
 robots:

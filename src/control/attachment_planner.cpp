@@ -706,6 +706,12 @@ PlanReport PlanAttachments(const Scenario& s) {
 
   const std::vector<Eigen::Vector3d> points = SurfacePoints_B(s.block, s.plan.surface_spacing_m);
   report.surface_points = static_cast<int>(points.size());
+  // The naive set's own choices are candidates too (when admissible), so that
+  // the search starts from it exactly and ends no worse; they follow the grid's.
+  const std::vector<AttachmentChoice> even = EvenlySpaced(s, n);
+  std::vector<AttachmentChoice> even_admissible;
+  for (const AttachmentChoice& e : even)
+    if (AdmissibleIn(s, g, e, nullptr)) even_admissible.push_back(e);
   // The neighbour lists grow with the square of the candidates, and each
   // pass scores every one for every robot: refuse a grid that would take
   // hours rather than run it, as soon as it is known to be one.
@@ -716,16 +722,12 @@ PlanReport PlanAttachments(const Scenario& s) {
       for (double d : Distances(s.plan)) {
         AttachmentChoice c{p, std::remainder(s.block.yaw_rad + kTwoPi * a / s.plan.azimuths, kTwoPi), d};
         if (AdmissibleIn(s, g, c, nullptr)) cands.push_back(c);
-        if (cands.size() > kMaxCandidates)
+        if (cands.size() + even_admissible.size() > kMaxCandidates)
           throw std::invalid_argument("plan.surface_spacing_m: gives more than " + std::to_string(kMaxCandidates) +
                                       " candidates (with plan.azimuths and plan.robot_distance_steps) from its " +
                                       std::to_string(points.size()) + " surface points; raise it or lower the others");
       }
-  // The naive set's own choices are candidates too (when admissible), so that
-  // the search starts from it exactly and ends no worse.
-  const std::vector<AttachmentChoice> even = EvenlySpaced(s, n);
-  for (const AttachmentChoice& e : even)
-    if (AdmissibleIn(s, g, e, nullptr)) cands.push_back(e);
+  cands.insert(cands.end(), even_admissible.begin(), even_admissible.end());
   report.candidates = static_cast<int>(cands.size());
   search.SetCandidates(cands);
 

@@ -18,7 +18,7 @@ enum class ContactModel {
 };
 
 struct PlanarContact {
-  Eigen::Vector2d p_m;   // contact position in the object frame
+  Eigen::Vector2d p_m = Eigen::Vector2d::Zero();   // contact position in the object frame
   double theta_rad;      // rotation of the contact frame in the object frame
   ContactModel model;
   double mu = 0.0;       // kSliding: friction coefficient times the sliding direction (+1 along +x)
