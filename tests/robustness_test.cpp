@@ -2,9 +2,11 @@
 // perturbed parameters, with both trackers. A task the robots cannot do is
 // refused up front (AnalyzeTask says why); none of these is, so each must be
 // accepted and converge at the thesis's tolerances: enter them and stay
-// inside for 60 s (kHold), when the run ends (control.stop_after_settled_s; the
-// paper tests hold the unperturbed task for the whole 200 s). Label
-// `robustness`; the measured table is in docs/control.md.
+// inside to the end of the run, which ends 60 s after that (kHold,
+// control.stop_after_settled_s) or at the paper scene's 200 s, whichever is
+// first (the heavy block with the torque tracker settles at 161 s); the paper
+// tests hold the unperturbed task for the whole 200 s. Label `robustness`;
+// the measured table is in docs/control.md.
 #include <gtest/gtest.h>
 
 #include <algorithm>

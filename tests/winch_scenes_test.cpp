@@ -69,7 +69,7 @@ TEST(WinchOnRobots, CarriersHoldTheirPlaceWhileTheirDrumsPull) {
 }
 
 // A 1 kg block that the winches tip and the robots cannot, in three tests so
-// that its three 200 s runs share the cores.
+// that its three runs share the cores.
 TEST(WinchHeavy, TheRobotsCannotTipTheOneKilogramBlock) {
   // Their traction cannot tip it: the analysis refuses the task...
   const Scenario robots = LoadScenario(testing::SourcePath("scenarios/winch/heavy_rotate_robots.yaml"));
