@@ -49,7 +49,7 @@ const std::vector<std::string> kTorqueStalls = {"long_links_far_target", "slack_
 // The PD tracker converges on the grippy ground since the block's friction is isotropic.
 const std::vector<std::string> kPdConverges = {"grippy_ground"};
 
-// How long each run must hold the block inside the tolerances, then ends.
+// Each run ends this long after the block settles (or at the scene's 200 s).
 const std::string kHold = "control.stop_after_settled_s=60";
 
 struct Case {
