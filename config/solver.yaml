@@ -3,6 +3,7 @@ solver:
   time_step_s: 0.001          # fixed physics step
   iterations: 50              # solver iterations per step (at most)
   residual_threshold: 0.0     # stop early below this squared residual (0: always all iterations)
+  force_tolerance_N: 0.0      # stop early once no row's impulse changes by more than this x time_step_s (0: never)
   type: sequential_impulse    # sequential_impulse | nncg | dantzig | lemke | pgs
   split_impulse: true         # position correction that adds no energy
   erp: 0.2                    # error reduction for Bullet's typed joints (wheel hinges, rigid_chain links)

@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "sim_fixture.h"
 #include "tethersim/scenario/initial_pose.h"
@@ -20,11 +22,17 @@ namespace {
 constexpr double kCreepTol_m_s = 1e-6;   // the target; measured 0.31 um/s (robot 1, 10-30 s)
 constexpr double kFrom_s = 10.0;         // after the release transient
 
-TEST(FrictionCreep, HeldBlockAndStandingRobotsCreepBelowOneMicrometrePerSecond) {
-  const Scenario s = LoadScenario(testing::SourcePath("scenarios/control/hold_velocity.yaml"),
-                                  {"control.enabled=false", "duration_s=60", "solver.iterations=50",
-                                   "solver.complete_warmstarting=true", "solver.articulated_warmstarting=true",
-                                   "solver.warmstarting_factor=1", "solver.pin_erp=0.02"});
+struct Creep {
+  double pivot_m_s = 0, robot_m_s[2] = {0, 0};
+  RunResult run;
+};
+
+// The hold scene with the controller off for 60 s: the block pivot's and the
+// robots' mean x speeds from kFrom_s to the end.
+Creep MeasureCreep(const std::vector<std::string>& solver) {
+  std::vector<std::string> set = {"control.enabled=false", "duration_s=60"};
+  set.insert(set.end(), solver.begin(), solver.end());
+  const Scenario s = LoadScenario(testing::SourcePath("scenarios/control/hold_velocity.yaml"), set);
   Simulation sim(s);
   World& w = sim.world();
   const auto pivot_x = [&] {
@@ -33,7 +41,8 @@ TEST(FrictionCreep, HeldBlockAndStandingRobotsCreepBelowOneMicrometrePerSecond) 
   };
   double pivot0 = 0, r0[2] = {0, 0};
   bool marked = false;
-  const RunResult r = sim.Run(
+  Creep c;
+  c.run = sim.Run(
       [&](const std::vector<double>&) {
         if (!marked && w.time_s() >= kFrom_s) {
           pivot0 = pivot_x();
@@ -42,12 +51,42 @@ TEST(FrictionCreep, HeldBlockAndStandingRobotsCreepBelowOneMicrometrePerSecond) 
         }
       },
       {}, {});
-  ASSERT_FALSE(r.fault) << r.fault->ToString();
-  ASSERT_TRUE(marked);
+  EXPECT_FALSE(c.run.fault) << c.run.fault->ToString();
+  EXPECT_TRUE(marked);
   const double span_s = w.time_s() - kFrom_s;
-  EXPECT_LT(std::abs(pivot_x() - pivot0) / span_s, kCreepTol_m_s) << "block pivot";
-  for (int i = 0; i < 2; ++i)
-    EXPECT_LT(std::abs(w.Robot(i).p_m.x() - r0[i]) / span_s, kCreepTol_m_s) << "robot " << i + 1;
+  c.pivot_m_s = std::abs(pivot_x() - pivot0) / span_s;
+  for (int i = 0; i < 2; ++i) c.robot_m_s[i] = std::abs(w.Robot(i).p_m.x() - r0[i]) / span_s;
+  return c;
+}
+
+void ExpectNoCreep(const Creep& c) {
+  EXPECT_LT(c.pivot_m_s, kCreepTol_m_s) << "block pivot";
+  for (int i = 0; i < 2; ++i) EXPECT_LT(c.robot_m_s[i], kCreepTol_m_s) << "robot " << i + 1;
+}
+
+TEST(FrictionCreep, HeldBlockAndStandingRobotsCreepBelowOneMicrometrePerSecond) {
+  const Creep c = MeasureCreep({"solver.iterations=50", "solver.complete_warmstarting=true",
+                                "solver.articulated_warmstarting=true", "solver.warmstarting_factor=1",
+                                "solver.pin_erp=0.02"});
+  ExpectNoCreep(c);
+  EXPECT_EQ(c.run.metrics.solver_iterations.min(), 50);   // no early exit without a tolerance
+}
+
+// The early exit (solver.force_tolerance_N) with every row warm-started from
+// its whole last impulse, joints too: what a step's iterations leave undone is
+// carried, not leaked, so the hold still does not creep while the mean step
+// needs a few iterations of the 100 allowed. Measured: robots 0.000 / 0.002
+// um/s, 6.8 iterations a step (20 s). With the joints' share at 0.8 the same
+// tolerance creeps 4.8 um/s (docs/tether-construction.md).
+TEST(FrictionCreep, WithTheEarlyExitAndWholeWarmStartsTheHoldStillHolds) {
+  constexpr double kMeanIterationsBelow = 15;   // measured 6.8; 100 without the exit
+  const Creep c = MeasureCreep({"solver.iterations=100", "solver.complete_warmstarting=true",
+                                "solver.articulated_warmstarting=true", "solver.warmstarting_factor=1",
+                                "solver.pin_erp=0.02", "solver.joint_warmstarting_factor=1",
+                                "solver.force_tolerance_N=1e-4"});
+  ExpectNoCreep(c);
+  EXPECT_LT(c.run.metrics.solver_iterations.mean(), kMeanIterationsBelow);
+  EXPECT_LE(c.run.metrics.solver_iterations.max(), 100);
 }
 
 }  // namespace

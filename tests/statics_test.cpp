@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "sim_fixture.h"
@@ -69,6 +70,33 @@ TEST(Example1, SymmetricMatchesHeavyChainClosedForm) {
     const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].block_end_N; });
     EXPECT_NEAR(st.mean, exact, kTensionTol * exact) << "tether " << i;
   }
+}
+
+// The early exit (solver.force_tolerance_N 1e-4 N) with every row
+// warm-started from its whole last impulse: the block-end tension keeps the
+// heavy-chain answer while a step needs a few iterations of the 50. Measured:
+// +0.0017 % (left tether), stretch 0.0027 %, 7.6 iterations a step.
+TEST(Example1, SymmetricMatchesHeavyChainWithTheEarlyExit) {
+  constexpr double kTol = 2e-4;              // 0.02 %
+  constexpr double kStretch = 1e-4;          // 0.01 %
+  constexpr double kMeanIterationsBelow = 15;
+  const auto r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml",
+                              {"solver.complete_warmstarting=true", "solver.articulated_warmstarting=true",
+                               "solver.warmstarting_factor=1", "solver.pin_erp=0.02",
+                               "solver.joint_warmstarting_factor=1", "solver.force_tolerance_N=1e-4"});
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  const double exact = SymmetricExact_N(r.scenario);
+  for (int i = 0; i < 2; ++i) {
+    const auto be = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].block_end_N; });
+    EXPECT_NEAR(be.mean, exact, kTol * exact) << "tether " << i;
+    const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].stretch; });
+    EXPECT_LT(st.max, kStretch) << "tether " << i;
+    const auto n = StatOf(r, r.scenario.duration_s - 5.0, [i](const auto& s) { return s.tethers[i].tension_N; });
+    EXPECT_LT(n.rel_std, kNoiseTol) << "tether " << i;
+    std::printf("tether %d: %+.4f %%, stretch %.4f %%, noise %.3f %%\n", i, 100 * (be.mean / exact - 1),
+                100 * st.max, 100 * n.rel_std);
+  }
+  EXPECT_LT(r.result.metrics.solver_iterations.mean(), kMeanIterationsBelow);
 }
 
 TEST(Example1, SymmetricAndAsymmetricMatchThe3x2System) {

@@ -105,6 +105,9 @@ Json SummaryJson(const Scenario& s, const std::vector<std::string>& overrides, c
     tethers.push_back(tj);
   }
   j["tethers"] = tethers;
+  if (r.metrics.solver_iterations.count() > 0)
+    j["solver_iterations"] = {{"mean", Num(r.metrics.solver_iterations.mean())},
+                              {"max", Num(r.metrics.solver_iterations.max())}};
   const ControlMetrics& c = r.metrics.control;
   if (c.enabled) {
     Json waypoints = Json::array();

@@ -211,6 +211,7 @@ bool Simulation::Step(const ControlHook& after_control) {
   }
   world_.Step();
   if (world_.fault()) return false;
+  if (world_.solver_iterations() > 0) metrics_.solver_iterations.Add(world_.solver_iterations());
   for (int i = 0; i < world_.num_tethers(); ++i) {
     const TetherReading& r = world_.Tether(i);
     TetherMetrics& m = metrics_.tethers[static_cast<std::size_t>(i)];

@@ -412,6 +412,10 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
   k.Int(so.iterations, "solver.iterations", 1, 10000, "constraint solver iterations per step");
   k.NonNeg(so.residual_threshold, "solver.residual_threshold", "(m/s)^2",
            "the solver stops early once its squared velocity residual is below this (0: always all iterations)");
+  k.NonNeg(so.force_tolerance_N, "solver.force_tolerance_N", "N",
+           "the iterative solver (sequential_impulse, multibody world) stops a step's iterations once no row's impulse "
+           "changed in the last one by more than this times time_step_s (N m for a joint's angular rows; 0: always all "
+           "iterations)");
   k.Choice(so.type, "solver.type", SolverTypeChoices(), "Bullet constraint solver; dantzig, lemke, pgs are the MLCP solvers");
   k.Bool(so.split_impulse, "solver.split_impulse", "split-impulse position correction");
   k.Num(so.warmstarting_factor, "solver.warmstarting_factor", "", 0.0, 1.0,

@@ -44,8 +44,10 @@ BulletScene::BulletScene(const Scenario& s) : scenario(s), dt_s(s.solver.time_st
     if (mlcp_) {
       solver = new btMultiBodyMLCPConstraintSolver(mlcp_.get());
     } else {
-      solver = new MultiBodySolver(
-          {s.solver.isotropic_friction, s.solver.complete_warmstarting, s.solver.joint_warmstarting_factor});
+      mb_solver_ = new MultiBodySolver(
+          {s.solver.isotropic_friction, s.solver.complete_warmstarting, s.solver.joint_warmstarting_factor,
+           s.solver.force_tolerance_N});
+      solver = mb_solver_;
     }
     solver_.reset(solver);
     auto* w = new btMultiBodyDynamicsWorld(dispatcher_.get(), broadphase_.get(), solver, config_.get());
@@ -217,6 +219,7 @@ void BulletScene::Step() {
     block_mb_->addBaseTorque(R * (-block_damping_1_s_ * I * (R.transpose() * BlockOmega())));
   }
   world_->stepSimulation(dt_s, 0, dt_s);
+  if (mb_solver_) solver_iterations = mb_solver_->TakeIterations();
   ++steps;
   t_s = steps * dt_s;
   for (auto& t : tethers) t->PostStep(dt_s);

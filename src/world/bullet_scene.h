@@ -21,6 +21,8 @@ class btMLCPSolverInterface;
 
 namespace tethersim {
 
+class MultiBodySolver;
+
 class BulletScene {
  public:
   explicit BulletScene(const Scenario& s);
@@ -38,6 +40,7 @@ class BulletScene {
   double dt_s;
   long steps = 0;
   double t_s = 0.0;
+  int solver_iterations = 0;   // of the last step (the iterative multibody solver only; else 0)
   std::vector<TetherReading> readings;
   std::optional<Fault> fault;
   std::vector<std::unique_ptr<RobotBody>> robots;
@@ -51,6 +54,7 @@ class BulletScene {
   std::unique_ptr<btConstraintSolver> solver_;
   std::unique_ptr<btDiscreteDynamicsWorld> world_;
   btMultiBodyDynamicsWorld* mb_world_ = nullptr;   // world_ when it is a multibody world
+  MultiBodySolver* mb_solver_ = nullptr;           // solver_ when it is the iterative multibody solver
 
   std::unique_ptr<btCollisionShape> ground_shape_;
   std::unique_ptr<btRigidBody> ground_;

@@ -39,6 +39,47 @@ btScalar MultiBodySolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodi
   return r;
 }
 
+btScalar MultiBodySolver::solveSingleIteration(int iteration, btCollisionObject** bodies, int num_bodies,
+                                               btPersistentManifold** manifolds, int num_manifolds,
+                                               btTypedConstraint** constraints, int num_constraints,
+                                               const btContactSolverInfo& info, btIDebugDraw* debug_draw) {
+  iterations_ = std::max(iterations_, iteration + 1);
+  if (!(options_.force_tolerance_N > 0))
+    return btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, num_bodies, manifolds, num_manifolds,
+                                                             constraints, num_constraints, info, debug_draw);
+  VisitImpulses(true);
+  const btScalar r = btMultiBodyConstraintSolver::solveSingleIteration(
+      iteration, bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug_draw);
+  // Bullet's loop ends the iterations once the returned residual is at most its threshold (>= 0).
+  return VisitImpulses(false) <= options_.force_tolerance_N * info.m_timeStep ? btScalar(0) : r;
+}
+
+btScalar MultiBodySolver::VisitImpulses(bool store) {
+  std::size_t k = 0;
+  btScalar largest = 0;
+  const auto visit = [&](const auto& pool) {
+    for (int i = 0; i < pool.size(); ++i, ++k) {
+      const btScalar impulse = pool[i].m_appliedImpulse;
+      if (store) {
+        if (k == impulses_.size()) impulses_.push_back(impulse);
+        else impulses_[k] = impulse;
+      } else {
+        largest = std::max(largest, btFabs(impulse - impulses_[k]));
+      }
+    }
+  };
+  visit(m_tmpSolverContactConstraintPool);
+  visit(m_tmpSolverNonContactConstraintPool);
+  visit(m_tmpSolverContactFrictionConstraintPool);
+  visit(m_tmpSolverContactRollingFrictionConstraintPool);
+  visit(m_multiBodyNonContactConstraints);
+  visit(m_multiBodyNormalContactConstraints);
+  visit(m_multiBodyFrictionContactConstraints);
+  visit(m_multiBodyTorsionalFrictionContactConstraints);
+  visit(m_multiBodySpinningFrictionContactConstraints);
+  return largest;
+}
+
 void MultiBodySolver::RecordJointImpulses() {
   // A joint's rows are consecutive in the pool, each naming its joint.
   const btTypedConstraint* joint = nullptr;

@@ -24,6 +24,12 @@
 // and contacts are redundant: a share below one lets the internal stress
 // among them, which the rows do not determine, die away instead of persisting.
 //
+// Early exit (solver.force_tolerance_N). Bullet's own residual is a sum of
+// squared velocity changes, which the tethers' light links keep large after
+// the impulses have settled; this ends a step's iterations once no row's
+// impulse changed, in the last iteration, by more than the tolerance times the
+// time step (a force, N; N m for a joint's angular rows).
+//
 // Always, with articulated warm starting: Bullet applies a multibody pin's
 // warm-start impulse to the multibody side only, not to a rigid body at its
 // other end (a robot's chassis), which creates momentum and tears the tether;
@@ -33,6 +39,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 class btManifoldPoint;
@@ -44,6 +51,7 @@ struct MultiBodySolverOptions {
   bool isotropic_friction = true;
   bool complete_warmstarting = false;
   double joint_warmstarting_factor = 0.8;
+  double force_tolerance_N = 0.0;  // 0: every step runs all its iterations
 };
 
 class MultiBodySolver : public btMultiBodyConstraintSolver {
@@ -55,6 +63,14 @@ class MultiBodySolver : public btMultiBodyConstraintSolver {
                                         const btContactSolverInfo& info, btIDebugDraw* debug_draw) override;
   btScalar solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int num_bodies,
                                          const btContactSolverInfo& info) override;
+  btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int num_bodies,
+                                btPersistentManifold** manifolds, int num_manifolds, btTypedConstraint** constraints,
+                                int num_constraints, const btContactSolverInfo& info,
+                                btIDebugDraw* debug_draw) override;
+
+  // The most iterations any solve (one per simulation island) ran since the
+  // last call, which starts the count again.
+  int TakeIterations() { return std::exchange(iterations_, 0); }
 
  private:
   using FrictionImpulses = std::unordered_map<const btManifoldPoint*, btVector3>;
@@ -88,7 +104,13 @@ class MultiBodySolver : public btMultiBodyConstraintSolver {
   void ApplySideImpulse(const RowSide& side, btScalar impulse);
   void ApplyRowImpulse(btSolverConstraint& row, btScalar impulse);
 
+  // Every row's impulse, pool after pool, into impulses_ (when `store`) or
+  // the largest change from what impulses_ holds.
+  btScalar VisitImpulses(bool store);
+
   MultiBodySolverOptions options_;
+  std::vector<btScalar> impulses_;
+  int iterations_ = 0;
   // Each joint's row impulses at the end of the last step it was solved in.
   std::unordered_map<const btTypedConstraint*, std::vector<btScalar>> joint_impulses_;
 };

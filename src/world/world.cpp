@@ -22,6 +22,7 @@ void World::Step() { scene_->Step(); }
 double World::time_s() const { return scene_->t_s; }
 long World::steps() const { return scene_->steps; }
 double World::time_step_s() const { return scene_->dt_s; }
+int World::solver_iterations() const { return scene_->solver_iterations; }
 BlockState World::Block() const { return scene_->Block(); }
 std::vector<GroundContact> World::BlockGroundContacts() const { return scene_->BlockGroundContacts(); }
 int World::num_tethers() const { return static_cast<int>(scene_->tethers.size()); }

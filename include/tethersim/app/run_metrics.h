@@ -58,6 +58,7 @@ struct ControlMetrics {
 };
 
 struct RunMetrics {
+  RunningStats solver_iterations;  // per step, where counted (World::solver_iterations)
   std::vector<TetherMetrics> tethers;
   ControlMetrics control;
 };

@@ -43,6 +43,7 @@ struct SolverConfig {
   double time_step_s;   // fixed physics step (> 0)
   int iterations;       // constraint solver iterations per step (at most)
   double residual_threshold;  // stop iterating once the squared residual is below this (0: never)
+  double force_tolerance_N;   // stop iterating once no row's impulse changes by more than this x time_step_s (0: never)
   SolverType type;
   bool split_impulse;
   double erp;           // joint error reduction (0..1]
