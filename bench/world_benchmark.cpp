@@ -24,7 +24,22 @@ const std::string kPassive = std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/pas
 
 // Benchmark arguments naming a construction and a solver, for side-by-side rows.
 std::string Construction(int64_t c) { return c == 1 ? "tree" : "multibody"; }
-std::string Solver(int64_t v) { return v == 1 ? "dantzig" : "sequential_impulse"; }
+// 0 sequential impulse, 1 Dantzig, 2 sequential impulse with every row
+// warm-started from its whole last impulse and the early exit at 1e-4 N
+// (docs/tether-construction.md, "The early exit").
+std::vector<std::string> Solver(int64_t v) {
+  if (v == 1) return {"solver.type=dantzig"};
+  if (v == 2)
+    return {"solver.complete_warmstarting=true", "solver.articulated_warmstarting=true",
+            "solver.warmstarting_factor=1",      "solver.pin_erp=0.02",
+            "solver.joint_warmstarting_factor=1", "solver.force_tolerance_N=1e-4"};
+  return {"solver.type=sequential_impulse"};
+}
+
+std::vector<std::string> Join(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
 
 void Report(benchmark::State& state, const Scenario& s, long steps_per_iter) {
   const double steps = static_cast<double>(steps_per_iter) * static_cast<double>(state.iterations());
@@ -41,16 +56,18 @@ void Report(benchmark::State& state, const Scenario& s, long steps_per_iter) {
 // Returns the largest stretch of any tether over the last run (at the output rate).
 double RunScene(benchmark::State& state, const Scenario& s) {
   long steps = 0;
-  double stretch = 0.0;
+  double stretch = 0.0, iterations = 0.0;
   for (auto _ : state) {
     Simulation sim(s);
     const RunResult r = sim.Run({}, {}, {});
     if (r.fault) state.SkipWithError(r.fault->ToString().c_str());
     steps = r.steps;
+    iterations = r.metrics.solver_iterations.mean();
     stretch = 0.0;
     for (const TetherMetrics& t : r.metrics.tethers) stretch = std::max(stretch, t.stretch.max());
   }
   Report(state, s, steps);
+  state.counters["solver_iterations"] = iterations;
   return stretch;
 }
 
@@ -89,16 +106,24 @@ tethers:
 BENCHMARK(BM_TetherOnly)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMillisecond);
 
 // The peers' scene of issue 10 (bench/peer_scene.yaml): 60 s, tether-ground
-// contact on. Arguments: construction (0 multibody, 1 tree), solver (0
-// sequential impulse, 1 Dantzig).
+// contact on. Arguments: construction (0 multibody, 1 tree), solver (as Solver).
 void BM_PeerScene(benchmark::State& state) {
   const Scenario s = LoadScenario(std::string(TETHERSIM_SOURCE_DIR) + "/bench/peer_scene.yaml",
-                                  {"tether.construction=" + Construction(state.range(0)),
-                                   "solver.type=" + Solver(state.range(1))});
+                                  Join({"tether.construction=" + Construction(state.range(0))}, Solver(state.range(1))));
   const double stretch = RunScene(state, s);
   state.counters["max_stretch_pct"] = 100.0 * stretch;
 }
-BENCHMARK(BM_PeerScene)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_PeerScene)->ArgsProduct({{0, 1}, {0, 1, 2}})->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The paper scenes' hold (scenarios/control/hold_velocity.yaml, controller on):
+// the block held at -0.5 rad for 20 s, the state the ten 200 s experiments
+// spend most of their time in. Argument: solver (as Solver).
+void BM_HoldScene(benchmark::State& state) {
+  const Scenario s = LoadScenario(std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/control/hold_velocity.yaml",
+                                  Join({"duration_s=20"}, Solver(state.range(0))));
+  RunScene(state, s);
+}
+BENCHMARK(BM_HoldScene)->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // 1, 2, 4, 8 tethers from fixed anchors on a circle above the hanging block.
 void BM_FixedAnchors(benchmark::State& state) {

@@ -415,7 +415,9 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
   k.NonNeg(so.force_tolerance_N, "solver.force_tolerance_N", "N",
            "the iterative solver (sequential_impulse, multibody world) stops a step's iterations once no row's impulse "
            "changed in the last one by more than this times time_step_s (N m for a joint's angular rows; 0: always all "
-           "iterations)");
+           "iterations); without every row warm-started from its whole last impulse (complete and articulated warm "
+           "starting, both factors 1) what it leaves undone leaks and held bodies creep; 1e-4 is the measured value "
+           "(docs/tether-construction.md, the early exit)");
   k.Choice(so.type, "solver.type", SolverTypeChoices(), "Bullet constraint solver; dantzig, lemke, pgs are the MLCP solvers");
   k.Bool(so.split_impulse, "solver.split_impulse", "split-impulse position correction");
   k.Num(so.warmstarting_factor, "solver.warmstarting_factor", "", 0.0, 1.0,
