@@ -166,6 +166,12 @@ const std::vector<Case>& Cases() {
        "--set block.body=multibody: block.body: multibody needs tether.construction multibody or tree"},
       {"block_rigid_tree", {"run", "--set", "tether.construction=tree", "--set", "block.body=rigid", "--out", "@OUT"},
        "--set block.body=rigid: block.body: rigid cannot be used with tether.construction tree"},
+      // The early exit belongs to the iterative multibody solver.
+      {"force_tolerance_mlcp", {"run", "--set", "solver.type=dantzig", "--set", "solver.force_tolerance_N=1e-4", "--out", "@OUT"},
+       "--set solver.force_tolerance_N=1e-4: solver.force_tolerance_N: is read by solver.type sequential_impulse"},
+      {"force_tolerance_rigid_chain",
+       {"run", "--set", "tether.construction=rigid_chain", "--set", "solver.force_tolerance_N=1e-4", "--out", "@OUT"},
+       "--set solver.force_tolerance_N=1e-4: solver.force_tolerance_N: is read by solver.type sequential_impulse"},
   };
   return cases;
 }

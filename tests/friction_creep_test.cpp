@@ -51,7 +51,7 @@ Creep MeasureCreep(const std::vector<std::string>& solver) {
         }
       },
       {}, {});
-  EXPECT_FALSE(c.run.fault) << c.run.fault->ToString();
+  if (c.run.fault) ADD_FAILURE() << c.run.fault->ToString();
   EXPECT_TRUE(marked);
   const double span_s = w.time_s() - kFrom_s;
   c.pivot_m_s = std::abs(pivot_x() - pivot0) / span_s;
@@ -68,6 +68,7 @@ TEST(FrictionCreep, HeldBlockAndStandingRobotsCreepBelowOneMicrometrePerSecond) 
   const Creep c = MeasureCreep({"solver.iterations=50", "solver.complete_warmstarting=true",
                                 "solver.articulated_warmstarting=true", "solver.warmstarting_factor=1",
                                 "solver.pin_erp=0.02"});
+  ASSERT_FALSE(c.run.fault);
   ExpectNoCreep(c);
   EXPECT_EQ(c.run.metrics.solver_iterations.min(), 50);   // no early exit without a tolerance
 }
@@ -75,18 +76,19 @@ TEST(FrictionCreep, HeldBlockAndStandingRobotsCreepBelowOneMicrometrePerSecond) 
 // The early exit (solver.force_tolerance_N) with every row warm-started from
 // its whole last impulse, joints too: what a step's iterations leave undone is
 // carried, not leaked, so the hold still does not creep while the mean step
-// needs a few iterations of the 100 allowed. Measured: robots 0.000 / 0.002
-// um/s, 6.8 iterations a step (20 s). With the joints' share at 0.8 the same
-// tolerance creeps 4.8 um/s (docs/tether-construction.md).
+// needs a few iterations of the 100 allowed. Measured (60 s): robots 0.000 /
+// 0.002 um/s; 6.8 iterations a step over the first 20 s. With the joints'
+// share at 0.8 the same tolerance creeps 4.8 um/s (docs/tether-construction.md).
 TEST(FrictionCreep, WithTheEarlyExitAndWholeWarmStartsTheHoldStillHolds) {
-  constexpr double kMeanIterationsBelow = 15;   // measured 6.8; 100 without the exit
+  constexpr double kMeanIterationsBelow = 15;   // 100 without the exit
   const Creep c = MeasureCreep({"solver.iterations=100", "solver.complete_warmstarting=true",
                                 "solver.articulated_warmstarting=true", "solver.warmstarting_factor=1",
                                 "solver.pin_erp=0.02", "solver.joint_warmstarting_factor=1",
                                 "solver.force_tolerance_N=1e-4"});
+  ASSERT_FALSE(c.run.fault);
   ExpectNoCreep(c);
+  EXPECT_EQ(c.run.metrics.solver_iterations.count(), c.run.steps);   // every step counted
   EXPECT_LT(c.run.metrics.solver_iterations.mean(), kMeanIterationsBelow);
-  EXPECT_LE(c.run.metrics.solver_iterations.max(), 100);
 }
 
 }  // namespace

@@ -74,8 +74,9 @@ TEST(Example1, SymmetricMatchesHeavyChainClosedForm) {
 
 // The early exit (solver.force_tolerance_N 1e-4 N) with every row
 // warm-started from its whole last impulse: the block-end tension keeps the
-// heavy-chain answer while a step needs a few iterations of the 50. Measured:
-// +0.0017 % (left tether), stretch 0.0027 %, 7.6 iterations a step.
+// heavy-chain answer while a step needs a few iterations of the 50. Measured
+// (as asserted): block ends +0.0016 / +0.0058 %, stretch 0.0027 %, tension
+// noise 0.870 / 0.866 % against the 1 %, 7.6 iterations a step.
 TEST(Example1, SymmetricMatchesHeavyChainWithTheEarlyExit) {
   constexpr double kTol = 2e-4;              // 0.02 %
   constexpr double kStretch = 1e-4;          // 0.01 %

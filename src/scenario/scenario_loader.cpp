@@ -451,6 +451,10 @@ Scenario Build(const ScenarioSource& src) {
     r.FailAt(P({"block", "body"}), "rigid cannot be used with tether.construction tree, whose tethers branch from the block as its multibody base");
   if (s.block.body == BlockBody::kAuto)
     s.block.body = t.construction == TetherConstruction::kRigidChain ? BlockBody::kRigid : BlockBody::kMultibody;
+  if (s.solver.force_tolerance_N > 0 &&
+      (s.tether.construction == TetherConstruction::kRigidChain || s.solver.type != SolverType::kSequentialImpulse))
+    r.FailAt(P({"solver", "force_tolerance_N"}),
+             "is read by solver.type sequential_impulse with tether.construction multibody or tree only; set it to 0");
   if (s.tether.construction != TetherConstruction::kRigidChain && s.solver.type == SolverType::kNncg)
     r.FailAt(P({"solver", "type"}), "nncg does not solve btMultiBody chains; use tether.construction rigid_chain or another solver");
   for (std::size_t i = 0; i < s.tethers.size(); ++i) {

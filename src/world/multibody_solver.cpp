@@ -47,25 +47,26 @@ btScalar MultiBodySolver::solveSingleIteration(int iteration, btCollisionObject*
   if (!(options_.force_tolerance_N > 0))
     return btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, num_bodies, manifolds, num_manifolds,
                                                              constraints, num_constraints, info, debug_draw);
-  VisitImpulses(true);
+  if (iteration == 0) UpdateImpulses(false);   // the rows as set up and warm-started
   const btScalar r = btMultiBodyConstraintSolver::solveSingleIteration(
       iteration, bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug_draw);
   // Bullet's loop ends the iterations once the returned residual is at most its threshold (>= 0).
-  return VisitImpulses(false) <= options_.force_tolerance_N * info.m_timeStep ? btScalar(0) : r;
+  return UpdateImpulses(true) <= options_.force_tolerance_N * info.m_timeStep ? btScalar(0) : r;
 }
 
-btScalar MultiBodySolver::VisitImpulses(bool store) {
+btScalar MultiBodySolver::UpdateImpulses(bool compare) {
   std::size_t k = 0;
   btScalar largest = 0;
   const auto visit = [&](const auto& pool) {
     for (int i = 0; i < pool.size(); ++i, ++k) {
       const btScalar impulse = pool[i].m_appliedImpulse;
-      if (store) {
-        if (k == impulses_.size()) impulses_.push_back(impulse);
-        else impulses_[k] = impulse;
-      } else {
-        largest = std::max(largest, btFabs(impulse - impulses_[k]));
+      if (k == impulses_.size()) {
+        impulses_.push_back(impulse);
+        continue;
       }
+      const btScalar change = btFabs(impulse - impulses_[k]);
+      if (compare && !(change <= largest)) largest = change;   // a NaN row never reads as settled
+      impulses_[k] = impulse;
     }
   };
   visit(m_tmpSolverContactConstraintPool);

@@ -28,7 +28,8 @@
 // squared velocity changes, which the tethers' light links keep large after
 // the impulses have settled; this ends a step's iterations once no row's
 // impulse changed, in the last iteration, by more than the tolerance times the
-// time step (a force, N; N m for a joint's angular rows).
+// time step (a force, N; N m for angular rows: joints, torsional friction).
+// Bullet's split-impulse passes for rigid contacts keep their own count.
 //
 // Always, with articulated warm starting: Bullet applies a multibody pin's
 // warm-start impulse to the multibody side only, not to a rigid body at its
@@ -51,7 +52,9 @@ struct MultiBodySolverOptions {
   bool isotropic_friction = true;
   bool complete_warmstarting = false;
   double joint_warmstarting_factor = 0.8;
-  double force_tolerance_N = 0.0;  // 0: every step runs all its iterations
+  // A solve ends once no row's impulse changed in an iteration by more than
+  // this x the time step (N; N m for angular rows); 0: all iterations.
+  double force_tolerance_N = 0.0;
 };
 
 class MultiBodySolver : public btMultiBodyConstraintSolver {
@@ -104,9 +107,9 @@ class MultiBodySolver : public btMultiBodyConstraintSolver {
   void ApplySideImpulse(const RowSide& side, btScalar impulse);
   void ApplyRowImpulse(btSolverConstraint& row, btScalar impulse);
 
-  // Every row's impulse, pool after pool, into impulses_ (when `store`) or
-  // the largest change from what impulses_ holds.
-  btScalar VisitImpulses(bool store);
+  // Stores every row's impulse, pool after pool, in impulses_; with
+  // `compare`, returns the largest change from what impulses_ held (N s).
+  btScalar UpdateImpulses(bool compare);
 
   MultiBodySolverOptions options_;
   std::vector<btScalar> impulses_;

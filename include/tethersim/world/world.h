@@ -27,9 +27,11 @@ class World {
   double time_s() const;
   long steps() const;
   double time_step_s() const;
-  // Iterations the constraint solver ran in the last step: solver.iterations,
-  // or fewer where solver.force_tolerance_N ended them early. 0 before the
-  // first step and where they are not counted (the MLCP solvers, rigid_chain).
+  // Iterations the constraint solver ran in the last step, the most of the
+  // step's solves (Bullet solves batches of simulation islands apart):
+  // solver.iterations, or fewer where solver.force_tolerance_N or
+  // solver.residual_threshold ended them early. 0 before the first step and
+  // where they are not counted (the MLCP solvers, rigid_chain).
   int solver_iterations() const;
 
   BlockState Block() const;
