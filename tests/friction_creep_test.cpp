@@ -81,10 +81,9 @@ TEST(FrictionCreep, HeldBlockAndStandingRobotsCreepBelowOneMicrometrePerSecond) 
 // share at 0.8 the same tolerance creeps 4.8 um/s (docs/tether-construction.md).
 TEST(FrictionCreep, WithTheEarlyExitAndWholeWarmStartsTheHoldStillHolds) {
   constexpr double kMeanIterationsBelow = 15;   // 100 without the exit
-  const Creep c = MeasureCreep({"solver.iterations=100", "solver.complete_warmstarting=true",
-                                "solver.articulated_warmstarting=true", "solver.warmstarting_factor=1",
-                                "solver.pin_erp=0.02", "solver.joint_warmstarting_factor=1",
-                                "solver.force_tolerance_N=1e-4"});
+  std::vector<std::string> solver = testing::WholeWarmStartsWithEarlyExit();
+  solver.push_back("solver.iterations=100");
+  const Creep c = MeasureCreep(solver);
   ASSERT_FALSE(c.run.fault);
   ExpectNoCreep(c);
   EXPECT_EQ(c.run.metrics.solver_iterations.count(), c.run.steps);   // every step counted

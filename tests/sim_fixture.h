@@ -13,6 +13,14 @@ namespace tethersim::testing {
 
 inline std::string SourcePath(const std::string& rel) { return std::string(TETHERSIM_SOURCE_DIR) + "/" + rel; }
 
+// Every solver row warm-started from its whole last impulse (joints too) and
+// the early exit at 1e-4 N (docs/tether-construction.md, "The early exit").
+inline std::vector<std::string> WholeWarmStartsWithEarlyExit() {
+  return {"solver.complete_warmstarting=true", "solver.articulated_warmstarting=true",
+          "solver.warmstarting_factor=1",      "solver.pin_erp=0.02",
+          "solver.joint_warmstarting_factor=1", "solver.force_tolerance_N=1e-4"};
+}
+
 // One sample of the world after a step.
 struct Sample {
   double t_s;

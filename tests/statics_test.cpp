@@ -81,10 +81,8 @@ TEST(Example1, SymmetricMatchesHeavyChainWithTheEarlyExit) {
   constexpr double kTol = 2e-4;              // 0.02 %
   constexpr double kStretch = 1e-4;          // 0.01 %
   constexpr double kMeanIterationsBelow = 15;
-  const auto r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml",
-                              {"solver.complete_warmstarting=true", "solver.articulated_warmstarting=true",
-                               "solver.warmstarting_factor=1", "solver.pin_erp=0.02",
-                               "solver.joint_warmstarting_factor=1", "solver.force_tolerance_N=1e-4"});
+  const auto r =
+      RunAndRecord("scenarios/statics/suspended_symmetric.yaml", testing::WholeWarmStartsWithEarlyExit());
   ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
   const double exact = SymmetricExact_N(r.scenario);
   for (int i = 0; i < 2; ++i) {

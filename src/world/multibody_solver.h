@@ -71,8 +71,8 @@ class MultiBodySolver : public btMultiBodyConstraintSolver {
                                 int num_constraints, const btContactSolverInfo& info,
                                 btIDebugDraw* debug_draw) override;
 
-  // The most iterations any solve (one per simulation island) ran since the
-  // last call, which starts the count again.
+  // The most iterations any solve (Bullet solves batches of simulation
+  // islands apart) ran since the last call, which starts the count again.
   int TakeIterations() { return std::exchange(iterations_, 0); }
 
  private:
