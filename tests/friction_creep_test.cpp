@@ -2,11 +2,12 @@
 // tethers to robots whose wheels stand at zero speed (scenarios/control/
 // hold_velocity.yaml with the controller off) must not creep. Creep is the
 // iterative solver's unconverged residual under a steady load, leaked each
-// step by rows that start from zero. With every row warm-started from the
-// whole last impulse (solver.complete_warmstarting, articulated warm
-// starting, factor 1, the pins' error reduction at 0.02) it stops at the
-// default 50 iterations; at the defaults (which do not do this yet,
-// docs/tether-construction.md) a robot creeps 127 um/s at 50 iterations.
+// step by rows that start from zero. The defaults warm-start every row from
+// the whole last impulse (solver.complete_warmstarting, articulated warm
+// starting, factor 1, the pins' error reduction at 0.02), which stops it at
+// the default 50 iterations; with Bullet's own warm starting (factor 0.85,
+// friction, joints and multibody rows from zero) a robot crept 127 um/s at
+// 50 iterations (docs/tether-construction.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -64,10 +65,9 @@ void ExpectNoCreep(const Creep& c) {
   for (int i = 0; i < 2; ++i) EXPECT_LT(c.robot_m_s[i], kCreepTol_m_s) << "robot " << i + 1;
 }
 
+// At the default solver settings: no override.
 TEST(FrictionCreep, HeldBlockAndStandingRobotsCreepBelowOneMicrometrePerSecond) {
-  const Creep c = MeasureCreep({"solver.iterations=50", "solver.complete_warmstarting=true",
-                                "solver.articulated_warmstarting=true", "solver.warmstarting_factor=1",
-                                "solver.pin_erp=0.02"});
+  const Creep c = MeasureCreep({});
   ASSERT_FALSE(c.run.fault);
   ExpectNoCreep(c);
   EXPECT_EQ(c.run.metrics.solver_iterations.min(), 50);   // no early exit without a tolerance

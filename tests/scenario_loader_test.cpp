@@ -41,6 +41,7 @@ TEST(ScenarioLoader, EmbeddedDefaultIsTheHeadlineExperiment) {
       LoadScenario(std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/paper/rotate_translate_05_velocity.yaml");
   EXPECT_DOUBLE_EQ(paper.control.stop_after_settled_s, 0.0);
   EXPECT_EQ(s.solver.iterations, paper.solver.iterations);
+  EXPECT_DOUBLE_EQ(s.control.x_integral_N_m_s, paper.control.x_integral_N_m_s);
   EXPECT_DOUBLE_EQ(s.duration_s, paper.duration_s);
   for (std::size_t i = 0; i < 2; ++i) {
     EXPECT_EQ(s.robots[i].tracker.type, paper.robots[i].tracker.type);

@@ -57,15 +57,17 @@ double MaxStray_m(const testing::Recorded& r) {
 
 TEST(WinchOnRobots, CarriersHoldTheirPlaceWhileTheirDrumsPull) {
   // Over the first 20 s of rotate_on_robots (settled at 7.6 s), measured:
-  // held by control.winch_robot_hold 0.25 mm at most; on wheels held at zero
-  // speed alone (gain 0) 1.8 mm (docs/winches.md).
+  // held by control.winch_robot_hold 0.106 mm at most; on wheels held at zero
+  // speed alone (gain 0) 0.363 mm. Before static friction held at the
+  // defaults (Bullet's warm starting, 100 iterations) the wheels alone let
+  // them stray 1.8 mm and the hold 0.25 mm (docs/winches.md).
   const auto held = RunAndRecord("scenarios/winch/rotate_on_robots.yaml", {"duration_s=20"});
   const auto standing =
       RunAndRecord("scenarios/winch/rotate_on_robots.yaml", {"duration_s=20", "control.winch_robot_hold.gain_1_s=0"});
   ASSERT_FALSE(held.result.fault);
   ASSERT_FALSE(standing.result.fault);
-  EXPECT_LT(MaxStray_m(held), 0.5e-3);
-  EXPECT_LT(MaxStray_m(held), 0.25 * MaxStray_m(standing));
+  EXPECT_LT(MaxStray_m(held), 0.2e-3);
+  EXPECT_LT(MaxStray_m(held), 0.5 * MaxStray_m(standing));
 }
 
 // A 1 kg block that the winches tip and the robots cannot, in three tests so

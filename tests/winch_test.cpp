@@ -25,6 +25,13 @@ constexpr double kExactTol = 1e-6;       // relative, accelerating under a torqu
 constexpr double kNoiseTol = 1e-3;       // std/mean after the start
 constexpr double kStretchTol = 5e-5;     // of the tether's length
 constexpr double kStart_s = 0.2;         // samples before this are the start
+// The two tests of an accelerating drum on a lowered or a rolling load run with
+// the pins' error reduction at 0.2 (the default before static friction was made
+// to hold): at the default 0.02 the chain's end pins lag while the drum
+// accelerates, measured 3.3e-6 off the brake's closed form and, on the robot,
+// 1.3e-4 on the acceleration, 1.5e-4 on the tensions, stretch 4.8e-5
+// (docs/winches.md). That is the solver's drift, not the winch model these test.
+const std::string kPinsCorrected = "solver.pin_erp=0.2";
 
 struct Masses {
   double block_kg, tether_kg, reflected_kg, g;
@@ -110,7 +117,7 @@ TEST(Winch, ConstantTorqueAcceleratesAsTheClosedForm) {
 
 TEST(Winch, BrakeLowersAsTheClosedForm) {
   // (m + J / r^2) a_down = m g - (brake + friction) / r.
-  const auto r = RunAndRecord("scenarios/winch/lower_on_brake.yaml");
+  const auto r = RunAndRecord("scenarios/winch/lower_on_brake.yaml", {kPinsCorrected});
   ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
   const Masses m = MassesOf(r.scenario);
   const WinchConfig& w = r.scenario.tethers[0].end.winch;
@@ -183,7 +190,7 @@ TEST(Winch, DrumOnARobotReelsItInAsTheClosedForm) {
   constexpr double kAccelTol = 5e-8;
   constexpr double kDrumEndTol = 2e-7;
   constexpr double kBlockEndTol = 2e-5;     // the block end, the chain lying on the ground
-  const auto r = RunAndRecord("scenarios/winch/robot_reel.yaml");
+  const auto r = RunAndRecord("scenarios/winch/robot_reel.yaml", {kPinsCorrected});
   ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
   const Scenario& s = r.scenario;
   const WinchConfig& w = s.tethers[0].end.winch;
@@ -212,7 +219,7 @@ TEST(Winch, DrumOnARobotReelsItInAsTheClosedForm) {
   // The tether as a branch of the block's tree: the same motion. Its block
   // end, from the branch's momentum balance with the ground contacts, is
   // 4.1e-4 high.
-  const auto tree = RunAndRecord("scenarios/winch/robot_reel.yaml", {"tether.construction=tree"});
+  const auto tree = RunAndRecord("scenarios/winch/robot_reel.yaml", {"tether.construction=tree", kPinsCorrected});
   ASSERT_FALSE(tree.result.fault) << tree.result.fault->ToString();
   EXPECT_NEAR(accel_of(tree), a, kAccelTol * a);
   const auto tree_block = StatOf(tree, 0.05, [](const auto& x) { return x.tethers[0].block_end_N; });

@@ -7,10 +7,10 @@ solver:
   type: sequential_impulse    # sequential_impulse | nncg | dantzig | lemke | pgs
   split_impulse: true         # position correction that adds no energy
   erp: 0.2                    # error reduction for Bullet's typed joints (wheel hinges, rigid_chain links)
-  pin_erp: 0.2                # error reduction for the tethers' end pins (0.02 with full warm starting; docs/tether-construction.md)
+  pin_erp: 0.02               # error reduction for the tethers' end pins (warm-started whole they ring above about 0.02; docs/tether-construction.md)
   contact_erp: 0.2            # error reduction for penetrating contacts
-  warmstarting_factor: 0.85   # share of last step's impulse a row starts from (Bullet's default; 1 for no creep, docs/tether-construction.md)
-  articulated_warmstarting: false  # warm-start multibody rows too (docs/tether-construction.md: static friction)
-  complete_warmstarting: false     # warm-start friction and joint rows too (docs/tether-construction.md: static friction)
+  warmstarting_factor: 1.0    # share of last step's impulse a row starts from (Bullet's default 0.85 lets held bodies creep; docs/tether-construction.md)
+  articulated_warmstarting: true   # warm-start multibody rows too (docs/tether-construction.md: static friction)
+  complete_warmstarting: true      # warm-start friction and joint rows too (docs/tether-construction.md: static friction)
   joint_warmstarting_factor: 0.8  # share of last step's impulse a joint row starts from (with complete_warmstarting)
   isotropic_friction: true    # one step for both friction rows of a multibody contact (docs/control.md: ground friction)

@@ -8,10 +8,10 @@ robots:
   - name: robot1
     x_m: -1.08
     heading_rad: 3.141592653589793
-    tracker: {type: torque, step_gain_m_N: 0.02}
+    tracker: {type: torque}
   - name: robot2
     x_m: 0.74
-    tracker: {type: torque, step_gain_m_N: 0.05}
+    tracker: {type: torque}
 tethers:
   - name: tether1
     length_m: 0.7419

@@ -11,7 +11,7 @@ robots:
     tracker: {type: velocity, step_gain_m_N: 0.02}
   - name: robot2
     x_m: 0.74
-    tracker: {type: velocity, step_gain_m_N: 0.05}
+    tracker: {type: velocity, step_gain_m_N: 0.02}
 tethers:
   - name: tether1
     length_m: 0.7419

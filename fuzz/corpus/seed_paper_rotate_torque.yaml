@@ -5,10 +5,10 @@ robots:
   - name: robot1
     x_m: -0.75
     heading_rad: 3.141592653589793
-    tracker: {type: torque, step_gain_m_N: 0.02}
+    tracker: {type: torque}
   - name: robot2
     x_m: 0.80
-    tracker: {type: torque, step_gain_m_N: 0.05}
+    tracker: {type: torque}
 tethers:
   - name: tether1
     length_m: 0.7419
@@ -20,5 +20,6 @@ tethers:
     end: {type: robot, robot: robot2}
 control:
   enabled: true
+  x_integral_N_m_s: 1.0        # static friction holds: without it the slides stop short of 0.3 m (docs/control.md)
   target_angle_rad: -0.5
   target_dx_m: 0.0

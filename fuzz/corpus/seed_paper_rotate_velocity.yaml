@@ -8,7 +8,7 @@ robots:
     tracker: {type: velocity, step_gain_m_N: 0.02}
   - name: robot2
     x_m: 0.80
-    tracker: {type: velocity, step_gain_m_N: 0.05}
+    tracker: {type: velocity, step_gain_m_N: 0.02}
 tethers:
   - name: tether1
     length_m: 0.7419
@@ -20,5 +20,6 @@ tethers:
     end: {type: robot, robot: robot2}
 control:
   enabled: true
+  x_integral_N_m_s: 1.0        # static friction holds: without it the slides stop short of 0.3 m (docs/control.md)
   target_angle_rad: -0.5
   target_dx_m: 0.0

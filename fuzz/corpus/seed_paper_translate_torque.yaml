@@ -5,10 +5,10 @@ robots:
   - name: robot1
     x_m: -0.75
     heading_rad: 3.141592653589793
-    tracker: {type: torque, step_gain_m_N: 0.02}
+    tracker: {type: torque}
   - name: robot2
     x_m: 0.80
-    tracker: {type: torque, step_gain_m_N: 0.05}
+    tracker: {type: torque}
 tethers:
   - name: tether1
     length_m: 0.7419
@@ -20,8 +20,12 @@ tethers:
     end: {type: robot, robot: robot2}
 control:
   enabled: true
-  # Pure translation is impossible here, as in the thesis: the friction under
-  # the whole base exceeds what the quasi-static wrench asks for. As the thesis
-  # did, a small rotation (-0.08 rad) lifts the base onto its pivot edge.
+  x_integral_N_m_s: 1.0        # static friction holds: without it the slides stop short of 0.3 m (docs/control.md)
+  # The thesis found pure translation impossible: the friction under the whole
+  # base exceeded what its frictionless grasp model asked for, so it added a
+  # small rotation (-0.08 rad) that lifts the base onto its pivot edge; this
+  # does the same. Here the sliding-pivot model pays for the friction, and
+  # pure translation converges too (--set control.target_angle_rad=0
+  # --set control.translate_angle_rad=0; see docs/control.md).
   target_angle_rad: -0.08
   target_dx_m: 0.3

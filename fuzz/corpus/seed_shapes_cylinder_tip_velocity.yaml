@@ -5,8 +5,6 @@
 # left and the bottom right, as the report's set-up holds the box's edges.
 name: cylinder_tip_velocity
 duration_s: 120.0
-solver:
-  iterations: 100             # at the default 50 the contacts creep under load while holding; docs/control.md
 block:
   shape: cylinder
   cylinder_axis: z

@@ -2,8 +2,6 @@
 # tolerance, and the velocity controller holds it there against gravity.
 name: hold_velocity
 duration_s: 30.0
-solver:
-  iterations: 100             # at the default 50 the contacts creep (~0.1 mm/s) under load while holding; docs/control.md
 block:
   angle_rad: -0.5
 robots:

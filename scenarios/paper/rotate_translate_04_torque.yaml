@@ -1,8 +1,6 @@
 # Thesis section 4.2: -0.4 rad and 0.3 m with the torque controller.
 name: rotate_translate_04_torque
 duration_s: 200.0
-solver:
-  iterations: 100             # at the default 50 the contacts creep (~0.1 mm/s) under load while holding; docs/control.md
 robots:
   - name: robot1
     x_m: -0.75
@@ -22,5 +20,6 @@ tethers:
     end: {type: robot, robot: robot2}
 control:
   enabled: true
+  x_integral_N_m_s: 1.0        # static friction holds: without it the slides stop short of 0.3 m (docs/control.md)
   target_angle_rad: -0.4
   target_dx_m: 0.3

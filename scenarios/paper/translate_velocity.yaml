@@ -1,8 +1,6 @@
 # Thesis section 4.2: 0.3 m with the velocity controller.
 name: translate_velocity
 duration_s: 200.0
-solver:
-  iterations: 100             # at the default 50 the contacts creep (~0.1 mm/s) under load while holding; docs/control.md
 robots:
   - name: robot1
     x_m: -0.75
@@ -22,6 +20,7 @@ tethers:
     end: {type: robot, robot: robot2}
 control:
   enabled: true
+  x_integral_N_m_s: 1.0        # static friction holds: without it the slides stop short of 0.3 m (docs/control.md)
   # The thesis found pure translation impossible: the friction under the whole
   # base exceeded what its frictionless grasp model asked for, so it added a
   # small rotation (-0.08 rad) that lifts the base onto its pivot edge; this

@@ -7,8 +7,6 @@
 # Velocity trackers.
 name: cylinder_roll_velocity
 duration_s: 120.0
-solver:
-  iterations: 100             # at the default 50 the contacts creep under load while holding; docs/control.md
 block:
   shape: cylinder
   cylinder_axis: y

@@ -8,8 +8,6 @@
 # the end. Torque trackers.
 name: l_turn_torque
 duration_s: 120.0
-solver:
-  iterations: 100             # at the default 50 the contacts creep under load while holding; docs/control.md
 block:
   shape: mesh
   mesh_file: ../meshes/l_block.obj

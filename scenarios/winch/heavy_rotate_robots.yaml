@@ -4,8 +4,6 @@
 # it: the block does not move (docs/winches.md).
 name: heavy_rotate_robots
 duration_s: 200.0
-solver:
-  iterations: 100
 block:
   mass_kg: 1.0
 tether:

@@ -4,8 +4,6 @@
 # traction cannot tip it (tethersim analyze; docs/winches.md).
 name: heavy_rotate_winches
 duration_s: 200.0
-solver:
-  iterations: 100             # as scenarios/paper/: at the default 50 the contacts creep under load
 block:
   mass_kg: 1.0
 tether:

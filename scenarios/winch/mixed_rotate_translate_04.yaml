@@ -3,8 +3,6 @@
 # robot2 with its velocity tracker, as scenarios/paper/rotate_translate_04_velocity.yaml.
 name: mixed_rotate_translate_04
 duration_s: 120.0                # as the fixed-winch scenes: it settles in under 25 s at the tightened tolerances
-solver:
-  iterations: 100             # as scenarios/paper/: at the default 50 the contacts creep under load
 robots:
   - name: robot2
     x_m: 0.80

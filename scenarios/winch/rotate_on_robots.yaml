@@ -5,8 +5,6 @@
 # robot's traction with the winch on board (docs/winches.md).
 name: rotate_on_robots
 duration_s: 120.0                # as the fixed-winch scenes: it settles in under 25 s at the tightened tolerances
-solver:
-  iterations: 100             # as scenarios/paper/: at the default 50 the contacts creep under load
 robots:
   - name: robot1
     x_m: -0.75

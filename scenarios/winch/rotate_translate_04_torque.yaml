@@ -5,8 +5,6 @@ name: rotate_translate_04_torque
 # 120 s, not the paper scenes' 200: the slowest of these settles in 45.4 s
 # at the tightened tolerances, and 75 s more show that it stays (docs/winches.md).
 duration_s: 120.0
-solver:
-  iterations: 100             # as scenarios/paper/: at the default 50 the block creeps in yaw under load (docs/winches.md)
 tethers:
   - name: tether1
     length_m: 0.7419

@@ -425,7 +425,8 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
         "each pin and friction row (Bullet's default 0.85)");
   k.Bool(so.articulated_warmstarting, "solver.articulated_warmstarting",
          "multibody rows (tether pins, multibody contacts) start from the last step's impulses too, at warmstarting_factor "
-         "(Bullet's own warm start misses a pin's rigid end, a robot's chassis; this applies it there too)");
+         "(Bullet's own warm start misses a pin's rigid end, a robot's chassis; this applies it there too); with the "
+         "iterative solvers (sequential_impulse, nncg) in a multibody world (not rigid_chain) only");
   k.Bool(so.complete_warmstarting, "solver.complete_warmstarting",
          "every friction row (at warmstarting_factor) and every joint row, the robots' wheel hinges (at "
          "joint_warmstarting_factor), starts from the last step's impulse too (Bullet 3.24 starts them from zero, so "

@@ -80,7 +80,9 @@ BulletScene::BulletScene(const Scenario& s) : scenario(s), dt_s(s.solver.time_st
   info.m_timeStep = dt_s;
   info.m_warmstartingFactor = s.solver.warmstarting_factor;
   info.m_articulatedWarmstartingFactor = s.solver.warmstarting_factor;
-  if (s.solver.articulated_warmstarting) info.m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
+  // Only for the iterative multibody solver, which also warm-starts the pins'
+  // rigid sides; elsewhere Bullet's flag alone would warm-start one side.
+  if (s.solver.articulated_warmstarting && mb_solver_) info.m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
 
   if (s.ground_enabled) {
     // A thick box, so that box-box contact gives the block a full manifold.
