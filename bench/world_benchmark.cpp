@@ -24,11 +24,16 @@ const std::string kPassive = std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/pas
 
 // Benchmark arguments naming a construction and a solver, for side-by-side rows.
 std::string Construction(int64_t c) { return c == 1 ? "tree" : "multibody"; }
-// 0 sequential impulse, 1 Dantzig, 2 sequential impulse with every row
-// warm-started from its whole last impulse and the early exit at 1e-4 N
-// (docs/tether-construction.md, "The early exit").
+// 0 sequential impulse (the defaults: every row warm-started whole), 1
+// Dantzig, 2 sequential impulse with the joints warm-started whole too and the
+// early exit at 1e-4 N (docs/tether-construction.md, "The early exit"), 3
+// the defaults before stop 27 as the paper scenes ran them: Bullet's own warm
+// starting at 100 iterations.
 std::vector<std::string> Solver(int64_t v) {
   if (v == 1) return {"solver.type=dantzig"};
+  if (v == 3)
+    return {"solver.warmstarting_factor=0.85", "solver.articulated_warmstarting=false",
+            "solver.complete_warmstarting=false", "solver.pin_erp=0.2", "solver.iterations=100"};
   if (v == 2)
     return {"solver.complete_warmstarting=true", "solver.articulated_warmstarting=true",
             "solver.warmstarting_factor=1",      "solver.pin_erp=0.02",
@@ -123,7 +128,7 @@ void BM_HoldScene(benchmark::State& state) {
                                   Join({"duration_s=20"}, Solver(state.range(0))));
   RunScene(state, s);
 }
-BENCHMARK(BM_HoldScene)->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_HoldScene)->Arg(0)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // 1, 2, 4, 8 tethers from fixed anchors on a circle above the hanging block.
 void BM_FixedAnchors(benchmark::State& state) {

@@ -154,9 +154,22 @@ TEST_P(ShapesConverge, AndStaysWithinItsTolerances) {
   testing::ExpectConvergesAndStays(RunAndRecord(file), file);
 }
 
-const std::vector<std::string> kScenes = {"cylinder_tip_velocity", "cylinder_roll_velocity", "l_turn_torque"};
+const std::vector<std::string> kScenes = {"cylinder_tip_velocity", "cylinder_roll_velocity"};
 std::string Name(const ::testing::TestParamInfo<std::string>& i) { return i.param; }
 INSTANTIATE_TEST_SUITE_P(Shapes, ShapesConverge, ::testing::ValuesIn(kScenes), Name);
+
+// The L turned +45 degrees by torque trackers, at the defaults since stop 27
+// (every multibody row warm-started from its whole last impulse): at 4.9 s,
+// with the tensions about 0.1 N, the block breaks away and spins up to 2 rad/s
+// in 0.15 s, past the target to 1.37 rad, and never comes back (final yaw
+// error -0.48 rad). The warm start puts energy in that friction should take
+// out. It converges with warmstarting_factor 0.85, 100 iterations, pin_erp
+// 0.2, Bullet's friction rows, a rigid block or no articulated warm starting
+// (docs/shapes.md).
+TEST(ShapesKnownFailing, LTurnTorqueConvergesAndStays) {
+  const std::string file = "scenarios/shapes/l_turn_torque.yaml";
+  testing::ExpectConvergesAndStays(RunAndRecord(file), file);
+}
 
 }  // namespace
 }  // namespace tethersim
