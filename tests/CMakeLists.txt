@@ -18,7 +18,6 @@ endfunction()
 
 tethersim_test(statics_test LABEL physics LIBS tethersim_app)
 tethersim_test(friction_creep_test LABEL physics LIBS tethersim_app)
-tethersim_test(winch_test LABEL physics LIBS tethersim_app)
 tethersim_test(light_tether_test LABEL known_failing LIBS tethersim_app)
 tethersim_test(scenario_loader_test LABEL unit LIBS tethersim_scenario)
 tethersim_test(object_shape_loader_test LABEL unit LIBS tethersim_scenario)
@@ -69,6 +68,8 @@ tethersim_scene_test(shapes_test LABEL shapes FILTER "ShapesAtRest.*:ShapesRoll.
 # What `tethersim plan-attachments` plans, run (`plan`).
 tethersim_scene_test(plan_test LABEL plan FILTER "Plan*")
 tethersim_scene_test(robustness_test LABEL robustness FILTER "Perturbed/*" KNOWN "PerturbedKnownFailing/*")
+# The winch end against closed forms (`physics`; two at the default pins known_failing).
+tethersim_scene_test(winch_test LABEL physics FILTER "Winch.*" KNOWN "WinchKnownFailing.*")
 # The thesis scene with 80 links and a 1 g tether (`physics`; the 80-link tree known_failing).
 tethersim_scene_test(tether_limits_test LABEL physics FILTER "LongChain.*:LightTether.*" KNOWN "LongChainKnownFailing.*")
 # Block-ground friction turned about z (label `physics`; the cases off Coulomb's cone known_failing).

@@ -3,10 +3,11 @@
 // inertia both tear at the default 1 ms step (the explicit integration of
 // the light links is unstable there, whatever the construction or solver;
 // docs/tether-construction.md). With it scaled by 16 they run at 1 ms:
-// 80 links, largest stretch 0.146 % (multibody) and 0.208 % (tree, against
-// 0.047 % with the pins' error reduction at 0.2: the tree's case is
-// known_failing, docs/tether-construction.md); 1 g with the tree and the
-// direct solve 0.088 %.
+// 80 links, at the defaults of stop 27, stretch 0.146 % (multibody) and
+// 0.208 % (tree, against 0.047 % with the pins' error reduction at 0.2: the
+// tree's case is known_failing, docs/tether-construction.md); before them
+// 0.047 % and 0.025 %. 1 g with the tree and the direct solve 0.088 %
+// (measured before stop 27, which does not change the MLCP solve's pins).
 #include <gtest/gtest.h>
 
 #include <algorithm>

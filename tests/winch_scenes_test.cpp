@@ -67,7 +67,7 @@ TEST(WinchOnRobots, CarriersHoldTheirPlaceWhileTheirDrumsPull) {
   ASSERT_FALSE(held.result.fault);
   ASSERT_FALSE(standing.result.fault);
   EXPECT_LT(MaxStray_m(held), 0.2e-3);
-  EXPECT_LT(MaxStray_m(held), 0.5 * MaxStray_m(standing));
+  EXPECT_LT(MaxStray_m(held), 0.35 * MaxStray_m(standing));
 }
 
 // A 1 kg block that the winches tip and the robots cannot, in three tests so

@@ -30,7 +30,8 @@ constexpr double kStart_s = 0.2;         // samples before this are the start
 // to hold): at the default 0.02 the chain's end pins lag while the drum
 // accelerates, measured 3.3e-6 off the brake's closed form and, on the robot,
 // 1.3e-4 on the acceleration, 1.5e-4 on the tensions, stretch 4.8e-5
-// (docs/winches.md). That is the solver's drift, not the winch model these test.
+// (docs/winches.md). That is the solver's drift, not the winch model these test;
+// the same tests at the default pins are known_failing.
 const std::string kPinsCorrected = "solver.pin_erp=0.2";
 
 struct Masses {
@@ -115,9 +116,9 @@ TEST(Winch, ConstantTorqueAcceleratesAsTheClosedForm) {
   EXPECT_LT(block.rel_std, kNoiseTol);
 }
 
-TEST(Winch, BrakeLowersAsTheClosedForm) {
-  // (m + J / r^2) a_down = m g - (brake + friction) / r.
-  const auto r = RunAndRecord("scenarios/winch/lower_on_brake.yaml", {kPinsCorrected});
+// (m + J / r^2) a_down = m g - (brake + friction) / r.
+void ExpectBrakeLowersAsTheClosedForm(const std::vector<std::string>& solver) {
+  const auto r = RunAndRecord("scenarios/winch/lower_on_brake.yaml", solver);
   ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
   const Masses m = MassesOf(r.scenario);
   const WinchConfig& w = r.scenario.tethers[0].end.winch;
@@ -131,6 +132,9 @@ TEST(Winch, BrakeLowersAsTheClosedForm) {
   const auto stretch = StatOf(r, 0.0, [](const auto& s) { return s.tethers[0].stretch; });
   EXPECT_LT(stretch.max, kStretchTol);
 }
+
+TEST(Winch, BrakeLowersAsTheClosedForm) { ExpectBrakeLowersAsTheClosedForm({kPinsCorrected}); }
+TEST(WinchKnownFailing, BrakeLowersAsTheClosedFormAtTheDefaultPins) { ExpectBrakeLowersAsTheClosedForm({}); }
 
 // The block's sinking speed over [t0, end] of a run.
 double SinkRate_m_s(const testing::Recorded& r, double t0) {
@@ -179,7 +183,7 @@ TEST(Winch, EndStopHoldsTheChainAtTheDrum) {
   EXPECT_NEAR(last.tethers[0].block_end_N, s.block.mass_kg * s.gravity_m_s2, 1e-3);
 }
 
-TEST(Winch, DrumOnARobotReelsItInAsTheClosedForm) {
+void ExpectDrumOnARobotReelsItInAsTheClosedForm(const std::vector<std::string>& solver) {
   // A drum on a robot on free wheels, its chain straight on frictionless
   // ground to a block too heavy to move: the robot is the load. With M the
   // robot's and the housing's mass and the wheels' rolling inertia
@@ -190,7 +194,7 @@ TEST(Winch, DrumOnARobotReelsItInAsTheClosedForm) {
   constexpr double kAccelTol = 5e-8;
   constexpr double kDrumEndTol = 2e-7;
   constexpr double kBlockEndTol = 2e-5;     // the block end, the chain lying on the ground
-  const auto r = RunAndRecord("scenarios/winch/robot_reel.yaml", {kPinsCorrected});
+  const auto r = RunAndRecord("scenarios/winch/robot_reel.yaml", solver);
   ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
   const Scenario& s = r.scenario;
   const WinchConfig& w = s.tethers[0].end.winch;
@@ -219,11 +223,18 @@ TEST(Winch, DrumOnARobotReelsItInAsTheClosedForm) {
   // The tether as a branch of the block's tree: the same motion. Its block
   // end, from the branch's momentum balance with the ground contacts, is
   // 4.1e-4 high.
-  const auto tree = RunAndRecord("scenarios/winch/robot_reel.yaml", {"tether.construction=tree", kPinsCorrected});
+  std::vector<std::string> tree_set = solver;
+  tree_set.push_back("tether.construction=tree");
+  const auto tree = RunAndRecord("scenarios/winch/robot_reel.yaml", tree_set);
   ASSERT_FALSE(tree.result.fault) << tree.result.fault->ToString();
   EXPECT_NEAR(accel_of(tree), a, kAccelTol * a);
   const auto tree_block = StatOf(tree, 0.05, [](const auto& x) { return x.tethers[0].block_end_N; });
   EXPECT_NEAR(tree_block.mean, M * a, 1e-3 * M * a);
+}
+
+TEST(Winch, DrumOnARobotReelsItInAsTheClosedForm) { ExpectDrumOnARobotReelsItInAsTheClosedForm({kPinsCorrected}); }
+TEST(WinchKnownFailing, DrumOnARobotReelsItInAsTheClosedFormAtTheDefaultPins) {
+  ExpectDrumOnARobotReelsItInAsTheClosedForm({});
 }
 
 }  // namespace

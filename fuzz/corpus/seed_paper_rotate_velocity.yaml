@@ -20,6 +20,6 @@ tethers:
     end: {type: robot, robot: robot2}
 control:
   enabled: true
-  x_integral_N_m_s: 1.0        # static friction holds: without it the slides stop short of 0.3 m (docs/control.md)
+  x_integral_N_m_s: 1.0        # as the other paper scenes, which slide: static friction holds (docs/control.md)
   target_angle_rad: -0.5
   target_dx_m: 0.0

@@ -2,8 +2,8 @@
 # scene's robots hitch their tethers, and the winches' torque tracker:
 # drum torque = desired tension x drum radius (a direct force source). Written by scripts/make_winch_scenes.py.
 name: rotate_translate_04_torque
-# 120 s, not the paper scenes' 200: the slowest of these settles in 45.4 s
-# at the tightened tolerances, and 75 s more show that it stays (docs/winches.md).
+# 120 s, not the paper scenes' 200: the slowest of these settles in 46.2 s
+# at the tightened tolerances, and 73 s more show that it stays (docs/winches.md).
 duration_s: 120.0
 tethers:
   - name: tether1

@@ -2,8 +2,8 @@
 # scene's robots hitch their tethers, and the winches' speed tracker:
 # drum speed proportional to the tension error. Written by scripts/make_winch_scenes.py.
 name: translate_speed
-# 120 s, not the paper scenes' 200: the slowest of these settles in 45.4 s
-# at the tightened tolerances, and 75 s more show that it stays (docs/winches.md).
+# 120 s, not the paper scenes' 200: the slowest of these settles in 46.2 s
+# at the tightened tolerances, and 73 s more show that it stays (docs/winches.md).
 duration_s: 120.0
 tethers:
   - name: tether1

@@ -422,7 +422,7 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
   k.Bool(so.split_impulse, "solver.split_impulse", "split-impulse position correction");
   k.Num(so.warmstarting_factor, "solver.warmstarting_factor", "", 0.0, 1.0,
         "share of the last step's impulse each contact starts from, and with articulated or complete warm starting "
-        "each pin and friction row (Bullet's default 0.85)");
+        "each pin and friction row (Bullet's own default is 0.85, with which held bodies creep)");
   k.Bool(so.articulated_warmstarting, "solver.articulated_warmstarting",
          "multibody rows (tether pins, multibody contacts) start from the last step's impulses too, at warmstarting_factor "
          "(Bullet's own warm start misses a pin's rigid end, a robot's chassis; this applies it there too); with the "
