@@ -24,20 +24,23 @@ const std::string kPassive = std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/pas
 
 // Benchmark arguments naming a construction and a solver, for side-by-side rows.
 std::string Construction(int64_t c) { return c == 1 ? "tree" : "multibody"; }
-// 0 sequential impulse (the defaults: every row warm-started whole), 1
-// Dantzig, 2 sequential impulse with the joints warm-started whole too and the
-// early exit at 1e-4 N (docs/tether-construction.md, "The early exit"), 3
-// the defaults before stop 27 as the paper scenes ran them: Bullet's own warm
-// starting at 100 iterations.
+// 0 sequential impulse (the defaults: every row warm-started whole, the pins
+// solved directly, 10 iterations), 1 Dantzig, 2 the defaults with the early
+// exit at 1e-4 N (docs/tether-construction.md, "The early exit"), 3 the
+// defaults before stop 27 as the paper scenes ran them (Bullet's own warm
+// starting, the pins row by row, 100 iterations), 4 the defaults of stop 27
+// (every row warm-started, the joints at 0.8, the pins row by row at
+// pin_erp 0.02, 50 iterations).
 std::vector<std::string> Solver(int64_t v) {
   if (v == 1) return {"solver.type=dantzig"};
+  if (v == 2) return {"solver.force_tolerance_N=1e-4"};
   if (v == 3)
     return {"solver.warmstarting_factor=0.85", "solver.articulated_warmstarting=false",
-            "solver.complete_warmstarting=false", "solver.pin_erp=0.2", "solver.iterations=100"};
-  if (v == 2)
-    return {"solver.complete_warmstarting=true", "solver.articulated_warmstarting=true",
-            "solver.warmstarting_factor=1",      "solver.pin_erp=0.02",
-            "solver.joint_warmstarting_factor=1", "solver.force_tolerance_N=1e-4"};
+            "solver.complete_warmstarting=false", "solver.pin_erp=0.2", "solver.iterations=100",
+            "solver.direct_pins=false"};
+  if (v == 4)
+    return {"solver.direct_pins=false", "solver.iterations=50", "solver.joint_warmstarting_factor=0.8",
+            "solver.pin_erp=0.02"};
   return {"solver.type=sequential_impulse"};
 }
 
@@ -77,16 +80,19 @@ double RunScene(benchmark::State& state, const Scenario& s) {
 }
 
 // The thesis scene: 2 robots, 2 tethers, block, ground, controller on.
-// Arguments: links per tether, construction (0 multibody, 1 tree).
+// Arguments: links per tether, construction (0 multibody, 1 tree), solver (as Solver).
 void BM_ThesisScene(benchmark::State& state) {
-  const Scenario s = LoadScenario(kPassive, {"control.enabled=true", "control.target_angle_rad=-0.5",
-                                       "tether.links=" + std::to_string(state.range(0)),
-                                       "tether.construction=" + Construction(state.range(1)),
-                                       "duration_s=" + std::to_string(kSimulated_s)});
+  const Scenario s =
+      LoadScenario(kPassive, Join({"control.enabled=true", "control.target_angle_rad=-0.5",
+                                   "tether.links=" + std::to_string(state.range(0)),
+                                   "tether.construction=" + Construction(state.range(1)),
+                                   "duration_s=" + std::to_string(kSimulated_s)},
+                                  Solver(state.range(2))));
   RunScene(state, s);
 }
 BENCHMARK(BM_ThesisScene)
-    ->ArgsProduct({{10, 20, 40, 80}, {0, 1}})
+    ->ArgsProduct({{10, 20, 40, 80}, {0, 1}, {0}})
+    ->Args({20, 0, 4})
     ->Unit(benchmark::kMillisecond);
 
 // The tether-only scene: the block tipped by two 20-link tethers whose far
@@ -118,7 +124,7 @@ void BM_PeerScene(benchmark::State& state) {
   const double stretch = RunScene(state, s);
   state.counters["max_stretch_pct"] = 100.0 * stretch;
 }
-BENCHMARK(BM_PeerScene)->ArgsProduct({{0, 1}, {0, 1, 2}})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_PeerScene)->ArgsProduct({{0, 1}, {0, 1, 2, 4}})->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The paper scenes' hold (scenarios/control/hold_velocity.yaml, controller on):
 // the block held at -0.5 rad for 20 s, the state the ten 200 s experiments
@@ -128,7 +134,7 @@ void BM_HoldScene(benchmark::State& state) {
                                   Join({"duration_s=20"}, Solver(state.range(0))));
   RunScene(state, s);
 }
-BENCHMARK(BM_HoldScene)->Arg(0)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_HoldScene)->Arg(0)->Arg(2)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // 1, 2, 4, 8 tethers from fixed anchors on a circle above the hanging block.
 void BM_FixedAnchors(benchmark::State& state) {

@@ -13,4 +13,5 @@ solver:
   articulated_warmstarting: true   # warm-start multibody rows too (docs/tether-construction.md: static friction)
   complete_warmstarting: true      # warm-start friction and joint rows too (docs/tether-construction.md: static friction)
   joint_warmstarting_factor: 0.8  # share of last step's impulse a joint row starts from (with complete_warmstarting)
+  direct_pins: false          # solve the end pins together, exactly, each iteration (docs/tether-construction.md: direct pins)
   isotropic_friction: true    # one step for both friction rows of a multibody contact (docs/control.md: ground friction)

@@ -19,21 +19,24 @@ import tempfile
 EXACT_N = 0.580770
 SCENARIO = "scenarios/statics/suspended_symmetric.yaml"
 SI, DZ = "sequential_impulse", "dantzig"
+# (construction, solver, iterations, split impulse, direct pins)
 CASES = [
-    ("multibody", SI, 10, True), ("multibody", SI, 20, True), ("multibody", SI, 50, True),
-    ("multibody", SI, 100, True), ("multibody", DZ, 50, True),
-    ("tree", SI, 10, True), ("tree", SI, 20, True), ("tree", SI, 50, True), ("tree", SI, 100, True),
-    ("tree", DZ, 50, True),
-    ("rigid_chain", SI, 10, True), ("rigid_chain", SI, 20, True), ("rigid_chain", SI, 50, True),
-    ("rigid_chain", SI, 100, True),
+    ("multibody", SI, 3, True, True), ("multibody", SI, 10, True, True), ("multibody", SI, 50, True, True),
+    ("multibody", SI, 10, True, False), ("multibody", SI, 20, True, False), ("multibody", SI, 50, True, False),
+    ("multibody", SI, 100, True, False), ("multibody", DZ, 50, True, False),
+    ("tree", SI, 3, True, True), ("tree", SI, 10, True, True),
+    ("tree", SI, 10, True, False), ("tree", SI, 20, True, False), ("tree", SI, 50, True, False),
+    ("tree", SI, 100, True, False), ("tree", DZ, 50, True, False),
+    ("rigid_chain", SI, 10, True, False), ("rigid_chain", SI, 20, True, False), ("rigid_chain", SI, 50, True, False),
+    ("rigid_chain", SI, 100, True, False),
 ]
 
 
-def run(binary, construction, solver, iterations, split):
+def run(binary, construction, solver, iterations, split, direct):
     with tempfile.TemporaryDirectory() as out:
         cmd = [binary, "run", SCENARIO, "--quiet", "--out", out, "--set", f"tether.construction={construction}",
                "--set", f"solver.type={solver}", "--set", f"solver.iterations={iterations}", "--set", f"solver.split_impulse={'true' if split else 'false'}",
-               "--set", "output.rate_hz=1000"]
+               "--set", f"solver.direct_pins={'true' if direct else 'false'}", "--set", "output.rate_hz=1000"]
         rc = subprocess.run(cmd, capture_output=True, text=True).returncode
         summary = json.load(open(os.path.join(out, "summary.json")))
         if rc != 0:
@@ -54,16 +57,16 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--binary", default="build/tethersim")
     args = ap.parse_args()
-    print(f"| construction | solver | iterations | split impulse | block-end N | error vs {EXACT_N} N | max stretch | "
-          "noise (std/mean, 5 s) | steps/s |")
-    print("|---|---|---|---|---|---|---|---|---|")
-    for c, solver, it, split in CASES:
-        m = run(args.binary, c, solver, it, split)
+    print(f"| construction | solver | iterations | split impulse | direct pins | block-end N | error vs {EXACT_N} N | "
+          "max stretch | noise (std/mean, 5 s) | steps/s |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for c, solver, it, split, direct in CASES:
+        m = run(args.binary, c, solver, it, split, direct)
         if "failed" in m:
-            print(f"| {c} | {solver} | {it} | {split} | failed: {m['failed']} | | | | |")
+            print(f"| {c} | {solver} | {it} | {split} | {direct} | failed: {m['failed']} | | | | |")
         else:
-            print(f"| {c} | {solver} | {it} | {split} | {m['block']:.4f} | {m['err']:+.3f} % | {m['stretch']:.4f} % | "
-                  f"{m['noise']:.3f} % | {m['sps']:.0f} |")
+            print(f"| {c} | {solver} | {it} | {split} | {direct} | {m['block']:.4f} | {m['err']:+.3f} % | "
+                  f"{m['stretch']:.4f} % | {m['noise']:.3f} % | {m['sps']:.0f} |")
         sys.stdout.flush()
 
 

@@ -441,11 +441,18 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
          "sliding friction opposes the slip in every direction; Bullet's own rows take a step each, which turns a body "
          "sliding obliquely to the world's axes (docs/control.md, ground friction); with solver.type sequential_impulse "
          "and a multibody world (not rigid_chain) only: the MLCP solvers and rigid bodies keep Bullet's rows");
+  k.Bool(so.direct_pins, "solver.direct_pins",
+         "the tethers' end pins (and winch welds) are solved together and exactly in each iteration, against the other "
+         "rows' current impulses (a dense LDL^T factorisation of their coupling, once per step), instead of row by row, "
+         "so that the few iterations the contacts and joints need leave no pin error; read by solver.type "
+         "sequential_impulse with tether.construction multibody or tree (the MLCP solvers solve every row directly "
+         "already; rigid_chain is Bullet's own solver) (docs/tether-construction.md, direct pins)");
   k.Num(so.erp, "solver.erp", "", 0.0, 1.0, "error reduction of Bullet's typed joints: the robots' wheel hinges and the rigid_chain links", true);
   k.Num(so.pin_erp, "solver.pin_erp", "", 0.0, 1.0,
         "error reduction of the multibody constraints, the tethers' end pins (multibody and tree constructions, "
-        "iterative solvers sequential_impulse and nncg; the MLCP solvers use solver.erp); warm-started from the whole last impulse "
-        "the pins ring above about 0.02 (docs/tether-construction.md)",
+        "iterative solvers sequential_impulse and nncg; the MLCP solvers use solver.erp); iterated row by row "
+        "(direct_pins false) and warm-started from the whole last impulse the pins ring above about 0.02 "
+        "(docs/tether-construction.md)",
         true);
   k.Num(so.contact_erp, "solver.contact_erp", "", 0.0, 1.0, "contact error reduction parameter", true);
 

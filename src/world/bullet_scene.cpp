@@ -46,7 +46,7 @@ BulletScene::BulletScene(const Scenario& s) : scenario(s), dt_s(s.solver.time_st
     } else {
       mb_solver_ = new MultiBodySolver(
           {s.solver.isotropic_friction, s.solver.complete_warmstarting, s.solver.joint_warmstarting_factor,
-           s.solver.force_tolerance_N});
+           s.solver.force_tolerance_N, s.solver.direct_pins});
       solver = mb_solver_;
     }
     solver_.reset(solver);

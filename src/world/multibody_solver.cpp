@@ -1,11 +1,21 @@
 #include "world/multibody_solver.h"
 
 #include <algorithm>
+#include <type_traits>
 
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/ConstraintSolver/btTypedConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyPoint2Point.h>
 
 namespace tethersim {
+namespace {
+
+// A row's stretch of the solver's Jacobian or velocity arrays.
+using Span = Eigen::Map<const Eigen::Matrix<btScalar, Eigen::Dynamic, 1>>;
+static_assert(std::is_same_v<btScalar, double>, "the pins' direct solve factors in double, as Bullet solves");
+
+}  // namespace
 
 btScalar MultiBodySolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies, int num_bodies,
                                                        btPersistentManifold** manifolds, int num_manifolds,
@@ -22,11 +32,14 @@ btScalar MultiBodySolver::solveGroupCacheFriendlySetup(btCollisionObject** bodie
     WarmStartFriction(last, info);
     WarmStartJoints();
   }
+  pins_.resize(0);
+  if (options_.direct_pins) SetUpDirectPins();
   return r;
 }
 
 btScalar MultiBodySolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int num_bodies,
                                                         const btContactSolverInfo& info) {
+  ReturnDirectPins();
   if (!options_.complete_warmstarting)
     return btMultiBodyConstraintSolver::solveGroupCacheFriendlyFinish(bodies, num_bodies, info);
   RecordJointImpulses();
@@ -44,12 +57,12 @@ btScalar MultiBodySolver::solveSingleIteration(int iteration, btCollisionObject*
                                                btTypedConstraint** constraints, int num_constraints,
                                                const btContactSolverInfo& info, btIDebugDraw* debug_draw) {
   iterations_ = std::max(iterations_, iteration + 1);
-  if (!(options_.force_tolerance_N > 0))
-    return btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, num_bodies, manifolds, num_manifolds,
-                                                             constraints, num_constraints, info, debug_draw);
-  if (iteration == 0) UpdateImpulses(false);   // the rows as set up and warm-started
-  const btScalar r = btMultiBodyConstraintSolver::solveSingleIteration(
+  const bool exit_early = options_.force_tolerance_N > 0;
+  if (exit_early && iteration == 0) UpdateImpulses(false);   // the rows as set up and warm-started
+  const btScalar rows = btMultiBodyConstraintSolver::solveSingleIteration(
       iteration, bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug_draw);
+  const btScalar r = std::max(rows, pins_.size() > 0 ? SolveDirectPins() : btScalar(0));
+  if (!exit_early) return r;
   // Bullet's loop ends the iterations once the returned residual is at most its threshold (>= 0).
   return UpdateImpulses(true) <= options_.force_tolerance_N * info.m_timeStep ? btScalar(0) : r;
 }
@@ -74,11 +87,134 @@ btScalar MultiBodySolver::UpdateImpulses(bool compare) {
   visit(m_tmpSolverContactFrictionConstraintPool);
   visit(m_tmpSolverContactRollingFrictionConstraintPool);
   visit(m_multiBodyNonContactConstraints);
+  visit(pins_);
   visit(m_multiBodyNormalContactConstraints);
   visit(m_multiBodyFrictionContactConstraints);
   visit(m_multiBodyTorsionalFrictionContactConstraints);
   visit(m_multiBodySpinningFrictionContactConstraints);
   return largest;
+}
+
+namespace {
+
+bool IsPinRow(const btMultiBodySolverConstraint& row) {
+  const btMultiBodyConstraint* c = row.m_orgConstraint;
+  return row.m_jacDiagABInv > 0 &&
+         (dynamic_cast<const btMultiBodyPoint2Point*>(c) || dynamic_cast<const btMultiBodyFixedConstraint*>(c));
+}
+
+}  // namespace
+
+bool MultiBodySolver::SetUpDirectPins() {
+  btMultiBodyConstraintArray& rows = m_multiBodyNonContactConstraints;
+  std::vector<int> chosen;
+  for (int i = 0; i < rows.size(); ++i)
+    if (IsPinRow(rows[i])) chosen.push_back(i);
+  const int n = static_cast<int>(chosen.size());
+  if (n == 0) return false;
+  Eigen::MatrixXd& coupling = pin_matrix_;
+  coupling.resize(n, n);
+  // J M^-1 J^T is symmetric: the lower triangle is the upper's mirror.
+  for (int a = 0; a < n; ++a) {
+    for (int b = a; b < n; ++b) coupling(b, a) = coupling(a, b) = Coupling(rows[chosen[a]], rows[chosen[b]]);
+    const btMultiBodySolverConstraint& c = rows[chosen[a]];
+    coupling(a, a) += c.m_cfm / c.m_jacDiagABInv;   // a soft row: its impulse eases its own equation
+  }
+  pin_coupling_.compute(coupling);
+  if (pin_coupling_.info() != Eigen::Success || !pin_coupling_.isPositive() ||
+      !(pin_coupling_.vectorD().minCoeff() > 0))
+    return false;
+  btMultiBodyConstraintArray rest;
+  std::size_t next = 0;
+  for (int i = 0; i < rows.size(); ++i) {
+    if (next < chosen.size() && chosen[next] == i) {
+      pins_.push_back(rows[i]);
+      ++next;
+    } else {
+      rest.push_back(rows[i]);
+    }
+  }
+  rows = rest;
+  pin_residual_.resize(n);
+  return true;
+}
+
+btScalar MultiBodySolver::SolveDirectPins() {
+  const int n = pins_.size();
+  for (int k = 0; k < n; ++k) {
+    const btMultiBodySolverConstraint& c = pins_[k];
+    // The row's equation in velocities: rhs / jacDiagABInv is its target change.
+    pin_residual_[k] = (c.m_rhs - c.m_appliedImpulse * c.m_cfm) / c.m_jacDiagABInv - RowVelocity(c);
+  }
+  Eigen::VectorXd& step = pin_step_;
+  step = pin_coupling_.solve(pin_residual_);
+  btScalar largest = 0;
+  for (int k = 0; k < n; ++k) {
+    btMultiBodySolverConstraint& c = pins_[k];
+    const btScalar impulse = std::clamp<btScalar>(c.m_appliedImpulse + step[k], c.m_lowerLimit, c.m_upperLimit);
+    const btScalar change = impulse - c.m_appliedImpulse;
+    c.m_appliedImpulse = impulse;
+    if (change != 0) ApplyRowImpulse(c, change);
+    largest = std::max(largest, change * change);
+  }
+  return largest;
+}
+
+void MultiBodySolver::ReturnDirectPins() {
+  for (int k = 0; k < pins_.size(); ++k) m_multiBodyNonContactConstraints.push_back(pins_[k]);
+  pins_.resize(0);
+}
+
+btScalar MultiBodySolver::RowVelocity(const btMultiBodySolverConstraint& c) const {
+  btScalar v = 0;
+  const auto side = [&](const btMultiBody* mb, int jac, int dv, int body, const btVector3& normal,
+                        const btVector3& relpos_x_normal) {
+    if (mb) {
+      const int ndof = mb->getNumDofs() + 6;
+      v += Span(&m_data.m_jacobians[jac], ndof).dot(Span(&m_data.m_deltaVelocities[dv], ndof));
+    } else if (body >= 0) {
+      const btSolverBody& b = m_tmpSolverBodyPool[body];
+      v += normal.dot(b.m_deltaLinearVelocity) + relpos_x_normal.dot(b.m_deltaAngularVelocity);
+    }
+  };
+  side(c.m_multiBodyA, c.m_jacAindex, c.m_deltaVelAindex, c.m_solverBodyIdA, c.m_contactNormal1, c.m_relpos1CrossNormal);
+  side(c.m_multiBodyB, c.m_jacBindex, c.m_deltaVelBindex, c.m_solverBodyIdB, c.m_contactNormal2, c.m_relpos2CrossNormal);
+  return v;
+}
+
+btScalar MultiBodySolver::Coupling(const btMultiBodySolverConstraint& i, const btMultiBodySolverConstraint& j) const {
+  struct Side {
+    const btMultiBody* mb;
+    int jac;
+    int body;
+    const btVector3* normal;
+    const btVector3* relpos_x_normal;   // the reading row's
+    const btVector3* angular;           // the pushing row's: I^-1 (r x n)
+  };
+  const Side si[2] = {{i.m_multiBodyA, i.m_jacAindex, i.m_solverBodyIdA, &i.m_contactNormal1, &i.m_relpos1CrossNormal,
+                       &i.m_angularComponentA},
+                      {i.m_multiBodyB, i.m_jacBindex, i.m_solverBodyIdB, &i.m_contactNormal2, &i.m_relpos2CrossNormal,
+                       &i.m_angularComponentB}};
+  const Side sj[2] = {{j.m_multiBodyA, j.m_jacAindex, j.m_solverBodyIdA, &j.m_contactNormal1, &j.m_relpos1CrossNormal,
+                       &j.m_angularComponentA},
+                      {j.m_multiBodyB, j.m_jacBindex, j.m_solverBodyIdB, &j.m_contactNormal2, &j.m_relpos2CrossNormal,
+                       &j.m_angularComponentB}};
+  btScalar a = 0;
+  for (const Side& r : si) {
+    for (const Side& p : sj) {
+      if (r.mb || p.mb) {
+        if (r.mb != p.mb) continue;
+        const int ndof = r.mb->getNumDofs() + 6;
+        a += Span(&m_data.m_jacobians[r.jac], ndof).dot(Span(&m_data.m_deltaVelocitiesUnitImpulse[p.jac], ndof));
+      } else if (r.body >= 0 && r.body == p.body) {
+        const btSolverBody& b = m_tmpSolverBodyPool[r.body];
+        if (!b.m_originalBody) continue;
+        a += r.normal->dot(*p.normal * b.internalGetInvMass() * b.m_linearFactor) +
+             r.relpos_x_normal->dot(*p.angular * b.m_angularFactor);
+      }
+    }
+  }
+  return a;
 }
 
 void MultiBodySolver::RecordJointImpulses() {
@@ -237,7 +373,9 @@ void MultiBodySolver::ApplySideImpulse(const RowSide& side, btScalar impulse) {
   if (side.multibody) {
     btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[side.jac_index];
     side.multibody->applyDeltaVeeMultiDof2(dv, impulse);
-    applyDeltaVee(dv, impulse, side.delta_vel_index, side.multibody->getNumDofs() + 6);
+    const int ndof = side.multibody->getNumDofs() + 6;   // Bullet's applyDeltaVee, vectorised
+    Eigen::Map<Eigen::Matrix<btScalar, Eigen::Dynamic, 1>>(&m_data.m_deltaVelocities[side.delta_vel_index], ndof) +=
+        impulse * Span(dv, ndof);
   } else if (side.solver_body >= 0) {
     btSolverBody& body = m_tmpSolverBodyPool[side.solver_body];
     body.internalApplyImpulse(side.normal * body.internalGetInvMass(), side.angular, impulse);

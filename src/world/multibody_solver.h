@@ -31,6 +31,15 @@
 // time step (a force, N; N m for angular rows: joints, torsional friction).
 // Bullet's split-impulse passes for rigid contacts keep their own count.
 //
+// Direct pins (solver.direct_pins). Each pin row touches every degree of
+// freedom of its chain, and one by one the iterations pass the chain's load
+// from pin to pin slowly: what a step leaves undone is the tether's stretch.
+// This solves the pins' rows (btMultiBodyPoint2Point, btMultiBodyFixedConstraint)
+// together, exactly, once per iteration, against the other rows' current
+// impulses: their coupling matrix (the response of each row's velocity to a
+// unit impulse on each, J M^-1 J^T over the bodies they share) is built and
+// factored (LDL^T) once per step; the contacts and joints iterate as before.
+//
 // Always, with articulated warm starting: Bullet applies a multibody pin's
 // warm-start impulse to the multibody side only, not to a rigid body at its
 // other end (a robot's chassis), which creates momentum and tears the tether;
@@ -38,6 +47,7 @@
 #pragma once
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <Eigen/Dense>
 
 #include <unordered_map>
 #include <utility>
@@ -55,6 +65,7 @@ struct MultiBodySolverOptions {
   // A solve ends once no row's impulse changed in an iteration by more than
   // this x the time step (N; N m for angular rows); 0: all iterations.
   double force_tolerance_N = 0.0;
+  bool direct_pins = false;
 };
 
 class MultiBodySolver : public btMultiBodyConstraintSolver {
@@ -107,12 +118,29 @@ class MultiBodySolver : public btMultiBodyConstraintSolver {
   void ApplySideImpulse(const RowSide& side, btScalar impulse);
   void ApplyRowImpulse(btSolverConstraint& row, btScalar impulse);
 
+  // Moves the pins' rows out of Bullet's pool into pins_ and factors their
+  // coupling; false (rows left in the pool) if the coupling is singular.
+  bool SetUpDirectPins();
+  // One exact solve of the pins' rows against every other row's current
+  // impulse; returns the largest squared impulse change (N s)^2.
+  btScalar SolveDirectPins();
+  // The rows' pins back into Bullet's pool, for its write-back.
+  void ReturnDirectPins();
+  // A row's velocity change since the step began, from the solver's deltas (m/s).
+  btScalar RowVelocity(const btMultiBodySolverConstraint& row) const;
+  // The change of row i's velocity per unit impulse on row j (m/s per N s).
+  btScalar Coupling(const btMultiBodySolverConstraint& i, const btMultiBodySolverConstraint& j) const;
+
   // Stores every row's impulse, pool after pool, in impulses_; with
   // `compare`, returns the largest change from what impulses_ held (N s).
   btScalar UpdateImpulses(bool compare);
 
   MultiBodySolverOptions options_;
   std::vector<btScalar> impulses_;
+  btMultiBodyConstraintArray pins_;
+  Eigen::MatrixXd pin_matrix_;   // the pins' rows' coupling, J M^-1 J^T (m/s per N s)
+  Eigen::LDLT<Eigen::MatrixXd> pin_coupling_;
+  Eigen::VectorXd pin_residual_, pin_step_;
   int iterations_ = 0;
   // Each joint's row impulses at the end of the last step it was solved in.
   std::unordered_map<const btTypedConstraint*, std::vector<btScalar>> joint_impulses_;

@@ -54,6 +54,7 @@ struct SolverConfig {
   bool complete_warmstarting;     // friction and joint rows start from last step's impulses too (sequential_impulse)
   double joint_warmstarting_factor;  // share of last step's impulse a joint row starts from [0, 1]
   bool isotropic_friction;  // a multibody contact's two friction rows take one step (sequential_impulse only)
+  bool direct_pins;         // the tethers' end pins solved together exactly in each iteration (sequential_impulse only)
 };
 
 struct BlockConfig {
