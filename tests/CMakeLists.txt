@@ -18,7 +18,6 @@ endfunction()
 
 tethersim_test(statics_test LABEL physics LIBS tethersim_app)
 tethersim_test(friction_creep_test LABEL physics LIBS tethersim_app)
-tethersim_test(light_tether_test LABEL known_failing LIBS tethersim_app)
 tethersim_test(scenario_loader_test LABEL unit LIBS tethersim_scenario)
 tethersim_test(object_shape_loader_test LABEL unit LIBS tethersim_scenario)
 tethersim_test(resolved_scenario_test LABEL unit LIBS tethersim_scenario yaml-cpp)
@@ -67,11 +66,11 @@ tethersim_scene_test(spatial_test LABEL spatial FILTER "Spatial.*:Spatial/*")
 tethersim_scene_test(shapes_test LABEL shapes FILTER "ShapesAtRest.*:ShapesRoll.*:Shapes/*" KNOWN "ShapesKnownFailing.*")
 # What `tethersim plan-attachments` plans, run (`plan`).
 tethersim_scene_test(plan_test LABEL plan FILTER "Plan*")
-tethersim_scene_test(robustness_test LABEL robustness FILTER "Perturbed/*" KNOWN "PerturbedKnownFailing/*")
+tethersim_scene_test(robustness_test LABEL robustness FILTER "Perturbed/*")
 # The winch end against closed forms (`physics`; two at the default pins known_failing).
 tethersim_scene_test(winch_test LABEL physics FILTER "Winch.*" KNOWN "WinchKnownFailing.*")
-# The thesis scene with 80 links and a 1 g tether (`physics`; the 80-link tree known_failing).
-tethersim_scene_test(tether_limits_test LABEL physics FILTER "LongChain.*:LightTether.*" KNOWN "LongChainKnownFailing.*")
+# The thesis scene with 80 links and 1 g and 0.2 g tethers (`physics`).
+tethersim_scene_test(tether_limits_test LABEL physics FILTER "LongChain.*:LightTether.*")
 # Block-ground friction turned about z (label `physics`; the cases off Coulomb's cone known_failing).
 tethersim_scene_test(ground_friction_test LABEL physics FILTER "Isotropic/*:BulletRows/*" KNOWN "Oblique/*")
 tethersim_test(sweep_test LABEL cli LIBS)
@@ -100,7 +99,7 @@ if(TETHERSIM_BUILD_PYTHON)
   endforeach()
 endif()
 # The report's experiments with winches, a mixed team and a 1 kg block (`winch`).
-tethersim_scene_test(winch_scenes_test LABEL winch FILTER "Winch*")
+tethersim_scene_test(winch_scenes_test LABEL winch FILTER "Winch*-*KnownFailing*" KNOWN "*KnownFailing*")
 
 # `unit_cli_tests`: what `ctest -L "unit|cli"` runs, and the tethersim binary
 # the cli tests call; CI builds only these under the sanitizers.

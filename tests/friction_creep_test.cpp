@@ -4,10 +4,12 @@
 // iterative solver's unconverged residual under a steady load, leaked each
 // step by rows that start from zero. The defaults warm-start every row from
 // the whole last impulse (solver.complete_warmstarting, articulated warm
-// starting, factor 1, the pins' error reduction at 0.02), which stops it at
-// the default 50 iterations; with Bullet's own warm starting (factor 0.85,
-// friction, joints and multibody rows from zero) a robot crept 127 um/s at
-// 50 iterations (docs/tether-construction.md).
+// starting, both factors 1) and solve the pins directly, which stops it at
+// the default 10 iterations (measured 0.000 um/s, block and robots); with the
+// joints' share at 0.8 the robots crept 9.8 / 8.3 um/s at 10 iterations (0.3
+// at 50); with Bullet's own warm starting (factor 0.85, friction, joints and
+// multibody rows from zero) a robot crept 127 um/s at 50 iterations
+// (docs/tether-construction.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,6 +27,7 @@ constexpr double kFrom_s = 10.0;         // after the release transient
 
 struct Creep {
   double pivot_m_s = 0, robot_m_s[2] = {0, 0};
+  int iterations = 0;   // the scenario's solver.iterations
   RunResult run;
 };
 
@@ -36,13 +39,14 @@ Creep MeasureCreep(const std::vector<std::string>& solver) {
   const Scenario s = LoadScenario(testing::SourcePath("scenarios/control/hold_velocity.yaml"), set);
   Simulation sim(s);
   World& w = sim.world();
+  Creep c;
+  c.iterations = s.solver.iterations;
   const auto pivot_x = [&] {
     const BlockState b = w.Block();
     return (b.p_WB_m + b.R_WB * PivotPoint_B(s)).x();
   };
   double pivot0 = 0, r0[2] = {0, 0};
   bool marked = false;
-  Creep c;
   c.run = sim.Run(
       [&](const std::vector<double>&) {
         if (!marked && w.time_s() >= kFrom_s) {
@@ -70,7 +74,7 @@ TEST(FrictionCreep, HeldBlockAndStandingRobotsCreepBelowOneMicrometrePerSecond) 
   const Creep c = MeasureCreep({});
   ASSERT_FALSE(c.run.fault);
   ExpectNoCreep(c);
-  EXPECT_EQ(c.run.metrics.solver_iterations.min(), 50);   // no early exit without a tolerance
+  EXPECT_EQ(c.run.metrics.solver_iterations.min(), c.iterations);   // no early exit without a tolerance
 }
 
 // The early exit (solver.force_tolerance_N) with every row warm-started from

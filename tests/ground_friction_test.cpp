@@ -127,13 +127,15 @@ std::string Name(const ::testing::TestParamInfo<Pull>& i) {
 
 // The block as a multibody (block.body) with one step for both friction rows
 // of a contact (solver.isotropic_friction): isotropic at 200 iterations, along
-// the axes and between them, the block square to the world or turned; and
-// along x at the default 50 (-0.075 %).
+// the axes and between them, the block square to the world or turned; and at
+// 50 iterations along x (-0.075 %) and, since the pins are solved directly,
+// obliquely (known_failing before: the 225-degree pull turned 1.21e-5 rad
+// against 1e-5 at 200 iterations).
 INSTANTIATE_TEST_SUITE_P(Isotropic, GroundFriction,
                          ::testing::Values(Pull{0, 200}, Pull{30, 200}, Pull{45, 200}, Pull{90, 200}, Pull{135, 200},
-                                           Pull{300, 200}, Pull{0, 200, 30}, Pull{0, 200, 45},
+                                           Pull{225, 200}, Pull{300, 200}, Pull{0, 200, 30}, Pull{0, 200, 45},
                                            Pull{30, 200, 45}, Pull{45, 200, 45}, Pull{30, 200, 30}, Pull{200, 200, 15},
-                                           Pull{0, 50}),
+                                           Pull{0, 50}, Pull{45, 50}, Pull{30, 50, 45}),
                          Name);
 // Bullet's own rows meet it where the block is square to the world's axes;
 // the rigid block along the world's axes only.
@@ -146,16 +148,14 @@ INSTANTIATE_TEST_SUITE_P(BulletRows, GroundFriction,
 // Known failing (docs/control.md, "ground friction"): the rigid block pulled
 // obliquely (breakaway +8 to +11 %); with Bullet's rows, the multibody block
 // turned and pulled obliquely (it slides turning toward the world's axes:
-// breakaway -1.6 to -3.6 %, heading off by 0.04-0.07 rad); at the default 50
-// iterations, oblique pulls and the rigid block; the multibody block pulled
-// along 225 degrees, which with every row warm-started whole (the defaults)
-// turns 1.21e-5 rad against 1e-5.
+// breakaway -1.6 to -3.6 %, heading off by 0.04-0.07 rad); the rigid block
+// at 50 iterations.
 INSTANTIATE_TEST_SUITE_P(Oblique, GroundFrictionKnownFailing,
-                         ::testing::Values(Pull{225, 200}, Pull{30, 200, 0, "rigid"}, Pull{45, 200, 0, "rigid"},
+                         ::testing::Values(Pull{30, 200, 0, "rigid"}, Pull{45, 200, 0, "rigid"},
                                            Pull{135, 200, 0, "rigid"}, Pull{225, 200, 0, "rigid"},
                                            Pull{30, 200, 45, "multibody", false}, Pull{45, 200, 45, "multibody", false},
-                                           Pull{30, 200, 30, "multibody", false}, Pull{45, 50},
-                                           Pull{30, 50, 45}, Pull{90, 50, 0, "rigid"}, Pull{45, 50, 0, "rigid"}),
+                                           Pull{30, 200, 30, "multibody", false}, Pull{90, 50, 0, "rigid"},
+                                           Pull{45, 50, 0, "rigid"}),
                          Name);
 
 }  // namespace

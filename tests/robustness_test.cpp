@@ -29,11 +29,13 @@ struct Perturbation {
 };
 
 // Each perturbs one thing a user would. Without its integral the torque
-// tracker stalls on two of them in the slide (one is the 30 links
-// with a 0.4 m target; a third, the grippy ground, stalled too while the
-// block's ground friction was Bullet's rigid-body box), the robot standing
-// 0.07-0.1 N short of its tether's desired tension; the integral, growing
-// while the robot stands, makes them converge (docs/control.md, "Robustness").
+// tracker stalled on two of them in the slide while the pins were iterated
+// row by row (one is the 30 links with a 0.4 m target; a third, the
+// grippy ground, stalled too while the block's ground friction was Bullet's
+// rigid-body box), the robot standing 0.07-0.1 N short of its tether's
+// desired tension; the integral, growing while the robot stands, made them
+// converge (docs/control.md, "Robustness"). With the pins solved directly
+// the PD tracker converges on all three.
 const std::vector<Perturbation> kPerturbations = {
     {"heavy_block", {"block.mass_kg=0.13"}},
     {"light_block", {"block.mass_kg=0.07"}},
@@ -45,9 +47,10 @@ const std::vector<Perturbation> kPerturbations = {
     {"other_target", {"control.target_angle_rad=-0.45", "control.target_dx_m=0.2"}},
     {"slack_start", {"tethers.0.length_m=0.80", "tethers.1.length_m=0.60"}},
 };
-const std::vector<std::string> kTorqueStalls = {"long_links_far_target", "slack_start"};
-// The PD tracker converges on the grippy ground since the block's friction is isotropic.
-const std::vector<std::string> kPdConverges = {"grippy_ground"};
+// The PD tracker converges on the grippy ground since the block's friction is
+// isotropic, and on the long links and the slack start since the pins are
+// solved directly (before, it stalled there: docs/control.md, "Robustness").
+const std::vector<std::string> kPdConverges = {"grippy_ground", "long_links_far_target", "slack_start"};
 
 // Each run ends this long after the block settles (or at the scene's 200 s).
 const std::string kHold = "control.stop_after_settled_s=60";
@@ -81,9 +84,8 @@ TEST_P(Robustness, IsAcceptedAndConvergesAndStays) {
 
 // Every perturbation with both trackers at their defaults, and the torque
 // tracker without its integral (the PD tracker of control.tracker.ki_N_m_N_s:
-// 0) where it converges; as known failures, the PD tracker on the two slides
-// where it stalls.
-std::vector<Case> Cases(bool pd_stalls) {
+// 0) where it converges.
+std::vector<Case> Cases() {
   std::vector<Case> out;
   auto pd = [](Perturbation p) {
     p.name += "_pd_tracker";
@@ -94,18 +96,13 @@ std::vector<Case> Cases(bool pd_stalls) {
     return std::find(names.begin(), names.end(), n) != names.end();
   };
   for (const Perturbation& p : kPerturbations) {
-    if (!pd_stalls) {
-      for (const char* t : {"velocity", "torque"}) out.push_back({p, t});
-      if (in(kPdConverges, p.name)) out.push_back({pd(p), "torque"});
-    } else if (in(kTorqueStalls, p.name)) {
-      out.push_back({pd(p), "torque"});
-    }
+    for (const char* t : {"velocity", "torque"}) out.push_back({p, t});
+    if (in(kPdConverges, p.name)) out.push_back({pd(p), "torque"});
   }
   return out;
 }
 std::string Name(const ::testing::TestParamInfo<Case>& i) { return i.param.p.name + "_" + i.param.tracker; }
-INSTANTIATE_TEST_SUITE_P(Perturbed, Robustness, ::testing::ValuesIn(Cases(false)), Name);
-INSTANTIATE_TEST_SUITE_P(PerturbedKnownFailing, Robustness, ::testing::ValuesIn(Cases(true)), Name);
+INSTANTIATE_TEST_SUITE_P(Perturbed, Robustness, ::testing::ValuesIn(Cases()), Name);
 
 }  // namespace
 }  // namespace tethersim

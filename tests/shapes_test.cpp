@@ -32,11 +32,13 @@ struct AtRest {
   double mean_cop_error_m = 0;      // the force-weighted mean centre of pressure's distance from the mean centre of mass
 };
 
-// A body alone on the ground (no robots, no tethers) for `seconds`.
-AtRest RestOf(const std::string& block_yaml, double seconds) {
+// A body alone on the ground (no robots, no tethers) for `seconds`, its
+// contacts iterated to convergence (testing::kConvergedRows) unless `solver` says otherwise.
+AtRest RestOf(const std::string& block_yaml, double seconds,
+              const std::vector<std::string>& solver = {testing::kConvergedRows}) {
   const std::string text = "name: rest\nduration_s: " + std::to_string(seconds) + "\n" + block_yaml +
                            "robots: []\ntethers: []\ncontrol: {enabled: false}\n";
-  const Scenario s = LoadScenarioText(text, SourcePath("scenarios/shapes/rest.yaml"));
+  const Scenario s = LoadScenarioText(text, SourcePath("scenarios/shapes/rest.yaml"), solver);
   Simulation sim(s);
   World& w = sim.world();
   const BlockState b0 = w.Block();
@@ -76,11 +78,13 @@ AtRest RestOf(const std::string& block_yaml, double seconds) {
   return out;
 }
 
-// Measured (2 s at rest, at the origin / off it / thinner and turned): the
-// mean support force off the weight by 1.5e-6 / 1.9e-4 / 7.4e-5, the mean
-// centre of pressure 2.1e-5 / 2.4e-4 / 1.7e-4 m from the axis; pose drift
-// below 1e-6 m, turn below 4e-6 rad. Step by step the forces are noisy (see
-// ShapesKnownFailing).
+// Measured (2 s at rest, at the origin / off it / thinner and turned, 50
+// iterations): the mean support force off the weight by 1.5e-6 / 1.9e-4 /
+// 7.4e-5, the mean centre of pressure 2.1e-5 / 2.4e-4 / 1.7e-4 m from the
+// axis; pose drift below 1e-6 m, turn below 4e-6 rad. Step by step the forces
+// are noisy (see ShapesKnownFailing). At the default 10 iterations the
+// thinner, turned one turns 1.6e-5 rad in the 2 s; at 20 the mean centre of
+// pressure is 1.2 mm off the axis.
 TEST(ShapesAtRest, StandingCylinderCarriesItsWeightUnderItsAxis) {
   for (const char* block : {"block: {shape: cylinder, size_m: [0.3, 0.3, 0.5]}\n",
                             "block: {shape: cylinder, size_m: [0.3, 0.3, 0.5], x_m: 0.2, y_m: -0.1}\n",
@@ -96,8 +100,9 @@ TEST(ShapesAtRest, StandingCylinderCarriesItsWeightUnderItsAxis) {
 // The L's inertia has a product of inertia, so Bullet holds it in its
 // principal frame, 45 degrees from the body frame; the pose read back must be
 // the body frame's, and the centre of pressure the L's centroid (not the
-// middle of its bounding box, 0.048 m away). Measured: weight 4.5e-12,
-// centre of pressure 3.5e-12 m, drift 5.5e-7 m, turn 2.8e-6 rad.
+// middle of its bounding box, 0.048 m away). Measured (50 iterations): weight
+// 4.5e-12, centre of pressure 3.5e-12 m, drift 5.5e-7 m, turn 2.8e-6 rad; the
+// same at the default 10 iterations is known_failing below.
 TEST(ShapesAtRest, LShapedMeshKeepsItsPoseAndCentroid) {
   const AtRest r = RestOf("block: {shape: mesh, mesh_file: ../meshes/l_block.obj, yaw_rad: 0.3}\n", 2.0);
   EXPECT_LT(r.weight_error, 1e-9);
@@ -122,6 +127,15 @@ TEST(ShapesKnownFailing, StandingCylinderReportsItsWeightUnderItsAxisAtEachStep)
     EXPECT_LT(r.weight_error, 1e-3) << block;
     EXPECT_LT(r.cop_error_m, 1e-3) << block;
   }
+}
+
+// At the default 10 iterations the L's redundant contacts are not solved out:
+// measured, the support force 2.2e-4 off its weight and the centre of
+// pressure 0.75 mm off the centroid at the worst step.
+TEST(ShapesKnownFailing, LShapedMeshKeepsItsCentroidAtTheDefaultIterations) {
+  const AtRest r = RestOf("block: {shape: mesh, mesh_file: ../meshes/l_block.obj, yaw_rad: 0.3}\n", 2.0, {});
+  EXPECT_LT(r.weight_error, 1e-9);
+  EXPECT_LT(r.cop_error_m, 1e-9);
 }
 
 TEST(ShapesKnownFailing, LyingCylinderStaysPut) {
@@ -158,14 +172,15 @@ const std::vector<std::string> kScenes = {"cylinder_tip_velocity", "cylinder_rol
 std::string Name(const ::testing::TestParamInfo<std::string>& i) { return i.param; }
 INSTANTIATE_TEST_SUITE_P(Shapes, ShapesConverge, ::testing::ValuesIn(kScenes), Name);
 
-// The L turned +45 degrees by torque trackers, at the defaults since stop 27
-// (every multibody row warm-started from its whole last impulse): at 4.9 s,
-// with the tensions about 0.1 N, the block breaks away and spins up to 2 rad/s
-// in 0.15 s, past the target to 1.37 rad, and never comes back (final yaw
-// error -0.48 rad). The warm start puts energy in that friction should take
-// out. It converges with warmstarting_factor 0.85, 100 iterations, pin_erp
-// 0.2, Bullet's friction rows, a rigid block or no articulated warm starting
-// (docs/shapes.md).
+// The L turned +45 degrees by torque trackers, at the defaults: at 4.9 s,
+// with the tensions about 0.1 N, the block breaks away and spins up to 2
+// rad/s in 0.15 s, past the target, and never comes back (final yaw error
+// 0.49 rad). Seen since stop 27 (every multibody row warm-started from its
+// whole last impulse); it converged with warmstarting_factor 0.85, 100
+// iterations, pin_erp 0.2, Bullet's friction rows, a rigid block or no
+// articulated warm starting, and with one build of the direct pins whose
+// sums differed from this one's only in rounding: it is on an edge, not
+// cured (docs/shapes.md).
 TEST(ShapesKnownFailing, LTurnTorqueConvergesAndStays) {
   const std::string file = "scenarios/shapes/l_turn_torque.yaml";
   testing::ExpectConvergesAndStays(RunAndRecord(file), file);

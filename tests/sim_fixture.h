@@ -21,6 +21,14 @@ inline std::vector<std::string> WholeWarmStartsWithEarlyExit() {
           "solver.joint_warmstarting_factor=1", "solver.force_tolerance_N=1e-4"};
 }
 
+// The contacts and joints iterated to convergence: 50 iterations, where the
+// default 10 (enough for the tethers, whose pins are solved directly) leave a
+// body's redundant contacts and a robot's wheel hinges short of it by a few
+// parts in 1e4 (docs/tether-construction.md, direct pins). The tests of a
+// contact or winch model's exactness run here; their known-failing copies at
+// the defaults say how far those stay.
+inline const std::string kConvergedRows = "solver.iterations=50";
+
 // One sample of the world after a step.
 struct Sample {
   double t_s;

@@ -16,11 +16,15 @@ using testing::RunAndRecord;
 using testing::StatOf;
 
 constexpr double kG = 9.81;
-// Default construction (multibody, 50 iterations), measured on the symmetric
-// block: -0.08 % tension, 0.47 % noise, 0.115 % stretch (docs/tether-construction.md).
-constexpr double kTensionTol = 0.003;    // 0.3 %: against the statics answer
-constexpr double kNoiseTol = 0.01;       // std/mean over the last 5 s
-constexpr double kStretchTol = 0.002;    // 0.2 % of the length
+// The defaults (multibody chains, their pins solved directly, 10 iterations),
+// measured on the symmetric block: +0.0064 % tension, 0.40 % noise (the
+// block's slow swing), 1.1e-6 stretch; on the hanging line below 1e-5 and
+// 4e-15 (docs/tether-construction.md). Before the pins were solved directly
+// (50 iterations, row by row): -0.08 %, 0.47 %, 0.115 %, tested at 0.3 %, 1 %
+// and 0.2 %.
+constexpr double kTensionTol = 2e-4;     // 0.02 %: against the statics answer
+constexpr double kNoiseTol = 0.006;      // std/mean over the last 5 s
+constexpr double kStretchTol = 1e-5;     // 0.001 % of the length
 constexpr double kSettle_s = 1.0;        // samples before this are the release transient
 // The 3x2 system leaves the tethers' weight out: measured 0.46 % off (asymmetric block).
 constexpr double kMasslessModelTol = 0.01;
@@ -75,14 +79,17 @@ TEST(Example1, SymmetricMatchesHeavyChainClosedForm) {
 // The early exit (solver.force_tolerance_N 1e-4 N) with every row
 // warm-started from its whole last impulse: the block-end tension keeps the
 // heavy-chain answer while a step needs a few iterations of the 50. Measured
-// (as asserted): block ends +0.0016 / +0.0058 %, stretch 0.0027 %, tension
-// noise 0.870 / 0.866 % against the 1 %, 7.6 iterations a step.
+// before the pins were solved directly (as asserted): block ends +0.0016 /
+// +0.0058 %, stretch 0.0027 %, tension noise 0.870 / 0.866 % against the
+// issue's 1 %, 7.6 iterations a step.
 TEST(Example1, SymmetricMatchesHeavyChainWithTheEarlyExit) {
   constexpr double kTol = 2e-4;              // 0.02 %
   constexpr double kStretch = 1e-4;          // 0.01 %
+  constexpr double kNoise = 0.01;            // the 1 %
   constexpr double kMeanIterationsBelow = 15;
-  const auto r =
-      RunAndRecord("scenarios/statics/suspended_symmetric.yaml", testing::WholeWarmStartsWithEarlyExit());
+  std::vector<std::string> solver = testing::WholeWarmStartsWithEarlyExit();
+  solver.push_back("solver.iterations=50");
+  const auto r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml", solver);
   ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
   const double exact = SymmetricExact_N(r.scenario);
   for (int i = 0; i < 2; ++i) {
@@ -91,7 +98,7 @@ TEST(Example1, SymmetricMatchesHeavyChainWithTheEarlyExit) {
     const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].stretch; });
     EXPECT_LT(st.max, kStretch) << "tether " << i;
     const auto n = StatOf(r, r.scenario.duration_s - 5.0, [i](const auto& s) { return s.tethers[i].tension_N; });
-    EXPECT_LT(n.rel_std, kNoiseTol) << "tether " << i;
+    EXPECT_LT(n.rel_std, kNoise) << "tether " << i;
     std::printf("tether %d: %+.4f %%, stretch %.4f %%, noise %.3f %%\n", i, 100 * (be.mean / exact - 1),
                 100 * st.max, 100 * n.rel_std);
   }
@@ -228,6 +235,24 @@ TEST_P(LightTether, SymmetricBlockEndMatchesCatenary) {
     EXPECT_LT(st.max, 1e-5) << "tether " << i;
     const auto n = StatOf(r, r.scenario.duration_s - 5.0, [i](const auto& s) { return s.tethers[i].tension_N; });
     EXPECT_LT(n.rel_std, 0.002) << "tether " << i;
+  }
+}
+
+// The same at the defaults (multibody chains, the pins solved directly).
+TEST_P(LightTether, SymmetricBlockEndMatchesCatenaryAtTheDefaults) {
+  const auto r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml",
+                              {"tether.link_inertia_scale=20", "tether.mass_kg=" + std::to_string(GetParam())});
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  const double exact = SymmetricExact_N(r.scenario);
+  for (int i = 0; i < 2; ++i) {
+    const auto be = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].block_end_N; });
+    EXPECT_NEAR(be.mean, exact, 2e-4 * exact) << "tether " << i;
+    const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].stretch; });
+    EXPECT_LT(st.max, 1e-5) << "tether " << i;
+    const auto n = StatOf(r, r.scenario.duration_s - 5.0, [i](const auto& s) { return s.tethers[i].tension_N; });
+    EXPECT_LT(n.rel_std, 0.002) << "tether " << i;
+    std::printf("%g kg, tether %d: %+.5f %%, stretch %.2e, noise %.4f %%\n", GetParam(), i,
+                100 * (be.mean / exact - 1), st.max, 100 * n.rel_std);
   }
 }
 

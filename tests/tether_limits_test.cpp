@@ -1,13 +1,12 @@
 // Long and light tethers in the thesis scene (2 robots, controller on): 80
-// links per tether, and a 1 g tether. With the links' own rotational
-// inertia both tear at the default 1 ms step (the explicit integration of
-// the light links is unstable there, whatever the construction or solver;
-// docs/tether-construction.md). With it scaled by 16 they run at 1 ms:
-// 80 links, at the defaults of stop 27, stretch 0.146 % (multibody) and
-// 0.208 % (tree, against 0.047 % with the pins' error reduction at 0.2: the
-// tree's case is known_failing, docs/tether-construction.md); before them
-// 0.047 % and 0.025 %. 1 g with the tree and the direct solve 0.088 %
-// (measured before stop 27, which does not change the MLCP solve's pins).
+// links per tether, a 1 g and a 0.2 g tether (a fishing line). With the
+// links' own rotational inertia they tear at the default 1 ms step (the
+// explicit integration of the light links is unstable there, whatever the
+// construction or solver; docs/tether-construction.md). With it scaled by 16
+// (20 for 0.2 g) they run at 1 ms. Measured at the defaults (the pins solved
+// directly): 80 links, stretch 0.038 % (multibody) and 0.066 % (tree; 0.208 %
+// at stop 27's defaults, the pins iterated row by row); 1 g 0.023 %, 0.2 g
+// 0.039 %, against the 0.1 %.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -40,13 +39,30 @@ void ExpectEightyLinksRun(const std::string& construction) {
 }
 
 TEST(LongChain, ThesisSceneRunsWithEightyLinks) { ExpectEightyLinksRun("multibody"); }
-TEST(LongChainKnownFailing, ThesisSceneRunsWithEightyLinksAsATree) { ExpectEightyLinksRun("tree"); }
+TEST(LongChain, ThesisSceneRunsWithEightyLinksAsATree) { ExpectEightyLinksRun("tree"); }
+
+constexpr double kLightStretchTol = 0.001;   // the 0.1 %
 
 TEST(LightTether, ThesisSceneRunsWithOneGramTether) {
-  const RunResult r = RunThesis({"tether.mass_kg=0.001", "tether.construction=tree", "solver.type=dantzig",
-                                 "tether.link_inertia_scale=16"});
+  const RunResult r = RunThesis({"tether.mass_kg=0.001", "tether.link_inertia_scale=16"});
   ASSERT_FALSE(r.fault) << r.fault->ToString();
-  EXPECT_LT(MaxStretch(r), 0.001);
+  EXPECT_LT(MaxStretch(r), kLightStretchTol);
+}
+
+TEST(LightTether, ThesisSceneRunsWithFifthOfAGramTether) {
+  const RunResult r = RunThesis({"tether.mass_kg=0.0002", "tether.link_inertia_scale=20"});
+  ASSERT_FALSE(r.fault) << r.fault->ToString();
+  EXPECT_LT(MaxStretch(r), kLightStretchTol);
+}
+
+// The tree with the direct MLCP solve, as these ran before the pins were
+// solved directly: 1 g stretched 0.088 % at 50 iterations (the MLCP solve
+// falls back on them); at the default 10 it is 0.51 %.
+TEST(LightTether, ThesisSceneRunsWithOneGramTetherAsATreeWithTheMlcpSolve) {
+  const RunResult r = RunThesis({"tether.mass_kg=0.001", "tether.construction=tree", "solver.type=dantzig",
+                                 "tether.link_inertia_scale=16", testing::kConvergedRows});
+  ASSERT_FALSE(r.fault) << r.fault->ToString();
+  EXPECT_LT(MaxStretch(r), kLightStretchTol);
 }
 
 }  // namespace

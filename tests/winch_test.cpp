@@ -16,22 +16,25 @@ namespace {
 using testing::RunAndRecord;
 using testing::StatOf;
 
-// Measured at the defaults (multibody chain, 50 iterations): at a constant
-// speed the drum-end tension within 2.3e-5 of the closed form (the speed
-// row's residual), under a constant torque or the brake the accelerations
-// and tensions within 5e-9; stretch 1.1e-5, no noise (docs/winches.md).
+// Measured (multibody chain, 50 iterations, before the pins were solved
+// directly): at a constant speed the drum-end tension within 2.3e-5 of the
+// closed form (the speed row's residual), under a constant torque or the
+// brake the accelerations and tensions within 5e-9; stretch 1.1e-5, no noise
+// (docs/winches.md). The accelerating drums run with their rows iterated to
+// convergence (testing::kConvergedRows): at the default 10 iterations the
+// drum's rope and limit rows, iterated, leave 1.5e-6 on the torque-driven
+// acceleration and 1.6e-7 to 2.7e-6 on the robot's (known_failing below).
 constexpr double kTensionTol = 2e-4;     // relative, against the closed form at a constant speed
 constexpr double kExactTol = 1e-6;       // relative, accelerating under a torque or the brake
 constexpr double kNoiseTol = 1e-3;       // std/mean after the start
 constexpr double kStretchTol = 5e-5;     // of the tether's length
 constexpr double kStart_s = 0.2;         // samples before this are the start
 // The two tests of an accelerating drum on a lowered or a rolling load run with
-// the pins' error reduction at 0.2 (the default before static friction was made
-// to hold): at the default 0.02 the chain's end pins lag while the drum
-// accelerates, measured 3.3e-6 off the brake's closed form and, on the robot,
-// 1.3e-4 on the acceleration, 1.5e-4 on the tensions, stretch 4.8e-5
-// (docs/winches.md). That is the solver's drift, not the winch model these test;
-// the same tests at the default pins are known_failing.
+// the pins' error reduction at 0.2 too: at stop 27's 0.02 the chain's end pins
+// lagged while the drum accelerated, 3.3e-6 off the brake's closed form and,
+// on the robot, 1.3e-4 on the acceleration, 1.5e-4 on the tensions, stretch
+// 4.8e-5 (docs/winches.md). That is the solver's drift, not the winch model
+// these test; the same tests at the defaults are known_failing.
 const std::string kPinsCorrected = "solver.pin_erp=0.2";
 
 struct Masses {
@@ -97,12 +100,13 @@ TEST(Winch, TreeConstructionReadsTheSameWeights) {
   EXPECT_GT(r.samples.back().block.p_WB_m.z(), r.samples.front().block.p_WB_m.z() + 0.1) << "reeled in";
 }
 
-TEST(Winch, ConstantTorqueAcceleratesAsTheClosedForm) {
-  // (m + J / r^2) a = tau / r - friction / r - m g, with m the block's and the
-  // tether's mass; the block end carries m_block (g + a).
-  const auto r = RunAndRecord("scenarios/winch/hoist.yaml",
-                              {"duration_s=0.3", "tether.damping_1_s=0", "tethers[0].end.winch.mode=torque",
-                               "tethers[0].end.winch.torque_N_m=0.02", "tethers[0].end.winch.max_speed_rad_s=1000"});
+// (m + J / r^2) a = tau / r - friction / r - m g, with m the block's and the
+// tether's mass; the block end carries m_block (g + a).
+void ExpectConstantTorqueAcceleratesAsTheClosedForm(const std::vector<std::string>& solver) {
+  std::vector<std::string> set = {"duration_s=0.3", "tether.damping_1_s=0", "tethers[0].end.winch.mode=torque",
+                                  "tethers[0].end.winch.torque_N_m=0.02", "tethers[0].end.winch.max_speed_rad_s=1000"};
+  set.insert(set.end(), solver.begin(), solver.end());
+  const auto r = RunAndRecord("scenarios/winch/hoist.yaml", set);
   ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
   const Masses m = MassesOf(r.scenario);
   const WinchConfig& w = r.scenario.tethers[0].end.winch;
@@ -114,6 +118,13 @@ TEST(Winch, ConstantTorqueAcceleratesAsTheClosedForm) {
   EXPECT_NEAR(block.mean, m.block_kg * (m.g + a), kExactTol * m.block_kg * (m.g + a));
   EXPECT_NEAR(drum.mean, mass * (m.g + a), kExactTol * mass * (m.g + a));
   EXPECT_LT(block.rel_std, kNoiseTol);
+}
+
+TEST(Winch, ConstantTorqueAcceleratesAsTheClosedForm) {
+  ExpectConstantTorqueAcceleratesAsTheClosedForm({testing::kConvergedRows});
+}
+TEST(WinchKnownFailing, ConstantTorqueAcceleratesAsTheClosedFormAtTheDefaults) {
+  ExpectConstantTorqueAcceleratesAsTheClosedForm({});
 }
 
 // (m + J / r^2) a_down = m g - (brake + friction) / r.
@@ -133,8 +144,8 @@ void ExpectBrakeLowersAsTheClosedForm(const std::vector<std::string>& solver) {
   EXPECT_LT(stretch.max, kStretchTol);
 }
 
-TEST(Winch, BrakeLowersAsTheClosedForm) { ExpectBrakeLowersAsTheClosedForm({kPinsCorrected}); }
-TEST(WinchKnownFailing, BrakeLowersAsTheClosedFormAtTheDefaultPins) { ExpectBrakeLowersAsTheClosedForm({}); }
+TEST(Winch, BrakeLowersAsTheClosedForm) { ExpectBrakeLowersAsTheClosedForm({kPinsCorrected, testing::kConvergedRows}); }
+TEST(WinchKnownFailing, BrakeLowersAsTheClosedFormAtTheDefaults) { ExpectBrakeLowersAsTheClosedForm({}); }
 
 // The block's sinking speed over [t0, end] of a run.
 double SinkRate_m_s(const testing::Recorded& r, double t0) {
@@ -232,8 +243,10 @@ void ExpectDrumOnARobotReelsItInAsTheClosedForm(const std::vector<std::string>& 
   EXPECT_NEAR(tree_block.mean, M * a, 1e-3 * M * a);
 }
 
-TEST(Winch, DrumOnARobotReelsItInAsTheClosedForm) { ExpectDrumOnARobotReelsItInAsTheClosedForm({kPinsCorrected}); }
-TEST(WinchKnownFailing, DrumOnARobotReelsItInAsTheClosedFormAtTheDefaultPins) {
+TEST(Winch, DrumOnARobotReelsItInAsTheClosedForm) {
+  ExpectDrumOnARobotReelsItInAsTheClosedForm({kPinsCorrected, testing::kConvergedRows});
+}
+TEST(WinchKnownFailing, DrumOnARobotReelsItInAsTheClosedFormAtTheDefaults) {
   ExpectDrumOnARobotReelsItInAsTheClosedForm({});
 }
 

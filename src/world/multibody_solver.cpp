@@ -32,14 +32,13 @@ btScalar MultiBodySolver::solveGroupCacheFriendlySetup(btCollisionObject** bodie
     WarmStartFriction(last, info);
     WarmStartJoints();
   }
-  pins_.resize(0);
-  if (options_.direct_pins) SetUpDirectPins();
+  if (options_.direct_pins) SetUpDirectRows();
   return r;
 }
 
 btScalar MultiBodySolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int num_bodies,
                                                         const btContactSolverInfo& info) {
-  ReturnDirectPins();
+  RestoreDirectRows();
   if (!options_.complete_warmstarting)
     return btMultiBodyConstraintSolver::solveGroupCacheFriendlyFinish(bodies, num_bodies, info);
   RecordJointImpulses();
@@ -61,7 +60,7 @@ btScalar MultiBodySolver::solveSingleIteration(int iteration, btCollisionObject*
   if (exit_early && iteration == 0) UpdateImpulses(false);   // the rows as set up and warm-started
   const btScalar rows = btMultiBodyConstraintSolver::solveSingleIteration(
       iteration, bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug_draw);
-  const btScalar r = std::max(rows, pins_.size() > 0 ? SolveDirectPins() : btScalar(0));
+  const btScalar r = std::max(rows, direct_.empty() ? btScalar(0) : SolveDirectRows());
   if (!exit_early) return r;
   // Bullet's loop ends the iterations once the returned residual is at most its threshold (>= 0).
   return UpdateImpulses(true) <= options_.force_tolerance_N * info.m_timeStep ? btScalar(0) : r;
@@ -87,7 +86,6 @@ btScalar MultiBodySolver::UpdateImpulses(bool compare) {
   visit(m_tmpSolverContactFrictionConstraintPool);
   visit(m_tmpSolverContactRollingFrictionConstraintPool);
   visit(m_multiBodyNonContactConstraints);
-  visit(pins_);
   visit(m_multiBodyNormalContactConstraints);
   visit(m_multiBodyFrictionContactConstraints);
   visit(m_multiBodyTorsionalFrictionContactConstraints);
@@ -97,6 +95,7 @@ btScalar MultiBodySolver::UpdateImpulses(bool compare) {
 
 namespace {
 
+// A tether's end pin or a winch weld: Bullet's bilateral multibody constraints.
 bool IsPinRow(const btMultiBodySolverConstraint& row) {
   const btMultiBodyConstraint* c = row.m_orgConstraint;
   return row.m_jacDiagABInv > 0 &&
@@ -105,116 +104,120 @@ bool IsPinRow(const btMultiBodySolverConstraint& row) {
 
 }  // namespace
 
-bool MultiBodySolver::SetUpDirectPins() {
-  btMultiBodyConstraintArray& rows = m_multiBodyNonContactConstraints;
-  std::vector<int> chosen;
-  for (int i = 0; i < rows.size(); ++i)
-    if (IsPinRow(rows[i])) chosen.push_back(i);
-  const int n = static_cast<int>(chosen.size());
-  if (n == 0) return false;
-  Eigen::MatrixXd& coupling = pin_matrix_;
-  coupling.resize(n, n);
-  // J M^-1 J^T is symmetric: the lower triangle is the upper's mirror.
-  for (int a = 0; a < n; ++a) {
-    for (int b = a; b < n; ++b) coupling(b, a) = coupling(a, b) = Coupling(rows[chosen[a]], rows[chosen[b]]);
-    const btMultiBodySolverConstraint& c = rows[chosen[a]];
-    coupling(a, a) += c.m_cfm / c.m_jacDiagABInv;   // a soft row: its impulse eases its own equation
+bool MultiBodySolver::SetUpDirectRows() {
+  direct_.clear();
+  for (int i = 0; i < m_multiBodyNonContactConstraints.size(); ++i) {
+    btMultiBodySolverConstraint& c = m_multiBodyNonContactConstraints[i];
+    if (!IsPinRow(c)) continue;
+    direct_.push_back({{{c.m_multiBodyA, c.m_jacAindex, c.m_deltaVelAindex, c.m_solverBodyIdA, c.m_contactNormal1,
+                         c.m_relpos1CrossNormal, c.m_angularComponentA},
+                        {c.m_multiBodyB, c.m_jacBindex, c.m_deltaVelBindex, c.m_solverBodyIdB, c.m_contactNormal2,
+                         c.m_relpos2CrossNormal, c.m_angularComponentB}},
+                       &c.m_appliedImpulse,
+                       &c.m_rhs,
+                       &c.m_jacDiagABInv,
+                       &c.m_cfm,
+                       c.m_rhs,
+                       c.m_jacDiagABInv,
+                       c.m_cfm,
+                       c.m_lowerLimit,
+                       c.m_upperLimit});
   }
-  pin_coupling_.compute(coupling);
-  if (pin_coupling_.info() != Eigen::Success || !pin_coupling_.isPositive() ||
-      !(pin_coupling_.vectorD().minCoeff() > 0))
-    return false;
-  btMultiBodyConstraintArray rest;
-  std::size_t next = 0;
-  for (int i = 0; i < rows.size(); ++i) {
-    if (next < chosen.size() && chosen[next] == i) {
-      pins_.push_back(rows[i]);
-      ++next;
-    } else {
-      rest.push_back(rows[i]);
+  const int n = static_cast<int>(direct_.size());
+  if (n == 0) return false;
+  // The rows that share a body couple: list each moving body's rows.
+  std::unordered_map<const void*, std::vector<std::pair<int, int>>> on_body;   // body -> (row, side)
+  for (int k = 0; k < n; ++k) {
+    for (int e = 0; e < 2; ++e) {
+      const DirectSide& side = direct_[k].side[e];
+      if (side.multibody) {
+        on_body[side.multibody].push_back({k, e});
+      } else if (side.solver_body >= 0 && m_tmpSolverBodyPool[side.solver_body].m_originalBody) {
+        on_body[&m_tmpSolverBodyPool[side.solver_body]].push_back({k, e});
+      }
     }
   }
-  rows = rest;
-  pin_residual_.resize(n);
+  // J M^-1 J^T, symmetric: each pair of sides on one body once, mirrored.
+  Eigen::MatrixXd& m = direct_matrix_;
+  m.setZero(n, n);
+  for (const auto& [body, sides] : on_body) {
+    for (std::size_t x = 0; x < sides.size(); ++x) {
+      for (std::size_t y = x; y < sides.size(); ++y) {
+        const auto [i, ei] = sides[x];
+        const auto [j, ej] = sides[y];
+        const btScalar a = SideCoupling(direct_[i].side[ei], direct_[j].side[ej]);
+        m(i, j) += a;
+        if (i != j || x != y) m(j, i) += a;   // the mirror; or a row's two sides on one body, each pushing the other
+      }
+    }
+  }
+  // A soft row: its impulse eases its own equation.
+  for (int k = 0; k < n; ++k) m(k, k) += direct_[k].cfm / direct_[k].jac_diag_inv;
+  direct_coupling_.compute(m);
+  if (direct_coupling_.info() != Eigen::Success || !direct_coupling_.isPositive() ||
+      !(direct_coupling_.vectorD().minCoeff() > 0)) {
+    direct_.clear();   // singular: the rows iterate as Bullet's
+    return false;
+  }
+  // Bullet's own pass leaves these rows as they are: no target, no step.
+  for (DirectRow& d : direct_) *d.pool_rhs = *d.pool_jac_diag_inv = *d.pool_cfm = 0;
+  direct_residual_.resize(n);
   return true;
 }
 
-btScalar MultiBodySolver::SolveDirectPins() {
-  const int n = pins_.size();
+btScalar MultiBodySolver::SolveDirectRows() {
+  const int n = static_cast<int>(direct_.size());
   for (int k = 0; k < n; ++k) {
-    const btMultiBodySolverConstraint& c = pins_[k];
+    const DirectRow& d = direct_[k];
     // The row's equation in velocities: rhs / jacDiagABInv is its target change.
-    pin_residual_[k] = (c.m_rhs - c.m_appliedImpulse * c.m_cfm) / c.m_jacDiagABInv - RowVelocity(c);
+    direct_residual_[k] = (d.rhs - *d.applied * d.cfm) / d.jac_diag_inv - SideVelocity(d.side[0]) - SideVelocity(d.side[1]);
   }
-  Eigen::VectorXd& step = pin_step_;
-  step = pin_coupling_.solve(pin_residual_);
+  direct_step_ = direct_coupling_.solve(direct_residual_);
   btScalar largest = 0;
   for (int k = 0; k < n; ++k) {
-    btMultiBodySolverConstraint& c = pins_[k];
-    const btScalar impulse = std::clamp<btScalar>(c.m_appliedImpulse + step[k], c.m_lowerLimit, c.m_upperLimit);
-    const btScalar change = impulse - c.m_appliedImpulse;
-    c.m_appliedImpulse = impulse;
-    if (change != 0) ApplyRowImpulse(c, change);
+    DirectRow& d = direct_[k];
+    const btScalar impulse = std::clamp<btScalar>(*d.applied + direct_step_[k], d.lower, d.upper);
+    const btScalar change = impulse - *d.applied;
+    *d.applied = impulse;
+    if (change != 0) {
+      for (const DirectSide& side : d.side)
+        ApplySideImpulse({side.multibody, side.jac_index, side.delta_vel_index, side.solver_body, side.normal,
+                          side.angular},
+                         change);
+    }
     largest = std::max(largest, change * change);
   }
   return largest;
 }
 
-void MultiBodySolver::ReturnDirectPins() {
-  for (int k = 0; k < pins_.size(); ++k) m_multiBodyNonContactConstraints.push_back(pins_[k]);
-  pins_.resize(0);
-}
-
-btScalar MultiBodySolver::RowVelocity(const btMultiBodySolverConstraint& c) const {
-  btScalar v = 0;
-  const auto side = [&](const btMultiBody* mb, int jac, int dv, int body, const btVector3& normal,
-                        const btVector3& relpos_x_normal) {
-    if (mb) {
-      const int ndof = mb->getNumDofs() + 6;
-      v += Span(&m_data.m_jacobians[jac], ndof).dot(Span(&m_data.m_deltaVelocities[dv], ndof));
-    } else if (body >= 0) {
-      const btSolverBody& b = m_tmpSolverBodyPool[body];
-      v += normal.dot(b.m_deltaLinearVelocity) + relpos_x_normal.dot(b.m_deltaAngularVelocity);
-    }
-  };
-  side(c.m_multiBodyA, c.m_jacAindex, c.m_deltaVelAindex, c.m_solverBodyIdA, c.m_contactNormal1, c.m_relpos1CrossNormal);
-  side(c.m_multiBodyB, c.m_jacBindex, c.m_deltaVelBindex, c.m_solverBodyIdB, c.m_contactNormal2, c.m_relpos2CrossNormal);
-  return v;
-}
-
-btScalar MultiBodySolver::Coupling(const btMultiBodySolverConstraint& i, const btMultiBodySolverConstraint& j) const {
-  struct Side {
-    const btMultiBody* mb;
-    int jac;
-    int body;
-    const btVector3* normal;
-    const btVector3* relpos_x_normal;   // the reading row's
-    const btVector3* angular;           // the pushing row's: I^-1 (r x n)
-  };
-  const Side si[2] = {{i.m_multiBodyA, i.m_jacAindex, i.m_solverBodyIdA, &i.m_contactNormal1, &i.m_relpos1CrossNormal,
-                       &i.m_angularComponentA},
-                      {i.m_multiBodyB, i.m_jacBindex, i.m_solverBodyIdB, &i.m_contactNormal2, &i.m_relpos2CrossNormal,
-                       &i.m_angularComponentB}};
-  const Side sj[2] = {{j.m_multiBodyA, j.m_jacAindex, j.m_solverBodyIdA, &j.m_contactNormal1, &j.m_relpos1CrossNormal,
-                       &j.m_angularComponentA},
-                      {j.m_multiBodyB, j.m_jacBindex, j.m_solverBodyIdB, &j.m_contactNormal2, &j.m_relpos2CrossNormal,
-                       &j.m_angularComponentB}};
-  btScalar a = 0;
-  for (const Side& r : si) {
-    for (const Side& p : sj) {
-      if (r.mb || p.mb) {
-        if (r.mb != p.mb) continue;
-        const int ndof = r.mb->getNumDofs() + 6;
-        a += Span(&m_data.m_jacobians[r.jac], ndof).dot(Span(&m_data.m_deltaVelocitiesUnitImpulse[p.jac], ndof));
-      } else if (r.body >= 0 && r.body == p.body) {
-        const btSolverBody& b = m_tmpSolverBodyPool[r.body];
-        if (!b.m_originalBody) continue;
-        a += r.normal->dot(*p.normal * b.internalGetInvMass() * b.m_linearFactor) +
-             r.relpos_x_normal->dot(*p.angular * b.m_angularFactor);
-      }
-    }
+void MultiBodySolver::RestoreDirectRows() {
+  for (DirectRow& d : direct_) {
+    *d.pool_rhs = d.rhs;
+    *d.pool_jac_diag_inv = d.jac_diag_inv;
+    *d.pool_cfm = d.cfm;
   }
-  return a;
+  direct_.clear();
+}
+
+btScalar MultiBodySolver::SideVelocity(const DirectSide& side) const {
+  if (side.multibody) {
+    const int ndof = side.multibody->getNumDofs() + 6;
+    return Span(&m_data.m_jacobians[side.jac_index], ndof).dot(Span(&m_data.m_deltaVelocities[side.delta_vel_index], ndof));
+  }
+  if (side.solver_body < 0) return 0;
+  const btSolverBody& b = m_tmpSolverBodyPool[side.solver_body];
+  return side.normal.dot(b.m_deltaLinearVelocity) + side.relpos_x_normal.dot(b.m_deltaAngularVelocity);
+}
+
+btScalar MultiBodySolver::SideCoupling(const DirectSide& reading, const DirectSide& pushing) const {
+  if (reading.multibody) {
+    const int ndof = reading.multibody->getNumDofs() + 6;
+    return Span(&m_data.m_jacobians[reading.jac_index], ndof)
+        .dot(Span(&m_data.m_deltaVelocitiesUnitImpulse[pushing.jac_index], ndof));
+  }
+  const btSolverBody& b = m_tmpSolverBodyPool[reading.solver_body];
+  return reading.normal.dot(pushing.normal * b.internalGetInvMass() * b.m_linearFactor) +
+         reading.relpos_x_normal.dot(pushing.angular * b.m_angularFactor);
 }
 
 void MultiBodySolver::RecordJointImpulses() {

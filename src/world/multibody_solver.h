@@ -118,18 +118,37 @@ class MultiBodySolver : public btMultiBodyConstraintSolver {
   void ApplySideImpulse(const RowSide& side, btScalar impulse);
   void ApplyRowImpulse(btSolverConstraint& row, btScalar impulse);
 
-  // Moves the pins' rows out of Bullet's pool into pins_ and factors their
-  // coupling; false (rows left in the pool) if the coupling is singular.
-  bool SetUpDirectPins();
-  // One exact solve of the pins' rows against every other row's current
-  // impulse; returns the largest squared impulse change (N s)^2.
-  btScalar SolveDirectPins();
-  // The rows' pins back into Bullet's pool, for its write-back.
-  void ReturnDirectPins();
-  // A row's velocity change since the step began, from the solver's deltas (m/s).
-  btScalar RowVelocity(const btMultiBodySolverConstraint& row) const;
-  // The change of row i's velocity per unit impulse on row j (m/s per N s).
-  btScalar Coupling(const btMultiBodySolverConstraint& i, const btMultiBodySolverConstraint& j) const;
+  // One side of a row solved directly: a multibody's Jacobian (jac_index,
+  // delta_vel_index) or a rigid solver body's linear and angular parts.
+  struct DirectSide {
+    btMultiBody* multibody;
+    int jac_index;
+    int delta_vel_index;
+    int solver_body;
+    btVector3 normal;
+    btVector3 relpos_x_normal;   // (r x n): what the row reads of the body's turning
+    btVector3 angular;           // I^-1 (r x n): how the row's impulse turns the body
+  };
+  // A row solved directly, its impulse kept in Bullet's pool row, whose own
+  // target, step and softness are zeroed (Bullet's pass then leaves it) and
+  // restored before Bullet's write-back.
+  struct DirectRow {
+    DirectSide side[2];
+    btScalar* applied;
+    btScalar *pool_rhs, *pool_jac_diag_inv, *pool_cfm;
+    btScalar rhs, jac_diag_inv, cfm, lower, upper;
+  };
+  // Collects the pins' rows and factors their coupling; false (rows left to
+  // Bullet) if there are none or the coupling is singular.
+  bool SetUpDirectRows();
+  // One exact solve of those rows against every other row's current impulse;
+  // returns the largest squared impulse change (N s)^2.
+  btScalar SolveDirectRows();
+  void RestoreDirectRows();
+  // A side's velocity change since the step began, from the solver's deltas (m/s).
+  btScalar SideVelocity(const DirectSide& side) const;
+  // The change of `reading`'s velocity per unit impulse on `pushing`, two sides on one body (m/s per N s).
+  btScalar SideCoupling(const DirectSide& reading, const DirectSide& pushing) const;
 
   // Stores every row's impulse, pool after pool, in impulses_; with
   // `compare`, returns the largest change from what impulses_ held (N s).
@@ -137,10 +156,10 @@ class MultiBodySolver : public btMultiBodyConstraintSolver {
 
   MultiBodySolverOptions options_;
   std::vector<btScalar> impulses_;
-  btMultiBodyConstraintArray pins_;
-  Eigen::MatrixXd pin_matrix_;   // the pins' rows' coupling, J M^-1 J^T (m/s per N s)
-  Eigen::LDLT<Eigen::MatrixXd> pin_coupling_;
-  Eigen::VectorXd pin_residual_, pin_step_;
+  std::vector<DirectRow> direct_;
+  Eigen::MatrixXd direct_matrix_;   // the direct rows' coupling, J M^-1 J^T (m/s per N s)
+  Eigen::LDLT<Eigen::MatrixXd> direct_coupling_;
+  Eigen::VectorXd direct_residual_, direct_step_;
   int iterations_ = 0;
   // Each joint's row impulses at the end of the last step it was solved in.
   std::unordered_map<const btTypedConstraint*, std::vector<btScalar>> joint_impulses_;
