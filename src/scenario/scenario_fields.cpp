@@ -409,7 +409,10 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
 
   SolverConfig& so = s.solver;
   k.Num(so.time_step_s, "solver.time_step_s", "s", 1e-6, 0.1, "fixed physics time step");
-  k.Int(so.iterations, "solver.iterations", 1, 10000, "constraint solver iterations per step");
+  k.Int(so.iterations, "solver.iterations", 1, 10000,
+        "constraint solver iterations per step; with direct_pins the tethers' pins are exact in each, and the "
+        "iterations are the contacts' and joints': 10 hold the tethers and static friction, 50 solve out a body's "
+        "redundant ground contacts and a winch's rows to 1e-6 (docs/tether-construction.md, direct pins)");
   k.NonNeg(so.residual_threshold, "solver.residual_threshold", "(m/s)^2",
            "the solver stops early once its squared velocity residual is below this (0: always all iterations)");
   k.NonNeg(so.force_tolerance_N, "solver.force_tolerance_N", "N",
@@ -435,7 +438,8 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
          "multibody world (not rigid_chain) only");
   k.Num(so.joint_warmstarting_factor, "solver.joint_warmstarting_factor", "", 0.0, 1.0,
         "with complete_warmstarting, the share of the last step's impulse each joint row starts from; below 1 the "
-        "internal stress among a robot's redundant wheel hinges dies away (docs/tether-construction.md)");
+        "internal stress among a robot's redundant wheel hinges dies away, but what it drops leaks: at 10 "
+        "iterations 0.8 lets standing robots creep 9 um/s (docs/tether-construction.md)");
   k.Bool(so.isotropic_friction, "solver.isotropic_friction",
          "the two friction rows of each multibody contact (a multibody block, tether links) take one step size, so that "
          "sliding friction opposes the slip in every direction; Bullet's own rows take a step each, which turns a body "
@@ -450,8 +454,9 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
   k.Num(so.erp, "solver.erp", "", 0.0, 1.0, "error reduction of Bullet's typed joints: the robots' wheel hinges and the rigid_chain links", true);
   k.Num(so.pin_erp, "solver.pin_erp", "", 0.0, 1.0,
         "error reduction of the multibody constraints, the tethers' end pins (multibody and tree constructions, "
-        "iterative solvers sequential_impulse and nncg; the MLCP solvers use solver.erp); iterated row by row "
-        "(direct_pins false) and warm-started from the whole last impulse the pins ring above about 0.02 "
+        "iterative solvers sequential_impulse and nncg; the MLCP solvers use solver.erp); solved directly "
+        "(direct_pins) they ring at 0.2 in one paper scene at 10 iterations; iterated row by row (direct_pins "
+        "false) and warm-started from the whole last impulse they ring above about 0.02: set 0.02 there "
         "(docs/tether-construction.md)",
         true);
   k.Num(so.contact_erp, "solver.contact_erp", "", 0.0, 1.0, "contact error reduction parameter", true);
