@@ -67,7 +67,7 @@ tethersim_scene_test(shapes_test LABEL shapes FILTER "ShapesAtRest.*:ShapesRoll.
 # What `tethersim plan-attachments` plans, run (`plan`).
 tethersim_scene_test(plan_test LABEL plan FILTER "Plan*")
 tethersim_scene_test(robustness_test LABEL robustness FILTER "Perturbed/*")
-# The winch end against closed forms (`physics`; two at the default pins known_failing).
+# The winch end against closed forms (`physics`; three at the default iterations known_failing).
 tethersim_scene_test(winch_test LABEL physics FILTER "Winch.*" KNOWN "WinchKnownFailing.*")
 # The thesis scene with 80 links and 1 g and 0.2 g tethers (`physics`).
 tethersim_scene_test(tether_limits_test LABEL physics FILTER "LongChain.*:LightTether.*")

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "sim_fixture.h"
 #include "tethersim/math/grasp_map.h"
@@ -18,8 +19,9 @@ using testing::StatOf;
 constexpr double kG = 9.81;
 // The defaults (multibody chains, their pins solved directly, 10 iterations),
 // measured on the symmetric block: +0.0064 % tension, 0.40 % noise (the
-// block's slow swing), 1.1e-6 stretch; on the hanging line below 1e-5 and
-// 4e-15 (docs/tether-construction.md). Before the pins were solved directly
+// block's slow swing), 1.1e-6 stretch (docs/tether-construction.md's table:
+// +0.006 %, 0.0001 %); on the hanging line the CSV's five digits of either
+// sensor's tension exact and stretch 4e-15. Before the pins were solved directly
 // (50 iterations, row by row): -0.08 %, 0.47 %, 0.115 %, tested at 0.3 %, 1 %
 // and 0.2 %.
 constexpr double kTensionTol = 2e-4;     // 0.02 %: against the statics answer
@@ -105,6 +107,28 @@ TEST(Example1, SymmetricMatchesHeavyChainWithTheEarlyExit) {
   EXPECT_LT(r.result.metrics.solver_iterations.mean(), kMeanIterationsBelow);
 }
 
+// The pins iterated row by row (solver.direct_pins false) at stop 27's
+// settings, the ones that path needs: 50 iterations, the joints' share 0.8,
+// pin_erp 0.02 (docs/tether-construction.md: at the defaults' pin_erp 0.1 the
+// pins ring). Measured at stop 27: +0.006 %, stretch 0.0008 %, noise 0.43 %.
+TEST(Example1, SymmetricMatchesHeavyChainWithThePinsRowByRow) {
+  const auto r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml",
+                              {"solver.direct_pins=false", "solver.iterations=50",
+                               "solver.joint_warmstarting_factor=0.8", "solver.pin_erp=0.02"});
+  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
+  const double exact = SymmetricExact_N(r.scenario);
+  for (int i = 0; i < 2; ++i) {
+    const auto be = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].block_end_N; });
+    EXPECT_NEAR(be.mean, exact, kTensionTol * exact) << "tether " << i;
+    const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].stretch; });
+    EXPECT_LT(st.max, 2e-5) << "tether " << i;
+    const auto n = StatOf(r, r.scenario.duration_s - 5.0, [i](const auto& s) { return s.tethers[i].tension_N; });
+    EXPECT_LT(n.rel_std, kNoiseTol) << "tether " << i;
+    std::printf("tether %d: %+.4f %%, stretch %.5f %%, noise %.3f %%\n", i, 100 * (be.mean / exact - 1), 100 * st.max,
+                100 * n.rel_std);
+  }
+}
+
 TEST(Example1, SymmetricAndAsymmetricMatchThe3x2System) {
   for (const char* file : {"scenarios/statics/suspended_symmetric.yaml", "scenarios/statics/suspended_asymmetric.yaml"}) {
     const auto r = RunAndRecord(file);
@@ -175,10 +199,11 @@ TEST(Example2, SlidesOnlyAboveMuTimesNormalForce) {
 }
 
 // The tree construction (the block as the base of one multibody, each tether
-// a branch pinned at its far end only), at the iterative solver's default
-// iterations and with a direct (Dantzig) solve of the pins. Measured on the
-// symmetric block: -0.036 % and 0.057 % stretch; Dantzig +0.007 % and
-// 0.0001 % stretch; noise 0.46 % and 0.44 % (the block's swing).
+// a branch pinned at its far end only), at the iterative solver's defaults
+// (the far pins solved directly, 10 iterations) and with the MLCP (Dantzig)
+// solve of every row. Measured on the symmetric block: +0.007 % and 0.0001 %
+// stretch either way (docs/tether-construction.md; -0.036 % and 0.057 % at 50
+// iterations row by row); noise 0.44 % (the block's swing).
 struct TreeCase {
   const char* solver;
   double tension_tol, stretch_tol;
@@ -222,38 +247,37 @@ TEST_P(TreeConstruction, HangingTopReadsTetherPlusLoadBottomLoad) {
 // catenary, stretch below 1e-7, noise 0.05 % (1 g) and 0.01 % (0.2 g).
 class LightTether : public ::testing::TestWithParam<double> {};
 
-TEST_P(LightTether, SymmetricBlockEndMatchesCatenary) {
-  const auto r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml",
-                              {"tether.construction=tree", "solver.type=dantzig", "tether.link_inertia_scale=20",
-                               "tether.mass_kg=" + std::to_string(GetParam())});
+struct LightTolerances {
+  double block_end, stretch, noise;   // relative to the catenary; of the length; std/mean
+};
+
+void ExpectLightTetherMatchesCatenary(double tether_kg, std::vector<std::string> set, const LightTolerances& tol) {
+  set.push_back("tether.link_inertia_scale=20");
+  set.push_back("tether.mass_kg=" + std::to_string(tether_kg));
+  const auto r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml", set);
   ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
   const double exact = SymmetricExact_N(r.scenario);
   for (int i = 0; i < 2; ++i) {
     const auto be = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].block_end_N; });
-    EXPECT_NEAR(be.mean, exact, 2e-4 * exact) << "tether " << i;
+    EXPECT_NEAR(be.mean, exact, tol.block_end * exact) << "tether " << i;
     const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].stretch; });
-    EXPECT_LT(st.max, 1e-5) << "tether " << i;
+    EXPECT_LT(st.max, tol.stretch) << "tether " << i;
     const auto n = StatOf(r, r.scenario.duration_s - 5.0, [i](const auto& s) { return s.tethers[i].tension_N; });
-    EXPECT_LT(n.rel_std, 0.002) << "tether " << i;
+    EXPECT_LT(n.rel_std, tol.noise) << "tether " << i;
+    std::printf("%g kg, tether %d: %+.5f %%, stretch %.2e, noise %.4f %%\n", tether_kg, i,
+                100 * (be.mean / exact - 1), st.max, 100 * n.rel_std);
   }
 }
 
+TEST_P(LightTether, SymmetricBlockEndMatchesCatenary) {
+  ExpectLightTetherMatchesCatenary(GetParam(), {"tether.construction=tree", "solver.type=dantzig"}, {2e-4, 1e-5, 0.002});
+}
+
 // The same at the defaults (multibody chains, the pins solved directly).
+// Measured: block end within 5e-7 of the catenary, stretch 7.7e-8 (1 g) and
+// 1.6e-8 (0.2 g), noise 0.047 % and 0.0097 %.
 TEST_P(LightTether, SymmetricBlockEndMatchesCatenaryAtTheDefaults) {
-  const auto r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml",
-                              {"tether.link_inertia_scale=20", "tether.mass_kg=" + std::to_string(GetParam())});
-  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
-  const double exact = SymmetricExact_N(r.scenario);
-  for (int i = 0; i < 2; ++i) {
-    const auto be = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].block_end_N; });
-    EXPECT_NEAR(be.mean, exact, 2e-4 * exact) << "tether " << i;
-    const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].stretch; });
-    EXPECT_LT(st.max, 1e-5) << "tether " << i;
-    const auto n = StatOf(r, r.scenario.duration_s - 5.0, [i](const auto& s) { return s.tethers[i].tension_N; });
-    EXPECT_LT(n.rel_std, 0.002) << "tether " << i;
-    std::printf("%g kg, tether %d: %+.5f %%, stretch %.2e, noise %.4f %%\n", GetParam(), i,
-                100 * (be.mean / exact - 1), st.max, 100 * n.rel_std);
-  }
+  ExpectLightTetherMatchesCatenary(GetParam(), {}, {1e-5, 5e-7, 0.001});
 }
 
 INSTANTIATE_TEST_SUITE_P(Masses, LightTether, ::testing::Values(0.001, 0.0002), [](const auto& info) {
@@ -261,7 +285,7 @@ INSTANTIATE_TEST_SUITE_P(Masses, LightTether, ::testing::Values(0.001, 0.0002), 
 });
 
 INSTANTIATE_TEST_SUITE_P(Solvers, TreeConstruction,
-                         ::testing::Values(TreeCase{"sequential_impulse", 0.001, 0.001},
+                         ::testing::Values(TreeCase{"sequential_impulse", 0.0003, 1e-5},
                                            TreeCase{"dantzig", 0.0003, 1e-5}),
                          [](const auto& info) { return std::string(info.param.solver); });
 

@@ -23,7 +23,10 @@ using testing::StatOf;
 // (docs/winches.md). The accelerating drums run with their rows iterated to
 // convergence (testing::kConvergedRows): at the default 10 iterations the
 // drum's rope and limit rows, iterated, leave 1.5e-6 on the torque-driven
-// acceleration and 1.6e-7 to 2.7e-6 on the robot's (known_failing below).
+// acceleration, 2.7e-6 on the brake's descent and 1.6e-7 to 2.7e-6 on the
+// robot's (known_failing below). Whether pin_erp 0.1 alone would do for the
+// two below was not measured; they keep 0.2. The constant-speed case runs at
+// the defaults; its 0.23 % was measured at 50 iterations.
 constexpr double kTensionTol = 2e-4;     // relative, against the closed form at a constant speed
 constexpr double kExactTol = 1e-6;       // relative, accelerating under a torque or the brake
 constexpr double kNoiseTol = 1e-3;       // std/mean after the start

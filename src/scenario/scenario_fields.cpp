@@ -433,7 +433,7 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
   k.Bool(so.complete_warmstarting, "solver.complete_warmstarting",
          "every friction row (at warmstarting_factor) and every joint row, the robots' wheel hinges (at "
          "joint_warmstarting_factor), starts from the last step's impulse too (Bullet 3.24 starts them from zero, so "
-         "that held bodies creep; with articulated warm starting, warmstarting_factor 1 and pin_erp 0.02 they stop, "
+         "that held bodies creep; with articulated warm starting and warmstarting_factor 1 they stop, "
          "docs/tether-construction.md, static friction); with the iterative solvers (sequential_impulse, nncg) in a "
          "multibody world (not rigid_chain) only");
   k.Num(so.joint_warmstarting_factor, "solver.joint_warmstarting_factor", "", 0.0, 1.0,

@@ -69,23 +69,25 @@ btScalar MultiBodySolver::solveSingleIteration(int iteration, btCollisionObject*
 btScalar MultiBodySolver::UpdateImpulses(bool compare) {
   std::size_t k = 0;
   btScalar largest = 0;
-  const auto visit = [&](const auto& pool) {
-    for (int i = 0; i < pool.size(); ++i, ++k) {
-      const btScalar impulse = pool[i].m_appliedImpulse;
-      if (k == impulses_.size()) {
-        impulses_.push_back(impulse);
-        continue;
-      }
+  const auto record = [&](btScalar impulse) {
+    if (k < impulses_.size()) {
       const btScalar change = btFabs(impulse - impulses_[k]);
       if (compare && !(change <= largest)) largest = change;   // a NaN row never reads as settled
       impulses_[k] = impulse;
+    } else {
+      impulses_.push_back(impulse);
     }
+    ++k;
+  };
+  const auto visit = [&](const auto& pool) {
+    for (int i = 0; i < pool.size(); ++i) record(pool[i].m_appliedImpulse);
   };
   visit(m_tmpSolverContactConstraintPool);
   visit(m_tmpSolverNonContactConstraintPool);
   visit(m_tmpSolverContactFrictionConstraintPool);
   visit(m_tmpSolverContactRollingFrictionConstraintPool);
   visit(m_multiBodyNonContactConstraints);
+  for (const DirectRow& d : direct_) record(d.row->m_appliedImpulse);   // the pins, out of Bullet's pool meanwhile
   visit(m_multiBodyNormalContactConstraints);
   visit(m_multiBodyFrictionContactConstraints);
   visit(m_multiBodyTorsionalFrictionContactConstraints);
@@ -104,27 +106,24 @@ bool IsPinRow(const btMultiBodySolverConstraint& row) {
 
 }  // namespace
 
-bool MultiBodySolver::SetUpDirectRows() {
+void MultiBodySolver::SetUpDirectRows() {
   direct_.clear();
-  for (int i = 0; i < m_multiBodyNonContactConstraints.size(); ++i) {
-    btMultiBodySolverConstraint& c = m_multiBodyNonContactConstraints[i];
-    if (!IsPinRow(c)) continue;
+  btMultiBodyConstraintArray& pool = m_multiBodyNonContactConstraints;
+  // The pins' rows to the pool's end, the others' order kept.
+  std::vector<btMultiBodySolverConstraint> rest, pins;
+  for (int i = 0; i < pool.size(); ++i) (IsPinRow(pool[i]) ? pins : rest).push_back(pool[i]);
+  const int n = static_cast<int>(pins.size());
+  if (n == 0) return;
+  for (std::size_t i = 0; i < rest.size(); ++i) pool[static_cast<int>(i)] = rest[i];
+  for (int k = 0; k < n; ++k) {
+    btMultiBodySolverConstraint& c = pool[static_cast<int>(rest.size()) + k];
+    c = pins[static_cast<std::size_t>(k)];
     direct_.push_back({{{c.m_multiBodyA, c.m_jacAindex, c.m_deltaVelAindex, c.m_solverBodyIdA, c.m_contactNormal1,
                          c.m_relpos1CrossNormal, c.m_angularComponentA},
                         {c.m_multiBodyB, c.m_jacBindex, c.m_deltaVelBindex, c.m_solverBodyIdB, c.m_contactNormal2,
                          c.m_relpos2CrossNormal, c.m_angularComponentB}},
-                       &c.m_appliedImpulse,
-                       &c.m_rhs,
-                       &c.m_jacDiagABInv,
-                       &c.m_cfm,
-                       c.m_rhs,
-                       c.m_jacDiagABInv,
-                       c.m_cfm,
-                       c.m_lowerLimit,
-                       c.m_upperLimit});
+                       &c});
   }
-  const int n = static_cast<int>(direct_.size());
-  if (n == 0) return false;
   // The rows that share a body couple: list each moving body's rows.
   std::unordered_map<const void*, std::vector<std::pair<int, int>>> on_body;   // body -> (row, side)
   for (int k = 0; k < n; ++k) {
@@ -137,7 +136,9 @@ bool MultiBodySolver::SetUpDirectRows() {
       }
     }
   }
-  // J M^-1 J^T, symmetric: each pair of sides on one body once, mirrored.
+  // J M^-1 J^T: each pair of sides on one body once, mirrored. It is
+  // symmetric as long as a rigid body's linear and angular factors are
+  // isotropic (Bullet applies them on both sides); this project sets none.
   Eigen::MatrixXd& m = direct_matrix_;
   m.setZero(n, n);
   for (const auto& [body, sides] : on_body) {
@@ -152,50 +153,56 @@ bool MultiBodySolver::SetUpDirectRows() {
     }
   }
   // A soft row: its impulse eases its own equation.
-  for (int k = 0; k < n; ++k) m(k, k) += direct_[k].cfm / direct_[k].jac_diag_inv;
+  for (int k = 0; k < n; ++k) m(k, k) += direct_[k].row->m_cfm / direct_[k].row->m_jacDiagABInv;
   direct_coupling_.compute(m);
+  // Nearly redundant rows (two pins between one pair of bodies) leave a tiny
+  // pivot and would take huge steps: those stay with Bullet's iterations.
+  const double pivot_floor = 1e-12 * m.diagonal().maxCoeff();
   if (direct_coupling_.info() != Eigen::Success || !direct_coupling_.isPositive() ||
-      !(direct_coupling_.vectorD().minCoeff() > 0)) {
-    direct_.clear();   // singular: the rows iterate as Bullet's
-    return false;
+      !(direct_coupling_.vectorD().minCoeff() > pivot_floor)) {
+    direct_.clear();
+    return;
   }
-  // Bullet's own pass leaves these rows as they are: no target, no step.
-  for (DirectRow& d : direct_) *d.pool_rhs = *d.pool_jac_diag_inv = *d.pool_cfm = 0;
+  // Bullet's pass runs over the pool without them; RestoreDirectRows puts them back.
+  direct_pool_size_ = pool.size();
+  pool.resizeNoInitialize(static_cast<int>(rest.size()));
   direct_residual_.resize(n);
-  return true;
 }
 
 btScalar MultiBodySolver::SolveDirectRows() {
   const int n = static_cast<int>(direct_.size());
   for (int k = 0; k < n; ++k) {
     const DirectRow& d = direct_[k];
+    const btMultiBodySolverConstraint& c = *d.row;
     // The row's equation in velocities: rhs / jacDiagABInv is its target change.
-    direct_residual_[k] = (d.rhs - *d.applied * d.cfm) / d.jac_diag_inv - SideVelocity(d.side[0]) - SideVelocity(d.side[1]);
+    direct_residual_[k] = (c.m_rhs - c.m_appliedImpulse * c.m_cfm) / c.m_jacDiagABInv - SideVelocity(d.side[0]) -
+                          SideVelocity(d.side[1]);
   }
   direct_step_ = direct_coupling_.solve(direct_residual_);
   btScalar largest = 0;
   for (int k = 0; k < n; ++k) {
     DirectRow& d = direct_[k];
-    const btScalar impulse = std::clamp<btScalar>(*d.applied + direct_step_[k], d.lower, d.upper);
-    const btScalar change = impulse - *d.applied;
-    *d.applied = impulse;
+    btMultiBodySolverConstraint& c = *d.row;
+    // A row at its limit is clamped and the others keep their joint step:
+    // the pins' limits (Bullet's 100 N s, the welds' 1e6) are not reached.
+    const btScalar impulse = std::clamp<btScalar>(c.m_appliedImpulse + direct_step_[k], c.m_lowerLimit, c.m_upperLimit);
+    const btScalar change = impulse - c.m_appliedImpulse;
+    c.m_appliedImpulse = impulse;
     if (change != 0) {
       for (const DirectSide& side : d.side)
         ApplySideImpulse({side.multibody, side.jac_index, side.delta_vel_index, side.solver_body, side.normal,
                           side.angular},
                          change);
     }
-    largest = std::max(largest, change * change);
+    // In Bullet's units: the velocity change the step made, squared.
+    const btScalar dv = change / c.m_jacDiagABInv;
+    largest = std::max(largest, dv * dv);
   }
   return largest;
 }
 
 void MultiBodySolver::RestoreDirectRows() {
-  for (DirectRow& d : direct_) {
-    *d.pool_rhs = d.rhs;
-    *d.pool_jac_diag_inv = d.jac_diag_inv;
-    *d.pool_cfm = d.cfm;
-  }
+  if (!direct_.empty()) m_multiBodyNonContactConstraints.resizeNoInitialize(direct_pool_size_);
   direct_.clear();
 }
 

@@ -1,5 +1,7 @@
-// Bullet's multibody constraint solver with two corrections, each a scenario
-// key (docs/tether-construction.md). Internal to the world library.
+// Bullet's multibody constraint solver with its corrections and additions,
+// each a scenario key (docs/tether-construction.md): isotropic friction,
+// complete warm starting, the early exit and the pins' direct solve. Internal
+// to the world library.
 //
 // Isotropic friction (solver.isotropic_friction). Bullet solves a multibody
 // contact's two friction rows (along world-fixed tangents) as a pair and
@@ -22,7 +24,8 @@
 // normal), at solver.warmstarting_factor; a joint row from its own last
 // impulse, at solver.joint_warmstarting_factor. A robot's four wheel hinges
 // and contacts are redundant: a share below one lets the internal stress
-// among them, which the rows do not determine, die away instead of persisting.
+// among them, which the rows do not determine, die away instead of persisting,
+// but leaks what it drops; with the pins solved directly the default is 1.
 //
 // Early exit (solver.force_tolerance_N). Bullet's own residual is a sum of
 // squared velocity changes, which the tethers' light links keep large after
@@ -58,14 +61,15 @@ class btTypedConstraint;
 
 namespace tethersim {
 
+// The world sets every field from the scenario's solver keys (config/solver.yaml).
 struct MultiBodySolverOptions {
-  bool isotropic_friction = true;
-  bool complete_warmstarting = false;
-  double joint_warmstarting_factor = 0.8;
+  bool isotropic_friction;
+  bool complete_warmstarting;
+  double joint_warmstarting_factor;
   // A solve ends once no row's impulse changed in an iteration by more than
   // this x the time step (N; N m for angular rows); 0: all iterations.
-  double force_tolerance_N = 0.0;
-  bool direct_pins = false;
+  double force_tolerance_N;
+  bool direct_pins;
 };
 
 class MultiBodySolver : public btMultiBodyConstraintSolver {
@@ -129,21 +133,21 @@ class MultiBodySolver : public btMultiBodyConstraintSolver {
     btVector3 relpos_x_normal;   // (r x n): what the row reads of the body's turning
     btVector3 angular;           // I^-1 (r x n): how the row's impulse turns the body
   };
-  // A row solved directly, its impulse kept in Bullet's pool row, whose own
-  // target, step and softness are zeroed (Bullet's pass then leaves it) and
-  // restored before Bullet's write-back.
+  // A row solved directly: Bullet's pool row, moved to the pool's end and out
+  // of its size during the iterations, and its two sides.
   struct DirectRow {
     DirectSide side[2];
-    btScalar* applied;
-    btScalar *pool_rhs, *pool_jac_diag_inv, *pool_cfm;
-    btScalar rhs, jac_diag_inv, cfm, lower, upper;
+    btMultiBodySolverConstraint* row;
   };
-  // Collects the pins' rows and factors their coupling; false (rows left to
-  // Bullet) if there are none or the coupling is singular.
-  bool SetUpDirectRows();
+  // Collects the pins' rows, factors their coupling and takes them out of
+  // Bullet's pass; leaves them to Bullet if there are none or the coupling is
+  // singular.
+  void SetUpDirectRows();
   // One exact solve of those rows against every other row's current impulse;
-  // returns the largest squared impulse change (N s)^2.
+  // returns, as Bullet's rows do, the largest squared velocity change it made
+  // ((m/s)^2; (rad/s)^2 for a weld's angular rows).
   btScalar SolveDirectRows();
+  // The rows back into Bullet's pool for its write-back.
   void RestoreDirectRows();
   // A side's velocity change since the step began, from the solver's deltas (m/s).
   btScalar SideVelocity(const DirectSide& side) const;
@@ -157,7 +161,8 @@ class MultiBodySolver : public btMultiBodyConstraintSolver {
   MultiBodySolverOptions options_;
   std::vector<btScalar> impulses_;
   std::vector<DirectRow> direct_;
-  Eigen::MatrixXd direct_matrix_;   // the direct rows' coupling, J M^-1 J^T (m/s per N s)
+  int direct_pool_size_ = 0;   // the multibody pool's size with the direct rows
+  Eigen::MatrixXd direct_matrix_;   // the direct rows' coupling, J M^-1 J^T (m/s per N s; rad/s per N m s)
   Eigen::LDLT<Eigen::MatrixXd> direct_coupling_;
   Eigen::VectorXd direct_residual_, direct_step_;
   int iterations_ = 0;
