@@ -125,6 +125,7 @@ add_library(tethersim_world STATIC
   src/world/winch_drum.cpp
   src/world/robot_body.cpp
   src/world/bullet_info.cpp
+  src/world/direct_row_solve.cpp
   src/world/multibody_solver.cpp
   src/world/object_shape.cpp)
 target_include_directories(tethersim_world PUBLIC include PRIVATE src)

@@ -1,7 +1,6 @@
 #include "world/multibody_solver.h"
 
 #include <algorithm>
-#include <type_traits>
 
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/ConstraintSolver/btTypedConstraint.h>
@@ -11,9 +10,8 @@
 namespace tethersim {
 namespace {
 
-// A row's stretch of the solver's Jacobian or velocity arrays.
+// A row's stretch of the solver's velocity arrays.
 using Span = Eigen::Map<const Eigen::Matrix<btScalar, Eigen::Dynamic, 1>>;
-static_assert(std::is_same_v<btScalar, double>, "the pins' direct solve factors in double, as Bullet solves");
 
 }  // namespace
 
@@ -60,7 +58,7 @@ btScalar MultiBodySolver::solveSingleIteration(int iteration, btCollisionObject*
   if (exit_early && iteration == 0) UpdateImpulses(false);   // the rows as set up and warm-started
   const btScalar rows = btMultiBodyConstraintSolver::solveSingleIteration(
       iteration, bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug_draw);
-  const btScalar r = std::max(rows, direct_.empty() ? btScalar(0) : SolveDirectRows());
+  const btScalar r = std::max(rows, direct_.empty() ? btScalar(0) : direct_.Solve());
   if (!exit_early) return r;
   // Bullet's loop ends the iterations once the returned residual is at most its threshold (>= 0).
   return UpdateImpulses(true) <= options_.force_tolerance_N * info.m_timeStep ? btScalar(0) : r;
@@ -87,7 +85,7 @@ btScalar MultiBodySolver::UpdateImpulses(bool compare) {
   visit(m_tmpSolverContactFrictionConstraintPool);
   visit(m_tmpSolverContactRollingFrictionConstraintPool);
   visit(m_multiBodyNonContactConstraints);
-  for (const DirectRow& d : direct_) record(d.row->m_appliedImpulse);   // the pins, out of Bullet's pool meanwhile
+  for (const DirectRowSolve::Row& d : direct_.rows()) record(*d.impulse);   // out of Bullet's pools meanwhile
   visit(m_multiBodyNormalContactConstraints);
   visit(m_multiBodyFrictionContactConstraints);
   visit(m_multiBodyTorsionalFrictionContactConstraints);
@@ -104,127 +102,66 @@ bool IsPinRow(const btMultiBodySolverConstraint& row) {
          (dynamic_cast<const btMultiBodyPoint2Point*>(c) || dynamic_cast<const btMultiBodyFixedConstraint*>(c));
 }
 
-}  // namespace
-
-void MultiBodySolver::SetUpDirectRows() {
-  direct_.clear();
-  btMultiBodyConstraintArray& pool = m_multiBodyNonContactConstraints;
-  // The pins' rows to the pool's end, the others' order kept.
-  std::vector<btMultiBodySolverConstraint> rest, pins;
+// Moves the pool's pin rows to its end, the others' order kept (rest and
+// pins are scratch); returns how many stay in front.
+int MovePinsToEnd(btMultiBodyConstraintArray& pool, std::vector<btMultiBodySolverConstraint>& rest,
+                  std::vector<btMultiBodySolverConstraint>& pins) {
+  // Already at the end (a scene with no other multibody rows): nothing moves.
+  int kept = pool.size();
+  while (kept > 0 && IsPinRow(pool[kept - 1])) --kept;
+  bool at_end = true;
+  for (int i = 0; i < kept && at_end; ++i) at_end = !IsPinRow(pool[i]);
+  if (at_end) return kept;
+  rest.clear();
+  pins.clear();
   for (int i = 0; i < pool.size(); ++i) (IsPinRow(pool[i]) ? pins : rest).push_back(pool[i]);
-  const int n = static_cast<int>(pins.size());
-  if (n == 0) return;
   for (std::size_t i = 0; i < rest.size(); ++i) pool[static_cast<int>(i)] = rest[i];
-  for (int k = 0; k < n; ++k) {
-    btMultiBodySolverConstraint& c = pool[static_cast<int>(rest.size()) + k];
-    c = pins[static_cast<std::size_t>(k)];
-    direct_.push_back({{{c.m_multiBodyA, c.m_jacAindex, c.m_deltaVelAindex, c.m_solverBodyIdA, c.m_contactNormal1,
-                         c.m_relpos1CrossNormal, c.m_angularComponentA},
-                        {c.m_multiBodyB, c.m_jacBindex, c.m_deltaVelBindex, c.m_solverBodyIdB, c.m_contactNormal2,
-                         c.m_relpos2CrossNormal, c.m_angularComponentB}},
-                       &c});
-  }
-  // The rows that share a body couple: list each moving body's rows.
-  std::unordered_map<const void*, std::vector<std::pair<int, int>>> on_body;   // body -> (row, side)
-  for (int k = 0; k < n; ++k) {
-    for (int e = 0; e < 2; ++e) {
-      const DirectSide& side = direct_[k].side[e];
-      if (side.multibody) {
-        on_body[side.multibody].push_back({k, e});
-      } else if (side.solver_body >= 0 && m_tmpSolverBodyPool[side.solver_body].m_originalBody) {
-        on_body[&m_tmpSolverBodyPool[side.solver_body]].push_back({k, e});
-      }
-    }
-  }
-  // J M^-1 J^T: each pair of sides on one body once, mirrored. It is
-  // symmetric as long as a rigid body's linear and angular factors are
-  // isotropic (Bullet applies them on both sides); this project sets none.
-  Eigen::MatrixXd& m = direct_matrix_;
-  m.setZero(n, n);
-  for (const auto& [body, sides] : on_body) {
-    for (std::size_t x = 0; x < sides.size(); ++x) {
-      for (std::size_t y = x; y < sides.size(); ++y) {
-        const auto [i, ei] = sides[x];
-        const auto [j, ej] = sides[y];
-        const btScalar a = SideCoupling(direct_[i].side[ei], direct_[j].side[ej]);
-        m(i, j) += a;
-        if (i != j || x != y) m(j, i) += a;   // the mirror; or a row's two sides on one body, each pushing the other
-      }
-    }
-  }
-  // A soft row: its impulse eases its own equation.
-  for (int k = 0; k < n; ++k) m(k, k) += direct_[k].row->m_cfm / direct_[k].row->m_jacDiagABInv;
-  direct_coupling_.compute(m);
-  // Nearly redundant rows (two pins between one pair of bodies) leave a tiny
-  // pivot and would take huge steps: those stay with Bullet's iterations.
-  const double pivot_floor = 1e-12 * m.diagonal().maxCoeff();
-  if (direct_coupling_.info() != Eigen::Success || !direct_coupling_.isPositive() ||
-      !(direct_coupling_.vectorD().minCoeff() > pivot_floor)) {
-    direct_.clear();
-    return;
-  }
-  // Bullet's pass runs over the pool without them; RestoreDirectRows puts them back.
-  direct_pool_size_ = pool.size();
-  pool.resizeNoInitialize(static_cast<int>(rest.size()));
-  direct_residual_.resize(n);
+  for (std::size_t i = 0; i < pins.size(); ++i) pool[static_cast<int>(rest.size() + i)] = pins[i];
+  return static_cast<int>(rest.size());
 }
 
-btScalar MultiBodySolver::SolveDirectRows() {
-  const int n = static_cast<int>(direct_.size());
-  for (int k = 0; k < n; ++k) {
-    const DirectRow& d = direct_[k];
-    const btMultiBodySolverConstraint& c = *d.row;
-    // The row's equation in velocities: rhs / jacDiagABInv is its target change.
-    direct_residual_[k] = (c.m_rhs - c.m_appliedImpulse * c.m_cfm) / c.m_jacDiagABInv - SideVelocity(d.side[0]) -
-                          SideVelocity(d.side[1]);
+}  // namespace
+
+DirectRowSolve::Side MultiBodySolver::DirectSide(btMultiBody* multibody, int jac_index, int delta_vel_index,
+                                                 int solver_body, const btVector3& normal,
+                                                 const btVector3& relpos_x_normal, const btVector3& angular) {
+  DirectRowSolve::Side side;
+  if (multibody) {
+    side.multibody = multibody;
+    side.ndof = multibody->getNumDofs() + 6;
+    side.jacobian = &m_data.m_jacobians[jac_index];
+    side.unit_response = &m_data.m_deltaVelocitiesUnitImpulse[jac_index];
+    side.delta_velocity = &m_data.m_deltaVelocities[delta_vel_index];
+  } else if (solver_body >= 0) {
+    side.body = &m_tmpSolverBodyPool[solver_body];
+    side.normal = normal;
+    side.relpos_x_normal = relpos_x_normal;
+    side.angular = angular;
   }
-  direct_step_ = direct_coupling_.solve(direct_residual_);
-  btScalar largest = 0;
-  for (int k = 0; k < n; ++k) {
-    DirectRow& d = direct_[k];
-    btMultiBodySolverConstraint& c = *d.row;
-    // A row at its limit is clamped and the others keep their joint step:
-    // the pins' limits (Bullet's 100 N s, the welds' 1e6) are not reached.
-    const btScalar impulse = std::clamp<btScalar>(c.m_appliedImpulse + direct_step_[k], c.m_lowerLimit, c.m_upperLimit);
-    const btScalar change = impulse - c.m_appliedImpulse;
-    c.m_appliedImpulse = impulse;
-    if (change != 0) {
-      for (const DirectSide& side : d.side)
-        ApplySideImpulse({side.multibody, side.jac_index, side.delta_vel_index, side.solver_body, side.normal,
-                          side.angular},
-                         change);
-    }
-    // In Bullet's units: the velocity change the step made, squared.
-    const btScalar dv = change / c.m_jacDiagABInv;
-    largest = std::max(largest, dv * dv);
+  return side;
+}
+
+void MultiBodySolver::SetUpDirectRows() {
+  direct_.Clear();
+  btMultiBodyConstraintArray& pool = m_multiBodyNonContactConstraints;
+  const int kept = MovePinsToEnd(pool, rest_rows_, pin_rows_);
+  for (int k = kept; k < pool.size(); ++k) {
+    btMultiBodySolverConstraint& c = pool[k];
+    direct_.Add({{DirectSide(c.m_multiBodyA, c.m_jacAindex, c.m_deltaVelAindex, c.m_solverBodyIdA, c.m_contactNormal1,
+                             c.m_relpos1CrossNormal, c.m_angularComponentA),
+                  DirectSide(c.m_multiBodyB, c.m_jacBindex, c.m_deltaVelBindex, c.m_solverBodyIdB, c.m_contactNormal2,
+                             c.m_relpos2CrossNormal, c.m_angularComponentB)},
+                 &c.m_appliedImpulse, c.m_rhs, c.m_cfm, c.m_jacDiagABInv, c.m_lowerLimit, c.m_upperLimit});
   }
-  return largest;
+  if (direct_.empty() || !direct_.Factor()) return;
+  // Bullet's pass runs over the pool without them; RestoreDirectRows puts them back.
+  direct_pool_size_ = pool.size();
+  pool.resizeNoInitialize(kept);
 }
 
 void MultiBodySolver::RestoreDirectRows() {
   if (!direct_.empty()) m_multiBodyNonContactConstraints.resizeNoInitialize(direct_pool_size_);
-  direct_.clear();
-}
-
-btScalar MultiBodySolver::SideVelocity(const DirectSide& side) const {
-  if (side.multibody) {
-    const int ndof = side.multibody->getNumDofs() + 6;
-    return Span(&m_data.m_jacobians[side.jac_index], ndof).dot(Span(&m_data.m_deltaVelocities[side.delta_vel_index], ndof));
-  }
-  if (side.solver_body < 0) return 0;
-  const btSolverBody& b = m_tmpSolverBodyPool[side.solver_body];
-  return side.normal.dot(b.m_deltaLinearVelocity) + side.relpos_x_normal.dot(b.m_deltaAngularVelocity);
-}
-
-btScalar MultiBodySolver::SideCoupling(const DirectSide& reading, const DirectSide& pushing) const {
-  if (reading.multibody) {
-    const int ndof = reading.multibody->getNumDofs() + 6;
-    return Span(&m_data.m_jacobians[reading.jac_index], ndof)
-        .dot(Span(&m_data.m_deltaVelocitiesUnitImpulse[pushing.jac_index], ndof));
-  }
-  const btSolverBody& b = m_tmpSolverBodyPool[reading.solver_body];
-  return reading.normal.dot(pushing.normal * b.internalGetInvMass() * b.m_linearFactor) +
-         reading.relpos_x_normal.dot(pushing.angular * b.m_angularFactor);
+  direct_.Clear();
 }
 
 void MultiBodySolver::RecordJointImpulses() {

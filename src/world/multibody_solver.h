@@ -52,6 +52,8 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <Eigen/Dense>
 
+#include "world/direct_row_solve.h"
+
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -122,37 +124,14 @@ class MultiBodySolver : public btMultiBodyConstraintSolver {
   void ApplySideImpulse(const RowSide& side, btScalar impulse);
   void ApplyRowImpulse(btSolverConstraint& row, btScalar impulse);
 
-  // One side of a row solved directly: a multibody's Jacobian (jac_index,
-  // delta_vel_index) or a rigid solver body's linear and angular parts.
-  struct DirectSide {
-    btMultiBody* multibody;
-    int jac_index;
-    int delta_vel_index;
-    int solver_body;
-    btVector3 normal;
-    btVector3 relpos_x_normal;   // (r x n): what the row reads of the body's turning
-    btVector3 angular;           // I^-1 (r x n): how the row's impulse turns the body
-  };
-  // A row solved directly: Bullet's pool row, moved to the pool's end and out
-  // of its size during the iterations, and its two sides.
-  struct DirectRow {
-    DirectSide side[2];
-    btMultiBodySolverConstraint* row;
-  };
   // Collects the pins' rows, factors their coupling and takes them out of
   // Bullet's pass; leaves them to Bullet if there are none or the coupling is
   // singular.
   void SetUpDirectRows();
-  // One exact solve of those rows against every other row's current impulse;
-  // returns, as Bullet's rows do, the largest squared velocity change it made
-  // ((m/s)^2; (rad/s)^2 for a weld's angular rows).
-  btScalar SolveDirectRows();
   // The rows back into Bullet's pool for its write-back.
   void RestoreDirectRows();
-  // A side's velocity change since the step began, from the solver's deltas (m/s).
-  btScalar SideVelocity(const DirectSide& side) const;
-  // The change of `reading`'s velocity per unit impulse on `pushing`, two sides on one body (m/s per N s).
-  btScalar SideCoupling(const DirectSide& reading, const DirectSide& pushing) const;
+  DirectRowSolve::Side DirectSide(btMultiBody* multibody, int jac_index, int delta_vel_index, int solver_body,
+                                  const btVector3& normal, const btVector3& relpos_x_normal, const btVector3& angular);
 
   // Stores every row's impulse, pool after pool, in impulses_; with
   // `compare`, returns the largest change from what impulses_ held (N s).
@@ -160,11 +139,11 @@ class MultiBodySolver : public btMultiBodyConstraintSolver {
 
   MultiBodySolverOptions options_;
   std::vector<btScalar> impulses_;
-  std::vector<DirectRow> direct_;
-  int direct_pool_size_ = 0;   // the multibody pool's size with the direct rows
-  Eigen::MatrixXd direct_matrix_;   // the direct rows' coupling, J M^-1 J^T (m/s per N s; rad/s per N m s)
-  Eigen::LDLT<Eigen::MatrixXd> direct_coupling_;
-  Eigen::VectorXd direct_residual_, direct_step_;
+  DirectRowSolve direct_;
+  // The multibody pool's size with the direct rows (moved to its end, out of
+  // its size during the iterations), and scratch for the move.
+  int direct_pool_size_ = 0;
+  std::vector<btMultiBodySolverConstraint> rest_rows_, pin_rows_;
   int iterations_ = 0;
   // Each joint's row impulses at the end of the last step it was solved in.
   std::unordered_map<const btTypedConstraint*, std::vector<btScalar>> joint_impulses_;
