@@ -70,7 +70,7 @@ tethersim_scene_test(robustness_test LABEL robustness FILTER "Perturbed/*")
 # The winch end against closed forms (`physics`; three at the default iterations known_failing).
 tethersim_scene_test(winch_test LABEL physics FILTER "Winch.*" KNOWN "WinchKnownFailing.*")
 # The thesis scene with 80 links and 1 g and 0.2 g tethers (`physics`).
-tethersim_scene_test(tether_limits_test LABEL physics FILTER "LongChain.*:LightTether.*")
+tethersim_scene_test(tether_limits_test LABEL physics FILTER "LongChain.*:LightTether.*:InertiaFloor.*")
 # Block-ground friction turned about z (label `physics`; the cases off Coulomb's cone known_failing).
 tethersim_scene_test(ground_friction_test LABEL physics FILTER "Isotropic/*:BulletRows/*" KNOWN "Oblique/*")
 tethersim_test(sweep_test LABEL cli LIBS)

@@ -239,12 +239,13 @@ TEST_P(TreeConstruction, HangingTopReadsTetherPlusLoadBottomLoad) {
   EXPECT_NEAR(bottom.mean, M * kG, c.tension_tol * M * kG);
 }
 
-// Light tethers (1 g; 0.2 g, a fishing line) on the symmetric block: the tree
-// with the direct solve, each link's rotational inertia scaled by 20. With
+// Light tethers (1 g; 0.2 g, a fishing line) on the symmetric block. With
 // the links' own inertia they tear at 1 ms with every construction and
 // solver (the explicit integration of the light links is unstable there;
-// docs/tether-construction.md). Measured: block end within 0.001 % of the
-// catenary, stretch below 1e-7, noise 0.05 % (1 g) and 0.01 % (0.2 g).
+// docs/tether-construction.md). First the tree with the direct MLCP solve,
+// each link's rotational inertia scaled by 20 and no floor (as measured
+// before the floor): block end within 0.001 % of the catenary, stretch below
+// 1e-7, noise 0.05 % (1 g) and 0.01 % (0.2 g).
 class LightTether : public ::testing::TestWithParam<double> {};
 
 struct LightTolerances {
@@ -252,7 +253,6 @@ struct LightTolerances {
 };
 
 void ExpectLightTetherMatchesCatenary(double tether_kg, std::vector<std::string> set, const LightTolerances& tol) {
-  set.push_back("tether.link_inertia_scale=20");
   set.push_back("tether.mass_kg=" + std::to_string(tether_kg));
   const auto r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml", set);
   ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
@@ -270,12 +270,15 @@ void ExpectLightTetherMatchesCatenary(double tether_kg, std::vector<std::string>
 }
 
 TEST_P(LightTether, SymmetricBlockEndMatchesCatenary) {
-  ExpectLightTetherMatchesCatenary(GetParam(), {"tether.construction=tree", "solver.type=dantzig"}, {2e-4, 1e-5, 0.002});
+  ExpectLightTetherMatchesCatenary(GetParam(),
+                                   {"tether.construction=tree", "solver.type=dantzig", "tether.link_inertia_scale=20",
+                                    "tether.stable_tension_N=0"},
+                                   {2e-4, 1e-5, 0.002});
 }
 
-// The same at the defaults (multibody chains, the pins solved directly).
-// Measured: block end within 5e-7 of the catenary, stretch 7.7e-8 (1 g) and
-// 1.6e-8 (0.2 g), noise 0.047 % and 0.0097 %.
+// The same at the defaults: multibody chains, the pins solved directly, and
+// no inertia set by hand, the links' raised by the default floor
+// (tether.stable_tension_N).
 TEST_P(LightTether, SymmetricBlockEndMatchesCatenaryAtTheDefaults) {
   ExpectLightTetherMatchesCatenary(GetParam(), {}, {1e-5, 5e-7, 0.001});
 }

@@ -1,15 +1,15 @@
 // Long and light tethers in the thesis scene (2 robots, controller on): 80
-// links per tether, a 1 g and a 0.2 g tether (a fishing line). With the
-// links' own rotational inertia they tear at the default 1 ms step (the
-// explicit integration of the light links is unstable there, whatever the
-// construction or solver; docs/tether-construction.md). With it scaled by 16
-// (20 for 0.2 g) they run at 1 ms. Measured at the defaults (the pins solved
-// directly): 80 links, stretch 0.038 % (multibody) and 0.066 % (tree; 0.208 %
-// at stop 27's defaults, the pins iterated row by row); 1 g 0.023 %, 0.2 g
-// 0.039 %, against the 0.1 %.
+// links per tether, a 1 g and a 0.2 g tether (a fishing line), at the
+// defaults. With the links' own rotational inertia they tear at the 1 ms step
+// (the explicit integration of the light links is unstable there, whatever
+// the construction or solver; docs/tether-construction.md); the default
+// floor (tether.stable_tension_N, stable_mode_phase_rad) raises a light or
+// short link's inertia until its fastest mode turns at most 0.5 rad a step
+// at 0.5 N, and they run; the bound on the stretch is 0.1 %.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -31,33 +31,56 @@ RunResult RunThesis(const std::vector<std::string>& extra) {
   return sim.Run({}, {}, {});
 }
 
+constexpr double kLightStretchTol = 0.001;   // the 0.1 %
+
 void ExpectEightyLinksRun(const std::string& construction) {
   const RunResult r =
-      RunThesis({"tether.links=80", "tether.link_inertia_scale=16", "tether.construction=" + construction});
+      RunThesis({"tether.links=80", "tether.construction=" + construction});
   ASSERT_FALSE(r.fault) << construction << ": " << r.fault->ToString();
-  EXPECT_LT(MaxStretch(r), 0.002) << construction;
+  std::printf("80 links, %s: stretch %.4f %%\n", construction.c_str(), 100 * MaxStretch(r));
+  EXPECT_LT(MaxStretch(r), kLightStretchTol) << construction;
 }
 
 TEST(LongChain, ThesisSceneRunsWithEightyLinks) { ExpectEightyLinksRun("multibody"); }
 TEST(LongChain, ThesisSceneRunsWithEightyLinksAsATree) { ExpectEightyLinksRun("tree"); }
 
-constexpr double kLightStretchTol = 0.001;   // the 0.1 %
-
 TEST(LightTether, ThesisSceneRunsWithOneGramTether) {
-  const RunResult r = RunThesis({"tether.mass_kg=0.001", "tether.link_inertia_scale=16"});
+  const RunResult r = RunThesis({"tether.mass_kg=0.001"});
   ASSERT_FALSE(r.fault) << r.fault->ToString();
+  std::printf("1 g: stretch %.4f %%\n", 100 * MaxStretch(r));
   EXPECT_LT(MaxStretch(r), kLightStretchTol);
 }
 
 TEST(LightTether, ThesisSceneRunsWithFifthOfAGramTether) {
-  const RunResult r = RunThesis({"tether.mass_kg=0.0002", "tether.link_inertia_scale=20"});
+  const RunResult r = RunThesis({"tether.mass_kg=0.0002"});
   ASSERT_FALSE(r.fault) << r.fault->ToString();
+  std::printf("0.2 g: stretch %.4f %%\n", 100 * MaxStretch(r));
   EXPECT_LT(MaxStretch(r), kLightStretchTol);
 }
 
+// The floor leaves the default tether (20 links of 37 mm and 0.5 g) as it
+// is, so the paper set is what it was: a run without it ends in the same bits.
+TEST(InertiaFloor, LeavesTheDefaultTetherAlone) {
+  const RunResult with = RunThesis({"duration_s=0.5"});
+  const RunResult without = RunThesis({"duration_s=0.5", "tether.stable_tension_N=0"});
+  ASSERT_FALSE(with.fault);
+  ASSERT_FALSE(without.fault);
+  EXPECT_EQ(with.final_block.p_WB_m, without.final_block.p_WB_m);
+  EXPECT_EQ(with.final_block.R_WB.coeffs(), without.final_block.R_WB.coeffs());
+}
+
+// Without it (and with the links' own inertia) the 0.2 g tether tears: the
+// floor is what makes the light tethers above run.
+TEST(InertiaFloor, IsWhatKeepsTheFifthOfAGramTetherWhole) {
+  const RunResult r = RunThesis({"tether.mass_kg=0.0002", "tether.stable_tension_N=0"});
+  ASSERT_TRUE(r.fault) << "the 0.2 g tether ran with its links' own inertia: the floor may no longer be needed";
+  EXPECT_EQ(r.fault->quantity, "stretch") << r.fault->ToString();
+}
+
 // The tree with the direct MLCP solve, as these ran before the pins were
-// solved directly: 1 g stretched 0.088 % at 50 iterations (the MLCP solve
-// falls back on them); at the default 10 it is 0.51 %.
+// solved directly and before the floor, the inertia scaled by hand by 16 (the
+// floor's own factor here is 6.3): 1 g stretched 0.088 % at 50 iterations
+// (the MLCP solve falls back on them); at the default 10 it is 0.51 %.
 TEST(LightTether, ThesisSceneRunsWithOneGramTetherAsATreeWithTheMlcpSolve) {
   const RunResult r = RunThesis({"tether.mass_kg=0.001", "tether.construction=tree", "solver.type=dantzig",
                                  "tether.link_inertia_scale=16", testing::kConvergedRows});

@@ -5,6 +5,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <BulletDynamics/Featherstone/btMultiBodyPoint2Point.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "tethersim/scenario/initial_pose.h"
@@ -14,11 +15,15 @@ namespace tethersim {
 namespace {
 
 // A rod's rotational inertia about its centre (x along the rod), times
-// scale (tether.link_inertia_scale; the mass is not scaled).
-btVector3 RodInertia(double m, double len, double r, double scale) {
+// scale (tether.link_inertia_scale; the mass is not scaled), and raised so
+// that the link's fastest transverse mode under tension T, omega^2 = T l /
+// (2 I), turns at most `phase` per step of dt (tether.stable_tension_N,
+// stable_mode_phase_rad).
+btVector3 LinkInertia(double m, double len, double r, double scale, double tension, double phase, double dt) {
   const double axial = 0.5 * m * r * r;
   const double lateral = m * (3.0 * r * r + len * len) / 12.0;
-  return scale * btVector3(axial, lateral, lateral);
+  const double floor = tension * len * dt * dt / (2.0 * phase * phase);
+  return std::max(scale, floor / lateral) * btVector3(axial, lateral, lateral);
 }
 
 bool Finite(const btVector3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
@@ -48,7 +53,6 @@ TetherChain::TetherChain(btDiscreteDynamicsWorld* world, btMultiBodyDynamicsWorl
   radius_ = s.tether.radius_m;
   ground_mu_ = s.tether.ground_mu;
   damping_ = s.tether.damping_1_s;
-  inertia_scale_ = s.tether.link_inertia_scale;
   collide_ = s.tether.collide_with_ground && s.ground_enabled;
   nominal_length_ = spec.length_m;
   const bool winch = end_.type == TetherEndType::kWinch;
@@ -56,6 +60,8 @@ TetherChain::TetherChain(btDiscreteDynamicsWorld* world, btMultiBodyDynamicsWorl
   const double chain_len = spec.length_m - (spring_.enabled ? spring_.rest_length_m : 0.0) - winch_segment_m_;
   link_len_ = chain_len / n_;
   link_mass_ = s.tether.mass_kg / n_;
+  link_inertia_ = LinkInertia(link_mass_, link_len_, radius_, s.tether.link_inertia_scale, s.tether.stable_tension_N,
+                              s.tether.stable_mode_phase_rad, s.solver.time_step_s);
 
   // The block attachment, in the block's centre-of-mass frame.
   const Eigen::Vector3d a = InitialBlockAttachment(s, index);
@@ -114,7 +120,7 @@ void TetherChain::ApplyBlockForce(const btVector3& f, const btVector3& at) {
 
 void TetherChain::SetupBranch(const std::vector<Eigen::Vector3d>& pts) {
   mb_ = tree_;
-  const btVector3 inertia = RodInertia(link_mass_, link_len_, radius_, inertia_scale_);
+  const btVector3& inertia = link_inertia_;
   const btVector3 half(0.5 * link_len_, 0, 0);
   btQuaternion parent_q = BlockTransform().getRotation();
   for (int i = 0; i < n_; ++i) {
@@ -149,7 +155,7 @@ void TetherChain::AttachBranch() {
 }
 
 void TetherChain::BuildMultibody(const std::vector<Eigen::Vector3d>& pts) {
-  const btVector3 inertia = RodInertia(link_mass_, link_len_, radius_, inertia_scale_);
+  const btVector3& inertia = link_inertia_;
   own_mb_ = std::make_unique<btMultiBody>(n_ - 1, link_mass_, inertia, false, false);
   mb_ = own_mb_.get();
   std::vector<btQuaternion> q(static_cast<std::size_t>(n_));
@@ -203,7 +209,7 @@ void TetherChain::BuildMultibody(const std::vector<Eigen::Vector3d>& pts) {
 }
 
 void TetherChain::BuildRigid(const std::vector<Eigen::Vector3d>& pts) {
-  const btVector3 inertia = RodInertia(link_mass_, link_len_, radius_, inertia_scale_);
+  const btVector3& inertia = link_inertia_;
   const int mask = collide_ ? kGroundGroup : 0;
   const btVector3 half(0.5 * link_len_, 0, 0);
   for (int i = 0; i < n_; ++i) {
@@ -356,7 +362,7 @@ void TetherChain::PreStep(double t_s, double dt_s) {
     scratch_w_.resize(nl + 1);
     scratch_v_.resize(nl + 1);
     mb_->compTreeLinkVelocities(&scratch_w_[0], &scratch_v_[0]);
-    const btVector3 inertia = RodInertia(link_mass_, link_len_, radius_, inertia_scale_);
+    const btVector3& inertia = link_inertia_;
     drag_N_.setZero();
     for (int i = 0; i < n_; ++i) {
       const int l = MbLink(i);

@@ -98,7 +98,7 @@ class TetherChain {
   double radius_;
   double ground_mu_;
   double damping_;   // mass-proportional drag on each link [1/s]
-  double inertia_scale_;   // multiplies each link's rotational inertia
+  btVector3 link_inertia_;   // each link's principal moments (kg m^2; x along the link)
   double nominal_length_;   // chain + spring rest length (+ a winch's rope at the start)
   bool collide_;
 
