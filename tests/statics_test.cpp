@@ -278,7 +278,9 @@ TEST_P(LightTether, SymmetricBlockEndMatchesCatenary) {
 
 // The same at the defaults: multibody chains, the pins solved directly, and
 // no inertia set by hand, the links' raised by the default floor
-// (tether.stable_tension_N).
+// (tether.stable_tension_N; by 8.9 at 1 g and 45 at 0.2 g). Measured: block
+// end +2.6e-6 and -2e-7 of the catenary, stretch 9.1e-8 and 1.5e-8, noise
+// 0.048 % and 0.0093 %.
 TEST_P(LightTether, SymmetricBlockEndMatchesCatenaryAtTheDefaults) {
   ExpectLightTetherMatchesCatenary(GetParam(), {}, {1e-5, 5e-7, 0.001});
 }

@@ -8,7 +8,7 @@ tether:
   collide_with_ground: false  # on: links rest on the ground (slow and jittery with the multibody chain; see docs)
   damping_1_s: 1.0            # mass-proportional drag on each link (air, internal losses)
   link_inertia_scale: 1.0     # times each link's rotational inertia (not its mass)
-  stable_tension_N: 0.5       # light and short links' rotational inertia raised so that at this tension ...
+  stable_tension_N: 0.25      # light and short links' rotational inertia raised so that at this tension ...
   stable_mode_phase_rad: 0.5  # ... their fastest mode turns at most this per step (docs, light and long tethers)
   spring:                     # optional stiff spring in series at the block end (thesis set-up 2)
     enabled: false

@@ -512,14 +512,16 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
   k.Bool(t.collide_with_ground, "tether.collide_with_ground", "tether links collide with the ground");
   k.Num(t.damping_1_s, "tether.damping_1_s", "1/s", 0.0, 1.0e3, "mass-proportional drag on each link (air and internal losses)");
   k.Num(t.link_inertia_scale, "tether.link_inertia_scale", "", 1.0, 1.0e6,
-        "multiplies each link's rotational inertia, not its mass: light tethers need it to be stable at a 1 ms step "
-        "(docs/tether-construction.md); statics are unchanged");
+        "multiplies each link's rotational inertia, not its mass (statics are unchanged); the floor of "
+        "stable_tension_N raises a light or short link's further, to what the time step needs "
+        "(docs/tether-construction.md)");
   k.NonNeg(t.stable_tension_N, "tether.stable_tension_N", "N",
-           "the tension at which each link is kept stable at the time step: a link's fastest transverse mode under "
-           "tension T turns omega dt = dt sqrt(T l / (2 I)) per step (l its length, I its transverse rotational "
-           "inertia), and a light or short link's I is raised, never lowered, until that is at most "
-           "stable_mode_phase_rad at this T (the mass and every static force unchanged; docs/tether-construction.md, "
-           "light and long tethers); 0: off, the links' own inertia times link_inertia_scale");
+           "the tension at which each link is kept stable at the time step: the chain's fastest transverse mode under "
+           "tension T (neighbouring links turning against each other) turns omega dt = dt sqrt(T l / I) per step (l a "
+           "link's length, I its transverse rotational inertia), and a light or short link's moments are raised, never "
+           "lowered, until that is at most stable_mode_phase_rad at this T (the mass and every static force unchanged; "
+           "docs/tether-construction.md, light and long tethers); 0: off, the links' own inertia times "
+           "link_inertia_scale");
   k.Num(t.stable_mode_phase_rad, "tether.stable_mode_phase_rad", "rad", 1.0e-3, 2.0,
         "the largest turn of a link's fastest transverse mode per time step at stable_tension_N");
   k.Bool(t.spring.enabled, "tether.spring.enabled", "a stiff spring in series at the block end (thesis set-up 2)");

@@ -1,6 +1,7 @@
 #include "world/direct_row_solve.h"
 
 #include <algorithm>
+#include <functional>
 #include <tuple>
 #include <type_traits>
 
@@ -64,10 +65,10 @@ bool DirectRowSolve::Factor() {
   for (const Entry& e : entries_) {
     const auto [b0, i, ei] = on_body_[static_cast<std::size_t>(e.reading)];
     const auto [b1, j, ej] = on_body_[static_cast<std::size_t>(e.pushing)];
-    const double a =
-        e.times * Coupling(rows_[static_cast<std::size_t>(i)].side[ei], rows_[static_cast<std::size_t>(j)].side[ej]);
+    const double a = Coupling(rows_[static_cast<std::size_t>(i)].side[ei], rows_[static_cast<std::size_t>(j)].side[ej]);
     m(e.row, e.col) += a;
     if (e.row != e.col) m(e.col, e.row) += a;
+    if (e.twice) m(e.row, e.col) += a;
   }
   // A soft row: its impulse eases its own equation.
   for (int k = 0; k < n; ++k) {
@@ -93,7 +94,7 @@ void DirectRowSolve::BuildStructure() {
     for (int e = 0; e < 2; ++e)
       if (const void* key = keys_[static_cast<std::size_t>(2 * k + e)]) on_body_.emplace_back(key, k, e);
   std::stable_sort(on_body_.begin(), on_body_.end(),
-                   [](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); });
+                   [](const auto& a, const auto& b) { return std::less<const void*>()(std::get<0>(a), std::get<0>(b)); });
   entries_.clear();
   for (std::size_t first = 0; first < on_body_.size();) {
     std::size_t last = first;
@@ -102,7 +103,7 @@ void DirectRowSolve::BuildStructure() {
       for (std::size_t y = x; y < last; ++y) {
         const int i = std::get<1>(on_body_[x]), j = std::get<1>(on_body_[y]);
         entries_.push_back({static_cast<int>(x), static_cast<int>(y), std::max(i, j), std::min(i, j),
-                            i == j && x != y ? 2.0 : 1.0});
+                            i == j && x != y});
       }
     }
     first = last;

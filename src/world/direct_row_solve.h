@@ -65,10 +65,11 @@ class DirectRowSolve {
   // Each moving body's sides, grouped by body: (body, row, side).
   std::vector<std::tuple<const void*, int, int>> on_body_;
   // One coupling term: the two sides (indices into on_body_) and where it
-  // adds (row >= column; a row's two sides on one body push each other: twice).
+  // adds (row >= column); a row's two sides on one body push each other, and
+  // the term adds twice.
   struct Entry {
     int reading, pushing, row, col;
-    double times;
+    bool twice;
   };
   std::vector<Entry> entries_;
   Eigen::MatrixXd matrix_;

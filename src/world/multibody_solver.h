@@ -50,8 +50,6 @@
 #pragma once
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
-#include <Eigen/Dense>
-
 #include "world/direct_row_solve.h"
 
 #include <unordered_map>

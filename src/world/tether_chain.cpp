@@ -15,14 +15,15 @@ namespace tethersim {
 namespace {
 
 // A rod's rotational inertia about its centre (x along the rod), times
-// scale (tether.link_inertia_scale; the mass is not scaled), and raised so
-// that the link's fastest transverse mode under tension T, omega^2 = T l /
-// (2 I), turns at most `phase` per step of dt (tether.stable_tension_N,
-// stable_mode_phase_rad).
+// scale (tether.link_inertia_scale; the mass is not scaled), and all three
+// raised by one factor so that the chain's fastest transverse mode under
+// tension T (neighbouring links turning against each other, their centres
+// still: omega^2 = T l / I, I a link's transverse moment) turns at most
+// `phase` per step of dt (tether.stable_tension_N, stable_mode_phase_rad).
 btVector3 LinkInertia(double m, double len, double r, double scale, double tension, double phase, double dt) {
   const double axial = 0.5 * m * r * r;
   const double lateral = m * (3.0 * r * r + len * len) / 12.0;
-  const double floor = tension * len * dt * dt / (2.0 * phase * phase);
+  const double floor = tension * len * dt * dt / (phase * phase);
   return std::max(scale, floor / lateral) * btVector3(axial, lateral, lateral);
 }
 

@@ -118,9 +118,9 @@ struct TetherModel {
   bool collide_with_ground;
   double damping_1_s;          // mass-proportional drag on each link
   double link_inertia_scale;   // multiplies each link's rotational inertia (not its mass)
-  // Each link's transverse rotational inertia is raised (never lowered) so
-  // that its fastest mode at stable_tension_N turns at most
-  // stable_mode_phase_rad per time step (0 N: off).
+  // Each link's rotational inertia is raised (never lowered; its three
+  // moments by one factor) so that the chain's fastest transverse mode at
+  // stable_tension_N turns at most stable_mode_phase_rad per time step (0 N: off).
   double stable_tension_N;
   double stable_mode_phase_rad;
   SpringConfig spring;
