@@ -53,6 +53,35 @@ double SymmetricExact_N(const Scenario& s) {
                               std::abs(t.end.point_m.x() - t.block_point_m.x()));
 }
 
+// Bounds on the symmetric suspended block: each block end's mean tension
+// relative to the catenary, the largest stretch of the length, and the
+// tension's std/mean over the last 5 s.
+struct CatenaryTolerances {
+  double block_end, stretch, noise;
+};
+
+// Runs the symmetric suspended block with `set` and checks both tethers
+// against the heavy-chain answer; returns the run for the caller's own checks.
+testing::Recorded ExpectSymmetricMatchesCatenary(const std::vector<std::string>& set, const CatenaryTolerances& tol) {
+  testing::Recorded r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml", set);
+  if (r.result.fault) {
+    ADD_FAILURE() << r.result.fault->ToString();
+    return r;
+  }
+  const double exact = SymmetricExact_N(r.scenario);
+  for (int i = 0; i < 2; ++i) {
+    const auto be = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].block_end_N; });
+    EXPECT_NEAR(be.mean, exact, tol.block_end * exact) << "tether " << i;
+    const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].stretch; });
+    EXPECT_LT(st.max, tol.stretch) << "tether " << i;
+    const auto n = StatOf(r, r.scenario.duration_s - 5.0, [i](const auto& s) { return s.tethers[i].tension_N; });
+    EXPECT_LT(n.rel_std, tol.noise) << "tether " << i;
+    std::printf("tether %d: %+.5f %%, stretch %.2e, noise %.4f %%\n", i, 100 * (be.mean / exact - 1), st.max,
+                100 * n.rel_std);
+  }
+  return r;
+}
+
 // The 3x2 system of Example 1 in the world frame about the block's centre:
 // G t = (0, M g, 0), G's columns from the measured tether directions at the
 // block; least squares.
@@ -85,25 +114,11 @@ TEST(Example1, SymmetricMatchesHeavyChainClosedForm) {
 // +0.0058 %, stretch 0.0027 %, tension noise 0.870 / 0.866 % against the
 // issue's 1 %, 7.6 iterations a step.
 TEST(Example1, SymmetricMatchesHeavyChainWithTheEarlyExit) {
-  constexpr double kTol = 2e-4;              // 0.02 %
-  constexpr double kStretch = 1e-4;          // 0.01 %
-  constexpr double kNoise = 0.01;            // the 1 %
   constexpr double kMeanIterationsBelow = 15;
   std::vector<std::string> solver = testing::WholeWarmStartsWithEarlyExit();
   solver.push_back("solver.iterations=50");
-  const auto r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml", solver);
-  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
-  const double exact = SymmetricExact_N(r.scenario);
-  for (int i = 0; i < 2; ++i) {
-    const auto be = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].block_end_N; });
-    EXPECT_NEAR(be.mean, exact, kTol * exact) << "tether " << i;
-    const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].stretch; });
-    EXPECT_LT(st.max, kStretch) << "tether " << i;
-    const auto n = StatOf(r, r.scenario.duration_s - 5.0, [i](const auto& s) { return s.tethers[i].tension_N; });
-    EXPECT_LT(n.rel_std, kNoise) << "tether " << i;
-    std::printf("tether %d: %+.4f %%, stretch %.4f %%, noise %.3f %%\n", i, 100 * (be.mean / exact - 1),
-                100 * st.max, 100 * n.rel_std);
-  }
+  // 0.02 %, 0.01 %, the 1 %.
+  const auto r = ExpectSymmetricMatchesCatenary(solver, {2e-4, 1e-4, 0.01});
   EXPECT_LT(r.result.metrics.solver_iterations.mean(), kMeanIterationsBelow);
 }
 
@@ -112,21 +127,9 @@ TEST(Example1, SymmetricMatchesHeavyChainWithTheEarlyExit) {
 // pin_erp 0.02 (docs/tether-construction.md: at the defaults' pin_erp 0.1 the
 // pins ring). Measured at stop 27: +0.006 %, stretch 0.0008 %, noise 0.43 %.
 TEST(Example1, SymmetricMatchesHeavyChainWithThePinsRowByRow) {
-  const auto r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml",
-                              {"solver.direct_pins=false", "solver.iterations=50",
-                               "solver.joint_warmstarting_factor=0.8", "solver.pin_erp=0.02"});
-  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
-  const double exact = SymmetricExact_N(r.scenario);
-  for (int i = 0; i < 2; ++i) {
-    const auto be = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].block_end_N; });
-    EXPECT_NEAR(be.mean, exact, kTensionTol * exact) << "tether " << i;
-    const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].stretch; });
-    EXPECT_LT(st.max, 2e-5) << "tether " << i;
-    const auto n = StatOf(r, r.scenario.duration_s - 5.0, [i](const auto& s) { return s.tethers[i].tension_N; });
-    EXPECT_LT(n.rel_std, kNoiseTol) << "tether " << i;
-    std::printf("tether %d: %+.4f %%, stretch %.5f %%, noise %.3f %%\n", i, 100 * (be.mean / exact - 1), 100 * st.max,
-                100 * n.rel_std);
-  }
+  ExpectSymmetricMatchesCatenary({"solver.direct_pins=false", "solver.iterations=50",
+                                  "solver.joint_warmstarting_factor=0.8", "solver.pin_erp=0.02"},
+                                 {kTensionTol, 2e-5, kNoiseTol});
 }
 
 TEST(Example1, SymmetricAndAsymmetricMatchThe3x2System) {
@@ -248,25 +251,9 @@ TEST_P(TreeConstruction, HangingTopReadsTetherPlusLoadBottomLoad) {
 // 1e-7, noise 0.05 % (1 g) and 0.01 % (0.2 g).
 class LightTether : public ::testing::TestWithParam<double> {};
 
-struct LightTolerances {
-  double block_end, stretch, noise;   // relative to the catenary; of the length; std/mean
-};
-
-void ExpectLightTetherMatchesCatenary(double tether_kg, std::vector<std::string> set, const LightTolerances& tol) {
+void ExpectLightTetherMatchesCatenary(double tether_kg, std::vector<std::string> set, const CatenaryTolerances& tol) {
   set.push_back("tether.mass_kg=" + std::to_string(tether_kg));
-  const auto r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml", set);
-  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
-  const double exact = SymmetricExact_N(r.scenario);
-  for (int i = 0; i < 2; ++i) {
-    const auto be = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].block_end_N; });
-    EXPECT_NEAR(be.mean, exact, tol.block_end * exact) << "tether " << i;
-    const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].stretch; });
-    EXPECT_LT(st.max, tol.stretch) << "tether " << i;
-    const auto n = StatOf(r, r.scenario.duration_s - 5.0, [i](const auto& s) { return s.tethers[i].tension_N; });
-    EXPECT_LT(n.rel_std, tol.noise) << "tether " << i;
-    std::printf("%g kg, tether %d: %+.5f %%, stretch %.2e, noise %.4f %%\n", tether_kg, i,
-                100 * (be.mean / exact - 1), st.max, 100 * n.rel_std);
-  }
+  ExpectSymmetricMatchesCatenary(set, tol);
 }
 
 TEST_P(LightTether, SymmetricBlockEndMatchesCatenary) {

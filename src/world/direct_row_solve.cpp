@@ -34,7 +34,9 @@ btScalar Coupling(const Side& reading, const Side& pushing) {
          reading.relpos_x_normal.dot(pushing.angular * b.m_angularFactor);
 }
 
-void ApplyImpulse(const Side& side, btScalar impulse) {
+}  // namespace
+
+void DirectRowSolve::ApplyImpulse(const Side& side, btScalar impulse) {
   if (side.multibody) {
     side.multibody->applyDeltaVeeMultiDof2(side.unit_response, impulse);
     Eigen::Map<Eigen::Matrix<btScalar, Eigen::Dynamic, 1>>(side.delta_velocity, side.ndof) +=
@@ -43,6 +45,8 @@ void ApplyImpulse(const Side& side, btScalar impulse) {
     side.body->internalApplyImpulse(side.normal * side.body->internalGetInvMass(), side.angular, impulse);
   }
 }
+
+namespace {
 
 const void* BodyKey(const Side& s) {
   if (s.multibody) return s.multibody;

@@ -54,6 +54,9 @@ class DirectRowSolve {
   // One exact solve, each row then clamped to its limits; returns, as
   // Bullet's rows do, the largest squared velocity change it made.
   btScalar Solve();
+  // An impulse (N s; N m s on an angular row) on one side: the body's
+  // velocity change in the solver's arrays (and a multibody's own).
+  static void ApplyImpulse(const Side& side, btScalar impulse);
 
  private:
   // Which rows' sides share a body: rebuilt when the rows' bodies change.

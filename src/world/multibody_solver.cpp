@@ -2,20 +2,12 @@
 
 #include <algorithm>
 
-#include <Eigen/Dense>
-
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/ConstraintSolver/btTypedConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyPoint2Point.h>
 
 namespace tethersim {
-namespace {
-
-// A row's stretch of the solver's velocity arrays.
-using Span = Eigen::Map<const Eigen::Matrix<btScalar, Eigen::Dynamic, 1>>;
-
-}  // namespace
 
 btScalar MultiBodySolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies, int num_bodies,
                                                        btPersistentManifold** manifolds, int num_manifolds,
@@ -124,21 +116,22 @@ int MovePinsToEnd(btMultiBodyConstraintArray& pool, std::vector<btMultiBodySolve
 
 }  // namespace
 
-DirectRowSolve::Side MultiBodySolver::DirectSide(btMultiBody* multibody, int jac_index, int delta_vel_index,
-                                                 int solver_body, const btVector3& normal,
-                                                 const btVector3& relpos_x_normal, const btVector3& angular) {
+DirectRowSolve::Side MultiBodySolver::RowSide(const btMultiBodySolverConstraint& c, int e) {
+  btMultiBody* multibody = e == 0 ? c.m_multiBodyA : c.m_multiBodyB;
+  const int solver_body = e == 0 ? c.m_solverBodyIdA : c.m_solverBodyIdB;
   DirectRowSolve::Side side;
   if (multibody) {
+    const int jac_index = e == 0 ? c.m_jacAindex : c.m_jacBindex;
     side.multibody = multibody;
     side.ndof = multibody->getNumDofs() + 6;
     side.jacobian = &m_data.m_jacobians[jac_index];
     side.unit_response = &m_data.m_deltaVelocitiesUnitImpulse[jac_index];
-    side.delta_velocity = &m_data.m_deltaVelocities[delta_vel_index];
+    side.delta_velocity = &m_data.m_deltaVelocities[e == 0 ? c.m_deltaVelAindex : c.m_deltaVelBindex];
   } else if (solver_body >= 0) {
     side.body = &m_tmpSolverBodyPool[solver_body];
-    side.normal = normal;
-    side.relpos_x_normal = relpos_x_normal;
-    side.angular = angular;
+    side.normal = e == 0 ? c.m_contactNormal1 : c.m_contactNormal2;
+    side.relpos_x_normal = e == 0 ? c.m_relpos1CrossNormal : c.m_relpos2CrossNormal;
+    side.angular = e == 0 ? c.m_angularComponentA : c.m_angularComponentB;
   }
   return side;
 }
@@ -149,10 +142,7 @@ void MultiBodySolver::SetUpDirectRows() {
   const int kept = MovePinsToEnd(pool, rest_rows_, pin_rows_);
   for (int k = kept; k < pool.size(); ++k) {
     btMultiBodySolverConstraint& c = pool[k];
-    direct_.Add({{DirectSide(c.m_multiBodyA, c.m_jacAindex, c.m_deltaVelAindex, c.m_solverBodyIdA, c.m_contactNormal1,
-                             c.m_relpos1CrossNormal, c.m_angularComponentA),
-                  DirectSide(c.m_multiBodyB, c.m_jacBindex, c.m_deltaVelBindex, c.m_solverBodyIdB, c.m_contactNormal2,
-                             c.m_relpos2CrossNormal, c.m_angularComponentB)},
+    direct_.Add({{RowSide(c, 0), RowSide(c, 1)},
                  &c.m_appliedImpulse, c.m_rhs, c.m_cfm, c.m_jacDiagABInv, c.m_lowerLimit, c.m_upperLimit});
   }
   if (direct_.empty() || !direct_.Factor()) return;
@@ -233,10 +223,8 @@ void MultiBodySolver::WarmStartRigidSideOfMultiBodyRows() {
   for (int i = 0; i < m_multiBodyNonContactConstraints.size(); ++i) {
     btMultiBodySolverConstraint& c = m_multiBodyNonContactConstraints[i];
     if (c.m_appliedImpulse == 0) continue;
-    if (!c.m_multiBodyA)
-      ApplySideImpulse({nullptr, 0, 0, c.m_solverBodyIdA, c.m_contactNormal1, c.m_angularComponentA}, c.m_appliedImpulse);
-    if (!c.m_multiBodyB)
-      ApplySideImpulse({nullptr, 0, 0, c.m_solverBodyIdB, c.m_contactNormal2, c.m_angularComponentB}, c.m_appliedImpulse);
+    for (int e = 0; e < 2; ++e)
+      if (!(e == 0 ? c.m_multiBodyA : c.m_multiBodyB)) DirectRowSolve::ApplyImpulse(RowSide(c, e), c.m_appliedImpulse);
   }
 }
 
@@ -309,26 +297,8 @@ void MultiBodySolver::WarmStartJoints() {
   }
 }
 
-void MultiBodySolver::ApplyRowImpulse(btMultiBodySolverConstraint& row, btScalar impulse) {
-  ApplySideImpulse({row.m_multiBodyA, row.m_jacAindex, row.m_deltaVelAindex, row.m_solverBodyIdA, row.m_contactNormal1,
-                    row.m_angularComponentA},
-                   impulse);
-  ApplySideImpulse({row.m_multiBodyB, row.m_jacBindex, row.m_deltaVelBindex, row.m_solverBodyIdB, row.m_contactNormal2,
-                    row.m_angularComponentB},
-                   impulse);
-}
-
-void MultiBodySolver::ApplySideImpulse(const RowSide& side, btScalar impulse) {
-  if (side.multibody) {
-    btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[side.jac_index];
-    side.multibody->applyDeltaVeeMultiDof2(dv, impulse);
-    const int ndof = side.multibody->getNumDofs() + 6;   // Bullet's applyDeltaVee, vectorised
-    Eigen::Map<Eigen::Matrix<btScalar, Eigen::Dynamic, 1>>(&m_data.m_deltaVelocities[side.delta_vel_index], ndof) +=
-        impulse * Span(dv, ndof);
-  } else if (side.solver_body >= 0) {
-    btSolverBody& body = m_tmpSolverBodyPool[side.solver_body];
-    body.internalApplyImpulse(side.normal * body.internalGetInvMass(), side.angular, impulse);
-  }
+void MultiBodySolver::ApplyRowImpulse(const btMultiBodySolverConstraint& row, btScalar impulse) {
+  for (int e = 0; e < 2; ++e) DirectRowSolve::ApplyImpulse(RowSide(row, e), impulse);
 }
 
 void MultiBodySolver::ApplyRowImpulse(btSolverConstraint& row, btScalar impulse) {

@@ -108,18 +108,10 @@ class MultiBodySolver : public btMultiBodyConstraintSolver {
   void WarmStartContactFriction(const Rows& normals, Rows& frictions, const FrictionImpulses& last, btScalar factor,
                                 int directions);
   void WarmStartJoints();
-  // One body's side of a solver row: a multibody's Jacobian, or a rigid body's
-  // linear and angular components.
-  struct RowSide {
-    btMultiBody* multibody;
-    int jac_index;
-    int delta_vel_index;
-    int solver_body;
-    btVector3 normal;
-    btVector3 angular;
-  };
-  void ApplyRowImpulse(btMultiBodySolverConstraint& row, btScalar impulse);
-  void ApplySideImpulse(const RowSide& side, btScalar impulse);
+  // Side 0 (body A) or 1 (body B) of a multibody row, over the solver's
+  // arrays as they are during this solve.
+  DirectRowSolve::Side RowSide(const btMultiBodySolverConstraint& row, int side);
+  void ApplyRowImpulse(const btMultiBodySolverConstraint& row, btScalar impulse);
   void ApplyRowImpulse(btSolverConstraint& row, btScalar impulse);
 
   // Collects the pins' rows, factors their coupling and takes them out of
@@ -128,8 +120,6 @@ class MultiBodySolver : public btMultiBodyConstraintSolver {
   void SetUpDirectRows();
   // The rows back into Bullet's pool for its write-back.
   void RestoreDirectRows();
-  DirectRowSolve::Side DirectSide(btMultiBody* multibody, int jac_index, int delta_vel_index, int solver_body,
-                                  const btVector3& normal, const btVector3& relpos_x_normal, const btVector3& angular);
 
   // Stores every row's impulse, pool after pool, in impulses_; with
   // `compare`, returns the largest change from what impulses_ held (N s).
