@@ -216,18 +216,8 @@ class TreeConstruction : public ::testing::TestWithParam<TreeCase> {};
 
 TEST_P(TreeConstruction, SymmetricBlockEndAndStretch) {
   const TreeCase& c = GetParam();
-  const auto r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml",
-                              {"tether.construction=tree", std::string("solver.type=") + c.solver});
-  ASSERT_FALSE(r.result.fault) << r.result.fault->ToString();
-  const double exact = SymmetricExact_N(r.scenario);
-  for (int i = 0; i < 2; ++i) {
-    const auto be = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].block_end_N; });
-    EXPECT_NEAR(be.mean, exact, c.tension_tol * exact) << "tether " << i;
-    const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].stretch; });
-    EXPECT_LT(st.max, c.stretch_tol) << "tether " << i;
-    const auto n = StatOf(r, r.scenario.duration_s - 5.0, [i](const auto& s) { return s.tethers[i].tension_N; });
-    EXPECT_LT(n.rel_std, kNoiseTol) << "tether " << i;
-  }
+  ExpectSymmetricMatchesCatenary({"tether.construction=tree", std::string("solver.type=") + c.solver},
+                                 {c.tension_tol, c.stretch_tol, kNoiseTol});
 }
 
 TEST_P(TreeConstruction, HangingTopReadsTetherPlusLoadBottomLoad) {
