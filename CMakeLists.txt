@@ -146,6 +146,7 @@ add_library(tethersim_control STATIC
   src/control/tension_tracker.cpp
   src/control/winch_tracker.cpp
   src/control/station_keeping.cpp
+  src/control/repositioner.cpp
   src/control/controller_bank.cpp)
 target_include_directories(tethersim_control PUBLIC include)
 target_link_libraries(tethersim_control PUBLIC tethersim_math tethersim_scenario)

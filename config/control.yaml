@@ -6,7 +6,8 @@ control:
   target_angle_rad: 0.0       # as block_angle_rad: negative tips the top toward -x
   target_dx_m: 0.0            # translation of the reference point from its start
   target_dy_m: 0.0
-  target_yaw_rad: 0.0         # turn about world +z from the start
+  target_yaw_rad: 0.0         # turn about world +z from the start (not wrapped: 6.283 is a full turn)
+  max_turn_step_rad: 1.5708   # a target further round than this is steered toward this much at a time
   tilt_axis: x                # x: tilt in the body x-z plane onto the -x or +x bottom edge (the thesis) | y: in the y-z plane
   x_reference: pivot          # pivot (the bottom edge the block tips on) | centre
   accel_time_s: 0.5           # T: alpha = 4 dtheta / T^2, a = 4 dx / T^2 (the thesis: 15 s; see docs/control.md)
@@ -72,3 +73,12 @@ control:
   winch_robot_hold:           # under control, every robot carrying a winch (end.winch_robot) holds where it started
     gain_1_s: 2.0             # forward speed per m of displacement along its heading (0: it keeps robots[].drive)
     steer_gain_1_s: 2.0       # turning rate per rad of heading error
+  reposition:                 # velocity-tracked robots drive around the object to keep their tethers' bearings in its yaw frame (docs/control.md)
+    enabled: true
+    bearing_gain_1_s: 1.0     # tangential speed per m of horizontal tether and rad of bearing error beyond the dead band
+    deadband_rad: 0.05        # bearing errors within this ask for no motion
+    max_speed_m_s: 0.1        # the tangential speed asked is at most this
+    max_heading_offset_rad: 1.75  # the heading leaves the tether's line by at most this
+    tension_band_N: 0.1       # the tangential motion fades to none as the tension rises this far above its desired value
+    max_lag_rad: 0.3          # no further turn is asked while a bearing lags its station by this much (0: no limit)
+    heading_speed_m_s: 0.02   # heading offset = atan2(tangential, radial speed + this)

@@ -308,7 +308,7 @@ TEST(TensionTracker, VelocityLawFollowsTheThesis) {
   TrackerConfig cfg = s.robots[0].tracker;
   cfg.type = TrackerType::kVelocity;
   cfg.error_filter_s = 0;  // no filter: the law alone
-  TensionTracker t(cfg, s.robot, 0.01);
+  TensionTracker t(cfg, s.robot, s.control.reposition, 0.01);
   // Too low by 0.1 N: step = K e = 0.002 m, speed = 30 x step = 0.06 m/s forward.
   WheelCommand c = t.Update(In(0.5, 0.4));
   EXPECT_FALSE(c.torque);
@@ -329,14 +329,14 @@ TEST(TensionTracker, SteersToKeepTheTetherBehind) {
   TrackerConfig cfg = s.robots[0].tracker;
   cfg.error_filter_s = 0;
   cfg.type = TrackerType::kVelocity;
-  TensionTracker v(cfg, s.robot, 0.01);
+  TensionTracker v(cfg, s.robot, s.control.reposition, 0.01);
   // Heading 0.2 rad to the right of the tether's line: turn left (right wheels faster).
   const WheelCommand c = v.Update(In(0.5, 0.5, 0.0, 0.2));
   const double diff = cfg.steer_gain_1_s * 0.2 * 0.5 * s.robot.track_m / s.robot.wheel_radius_m;
   EXPECT_NEAR(c.right - c.value, diff, kTol);
   EXPECT_NEAR(c.value - c.left, diff, kTol);
   cfg.type = TrackerType::kTorque;
-  TensionTracker q(cfg, s.robot, 0.01);
+  TensionTracker q(cfg, s.robot, s.control.reposition, 0.01);
   const WheelCommand d = q.Update(In(0.5, 0.5, 0.0, 0.2, 0.5));
   EXPECT_NEAR(d.right - d.value, cfg.steer_kp_N_m_rad * 0.2 - cfg.steer_kd_N_m_s_rad * 0.5, kTol);
   // The heading error: a robot east of its attachment facing north-east is 45 degrees left of its line.
@@ -357,7 +357,7 @@ TrackerConfig TorqueTracker(const Scenario& s, double speed_damping_N_s_m) {
 TEST(TensionTracker, TorqueLawIsPDWithFeedforward) {
   const Scenario s = Thesis();
   const TrackerConfig cfg = TorqueTracker(s, 0.0);
-  TensionTracker t(cfg, s.robot, 0.01);
+  TensionTracker t(cfg, s.robot, s.control.reposition, 0.01);
   const double r = s.robot.wheel_radius_m;
   WheelCommand c = t.Update(In(0.5, 0.4));  // first call: no rate yet
   EXPECT_TRUE(c.torque);
@@ -384,7 +384,7 @@ TEST(TensionTracker, TorqueIntegralRemovesAStandingShortfallWithinItsLimit) {
   const Scenario s = Thesis();
   TrackerConfig cfg = IntegralOnly(s);
   cfg.integral_limit_N = 0.3;
-  TensionTracker t(cfg, s.robot, 0.01);
+  TensionTracker t(cfg, s.robot, s.control.reposition, 0.01);
   const double r = s.robot.wheel_radius_m;
   // 0.1 N short for 1 s: the integral adds ki x 0.1 N x 1 s.
   WheelCommand c;
@@ -405,7 +405,7 @@ TEST(TensionTracker, TorqueIntegralGrowsOnlyWhileTheRobotStands) {
   const double r = s.robot.wheel_radius_m;
   const double hold = 0.5 * r / 4;
   // 0.1 N short while driving at 0.01 m/s, above the gate: no integral.
-  TensionTracker moving(cfg, s.robot, 0.01);
+  TensionTracker moving(cfg, s.robot, s.control.reposition, 0.01);
   WheelCommand c;
   for (int k = 0; k < 100; ++k) c = moving.Update(In(0.5, 0.4, 0.01));
   EXPECT_NEAR(c.value, hold, kTol);
@@ -414,14 +414,14 @@ TEST(TensionTracker, TorqueIntegralGrowsOnlyWhileTheRobotStands) {
   EXPECT_NEAR(c.value, hold + 0.005 * 0.1 * 1.0, kTol);
   // Without the gate it grows at any speed.
   cfg.integral_speed_m_s = 0;
-  TensionTracker ungated(cfg, s.robot, 0.01);
+  TensionTracker ungated(cfg, s.robot, s.control.reposition, 0.01);
   for (int k = 0; k < 100; ++k) c = ungated.Update(In(0.5, 0.4, 0.01));
   EXPECT_NEAR(c.value, hold + 0.005 * 0.1 * 1.0, kTol);
 }
 
 TEST(TensionTracker, TorqueSpeedDampingReducesThePullWhileDrivingAway) {
   const Scenario s = Thesis();
-  TensionTracker t(TorqueTracker(s, 3.0), s.robot, 0.01);
+  TensionTracker t(TorqueTracker(s, 3.0), s.robot, s.control.reposition, 0.01);
   const double r = s.robot.wheel_radius_m;
   // At the desired tension, driving away at 0.1 m/s: 0.3 N less pull,
   // shared by the four wheels.

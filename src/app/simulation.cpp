@@ -30,15 +30,19 @@ bool TorqueCommanded(const Scenario& s, int robot) {
 class ControlScorer {
  public:
   ControlScorer(const Scenario& s, const BlockState& start)
-      : cfg_(s.control), ref_B_(ReferencePoint_B(s)) {
+      : cfg_(s.control), ref_B_(ReferencePoint_B(s)), yaw_(s.block.yaw_rad) {
     const Eigen::Vector3d p0 = start.p_WB_m + start.R_WB * ref_B_;
     target_ = ControlTargets(cfg_, s.block.yaw_rad, p0.head<2>()).back();
-    start_ = ComputePoseError(target_, start.R_WB.toRotationMatrix(), p0, cfg_.tilt_axis);
+    const Eigen::Matrix3d R0 = start.R_WB.toRotationMatrix();
+    YawUnwrapper first(s.block.yaw_rad);
+    start_ = ComputePoseError(NearerTarget(target_, first.Update(R0), cfg_.max_turn_step_rad), R0, p0, cfg_.tilt_axis);
   }
 
   void Add(double t, const BlockState& b, ControlMetrics* m) {
     const Eigen::Matrix3d R = b.R_WB.toRotationMatrix();
-    const PoseError e = ComputePoseError(target_, R, b.p_WB_m + R * ref_B_, cfg_.tilt_axis);
+    // The error toward the target the way it lies (a full turn is not none).
+    const PoseError e = ComputePoseError(NearerTarget(target_, yaw_.Update(R), cfg_.max_turn_step_rad), R,
+                                         b.p_WB_m + R * ref_B_, cfg_.tilt_axis);
     const bool inside = e.rotation_W.norm() <= cfg_.angle_tolerance_rad && e.position_xy.norm() <= cfg_.x_tolerance_m;
     if (inside && !was_inside_) entered_ = t;
     was_inside_ = inside;
@@ -61,6 +65,7 @@ class ControlScorer {
   Eigen::Vector3d ref_B_;
   TargetPose target_;
   PoseError start_;
+  YawUnwrapper yaw_;
   bool was_inside_ = false;
   double entered_ = 0.0;
 };

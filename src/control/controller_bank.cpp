@@ -7,12 +7,21 @@
 
 namespace tethersim {
 
+std::vector<bool> Repositions(const Scenario& s) {
+  std::vector<bool> moves;
+  for (const TetherSpec& t : s.tethers)
+    if (t.end.type == TetherEndType::kRobot)
+      moves.push_back(s.robots[static_cast<std::size_t>(t.end.robot_index)].tracker.type == TrackerType::kVelocity);
+  return moves;
+}
+
 long ControlEvery(const Scenario& s) {
   return std::max<long>(1, std::lround(1.0 / (s.control.rate_hz * s.solver.time_step_s)));
 }
 
 ControllerBank::ControllerBank(const Scenario& s)
-    : desired_by_tether_(s.tethers.size(), 0.0),
+    : repositioner_(s.control.reposition, Repositions(s)),
+      desired_by_tether_(s.tethers.size(), 0.0),
       override_by_tether_(s.tethers.size()),
       command_by_robot_(s.robots.size(), 0.0),
       track_block_end_(s.control.track_block_end) {
@@ -23,7 +32,8 @@ ControllerBank::ControllerBank(const Scenario& s)
     if (e.type == TetherEndType::kRobot) {
       tethers_.push_back(static_cast<int>(i));
       robots_.push_back(e.robot_index);
-      trackers_.emplace_back(s.robots[static_cast<std::size_t>(e.robot_index)].tracker, s.robot, control_dt);
+      trackers_.emplace_back(s.robots[static_cast<std::size_t>(e.robot_index)].tracker, s.robot, s.control.reposition,
+                             control_dt);
     } else if (e.type == TetherEndType::kWinch) {
       tethers_.push_back(static_cast<int>(i));
       robots_.push_back(-1);
@@ -35,6 +45,7 @@ ControllerBank::ControllerBank(const Scenario& s)
       }
     }
   }
+  bearing_.resize(trackers_.size());
   grasp_ = std::make_unique<GraspController>(s, tethers_, control_dt);
   last_.desired_N = Eigen::VectorXd::Zero(static_cast<int>(tethers_.size()));
 }
@@ -43,6 +54,26 @@ std::vector<RobotCommand> ControllerBank::Update(double t_s, const BlockState& b
                                                  const std::vector<GroundContact>& contacts,
                                                  const std::vector<TetherReading>& readings,
                                                  const std::vector<RobotState>& robots) {
+  // Repositioning first, so that the object turns no faster than its robots
+  // follow. It acts once the tethers are taut (when their bearings mean
+  // something) and while the object is not held at its target (a robot
+  // moving around a held object would drag it).
+  const double object_yaw_rad = TwistAboutZ(block.R_WB);
+  std::fill(bearing_.begin(), bearing_.end(), BearingCommand{});
+  if (repositioner_.enabled() && last_.engaged && !last_.holding) {
+    repositioner_.BeginRound();
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < tethers_.size(); ++i) {
+      if (robots_[i] < 0) continue;
+      const TetherReading& r = readings[static_cast<std::size_t>(tethers_[i])];
+      bearing_[k] = repositioner_.Update(static_cast<int>(k), object_yaw_rad, r.p_block_attach_m,
+                                         robots.at(static_cast<std::size_t>(robots_[i])).p_hitch_m);
+      ++k;
+    }
+    grasp_->SetTurnShare(repositioner_.TurnShare());
+  } else {
+    grasp_->SetTurnShare(1.0);
+  }
   last_ = grasp_->Update(t_s, block, contacts, readings);
   std::vector<RobotCommand> out;
   winch_commands_.clear();
@@ -68,6 +99,9 @@ std::vector<RobotCommand> ControllerBank::Update(double t_s, const BlockState& b
     in.heading_error_rad = TetherHeadingError(robot.heading_rad, r.p_block_attach_m.x(), r.p_block_attach_m.y(),
                                               robot.p_hitch_m.x(), robot.p_hitch_m.y());
     in.yaw_rate_rad_s = robot.yaw_rate_rad_s;
+    const BearingCommand& b = bearing_[robot_k];
+    in.tangential_m_s = b.tangential_m_s;
+    in.reach_m = b.reach_m;
     const WheelCommand w = trackers_[robot_k++].Update(in);
     command_by_robot_[static_cast<std::size_t>(robots_[k])] = w.value;
     out.push_back({robots_[k], w});
@@ -78,6 +112,16 @@ std::vector<RobotCommand> ControllerBank::Update(double t_s, const BlockState& b
     out.push_back({robot, w});
   }
   return out;
+}
+
+BearingCommand ControllerBank::bearing(int robot) const {
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    if (robots_[i] < 0) continue;
+    if (robots_[i] == robot) return bearing_[k];
+    ++k;
+  }
+  return {};
 }
 
 int ControllerBank::TetherOfRobot(int robot) const {

@@ -5,6 +5,7 @@
 
 #include "tethersim/control/allocation_solver.h"
 #include "tethersim/control/ground_contacts.h"
+#include "tethersim/control/repositioner.h"
 #include "tethersim/control/robot_limits.h"
 #include "tethersim/control/task_feasibility.h"
 #include "tethersim/math/spatial_grasp_map.h"
@@ -36,7 +37,8 @@ GraspController::GraspController(const Scenario& s, std::vector<int> tethers, do
                  roll_r_m_),
       mode_(s.control, std::max<int>(1, static_cast<int>(s.control.path.size()))),
       law_(LawFor(s), control_dt_s),
-      progress_(s.control.stall_window_s, s.control.stall_progress, PullLimitName(s.robot, s.gravity_m_s2)) {
+      progress_(s.control.stall_window_s, s.control.stall_progress, PullLimitName(s.robot, s.gravity_m_s2)),
+      yaw_(s.block.yaw_rad) {
   const int n = static_cast<int>(tethers_.size());
   upper_N_ = Eigen::VectorXd::Constant(n, cfg_.max_tension_N);
   traction_bound_.assign(static_cast<std::size_t>(n), false);
@@ -70,6 +72,12 @@ TargetPose GraspController::Setpoint(const TargetPose& target, const ObjectEstim
     // The target's yaw with the sliding tilt.
     const double yaw = std::atan2(target.R_WB(1, 0), target.R_WB(0, 0));
     sp.R_WB = TiltedOrientation(yaw, cfg_.tilt_axis, cfg_.translate_angle_rad);
+  }
+  if (turn_share_ < 1.0) {
+    // Only this share of the turn still to go: the setpoint turned back about z toward the object's yaw now.
+    const double now = TwistAboutZ(Eigen::Quaterniond(est.R_WB));
+    const double to_go = std::remainder(TwistAboutZ(Eigen::Quaterniond(sp.R_WB)) - now, 2.0 * M_PI);
+    sp.R_WB = Eigen::AngleAxisd(-(1.0 - turn_share_) * to_go, Eigen::Vector3d::UnitZ()).toRotationMatrix() * sp.R_WB;
   }
   return sp;
 }
@@ -134,11 +142,14 @@ GraspCommand GraspController::Update(double t_s, const BlockState& block, const 
   const ObjectEstimate& est = estimator_.Update(block, contacts, mine);
 
   GraspCommand cmd;
+  const double yaw_now = yaw_.Update(est.R_WB);
   const int before = mode_.state().waypoint;
-  mode_.Update(t_s, ComputePoseError(targets_[static_cast<std::size_t>(before)], est.R_WB, est.p_ref_W, cfg_.tilt_axis),
+  mode_.Update(t_s,
+               ComputePoseError(NearerTarget(targets_[static_cast<std::size_t>(before)], yaw_now, cfg_.max_turn_step_rad),
+                                est.R_WB, est.p_ref_W, cfg_.tilt_axis),
                all_taut, targets_[static_cast<std::size_t>(before)].hold_s);
   const ModeState& m = mode_.state();
-  const TargetPose& target = targets_[static_cast<std::size_t>(m.waypoint)];
+  const TargetPose target = NearerTarget(targets_[static_cast<std::size_t>(m.waypoint)], yaw_now, cfg_.max_turn_step_rad);
   cmd.error = ComputePoseError(target, est.R_WB, est.p_ref_W, cfg_.tilt_axis);
   cmd.holding = m.holding;
   cmd.engaged = m.engaged;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace tethersim {
@@ -29,9 +30,30 @@ std::vector<TargetPose> ControlTargets(const ControlConfig& c, double start_yaw_
     t.p_ref_xy = p_ref_start_xy + Eigen::Vector2d(w.dx_m, w.dy_m);
     t.tilt_rad = w.tilt_rad;
     t.hold_s = w.hold_s;
+    t.yaw_rad = start_yaw_rad + w.yaw_rad;
     out.push_back(t);
   }
   return out;
+}
+
+double YawUnwrapper::Update(const Eigen::Matrix3d& R_WB) {
+  const Eigen::Quaterniond q(R_WB);
+  const double twist = 2.0 * std::atan2(q.z(), q.w());
+  yaw_rad_ += std::remainder((started_ ? twist - last_twist_rad_ : twist - yaw_rad_), 2.0 * M_PI);
+  last_twist_rad_ = twist;
+  started_ = true;
+  return yaw_rad_;
+}
+
+TargetPose NearerTarget(const TargetPose& target, double yaw_now_rad, double max_turn_rad) {
+  const double left = target.yaw_rad - yaw_now_rad;
+  const double step = std::clamp(left, -max_turn_rad, max_turn_rad);
+  TargetPose t = target;
+  if (step != left) {
+    t.R_WB = Eigen::AngleAxisd(step - left, Eigen::Vector3d::UnitZ()).toRotationMatrix() * target.R_WB;
+    t.yaw_rad = yaw_now_rad + step;
+  }
+  return t;
 }
 
 Eigen::Isometry3d TargetPlacement(const TargetPose& target, const Eigen::Vector3d& p_ref_B,

@@ -9,6 +9,7 @@
 #include "tethersim/control/allocation_solver.h"
 #include "tethersim/control/ground_contacts.h"
 #include "tethersim/control/pose_target.h"
+#include "tethersim/control/repositioner.h"
 #include "tethersim/control/robot_limits.h"
 #include "tethersim/math/spatial_grasp_map.h"
 #include "tethersim/math/wrench_allocation.h"
@@ -282,6 +283,14 @@ TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only) {
   last.tilt_rad = c.tilt_axis == TiltAxis::kX ? s.block.angle_rad : 0.0;
   const Eigen::Vector3d tilt_B = TiltAxis_B(c.tilt_axis);
   const double roll_r = RollingRadius(s.block, tilt_B);
+  // Whether the whole team turns with the object (every controlled tether a
+  // repositioning robot's): then a leg's geometry is the start's, turned.
+  bool team_turns = c.reposition.enabled && !st.tethers.empty();
+  for (int i : st.tethers) {
+    const TetherEnd& e = s.tethers[static_cast<std::size_t>(i)].end;
+    team_turns = team_turns && e.type == TetherEndType::kRobot &&
+                 s.robots[static_cast<std::size_t>(e.robot_index)].tracker.type == TrackerType::kVelocity;
+  }
   for (const PoseTarget& w : path) {
     // Each leg's own motion: along an axis it needs that slide. A body that
     // rolls as it tilts (a lying cylinder) moves without sliding: that part of
@@ -297,6 +306,13 @@ TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only) {
       dy -= rolled.y();
       if (std::abs(dx) < 1e-9) dx = 0.0;
       if (std::abs(dy) < 1e-9) dy = 0.0;
+    }
+    if (team_turns) {
+      // The robots keep their bearings in the object's yaw frame, so the leg
+      // is judged in the start's geometry turned by the yaw it begins at.
+      const Eigen::Vector2d d = Eigen::Rotation2Dd(-last.yaw_rad) * Eigen::Vector2d(dx, dy);
+      dx = std::abs(d.x()) < 1e-9 ? 0.0 : d.x();
+      dy = std::abs(d.y()) < 1e-9 ? 0.0 : d.y();
     }
     last = w;
     const bool axis_x = std::abs(dy) < 1e-9, axis_y = std::abs(dx) < 1e-9;
@@ -323,9 +339,12 @@ TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only) {
   // The axes, and each waypoint's own direction when it is not along one.
   for (int k = 0; k < 4; ++k) slide(slide_names[k], slide_dirs[k], need[k]);
   Eigen::Vector2d from = Eigen::Vector2d::Zero();
+  double from_yaw = 0.0;
   for (std::size_t k = 0; k < path.size(); ++k) {
-    const Eigen::Vector2d to(path[k].dx_m, path[k].dy_m), step = to - from;
+    const Eigen::Vector2d to(path[k].dx_m, path[k].dy_m);
+    const Eigen::Vector2d step = team_turns ? Eigen::Vector2d(Eigen::Rotation2Dd(-from_yaw) * (to - from)) : Eigen::Vector2d(to - from);
     from = to;
+    from_yaw = path[k].yaw_rad;
     if (step.norm() <= c.x_tolerance_m || std::abs(step.x()) < 1e-9 || std::abs(step.y()) < 1e-9) continue;
     char name[96];
     std::snprintf(name, sizeof name, "slide toward waypoint %zu (%+.2f, %+.2f)", k, step.normalized().x(),
@@ -365,7 +384,23 @@ TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only) {
     const Eigen::Vector3d ref0 = InitialBlockPose(s) * ReferencePoint_B(s);
     const TargetPose t = ControlTargets(c, s.block.yaw_rad, ref0.head<2>()).back();
     const Eigen::Isometry3d X = TargetPlacement(t, ReferencePoint_B(s), ObjectVertices_B(s.block));
-    const Start at = StartOf(s, X);
+    Start at = StartOf(s, X);
+    if (c.reposition.enabled) {
+      // The robots there: where repositioning takes them, their start turned
+      // and moved with the object's yaw and reference point.
+      const Eigen::Isometry3d X0 = InitialBlockPose(s);
+      const double turn = TwistAboutZ(Eigen::Quaterniond(X.linear())) - TwistAboutZ(Eigen::Quaterniond(X0.linear()));
+      const Eigen::Vector3d ref1 = X * ReferencePoint_B(s);
+      for (std::size_t k = 0; k < at.tethers.size(); ++k) {
+        const TetherEnd& e = s.tethers[static_cast<std::size_t>(at.tethers[k])].end;
+        if (e.type != TetherEndType::kRobot ||
+            s.robots[static_cast<std::size_t>(e.robot_index)].tracker.type != TrackerType::kVelocity)
+          continue;
+        Eigen::Vector3d p = at.far_W[k];
+        p.head<2>() = Eigen::Rotation2Dd(turn) * (p - ref0).head<2>() + ref1.head<2>();
+        at.far_W[k] = p;
+      }
+    }
     MotionMargin m;
     m.motion = "hold at target";
     m.unit = "N";

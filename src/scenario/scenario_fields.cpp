@@ -270,6 +270,10 @@ void VisitControl(Keys& k, ControlConfig& c) {
          "waypoints, each a target relative to the start with the keys control.path[].*; the last is the final target "
          "(empty: control.target_*)",
          [&](PoseTarget& w) { VisitWaypoint(k, w); });
+  k.Num(c.max_turn_step_rad, "control.max_turn_step_rad", "rad", 0.1, 3.0,
+        "a target (or waypoint) whose turn about z lies further round than this is steered toward this much at a time, "
+        "following the object's turn unwrapped, so that turns of half a revolution or more (2 pi: a full one) are made "
+        "the way they are asked");
   k.Choice(c.x_reference, "control.x_reference", references,
            "the point whose x is controlled: the pivot edge or the block centre");
   k.Pos(c.accel_time_s, "control.accel_time_s", "s", "T in alpha = 4 dtheta / T^2 and a = 4 dx / T^2");
@@ -363,6 +367,29 @@ void VisitControl(Keys& k, ControlConfig& c) {
            "displacement along its heading (0: it keeps robots[].drive)");
   k.NonNeg(c.winch_robot_hold.steer_gain_1_s, "control.winch_robot_hold.steer_gain_1_s", "1/s",
            "and turns back to its starting heading: turning rate = this x the heading error");
+  RepositionConfig& rp = c.reposition;
+  k.Bool(rp.enabled, "control.reposition.enabled",
+         "each velocity-tracked robot drives around its tether's attachment to keep the bearing its tether had at the start "
+         "in the object's yaw frame, so that the team's geometry relative to the object is kept through any turn or slide "
+         "(torque-tracked robots keep their places, and analyze judges them there)");
+  k.NonNeg(rp.bearing_gain_1_s, "control.reposition.bearing_gain_1_s", "1/s",
+           "tangential speed asked of a robot per m of its horizontal tether length and rad of bearing error beyond the "
+           "dead band");
+  k.NonNeg(rp.deadband_rad, "control.reposition.deadband_rad", "rad", "bearing errors within this ask for no motion");
+  k.NonNeg(rp.max_speed_m_s, "control.reposition.max_speed_m_s", "m/s", "the tangential speed asked is at most this");
+  k.Num(rp.max_heading_offset_rad, "control.reposition.max_heading_offset_rad", "rad", 0.0, 3.0,
+        "a robot heads along its desired velocity (radial from the tension, tangential from the "
+        "bearing), leaving its tether's line by at most this");
+  k.Pos(rp.tension_band_N, "control.reposition.tension_band_N", "N",
+        "tracking the tension comes first: the tangential motion fades linearly to none as the measured tension rises "
+        "from its desired value plus the tracker's tolerance by this much (a robot moving around the object must not drag it)");
+  k.NonNeg(rp.max_lag_rad, "control.reposition.max_lag_rad", "rad",
+           "the object turns no faster than its robots can follow: the yaw error the wrench rule sees is scaled by "
+           "1 - (the largest bearing error beyond the dead band) / (this - the dead band), so no further turn is asked "
+           "while a robot lags its station by this much (0: no limit)");
+  k.Pos(rp.heading_speed_m_s, "control.reposition.heading_speed_m_s", "m/s",
+        "the heading offset is atan2(tangential speed, radial speed + this): a robot that need not "
+        "move along its tether turns toward its tangential motion, fully once that is faster than this");
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tethersim/control/grasp_controller.h"
+#include "tethersim/control/repositioner.h"
 #include "tethersim/control/station_keeping.h"
 #include "tethersim/control/tension_tracker.h"
 #include "tethersim/control/winch_tracker.h"
@@ -26,6 +27,10 @@ struct RobotCommand {
 // 1 / solver.time_step_s, rounded, at least 1.
 long ControlEvery(const Scenario& s);
 
+// Which of the scenario's robot-end tethers (in order) have a robot that
+// repositions under control.reposition: the velocity-tracked ones.
+std::vector<bool> Repositions(const Scenario& s);
+
 class ControllerBank {
  public:
   explicit ControllerBank(const Scenario& s);
@@ -42,6 +47,9 @@ class ControllerBank {
   const std::vector<WinchCommand>& winch_commands() const { return winch_commands_; }
   const GraspCommand& last() const { return last_; }
   const GraspController& grasp() const { return *grasp_; }
+  // The repositioning layer's last command to each robot (zero when
+  // control.reposition is off; robots without a controlled tether: zero).
+  BearingCommand bearing(int robot) const;
   // desired tension of each scenario tether (0 for those it does not command)
   double desired_N(int tether) const;
   double command(int robot) const;   // last forward wheel command of each robot
@@ -67,6 +75,8 @@ class ControllerBank {
   std::vector<WinchTracker> winch_trackers_;      // the winches', in the order of tethers_
   std::vector<WinchCommand> winch_commands_;
   std::vector<std::pair<int, StationKeeper>> keepers_;   // robots carrying a winch
+  Repositioner repositioner_;                     // over the robots' trackers, in their order
+  std::vector<BearingCommand> bearing_;           // its last commands, per robot tracker
   std::unique_ptr<GraspController> grasp_;
   GraspCommand last_;
   std::vector<double> desired_by_tether_;

@@ -44,6 +44,11 @@ class GraspController {
   GraspCommand Update(double t_s, const BlockState& block, const std::vector<GroundContact>& contacts,
                       const std::vector<TetherReading>& readings);
 
+  // The share of the yaw error the wrench rule sees from the next Update on
+  // (control/repositioner.h: the object turns no faster than its robots
+  // follow); 1 by default.
+  void SetTurnShare(double share) { turn_share_ = share; }
+
   const std::vector<TargetPose>& targets() const { return targets_; }
   const ControlMode& mode() const { return mode_; }
   const ProgressMonitor& progress() const { return progress_; }
@@ -69,7 +74,9 @@ class GraspController {
   ProgressMonitor progress_;
   Eigen::VectorXd last_N_;
   bool was_holding_ = false;
+  double turn_share_ = 1.0;
   TargetPose hold_pose_;           // where holding began (control.hold: entry)
+  YawUnwrapper yaw_;               // the object's turn so far, not wrapped
 };
 
 }  // namespace tethersim

@@ -18,7 +18,31 @@ struct TargetPose {
   Eigen::Vector2d p_ref_xy = Eigen::Vector2d::Zero();
   double tilt_rad = 0.0;    // the target's tilt about the pivot edge
   double hold_s = 0.0;      // held inside the tolerances this long before the next waypoint
+  double yaw_rad = 0.0;     // the target's turn about world +z, not wrapped: a full turn is 2 pi, not 0
 };
+
+// The object's turn about world +z followed through time, not wrapped (a
+// full turn reads 2 pi): each sample adds the wrapped change of the twist
+// about z since the last.
+class YawUnwrapper {
+ public:
+  // start_yaw_rad: the turn the first sample is read near (the scenario's block.yaw_rad).
+  explicit YawUnwrapper(double start_yaw_rad) : yaw_rad_(start_yaw_rad) {}
+  double Update(const Eigen::Matrix3d& R_WB);
+  double yaw_rad() const { return yaw_rad_; }
+
+ private:
+  double yaw_rad_;
+  double last_twist_rad_ = 0.0;
+  bool started_ = false;
+};
+
+// The target as the controller steers toward it from an object turned by
+// yaw_now_rad (not wrapped): the target's orientation with its turn replaced
+// by at most max_turn_rad of what is left to turn, so that a target more than
+// half a turn away is approached the way it lies (a full turn is not read as
+// none) and its error never meets the pi ambiguity of the rotation's logarithm.
+TargetPose NearerTarget(const TargetPose& target, double yaw_now_rad, double max_turn_rad);
 
 struct PoseError {
   // log(R_target R^T): the rotation, about an axis through the pivot, that

@@ -23,11 +23,17 @@ struct TrackerInput {
   double speed_m_s = 0.0;          // the robot's forward speed
   double heading_error_rad = 0.0;  // the heading that points away along its tether, minus its heading (wrapped)
   double yaw_rate_rad_s = 0.0;
+  // Repositioning (control/repositioner.h; velocity trackers): the speed
+  // asked around the attachment (counter-clockwise positive) and the
+  // horizontal distance to it. Zero: the tracker alone.
+  double tangential_m_s = 0.0;
+  double reach_m = 0.0;
 };
 
 class TensionTracker {
  public:
-  TensionTracker(const TrackerConfig& cfg, const RobotModel& robot, double dt_s);
+  // reposition: how a velocity tracker turns toward a tangential motion.
+  TensionTracker(const TrackerConfig& cfg, const RobotModel& robot, const RepositionConfig& reposition, double dt_s);
 
   // Called at the control rate.
   WheelCommand Update(const TrackerInput& in);
@@ -37,6 +43,7 @@ class TensionTracker {
  private:
   TrackerConfig cfg_;
   double wheel_radius_m_, half_track_m_, max_speed_, max_torque_;
+  double max_heading_offset_rad_, heading_speed_m_s_, tension_band_N_;
   double dt_s_;
   bool started_ = false;
   double filtered_ = 0.0;

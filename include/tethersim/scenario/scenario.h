@@ -253,13 +253,29 @@ struct StationKeepingConfig {
 };
 
 // The grasp controller (thesis ch. 3.2 and Example 4, made spatial).
+// Repositioning (control.reposition): each velocity-tracked robot drives
+// around its tether's attachment so that its tether keeps the bearing it had
+// at the start in the object's yaw frame (docs/control.md, "Repositioning").
+// Torque-tracked robots keep their places.
+struct RepositionConfig {
+  bool enabled;
+  double bearing_gain_1_s;        // tangential speed [m/s] per m of horizontal tether and rad of bearing error
+  double deadband_rad;            // bearing errors within this ask for no motion
+  double max_speed_m_s;           // the tangential speed asked is at most this
+  double max_heading_offset_rad;  // the heading may leave the tether's line by up to this
+  double tension_band_N;          // the tangential motion fades out as the tension exceeds its desired value (plus tolerance) by this
+  double max_lag_rad;             // the turn asked of the object fades to none as a bearing error grows to this (0: no limit)
+  double heading_speed_m_s;       // below this radial speed a robot turns fully toward its tangential motion
+};
+
 struct ControlConfig {
   bool enabled;
   double rate_hz;
   double target_angle_rad;     // tilt about the pivot edge, as block_angle_rad
   double target_dx_m;          // translation of the reference point from its start
   double target_dy_m;
-  double target_yaw_rad;       // turn about world +z from the start
+  double target_yaw_rad;       // turn about world +z from the start (not wrapped: 2 pi is a full turn)
+  double max_turn_step_rad;    // a target further round than this is steered toward this much at a time
   TiltAxis tilt_axis;
   std::vector<PoseTarget> path;  // waypoints; empty: the one target above
   XReference x_reference;
@@ -301,6 +317,7 @@ struct ControlConfig {
   TrackerConfig tracker;            // the default tracker of every robot (robots[].tracker overrides it)
   WinchTrackerConfig winch_tracker; // the tracker of every winch
   StationKeepingConfig winch_robot_hold;   // every robot that carries a winch
+  RepositionConfig reposition;      // robots drive around the object as it turns
 };
 
 // `tethersim plan-attachments`: the candidates it tries for where the robots'
