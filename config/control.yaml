@@ -20,6 +20,7 @@ control:
   translate_angle_rad: -0.08  # the tilt held while sliding first (the thesis's small rotation onto the pivot edge)
   state_filter_s: 0.05        # low-pass on the block's rates (damping) and the tethers' measured directions
   pivot_friction_use: 0.5     # not sliding: the allocation may rely on this fraction of the pivot's friction (0: frictionless, the thesis)
+  settle_hold_s: 5.0          # converged: inside both tolerances from settle_time_s to the end, at least this long
   stop_after_settled_s: 0.0  # end the run once converged and held inside the tolerances this long (0: run to duration_s)
   settle_fraction: 0.5        # holding begins inside this fraction of both tolerances, ends outside the tolerances
   max_angle_rate_rad_s: 0.0   # caps the angle error the rule sees so damping alone limits the rate to this (0: no cap)

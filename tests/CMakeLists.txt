@@ -62,7 +62,7 @@ endfunction()
 # scenarios/spatial/ (`spatial`), the headline task under perturbed
 # parameters (`robustness`).
 tethersim_scene_test(paper_test LABEL paper FILTER "Paper.*:Paper/*" KNOWN "*KnownFailing*")
-tethersim_scene_test(spatial_test LABEL spatial FILTER "Spatial.*:Spatial/*")
+tethersim_scene_test(spatial_test LABEL spatial FILTER "Spatial.*:Spatial/*" KNOWN "SpatialKnownFailing/*")
 tethersim_scene_test(shapes_test LABEL shapes FILTER "ShapesAtRest.*:ShapesRoll.*:Shapes/*" KNOWN "ShapesKnownFailing.*")
 # What `tethersim plan-attachments` plans, run (`plan`).
 tethersim_scene_test(plan_test LABEL plan FILTER "Plan*")

@@ -8,7 +8,9 @@
 
 #include "tethersim/control/controller_bank.h"
 #include "tethersim/control/grasp_controller.h"
+#include "tethersim/control/pose_target.h"
 #include "tethersim/control/progress_monitor.h"
+#include "tethersim/control/repositioner.h"
 #include "tethersim/control/robot_limits.h"
 #include "tethersim/control/tension_tracker.h"
 #include "tethersim/scenario/scenario_loader.h"
@@ -427,6 +429,116 @@ TEST(TensionTracker, TorqueSpeedDampingReducesThePullWhileDrivingAway) {
   // shared by the four wheels.
   const WheelCommand c = t.Update(In(0.5, 0.5, 0.1));
   EXPECT_NEAR(c.value, (0.5 - 3.0 * 0.1) * r / 4, kTol);
+}
+
+}  // namespace
+}  // namespace tethersim
+
+namespace tethersim {
+namespace {
+
+RepositionConfig Reposition() {
+  RepositionConfig c = Thesis().control.reposition;
+  c.enabled = true;
+  c.bearing_gain_1_s = 1.0;
+  c.deadband_rad = 0.05;
+  c.max_speed_m_s = 0.1;
+  c.max_lag_rad = 0.3;
+  return c;
+}
+
+TEST(Repositioner, KeepsEachBearingInTheObjectsYawFrame) {
+  Repositioner r(Reposition(), {true, false});
+  const Eigen::Vector3d attach(0.1, 0.0, 0.03), hitch(0.6, 0.0, 0.03);   // bearing 0, reach 0.5 m
+  r.BeginRound();
+  EXPECT_EQ(r.Update(0, 0.0, attach, hitch).tangential_m_s, 0.0);   // the first call records the station
+  EXPECT_EQ(r.Update(1, 0.0, attach, hitch).tangential_m_s, 0.0);
+  EXPECT_EQ(r.TurnShare(), 1.0);
+  // The object turned 0.2 rad, the tether did not: 0.15 rad beyond the dead
+  // band, counter-clockwise at 1/s x 0.5 m x 0.15 rad.
+  r.BeginRound();
+  const BearingCommand c = r.Update(0, 0.2, attach, hitch);
+  EXPECT_NEAR(c.error_rad, 0.2, 1e-12);
+  EXPECT_NEAR(c.tangential_m_s, 0.5 * 0.15, 1e-12);
+  EXPECT_NEAR(c.reach_m, 0.5, 1e-12);
+  EXPECT_NEAR(r.TurnShare(), 1.0 - 0.15 / 0.25, 1e-12);
+  // A robot that keeps its place (a torque tracker's) is asked nothing and does not hold the turn back.
+  EXPECT_EQ(r.Update(1, 2.0, attach, hitch).tangential_m_s, 0.0);
+  EXPECT_NEAR(r.TurnShare(), 1.0 - 0.15 / 0.25, 1e-12);
+  // Clockwise the other way, capped at the speed limit; lagging past max_lag: no turn asked.
+  r.BeginRound();
+  const BearingCommand d = r.Update(0, -1.0, attach, hitch);
+  EXPECT_EQ(d.tangential_m_s, -0.1);
+  EXPECT_EQ(r.TurnShare(), 0.0);
+  // Inside the dead band: nothing; the error wraps (a full turn on is no error).
+  r.BeginRound();
+  EXPECT_EQ(r.Update(0, 2.0 * M_PI + 0.04, attach, hitch).tangential_m_s, 0.0);
+  EXPECT_EQ(r.TurnShare(), 1.0);
+  // Off: nothing at all.
+  RepositionConfig off = Reposition();
+  off.enabled = false;
+  Repositioner o(off, {true});
+  o.Update(0, 0.0, attach, hitch);
+  EXPECT_EQ(o.Update(0, 1.0, attach, hitch).tangential_m_s, 0.0);
+  EXPECT_EQ(o.TurnShare(), 1.0);
+}
+
+TEST(Repositioner, TwistAboutZIsTheYawOfATiltedBlock) {
+  for (double yaw : {-3.0, -1.0, 0.0, 0.7, 2.5})
+    for (double tilt : {-0.5, 0.0, 0.4}) {
+      const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()));
+      EXPECT_NEAR(TwistAboutZ(q), yaw, 1e-12) << yaw << " " << tilt;
+    }
+}
+
+TEST(PoseTarget, YawIsFollowedUnwrappedAndFarTargetsAreApproachedTheWayTheyLie) {
+  YawUnwrapper u(0.0);
+  double yaw = 0.0;
+  for (int k = 0; k <= 80; ++k) yaw = u.Update(Eigen::AngleAxisd(0.1 * k, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+  EXPECT_NEAR(yaw, 8.0, 1e-9);   // past a full turn
+  TargetPose full;
+  full.R_WB = Eigen::Matrix3d::Identity();   // a full turn's orientation is the start's
+  full.yaw_rad = 2.0 * M_PI;
+  // From the start, a full turn is steered toward 1.5 rad at a time, counter-clockwise.
+  const TargetPose near = NearerTarget(full, 0.0, 1.5);
+  EXPECT_NEAR(near.yaw_rad, 1.5, 1e-12);
+  const PoseError e = ComputePoseError(near, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), TiltAxis::kX);
+  EXPECT_NEAR(e.yaw_rad, 1.5, 1e-12);
+  // Within reach it is the target itself.
+  const TargetPose last = NearerTarget(full, 2.0 * M_PI - 1.0, 1.5);
+  EXPECT_EQ(last.yaw_rad, full.yaw_rad);
+  EXPECT_TRUE(last.R_WB.isApprox(full.R_WB));
+}
+
+TEST(TensionTracker, RepositioningHeadsAlongTheDesiredVelocityAndYieldsToTheTension) {
+  const Scenario s = Thesis();
+  TrackerConfig cfg = s.robots[0].tracker;
+  cfg.type = TrackerType::kVelocity;
+  cfg.error_filter_s = 0;
+  const RepositionConfig rp = Reposition();
+  TensionTracker t(cfg, s.robot, rp, 0.01);
+  // At the desired tension, asked 0.05 m/s counter-clockwise with the heading
+  // still along the tether: it turns left, toward atan2(0.05, 0 + 0.02), fed
+  // forward at 0.05 / 0.5 rad/s, and does not yet drive (its projection is 0).
+  TrackerInput in = In(0.5, 0.5);
+  in.tangential_m_s = 0.05;
+  in.reach_m = 0.5;
+  WheelCommand c = t.Update(in);
+  const double turn = cfg.steer_gain_1_s * std::atan2(0.05, 0.02) + 0.05 / 0.5;
+  EXPECT_NEAR(c.value, 0.0, 1e-12);
+  EXPECT_NEAR(c.right - c.value, turn * 0.5 * s.robot.track_m / s.robot.wheel_radius_m, 1e-9);
+  // Turned 1 rad to the left of its tether: it drives at the projection, 0.05 sin(1).
+  in.heading_error_rad = -1.0;
+  c = t.Update(in);
+  EXPECT_NEAR(c.value, 0.05 * std::sin(1.0) / s.robot.wheel_radius_m, 1e-9);
+  // The tension above its desired value by the tolerance and the band: the
+  // tangential motion is gone, and the tracker backs off as without it.
+  in.measured_N = 0.5 + cfg.tension_tolerance_N + rp.tension_band_N + 0.01;
+  TrackerInput plain = in;
+  plain.tangential_m_s = 0.0;
+  TensionTracker u(cfg, s.robot, rp, 0.01);
+  EXPECT_EQ(t.Update(in).value, u.Update(plain).value);
 }
 
 }  // namespace

@@ -36,6 +36,20 @@ double HoldDrift(const std::string& file) {
   for (const auto& s : r.samples) drift = std::max(drift, std::abs(s.block.angle_rad - r.scenario.control.target_angle_rad));
   return drift;
 }
+// "Converged" is converged and held: the -0.5 rad rotation enters its
+// tolerances at 4.3 s; a run that ends 3.7 s later has not converged, one that
+// ends 5.7 s later (control.settle_hold_s 5 s) has, with the time it entered.
+TEST(Paper, ConvergedMeansHeldForTheSettleHold) {
+  const auto short_run = RunAndRecord("scenarios/paper/rotate_velocity.yaml", {"duration_s=8"});
+  EXPECT_FALSE(short_run.result.metrics.control.converged);
+  EXPECT_LT(short_run.result.metrics.control.settle_time_s, 0.0);
+  const auto held = RunAndRecord("scenarios/paper/rotate_velocity.yaml", {"duration_s=10"});
+  EXPECT_TRUE(held.result.metrics.control.converged);
+  EXPECT_NEAR(held.result.metrics.control.settle_time_s, 4.3, 0.05);
+  const auto longer = RunAndRecord("scenarios/paper/rotate_velocity.yaml", {"duration_s=8", "control.settle_hold_s=3"});
+  EXPECT_TRUE(longer.result.metrics.control.converged);
+}
+
 TEST(Paper, StaticHoldVelocityDriftsLessThanTwoHundredthsRad) {
   EXPECT_LT(HoldDrift("scenarios/control/hold_velocity.yaml"), 0.02);
 }

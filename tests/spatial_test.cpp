@@ -12,6 +12,7 @@
 #include "converge_check.h"
 #include "sim_fixture.h"
 #include "tethersim/control/task_feasibility.h"
+#include "tethersim/scenario/scenario_loader.h"
 #include "test_files.h"
 
 namespace tethersim {
@@ -36,9 +37,38 @@ TEST_P(SpatialConverges, AndStaysWithinItsTolerances) {
 
 const std::vector<std::string> kScenes = {"turn_three_velocity",       "turn_three_torque",      "tip_edge45_velocity",
                                           "tip_edge45_torque",         "path_l_velocity",        "path_l_torque",
-                                          "slide_diagonal_4_velocity", "slide_diagonal_4_torque"};
+                                          "slide_diagonal_4_velocity", "slide_diagonal_4_torque", "turn_half_three_velocity"};
 std::string Name(const ::testing::TestParamInfo<std::string>& i) { return i.param; }
 INSTANTIATE_TEST_SUITE_P(Spatial, SpatialConverges, ::testing::ValuesIn(kScenes), Name);
+// The large motions repositioning does not do yet (docs/control.md,
+// "Repositioning"): the full turn (the turning pair lags at its traction
+// limit and the turn stops at about 0.3 rad) and the 1.26 m path with turns
+// (its second waypoint reached at 171 s of 200). Strict, label known_failing.
+INSTANTIATE_TEST_SUITE_P(SpatialKnownFailing, SpatialConverges,
+                         ::testing::Values("turn_full_four_velocity", "path_long_velocity"), Name);
+
+TEST(Spatial, HalfTurnIsRefusedWithoutRepositioning) {
+  // The robots kept where they start cannot hold the block half a turn on.
+  const std::string file = testing::SourcePath("scenarios/spatial/turn_half_three_velocity.yaml");
+  EXPECT_TRUE(AnalyzeTask(LoadScenario(file)).feasible);
+  const TaskFeasibility off = AnalyzeTask(LoadScenario(file, {"control.reposition.enabled=false"}));
+  EXPECT_FALSE(off.feasible);
+  EXPECT_NE(off.reason.find("hold at target"), std::string::npos) << off.reason;
+  // Torque-tracked robots keep their places, and the analysis judges them there.
+  const TaskFeasibility torque = AnalyzeTask(LoadScenario(
+      file, {"robots.0.tracker.type=torque", "robots.1.tracker.type=torque", "robots.2.tracker.type=torque"}));
+  EXPECT_FALSE(torque.feasible) << torque.reason;
+}
+
+TEST(Spatial, HalfTurnWithoutRepositioningStallsShortOfItsTarget) {
+  // The half turn with repositioning off stalls short of its target (2.28 rad
+  // measured); with it on (the scene test above) it converges.
+  const auto off = RunAndRecord("scenarios/spatial/turn_half_three_velocity.yaml",
+                                {"control.reposition.enabled=false", "control.refuse_infeasible=false", "duration_s=30"});
+  ASSERT_FALSE(off.result.fault);
+  EXPECT_FALSE(off.result.metrics.control.converged);
+  EXPECT_GT(std::abs(off.result.metrics.control.final_yaw_error_rad), 0.5);
+}
 
 TEST(Spatial, TwoRobotsCannotSlideTheHeavyBlockAndAreRefusedUpFront) {
   for (const char* tracker : {"velocity", "torque"}) {

@@ -26,7 +26,8 @@ bool TorqueCommanded(const Scenario& s, int robot) {
 }  // namespace
 
 // Scores the block's pose against the final target at each control step:
-// converged means inside both tolerances from the settle time to the end.
+// converged means inside both tolerances from the settle time to the end,
+// and for at least control.settle_hold_s.
 class ControlScorer {
  public:
   ControlScorer(const Scenario& s, const BlockState& start)
@@ -56,8 +57,10 @@ class ControlScorer {
     for (int k = 0; k < 3; ++k) m->final_rotation_error_rad[k] = e.rotation_W(k);
     for (int k = 0; k < 2; ++k) m->final_position_error_m[k] = e.position_xy(k);
     m->final_yaw_error_rad = e.yaw_rad;
-    m->converged = inside;
-    m->settle_time_s = inside ? entered_ : -1.0;
+    // Converged: entered for good and held at least settle_hold_s (half a
+    // control step of slack for the samples' spacing).
+    m->converged = inside && t - entered_ >= cfg_.settle_hold_s - 0.5 / cfg_.rate_hz;
+    m->settle_time_s = m->converged ? entered_ : -1.0;
   }
 
  private:

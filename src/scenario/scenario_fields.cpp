@@ -242,7 +242,7 @@ void VisitTether(Keys& k, TetherSpec& t) {
 void VisitWaypoint(Keys& k, PoseTarget& w) {
   k.Num(w.dx_m, "dx_m", "m", -1e3, 1e3, "waypoint: translation of the reference point along world x", false, "=0");
   k.Num(w.dy_m, "dy_m", "m", -1e3, 1e3, "waypoint: translation along world y", false, "=0");
-  k.Num(w.yaw_rad, "yaw_rad", "rad", -3.2, 3.2, "waypoint: turn about world +z from the start", false, "=0");
+  k.Num(w.yaw_rad, "yaw_rad", "rad", -100.0, 100.0, "waypoint: turn about world +z from the start (not wrapped: 6.283 is a full turn)", false, "=0");
   k.Num(w.tilt_rad, "tilt_rad", "rad", -3.1, 3.1, "waypoint: tilt about the pivot edge (beyond +-pi/2: a body that rolls)", false, "=0");
   k.Num(w.hold_s, "hold_s", "s", 0.0, 1e6, "waypoint: held inside the tolerances this long before the next", false, "=0");
 }
@@ -262,7 +262,7 @@ void VisitControl(Keys& k, ControlConfig& c) {
         "beyond +-pi/2 only a body that rolls (a lying cylinder) gets there");
   k.Num(c.target_dx_m, "control.target_dx_m", "m", -1e3, 1e3, "target translation of the reference point along world x");
   k.Num(c.target_dy_m, "control.target_dy_m", "m", -1e3, 1e3, "target translation of the reference point along world y");
-  k.Num(c.target_yaw_rad, "control.target_yaw_rad", "rad", -3.2, 3.2, "target turn of the block about world +z from its start");
+  k.Num(c.target_yaw_rad, "control.target_yaw_rad", "rad", -100.0, 100.0, "target turn of the block about world +z from its start (not wrapped: 6.283 is a full turn)");
   k.Choice(c.tilt_axis, "control.tilt_axis", tilt_axes,
            "the body axis a tilt turns the block in: x in the body x-z plane onto the -x or +x bottom edge (the thesis), y in "
            "the y-z plane onto the -y or +y edge; the edge's sign is the tilt's (0: -x or -y)");
@@ -297,6 +297,9 @@ void VisitControl(Keys& k, ControlConfig& c) {
   k.Num(c.pivot_friction_use, "control.pivot_friction_use", "", 0.0, 1.0,
         "not sliding: the allocation may rely on this fraction of block.ground_mu at the pivot and asks for the least total "
         "tension (0: the frictionless pivot of Example 4, the thesis)");
+  k.NonNeg(c.settle_hold_s, "control.settle_hold_s", "s",
+           "a run has converged when the block entered both tolerances of the final target at settle_time_s and stayed "
+           "inside them to the end, at least this long");
   k.NonNeg(c.stop_after_settled_s, "control.stop_after_settled_s", "s",
            "end the run once the block has been inside both tolerances for this long (converged and held; 0: run to "
            "duration_s)");

@@ -36,8 +36,8 @@ struct TetherMetrics {
 
 struct ControlMetrics {
   bool enabled = false;
-  bool converged = false;          // inside both tolerances of the final target from settle_time_s to the end
-  double settle_time_s = -1.0;     // first time after which the block stays within tolerance; -1 if never
+  bool converged = false;          // inside both tolerances of the final target from settle_time_s to the end, at least control.settle_hold_s
+  double settle_time_s = -1.0;     // when the block entered the tolerances for good (converged); -1 if it did not converge
   double final_angle_error_rad = 0.0;   // the tilt part of the rotation error (as control.target_angle_rad)
   double final_x_error_m = 0.0;         // the x part of the position error
   double final_rotation_error_rad[3] = {0, 0, 0};  // log(R_target R^T), world frame

@@ -290,6 +290,7 @@ struct ControlConfig {
   double state_filter_s;       // low-pass on the block's rates (damping) and the tethers' directions
   double pivot_friction_use;   // not sliding: fraction of block.ground_mu the allocation may rely on (0: frictionless)
   double settle_fraction;      // holding begins once both errors are within this fraction of the tolerances
+  double settle_hold_s;        // converged: inside both tolerances for at least this long before the run ends
   double stop_after_settled_s; // the run ends once the block has been inside both tolerances this long (0: never early)
   double max_angle_rate_rad_s; // caps the rule's angle error so damping alone limits the rate to this (0: no cap)
   double max_x_speed_m_s;      // the same for x
