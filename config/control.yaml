@@ -75,7 +75,7 @@ control:
     gain_1_s: 2.0             # forward speed per m of displacement along its heading (0: it keeps robots[].drive)
     steer_gain_1_s: 2.0       # turning rate per rad of heading error
   reposition:                 # velocity-tracked robots drive around the object to keep their tethers' bearings in its yaw frame (docs/control.md)
-    enabled: true
+    enabled: false            # opt-in: a planned grasp scored with fixed robots can fail with it (docs/control.md)
     bearing_gain_1_s: 1.0     # tangential speed per m of horizontal tether and rad of bearing error beyond the dead band
     deadband_rad: 0.05        # bearing errors within this ask for no motion
     max_speed_m_s: 0.1        # the tangential speed asked is at most this

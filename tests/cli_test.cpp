@@ -239,11 +239,12 @@ TEST(Cli, EachKindOfBlowUpIsCaught) {
 namespace {
 
 TEST(Cli, StopAfterSettledEndsTheRunOnceHeld) {
-  // The -0.5 rad rotation settles in about 4 s; held 1 s, the run ends there
+  // The -0.5 rad rotation settles in about 4 s; held 1 s (longer than the
+  // settle hold of 0.5 s set here), the run ends there
   // instead of at duration_s.
   const fs::path out = FreshDir("settled");
   const std::string scenario = std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/paper/rotate_velocity.yaml";
-  ASSERT_EQ(Tethersim("run " + scenario + " --quiet --set duration_s=30 --set control.stop_after_settled_s=1 --out " +
+  ASSERT_EQ(Tethersim("run " + scenario + " --quiet --set duration_s=30 --set control.stop_after_settled_s=1 --set control.settle_hold_s=0.5 --out " +
                       out.string()).status,
             0);
   const nlohmann::json s = nlohmann::json::parse(Slurp(out / "summary.json"));

@@ -19,5 +19,6 @@ tethers:
   - {name: tether4, length_m: 0.6, block_point_m: [-0.1000, -0.1500, -0.2200], end: {type: robot, robot: robot4}}
 control:
   enabled: true
+  reposition: {enabled: true}
   x_reference: centre
   target_yaw_rad: 6.283185307179586

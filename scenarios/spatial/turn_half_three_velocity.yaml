@@ -17,5 +17,6 @@ tethers:
   - {name: tether3, length_m: 0.6, block_point_m: [-0.0402, 0.1500, -0.2200], end: {type: robot, robot: robot3}}
 control:
   enabled: true
+  reposition: {enabled: true}
   x_reference: centre
   target_yaw_rad: 3.141592653589793
