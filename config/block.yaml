@@ -10,6 +10,7 @@ block:
   yaw_rad: 0.0                # initial heading about world +z
   z_m: 0.0                    # initial height of the resting bottom edge (0: on the ground)
   angle_rad: 0.0              # initial tilt about the body y axis, resting on the bottom edge it tips onto
+  angle_y_rad: 0.0            # initial tilt about the body -x axis (control.tilt_axis y's tilt: negative tips the top toward -y)
   damping_1_s: 0.0            # drag on the block, linear and angular (0: none)
   body: auto                  # auto | multibody (isotropic ground friction) | rigid (docs/control.md, ground friction)
   cylinder_axis: z            # shape cylinder: z stands it on its base, x or y lays it on its side

@@ -5,6 +5,8 @@
 
 #include "tethersim/scenario/embedded_config.h"
 #include "tethersim/scenario/input_error.h"
+#include "tethersim/scenario/initial_pose.h"
+#include "tethersim/scenario/object_geometry.h"
 #include "tethersim/scenario/scenario_loader.h"
 #include "tethersim/scenario/schema.h"
 
@@ -126,6 +128,28 @@ TEST(ScenarioLoader, InitialTiltMustRestOnThePivotEdge) {
   EXPECT_EQ(ErrorOf(kTwoRobots + "block: {angle_rad: -0.2}\ncontrol: {enabled: true, target_angle_rad: -0.5}\n",
                     {"tethers.1.length_m=0.6"}),
             "");
+}
+
+TEST(ScenarioLoader, AStartTiltAboutAYEdgeRestsOnThatEdge) {
+  const std::string tilt_y = kTwoRobots + "block: {angle_y_rad: -0.3}\ncontrol: {enabled: true, target_angle_rad: -0.5, tilt_axis: y}\n";
+  const std::vector<std::string> long_tethers = {"tethers.0.length_m=1.2", "tethers.1.length_m=1.2"};
+  EXPECT_EQ(ErrorOf(tilt_y, long_tethers), "");
+  // Its -y bottom edge on the ground, the block turned about the body -x axis (the top toward -y).
+  const Scenario s = LoadScenarioText(tilt_y, "test.yaml", long_tethers);
+  const Eigen::Isometry3d X = InitialBlockPose(s);
+  double lowest = 1e9, highest_y_of_lowest = -1e9;
+  for (const Eigen::Vector3d& v : ObjectVertices_B(s.block)) lowest = std::min(lowest, (X * v).z());
+  for (const Eigen::Vector3d& v : ObjectVertices_B(s.block))
+    if ((X * v).z() < lowest + 1e-12) highest_y_of_lowest = std::max(highest_y_of_lowest, v.y());
+  EXPECT_NEAR(lowest, 0.0, 1e-12);
+  EXPECT_NEAR(highest_y_of_lowest, -0.15, 1e-12);   // both lowest vertices on the body's -y edge
+  EXPECT_LT((X * Eigen::Vector3d(0, 0, 0.25)).y(), -0.05);   // the top toward -y
+  EXPECT_EQ(ErrorOf(kTwoRobots + "block: {angle_y_rad: -0.3}\ncontrol: {enabled: true, target_angle_rad: -0.5}\n", long_tethers),
+            "test.yaml:8:22: block.angle_y_rad: tilts about the body -x axis onto a y bottom edge, which is the pivot only "
+            "under control with tilt_axis y; start upright or set control.tilt_axis y");
+  EXPECT_EQ(ErrorOf(kTwoRobots + "block: {angle_y_rad: 0.3}\ncontrol: {enabled: true, target_angle_rad: -0.5, tilt_axis: y}\n",
+                    long_tethers),
+            "test.yaml:8:22: block.angle_y_rad: rests the block on the other bottom edge than the one the control target tilts about");
 }
 
 TEST(ScenarioLoader, DuplicatesAndMissingRequiredKeys) {

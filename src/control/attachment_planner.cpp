@@ -228,7 +228,7 @@ Scenario WithAttachmentsIn(const Scenario& s, const Geometry& g, const std::vect
 // the block's start keys and the control targets to set.
 struct Waystation {
   std::string label;           // "1/4 of the way to the target"
-  double x_m, y_m, yaw_rad, angle_rad;
+  double x_m, y_m, yaw_rad, angle_rad, angle_y_rad;
   double shift_x_m, shift_y_m;   // the reference point's way so far: the robots move by it too
   double target_dx_m, target_dy_m, target_yaw_rad, target_angle_rad;
   std::vector<PoseTarget> path;
@@ -241,6 +241,7 @@ void Apply(const Waystation& w, Scenario* v) {
   v->block.y_m = w.y_m;
   v->block.yaw_rad = w.yaw_rad;
   v->block.angle_rad = w.angle_rad;
+  v->block.angle_y_rad = w.angle_y_rad;
   v->control.target_dx_m = w.target_dx_m;
   v->control.target_dy_m = w.target_dy_m;
   v->control.target_yaw_rad = w.target_yaw_rad;
@@ -265,15 +266,9 @@ std::vector<Waystation> Waystations(const Scenario& s) {
   const bool tilt_x = c.tilt_axis == TiltAxis::kX;
   const Eigen::Vector3d ref0 = InitialBlockPose(s) * ReferencePoint_B(s);
   PoseTarget prev;
-  prev.tilt_rad = tilt_x ? s.block.angle_rad : 0.0;
+  prev.tilt_rad = tilt_x ? s.block.angle_rad : s.block.angle_y_rad;
   for (std::size_t k = 0; k < path.size(); ++k) {
     const PoseTarget& to = path[k];
-    // A tilt about the body's x axis is no start pose (block.angle_rad tilts about y).
-    const bool tilts = to.tilt_rad != 0.0 || prev.tilt_rad != 0.0;
-    if (!tilt_x && tilts) {
-      prev = to;
-      continue;
-    }
     for (int j = 1; j <= n; ++j) {
       const double f = static_cast<double>(j) / (n + 1);
       PoseTarget at;
@@ -281,12 +276,13 @@ std::vector<Waystation> Waystations(const Scenario& s) {
       at.dy_m = prev.dy_m + f * (to.dy_m - prev.dy_m);
       at.yaw_rad = prev.yaw_rad + f * (to.yaw_rad - prev.yaw_rad);
       at.tilt_rad = prev.tilt_rad + f * (to.tilt_rad - prev.tilt_rad);
-      if (std::abs(at.tilt_rad) > 1.5) continue;   // past what a start pose can be (block.angle_rad: +-pi/2)
+      if (std::abs(at.tilt_rad) > 1.5) continue;   // past what a start pose can be (block.angle_rad, angle_y_rad: +-pi/2)
       Waystation w;
       w.x_m = s.block.x_m;
       w.y_m = s.block.y_m;
       w.yaw_rad = s.block.yaw_rad + at.yaw_rad;
       w.angle_rad = tilt_x ? at.tilt_rad : s.block.angle_rad;
+      w.angle_y_rad = tilt_x ? s.block.angle_y_rad : at.tilt_rad;
       w.shift_x_m = at.dx_m;
       w.shift_y_m = at.dy_m;
       for (std::size_t r = k; r < path.size(); ++r) {

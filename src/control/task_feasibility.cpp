@@ -280,7 +280,7 @@ TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only) {
   bool need[6] = {false, false, false, false, false, false};   // +x -x +y -y +z -z
   bool tip_further = false, tip_back = false;
   PoseTarget last;
-  last.tilt_rad = c.tilt_axis == TiltAxis::kX ? s.block.angle_rad : 0.0;
+  last.tilt_rad = c.tilt_axis == TiltAxis::kX ? s.block.angle_rad : s.block.angle_y_rad;
   const Eigen::Vector3d tilt_B = TiltAxis_B(c.tilt_axis);
   const double roll_r = RollingRadius(s.block, tilt_B);
   // Whether the whole team turns with the object (every controlled tether a
@@ -322,7 +322,7 @@ TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only) {
     if (axis_y && dy < -c.x_tolerance_m) need[3] = true;
     if (dyaw > c.angle_tolerance_rad) need[4] = true;
     if (dyaw < -c.angle_tolerance_rad) need[5] = true;
-    const double dtilt = std::abs(w.tilt_rad) - std::abs(c.tilt_axis == TiltAxis::kX ? s.block.angle_rad : 0.0);
+    const double dtilt = std::abs(w.tilt_rad) - std::abs(c.tilt_axis == TiltAxis::kX ? s.block.angle_rad : s.block.angle_y_rad);
     if (dtilt > c.angle_tolerance_rad) tip_further = true;
     if (dtilt < -c.angle_tolerance_rad) tip_back = true;
   }

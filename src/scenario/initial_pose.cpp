@@ -23,6 +23,7 @@ double PivotSide(const Scenario& s) {
     if (c.sequence == Sequence::kTranslateFirst && moves) tilts.push_back(c.translate_angle_rad);
   }
   tilts.push_back(s.block.angle_rad);
+  tilts.push_back(s.block.angle_y_rad);
   for (double t : tilts)
     if (t != 0.0) return t < 0 ? -1.0 : 1.0;
   return -1.0;
@@ -50,7 +51,8 @@ Eigen::Vector3d ReferencePoint_B(const Scenario& s) {
 
 Eigen::Isometry3d InitialBlockPose(const Scenario& s) {
   const Eigen::Matrix3d R = (Eigen::AngleAxisd(s.block.yaw_rad, Eigen::Vector3d::UnitZ()) *
-                             Eigen::AngleAxisd(s.block.angle_rad, Eigen::Vector3d::UnitY()))
+                             Eigen::AngleAxisd(s.block.angle_rad, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(s.block.angle_y_rad, -Eigen::Vector3d::UnitX()))
                                 .toRotationMatrix();
   // The pivot edge rests on the ground where the untilted block's would be.
   const Eigen::Vector3d pivot_B = PivotPoint_B(s);

@@ -506,6 +506,9 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
   k.Num(b.z_m, "block.z_m", "m", 0.0, 1e3, "initial height of the resting bottom edge (0: on the ground)");
   k.Num(b.angle_rad, "block.angle_rad", "rad", -1.5707963267948966, 1.5707963267948966,
         "initial tilt about the body y axis after the yaw (negative tips the top toward -x), resting on the bottom edge");
+  k.Num(b.angle_y_rad, "block.angle_y_rad", "rad", -1.5707963267948966, 1.5707963267948966,
+        "initial tilt about the body -x axis after the yaw, as control.tilt_axis y's tilt (negative tips the top toward "
+        "-y), resting on that bottom edge");
   k.Num(b.damping_1_s, "block.damping_1_s", "1/s", 0.0, 1.0e3, "drag on the block, linear and angular (0: none)");
   k.Choice(b.body, "block.body", BlockBodyChoices(),
            "multibody: the base of a Featherstone multibody, whose ground friction is isotropic (a cone, with "

@@ -21,7 +21,7 @@ Eigen::Vector3d TiltAxis_B(TiltAxis axis);
 // pose, the controller and the outputs: the edge of control.tilt_axis whose
 // side is the sign of the first non-zero tilt among the control targets (the
 // path's, else control.target_angle_rad, else control.translate_angle_rad
-// when a translation is asked), else of block.angle_rad; -x (or -y) at zero.
+// when a translation is asked), else of block.angle_rad or block.angle_y_rad; -x (or -y) at zero.
 Eigen::Vector3d PivotPoint_B(const Scenario& s);
 // The point whose position the controller steers: the pivot, or the block's
 // centre (control.x_reference), in the block frame.
@@ -30,8 +30,8 @@ Eigen::Vector3d ReferencePoint_B(const Scenario& s);
 double PivotSide(const Scenario& s);
 
 // The block's initial centre and orientation: turned by block.yaw_rad about
-// world +z, tilted by block.angle_rad about its body y axis, resting on its
-// pivot edge.
+// world +z, tilted by block.angle_rad about its body y axis (or by
+// block.angle_y_rad about its body -x axis), resting on its pivot edge.
 Eigen::Isometry3d InitialBlockPose(const Scenario& s);
 // The robot's initial chassis pose (the chassis centre at wheel-axle height).
 Eigen::Isometry3d InitialRobotPose(const Scenario& s, int robot);

@@ -77,6 +77,7 @@ struct BlockConfig {
   double z_m;              // initial height of the resting bottom edge above z = 0
   double yaw_rad;          // initial heading about world +z
   double angle_rad;        // initial tilt about the body y axis (after the yaw)
+  double angle_y_rad;      // initial tilt about the body -x axis (after the yaw), as control.tilt_axis y's tilt
   double damping_1_s;      // drag on the block, linear and angular (Bullet's damping)
   BlockBody body;          // Bullet body type; its ground friction differs (docs/control.md, "ground friction")
 };
