@@ -85,3 +85,20 @@ INSTANTIATE_TEST_SUITE_P(Plan, PlanConverges,
 
 }  // namespace
 }  // namespace tethersim
+
+namespace tethersim {
+namespace {
+
+// A 90 degree turn with a 0.5 m slide by two robots: no set of two does
+// both, and the planner says which motion fails; `run` refuses the naive set.
+TEST(Plan, TwoRobotsCannotTurnAndSlideAndAreToldWhy) {
+  const Scenario input = LoadScenario(SourcePath("scenarios/spatial/turn_slide_two_velocity.yaml"));
+  EXPECT_FALSE(AnalyzeTask(input).feasible);
+  const PlanReport r = PlanAttachments(input);
+  const bool feasible = r.found && r.best.score.feasible() && r.best.feasibility.feasible;
+  EXPECT_FALSE(feasible);
+  EXPECT_NE(r.best.feasibility.reason.find("slide +x"), std::string::npos) << r.best.feasibility.reason;
+}
+
+}  // namespace
+}  // namespace tethersim
