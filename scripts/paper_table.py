@@ -77,7 +77,7 @@ def main():
 
     print("| case | controller | converged | settle time (s) | final angle error (rad) | final x error (m) | "
           "angle overshoot (rad) | x overshoot (m) | tension RMS error t1 / t2 (N) | tension std, last 20 s, t1 / t2 (N) | "
-          "infeasible steps | real-time factor |")
+          "out-of-reach steps | real-time factor |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     failures = 0
     for case, label in CASES:

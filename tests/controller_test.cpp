@@ -101,7 +101,7 @@ TEST(GraspController, TensionsProduceTheRuleWrenchAboutThePivot) {
   EXPECT_NEAR(c.wrench(2), 0.1 * 9.81, kTol);   // the contacts carry the weight
   EXPECT_NEAR(c.wrench(0), 0.0, kTol);          // no translation asked
   for (int k : {1, 3, 5}) EXPECT_NEAR(c.wrench(k), 0.0, kTol);
-  EXPECT_EQ(c.status, AllocationStatus::kOk);
+  EXPECT_EQ(c.status, GraspStatus::kMet);
   // Frictionless support on the -x corners (the asked tilt lifts the +x ones):
   // the tethers alone give the moment about the edge and no horizontal force.
   const Wrench W = TetherWrench(readings, c.desired_N);
@@ -116,7 +116,7 @@ TEST(GraspController, StaticFrictionKeepsTheMomentWithOneTetherAtItsMinimum) {
   GraspController g(s, {0, 1}, 0.01);
   const auto readings = Taut(0.5);
   const GraspCommand c = g.Update(0.0, Tilted(-0.2), Corners(Tilted(-0.2), false), readings);
-  EXPECT_EQ(c.status, AllocationStatus::kOk);
+  EXPECT_EQ(c.status, GraspStatus::kMet);
   const Wrench W = TetherWrench(readings, c.desired_N);
   EXPECT_NEAR(W(4), c.wrench(4), 1e-9);
   // Tipping toward tether 1 with ample friction: tether 2 keeps only its
@@ -165,7 +165,7 @@ TEST(GraspController, HoldsAgainstGravityInsideTheTolerance) {
   const GraspCommand c = g.Update(0.0, Upright(), Corners(Upright(), true), Taut(0.5));
   EXPECT_TRUE(c.holding);
   EXPECT_NEAR(c.wrench(4), -kHold, kTol);
-  EXPECT_EQ(c.status, AllocationStatus::kOk);
+  EXPECT_EQ(c.status, GraspStatus::kMet);
 }
 
 TEST(GraspController, AsksOnlyForPretensionUntilEveryTetherIsTaut) {
@@ -188,7 +188,7 @@ TEST(GraspController, AWrenchOutOfReachGivesTheClosestAndSaysSo) {
   std::vector<TetherReading> bad = {Reading({-0.15, 0, 0.5}, {-0.15, 0, -1}, 0.5),
                                     Reading({-0.15, 0, 0.2}, {-0.15, 0, -1}, 0.5)};
   const GraspCommand c = g.Update(0.0, Upright(), Corners(Upright(), true), bad);
-  EXPECT_EQ(c.status, AllocationStatus::kInfeasible);
+  EXPECT_EQ(c.status, GraspStatus::kOutOfReach);
   EXPECT_GT(c.residual_N_m, 0.1);
   EXPECT_TRUE(c.desired_N.allFinite());
   EXPECT_GE(c.desired_N.minCoeff(), s.control.min_tension_N - 1e-12);

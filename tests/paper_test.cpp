@@ -50,6 +50,21 @@ TEST(Paper, ConvergedMeansHeldForTheSettleHold) {
   EXPECT_TRUE(longer.result.metrics.control.converged);
 }
 
+// The allocation's counts: in the headline task's slide the LP, with the
+// sliding pivot's friction at mu N, leaves a residual in nearly every step;
+// with the ground's whole friction cones the same wrench is within reach, so
+// those steps count as within reach, not out of reach (infeasible). Measured
+// over the first 40 s: 3,999 within reach, 1 out of reach (during take-up).
+TEST(Paper, SlideStepsAreWithinReachNotOutOfReach) {
+  const auto r = RunAndRecord("scenarios/paper/rotate_translate_05_velocity.yaml", {"duration_s=40"});
+  ASSERT_FALSE(r.result.fault);
+  const ControlMetrics& c = r.result.metrics.control;
+  EXPECT_EQ(c.ok_steps + c.within_reach_steps + c.infeasible_steps + c.failed_steps, 4000);
+  EXPECT_GE(c.within_reach_steps, 3900);
+  EXPECT_LE(c.infeasible_steps, 10);
+  EXPECT_EQ(c.failed_steps, 0);
+}
+
 TEST(Paper, StaticHoldVelocityDriftsLessThanTwoHundredthsRad) {
   EXPECT_LT(HoldDrift("scenarios/control/hold_velocity.yaml"), 0.02);
 }

@@ -127,6 +127,7 @@ Json SummaryJson(const Scenario& s, const std::vector<std::string>& overrides, c
         {"x_overshoot_m", Num(c.x_overshoot_m)},
         {"allocation", {{"ok_steps", c.ok_steps},
                         {"infeasible_steps", c.infeasible_steps},
+                        {"within_reach_steps", c.within_reach_steps},
                         {"failed_steps", c.failed_steps},
                         {"max_residual_N", Num(c.max_residual_N)},
                         {"max_residual_N_m", Num(c.max_residual_N_m)}}},

@@ -57,6 +57,37 @@ GraspController::GraspController(const Scenario& s, std::vector<int> tethers, do
   last_N_ = Eigen::VectorXd::Constant(n, cfg_.min_tension_N);
 }
 
+const char* ToString(GraspStatus s) {
+  switch (s) {
+    case GraspStatus::kMet: return "met";
+    case GraspStatus::kOutOfReach: return "out_of_reach";
+    case GraspStatus::kFailed: return "failed";
+    case GraspStatus::kWithinReach: return "within_reach";
+  }
+  return "?";
+}
+
+GraspStatus GraspController::Classify(const WrenchAllocation& a, const AllocationProblem& p,
+                                      const std::vector<SpatialContact>& ground) const {
+  if (a.status == AllocationStatus::kOk) return GraspStatus::kMet;
+  if (a.status == AllocationStatus::kFailed) return GraspStatus::kFailed;
+  // Is the wrench within reach at all? The same tethers and bounds and the
+  // same support points (those the motion lifts stay lifted), each with the
+  // ground's whole friction cone instead of its mode's share (a sliding
+  // point's friction anywhere in the cone, not exactly mu N against the slide).
+  std::vector<SpatialContact> cones = ground;
+  for (SpatialContact& c : cones) {
+    c.model = s_.block.ground_mu > 0 ? SpatialContactModel::kFrictionCone : SpatialContactModel::kFrictionless;
+    c.mu = s_.block.ground_mu;
+    c.facets = cfg_.friction_facets;
+  }
+  AllocationProblem reach = p;
+  reach.contacts = cones.empty() ? Eigen::MatrixXd(6, 0) : SpatialGraspMap(cones);
+  reach.previous_N.resize(0);
+  reach.smooth_weight = 0.0;
+  return AllocateWrench(reach).status == AllocationStatus::kOk ? GraspStatus::kWithinReach : GraspStatus::kOutOfReach;
+}
+
 TargetPose GraspController::Setpoint(const TargetPose& target, const ObjectEstimate& est, bool* stiffness) {
   const ModeState& m = mode_.state();
   *stiffness = true;
@@ -82,7 +113,8 @@ TargetPose GraspController::Setpoint(const TargetPose& target, const ObjectEstim
   return sp;
 }
 
-AllocationProblem GraspController::Problem(const ObjectEstimate& est, const GraspCommand& cmd) const {
+AllocationProblem GraspController::Problem(const ObjectEstimate& est, const GraspCommand& cmd,
+                                           std::vector<SpatialContact>* ground_out) const {
   std::vector<SpatialContact> tethers;
   for (const TetherEstimate& t : est.tethers) {
     SpatialContact c;
@@ -116,6 +148,7 @@ AllocationProblem GraspController::Problem(const ObjectEstimate& est, const Gras
   gp.facets = cfg_.friction_facets;
   gp.lift_m = cfg_.contact_gap_m;
   const std::vector<SpatialContact> ground = GroundContacts(est.support, est.p_pivot_W, motion, gp);
+  *ground_out = ground;
 
   AllocationProblem p;
   p.solver = ToLpSolver(cfg_.lp_solver);
@@ -161,8 +194,10 @@ GraspCommand GraspController::Update(double t_s, const BlockState& block, const 
   const PoseError e_rule = ComputePoseError(sp, est.R_WB, est.p_ref_W, cfg_.tilt_axis);
   cmd.wrench = law_.Update(est, e_rule, stiffness, m.engaged && stiffness);
 
-  const WrenchAllocation a = AllocateWrench(Problem(est, cmd));
-  cmd.status = a.status;
+  std::vector<SpatialContact> ground;
+  const AllocationProblem problem = Problem(est, cmd, &ground);
+  const WrenchAllocation a = AllocateWrench(problem);
+  cmd.status = Classify(a, problem, ground);
   cmd.residual_N = a.force_residual_N;
   cmd.residual_N_m = a.moment_residual_N_m;
   cmd.ground_contacts = static_cast<int>(est.support.p_W.size());
@@ -173,7 +208,7 @@ GraspCommand GraspController::Update(double t_s, const BlockState& block, const 
   if (!m.engaged) cmd.desired_N.setConstant(cfg_.pretension_N);
 
   StepLimits lim;
-  lim.infeasible = a.status != AllocationStatus::kOk;
+  lim.infeasible = cmd.status == GraspStatus::kOutOfReach || cmd.status == GraspStatus::kFailed;
   lim.residual_N = a.force_residual_N;
   if (!a.at_max.empty()) {
     lim.tether_at_limit = a.at_max.front();

@@ -46,7 +46,8 @@ struct ControlMetrics {
   double angle_overshoot_rad = 0.0;
   double x_overshoot_m = 0.0;
   long ok_steps = 0;               // control steps whose allocation met the wrench
-  long infeasible_steps = 0;       // the closest wrench was used
+  long infeasible_steps = 0;       // the wrench was out of reach of the tethers and the ground's whole friction cones
+  long within_reach_steps = 0;     // not met as asked, but within reach of the tethers and the whole friction cones
   long failed_steps = 0;           // the solver failed
   double max_residual_N = 0.0;     // the largest unmet force and moment of any step
   double max_residual_N_m = 0.0;

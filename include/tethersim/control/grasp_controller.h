@@ -15,11 +15,24 @@
 #include "tethersim/control/pose_target.h"
 #include "tethersim/control/progress_monitor.h"
 #include "tethersim/control/wrench_law.h"
+#include "tethersim/math/spatial_grasp_map.h"
 #include "tethersim/math/wrench_allocation.h"
 #include "tethersim/scenario/scenario.h"
 #include "tethersim/state/sim_state.h"
 
 namespace tethersim {
+
+// What a control step's allocation met (the CSV's control_status, the
+// summary's allocation counts).
+enum class GraspStatus {
+  kMet = 0,              // the asked wrench, within the LP's residual tolerance
+  kOutOfReach = 1,       // a wrench the tethers within their bounds and the ground's full friction cones cannot produce
+  kFailed = 2,           // the solver failed
+  kWithinReach = 3,      // not met as the asked motion's contact model has it (sliding friction at mu N, lifted
+                         // points), but within reach of the tethers and the ground's whole friction cones: the
+                         // residual of an over-determined request, not a wrench the grasp cannot make
+};
+const char* ToString(GraspStatus s);
 
 struct GraspCommand {
   Eigen::VectorXd desired_N;   // per controlled tether
@@ -28,7 +41,7 @@ struct GraspCommand {
   bool sliding_first = false;
   int waypoint = 0;
   Wrench wrench = Wrench::Zero();   // asked of tethers and ground, about the pivot, world frame
-  AllocationStatus status = AllocationStatus::kOk;
+  GraspStatus status = GraspStatus::kMet;
   double residual_N = 0.0;          // the allocation's unmet force
   double residual_N_m = 0.0;        // and moment
   PoseError error;                  // toward the current waypoint
@@ -57,7 +70,11 @@ class GraspController {
  private:
   // The pose the rule steers toward now, and whether it has stiffness.
   TargetPose Setpoint(const TargetPose& target, const ObjectEstimate& est, bool* stiffness);
-  AllocationProblem Problem(const ObjectEstimate& est, const GraspCommand& cmd) const;
+  // ground_out: the support points in the modes of the asked motion.
+  AllocationProblem Problem(const ObjectEstimate& est, const GraspCommand& cmd, std::vector<SpatialContact>* ground_out) const;
+  // The step's status from its allocation: met, failed, or (with a
+  // residual) within reach or out of reach.
+  GraspStatus Classify(const WrenchAllocation& a, const AllocationProblem& p, const std::vector<SpatialContact>& ground) const;
 
   Scenario s_;
   ControlConfig cfg_;
