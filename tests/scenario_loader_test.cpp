@@ -145,8 +145,8 @@ TEST(ScenarioLoader, AStartTiltAboutAYEdgeRestsOnThatEdge) {
   EXPECT_NEAR(highest_y_of_lowest, -0.15, 1e-12);   // both lowest vertices on the body's -y edge
   EXPECT_LT((X * Eigen::Vector3d(0, 0, 0.25)).y(), -0.05);   // the top toward -y
   EXPECT_EQ(ErrorOf(kTwoRobots + "block: {angle_y_rad: -0.3}\ncontrol: {enabled: true, target_angle_rad: -0.5}\n", long_tethers),
-            "test.yaml:8:22: block.angle_y_rad: tilts about the body -x axis onto a y bottom edge, which is the pivot only "
-            "under control with tilt_axis y; start upright or set control.tilt_axis y");
+            "test.yaml:8:22: block.angle_y_rad: tilts about the body -x axis onto a y bottom edge, but control.tilt_axis is "
+            "x; start upright or set control.tilt_axis y");
   EXPECT_EQ(ErrorOf(kTwoRobots + "block: {angle_y_rad: 0.3}\ncontrol: {enabled: true, target_angle_rad: -0.5, tilt_axis: y}\n",
                     long_tethers),
             "test.yaml:8:22: block.angle_y_rad: rests the block on the other bottom edge than the one the control target tilts about");

@@ -222,7 +222,7 @@ std::vector<TipEdge> TipEdges(const Scenario& s, const Start& st) {
     if ((S[hi] - S[lo]).norm() > 1e-6) axis = (S[hi] - S[lo]).normalized();
     e.a_W = S[lo];
     e.b_W = S[hi];
-    const int along = s.control.enabled && s.control.tilt_axis == TiltAxis::kY ? 1 : 0;
+    const int along = PivotOnAYEdge(s) ? 1 : 0;
     Eigen::Vector3d side = PivotSide(s) * R.col(along);
     side.z() = 0.0;
     side -= side.dot(axis) * axis;
@@ -417,6 +417,23 @@ TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only) {
       m.limit = "no controlled tether";
     }
     out.motions.push_back(m);
+    // Past the balance angle (its centre of mass beyond the pivot edge, so
+    // that gravity tips it on) a block the tethers hold must also be one they
+    // can bring back: a positive margin for tipping back at the target, the
+    // robots as for the hold. A body that rolls has no balance angle.
+    if (roll_r <= 0 && !at.tethers.empty()) {
+      const std::vector<TipEdge> edges = TipEdges(s, at);
+      const Eigen::Vector3d c_W = X.translation();
+      if (SupportIsLine(at.support_W) && !edges.empty() && (c_W - edges.front().mid_W).dot(edges.front().out_W) > 1e-9) {
+        const TipEdge& e = edges.front();
+        Wrench d = Wrench::Zero();
+        d.tail<3>() = -Eigen::Vector3d::UnitZ().cross(e.out_W).normalized();
+        MotionMargin back = Margin(s, at, "bring back at target (past the balance angle)", e.mid_W,
+                                   Sticking(e.on_W, e.mid_W, mu, c.friction_facets), d, "N m");
+        back.needed = true;
+        out.motions.push_back(back);
+      }
+    }
   }
   for (const MotionMargin& m : out.motions) {
     if (!m.needed || m.feasible) continue;

@@ -12,6 +12,10 @@ Eigen::Vector3d TiltAxis_B(TiltAxis axis) {
   return axis == TiltAxis::kX ? Eigen::Vector3d(0, 1, 0) : Eigen::Vector3d(-1, 0, 0);
 }
 
+bool PivotOnAYEdge(const Scenario& s) {
+  return s.control.enabled ? s.control.tilt_axis == TiltAxis::kY : s.block.angle_y_rad != 0.0;
+}
+
 double PivotSide(const Scenario& s) {
   const ControlConfig& c = s.control;
   std::vector<double> tilts;
@@ -31,7 +35,7 @@ double PivotSide(const Scenario& s) {
 
 Eigen::Vector3d PivotPoint_B(const Scenario& s) {
   const double side = PivotSide(s);
-  const int along = s.control.enabled && s.control.tilt_axis == TiltAxis::kY ? 1 : 0;
+  const int along = PivotOnAYEdge(s) ? 1 : 0;
   const std::vector<Eigen::Vector3d> vertices = ObjectVertices_B(s.block);
   double bottom = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& v : vertices) bottom = std::min(bottom, v.z());

@@ -447,10 +447,10 @@ Scenario Build(const ScenarioSource& src) {
     r.FailAt(P({"block", "angle_rad"}), "rests the block on the other bottom edge than the one the control target tilts about");
   if (s.block.angle_y_rad != 0.0 && s.block.angle_rad != 0.0)
     r.FailAt(P({"block", "angle_y_rad"}), "tilts the block about a second axis; start tilted about one bottom edge only");
-  if (s.block.angle_y_rad != 0.0 && !(c.enabled && c.tilt_axis == TiltAxis::kY))
+  if (s.block.angle_y_rad != 0.0 && c.enabled && c.tilt_axis == TiltAxis::kX)
     r.FailAt(P({"block", "angle_y_rad"}),
-             "tilts about the body -x axis onto a y bottom edge, which is the pivot only under control with tilt_axis y; "
-             "start upright or set control.tilt_axis y");
+             "tilts about the body -x axis onto a y bottom edge, but control.tilt_axis is x; start upright or set "
+             "control.tilt_axis y");
   if (s.block.angle_y_rad != 0.0 && (s.block.angle_y_rad < 0) != (PivotSide(s) < 0))
     r.FailAt(P({"block", "angle_y_rad"}), "rests the block on the other bottom edge than the one the control target tilts about");
   if (s.block.body == BlockBody::kMultibody && t.construction == TetherConstruction::kRigidChain)

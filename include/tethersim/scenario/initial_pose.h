@@ -26,6 +26,9 @@ Eigen::Vector3d PivotPoint_B(const Scenario& s);
 // The point whose position the controller steers: the pivot, or the block's
 // centre (control.x_reference), in the block frame.
 Eigen::Vector3d ReferencePoint_B(const Scenario& s);
+// Whether the pivot edge is a y bottom edge (the body -x axis its tilt's):
+// under control, control.tilt_axis y; without, a start tilted by block.angle_y_rad.
+bool PivotOnAYEdge(const Scenario& s);
 // The sign (-1 or +1) of the pivot edge's side.
 double PivotSide(const Scenario& s);
 
