@@ -11,6 +11,7 @@
 
 #include "converge_check.h"
 #include "sim_fixture.h"
+#include "tethersim/control/attachment_planner.h"
 #include "tethersim/control/task_feasibility.h"
 #include "tethersim/scenario/scenario_loader.h"
 #include "test_files.h"
@@ -123,6 +124,33 @@ TEST(Spatial, PastTheBalanceAngleTheTethersMustBeAbleToBringTheBlockBack) {
   ASSERT_NE(Find(weak, "bring back at target"), nullptr);
   EXPECT_LT(Find(weak, "bring back at target")->margin, 0.0);
 }
+
+}  // namespace
+}  // namespace tethersim
+
+namespace tethersim {
+namespace {
+
+// Tilts about x and y bottom edges, either sign, planned and run: the
+// planner (plan.robots 3) replaces the naive set, scoring the tilt leg along
+// the way (about a y edge too), and the plan converges and stays. Measured:
+// settle 13.7 / 11.2 s (x, -/+), 24.4 / 24.2 s (y, -/+).
+class SpatialPlannedTilt : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SpatialPlannedTilt, ConvergesAndStays) {
+  const std::string file = "scenarios/spatial/" + GetParam() + ".yaml";
+  const PlanReport r = PlanAttachments(LoadScenario(testing::SourcePath(file)));
+  ASSERT_TRUE(r.found);
+  ASSERT_TRUE(r.best.feasibility.feasible) << r.best.feasibility.reason;
+  ASSERT_TRUE(r.best.score.feasible()) << r.best.score.weakest;
+  ASSERT_EQ(r.best.scenario.robots.size(), 3u);
+  testing::ExpectConvergesAndStays(RunAndRecord(r.best.scenario), file);
+}
+
+INSTANTIATE_TEST_SUITE_P(Spatial, SpatialPlannedTilt,
+                         ::testing::Values("tip_x_neg_plan_velocity", "tip_x_pos_plan_velocity", "tip_y_neg_plan_velocity",
+                                           "tip_y_pos_plan_velocity"),
+                         Name);
 
 }  // namespace
 }  // namespace tethersim
