@@ -1,6 +1,7 @@
 # tethersim plan-attachments: where it may attach the robots' tethers and put
-# the robots (docs/planning.md). Nothing here changes a run.
+# the robots (docs/planning.md). Nothing here changes a run but plan.before_run.
 plan:
+  before_run: false           # tethersim run plans first and runs the plan (exit 4 when no set is feasible)
   robots: 0                   # robots to place (0: as many as the scenario's robot-end tethers)
   surface_spacing_m: 0.05     # candidate attachment points on a grid of about this spacing on each face
   min_height_m: 0.02          # attachments at least this high above the object's lowest point at the start

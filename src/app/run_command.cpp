@@ -8,13 +8,31 @@
 #include "tethersim/app/run_folder.h"
 #include "tethersim/app/simulation.h"
 #include "tethersim/app/view_command.h"
+#include "tethersim/control/attachment_planner.h"
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/scenario_loader.h"
 
 namespace tethersim {
 
 int RunCommand(const RunOptions& opt) {
-  const Scenario s = LoadScenario(opt.scenario_path, opt.overrides);
+  Scenario s = LoadScenario(opt.scenario_path, opt.overrides);
+  if (s.plan.before_run) {
+    // Plan first (as plan-attachments), then run the plan under the task's name.
+    const PlanReport r = PlanAttachments(s);
+    if (!r.found || !r.best.score.feasible() || !r.best.feasibility.feasible) {
+      const std::string why = !r.found ? "no admissible set of attachments and robot places"
+                              : r.best.feasibility.feasible
+                                  ? "the best set's weakest needed motion " + r.best.score.weakest + " has no margin"
+                                  : r.best.feasibility.reason;
+      std::fprintf(stderr, "tethersim: %s: plan.before_run: no feasible set found: %s; nothing written\n",
+                   s.name.c_str(), ShowValue(why, 600).c_str());
+      return 4;
+    }
+    const std::string name = s.name;
+    s = r.best.scenario;
+    s.name = name;
+    s.plan.before_run = false;
+  }
   const TaskFeasibility feasibility = CheckTask(s);
   const std::string dir = opt.out_dir.empty() ? (std::filesystem::path("out") / s.name).string() : opt.out_dir;
   PrepareRunFolder(dir);

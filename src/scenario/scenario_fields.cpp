@@ -590,6 +590,10 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
   VisitControl(k, s.control);
 
   PlanConfig& p = s.plan;
+  k.Bool(p.before_run, "plan.before_run",
+         "tethersim run plans the robots' attachments and starts first (as plan-attachments) and runs the plan, so "
+         "that a sweep can vary the task itself; no feasible set: exit 4 and nothing written. The run folder's "
+         "resolved_scenario.yaml is the plan, with this false");
   k.Int(p.robots, "plan.robots", 0, 64,
         "plan-attachments: robots to place, each with one tether (0: as many as the scenario's tethers with a robot end)");
   k.Pos(p.surface_spacing_m, "plan.surface_spacing_m", "m",

@@ -325,6 +325,7 @@ struct ControlConfig {
 // `tethersim plan-attachments`: the candidates it tries for where the robots'
 // tethers attach to the object and where the robots start (docs/planning.md).
 struct PlanConfig {
+  bool before_run;                // `run` plans first and runs the plan (a sweep over tasks)
   int robots;                     // robots to place (0: as many as the scenario's robot-end tethers)
   double surface_spacing_m;       // candidate attachment points about this far apart on the surface
   double min_height_m;            // attachments at least this high above the ground at the start
