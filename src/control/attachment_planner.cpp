@@ -230,6 +230,8 @@ struct Waystation {
   std::string label;           // "1/4 of the way to the target"
   double x_m, y_m, yaw_rad, angle_rad, angle_y_rad;
   double shift_x_m, shift_y_m;   // the reference point's way so far: the robots move by it too
+  double turn_rad = 0.0;         // the yaw so far: repositioning robots turn with the block by it
+  double ref0_x_m = 0.0, ref0_y_m = 0.0;   // about the reference point's start
   double target_dx_m, target_dy_m, target_yaw_rad, target_angle_rad;
   std::vector<PoseTarget> path;
 };
@@ -248,6 +250,14 @@ void Apply(const Waystation& w, Scenario* v) {
   v->control.target_angle_rad = w.target_angle_rad;
   v->control.path = w.path;
   for (RobotSpec& r : v->robots) {
+    if (v->control.reposition.enabled && r.tracker.type == TrackerType::kVelocity && w.turn_rad != 0.0) {
+      // A repositioning robot keeps its bearing in the block's frame: it
+      // turns with the block about the reference point.
+      const Eigen::Vector2d d = Eigen::Rotation2Dd(w.turn_rad) * Eigen::Vector2d(r.x_m - w.ref0_x_m, r.y_m - w.ref0_y_m);
+      r.x_m = w.ref0_x_m + d.x();
+      r.y_m = w.ref0_y_m + d.y();
+      r.heading_rad = std::remainder(r.heading_rad + w.turn_rad, kTwoPi);
+    }
     r.x_m += w.shift_x_m;
     r.y_m += w.shift_y_m;
   }
@@ -255,7 +265,8 @@ void Apply(const Waystation& w, Scenario* v) {
 
 // plan.path_samples poses evenly inside each leg of the task (linear in the
 // reference point's position, the yaw and the tilt), the robots moved as far
-// as the reference point but not turned with the block. None for a body that rolls, whose start pose cannot be tilted.
+// as the reference point, and turned with the block about it where they
+// reposition (control.reposition, velocity trackers). None for a body that rolls, whose start pose cannot be tilted.
 std::vector<Waystation> Waystations(const Scenario& s) {
   std::vector<Waystation> out;
   const int n = s.plan.path_samples;
@@ -285,6 +296,9 @@ std::vector<Waystation> Waystations(const Scenario& s) {
       w.angle_y_rad = tilt_x ? s.block.angle_y_rad : at.tilt_rad;
       w.shift_x_m = at.dx_m;
       w.shift_y_m = at.dy_m;
+      w.turn_rad = at.yaw_rad;
+      w.ref0_x_m = ref0.x();
+      w.ref0_y_m = ref0.y();
       for (std::size_t r = k; r < path.size(); ++r) {
         PoseTarget rest = path[r];
         rest.dx_m -= at.dx_m;
