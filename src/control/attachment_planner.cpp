@@ -249,8 +249,13 @@ void Apply(const Waystation& w, Scenario* v) {
   v->control.target_yaw_rad = w.target_yaw_rad;
   v->control.target_angle_rad = w.target_angle_rad;
   v->control.path = w.path;
-  for (RobotSpec& r : v->robots) {
-    if (v->control.reposition.enabled && r.tracker.type == TrackerType::kVelocity && w.turn_rad != 0.0) {
+  // The robots that hold a robot-end tether (a winch's carrier keeps its place).
+  std::vector<bool> holds(v->robots.size(), false);
+  for (const TetherSpec& t : v->tethers)
+    if (t.end.type == TetherEndType::kRobot && t.end.robot_index >= 0) holds[static_cast<std::size_t>(t.end.robot_index)] = true;
+  for (std::size_t i = 0; i < v->robots.size(); ++i) {
+    RobotSpec& r = v->robots[i];
+    if (v->control.reposition.enabled && holds[i] && r.tracker.type == TrackerType::kVelocity && w.turn_rad != 0.0) {
       // A repositioning robot keeps its bearing in the block's frame: it
       // turns with the block about the reference point.
       const Eigen::Vector2d d = Eigen::Rotation2Dd(w.turn_rad) * Eigen::Vector2d(r.x_m - w.ref0_x_m, r.y_m - w.ref0_y_m);

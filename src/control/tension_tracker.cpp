@@ -58,7 +58,7 @@ WheelCommand TensionTracker::Update(const TrackerInput& in) {
                                               max_heading_offset_rad_);
       const double alpha = -in.heading_error_rad;   // the heading minus the tether's bearing
       chassis_m_s = chassis_m_s * std::cos(alpha) + vt * std::sin(alpha);
-      heading_error_rad += offset;
+      heading_error_rad = std::remainder(heading_error_rad + offset, 2.0 * M_PI);
       // Going round the attachment turns the tether's line at vt / reach:
       // the heading follows it (fed forward), so the robot stays on its
       // circle instead of leaving it along a tangent and dragging the object.
