@@ -9,6 +9,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "tethersim/control/repositioner.h"
 #include "tethersim/math/convex_hull_xy.h"
 #include "tethersim/math/polyhedron.h"
 #include "tethersim/scenario/initial_pose.h"
@@ -249,13 +250,13 @@ void Apply(const Waystation& w, Scenario* v) {
   v->control.target_yaw_rad = w.target_yaw_rad;
   v->control.target_angle_rad = w.target_angle_rad;
   v->control.path = w.path;
-  // The robots that hold a robot-end tether (a winch's carrier keeps its place).
-  std::vector<bool> holds(v->robots.size(), false);
+  // The robots that reposition (a winch's carrier and a torque tracker keep their places).
+  std::vector<bool> moves(v->robots.size(), false);
   for (const TetherSpec& t : v->tethers)
-    if (t.end.type == TetherEndType::kRobot && t.end.robot_index >= 0) holds[static_cast<std::size_t>(t.end.robot_index)] = true;
+    if (EndRepositions(*v, t.end)) moves[static_cast<std::size_t>(t.end.robot_index)] = true;
   for (std::size_t i = 0; i < v->robots.size(); ++i) {
     RobotSpec& r = v->robots[i];
-    if (v->control.reposition.enabled && holds[i] && r.tracker.type == TrackerType::kVelocity && w.turn_rad != 0.0) {
+    if (v->control.reposition.enabled && moves[i] && w.turn_rad != 0.0) {
       // A repositioning robot keeps its bearing in the block's frame: it
       // turns with the block about the reference point.
       const Eigen::Vector2d d = Eigen::Rotation2Dd(w.turn_rad) * Eigen::Vector2d(r.x_m - w.ref0_x_m, r.y_m - w.ref0_y_m);

@@ -10,8 +10,7 @@ namespace tethersim {
 std::vector<bool> Repositions(const Scenario& s) {
   std::vector<bool> moves;
   for (const TetherSpec& t : s.tethers)
-    if (t.end.type == TetherEndType::kRobot)
-      moves.push_back(s.robots[static_cast<std::size_t>(t.end.robot_index)].tracker.type == TrackerType::kVelocity);
+    if (t.end.type == TetherEndType::kRobot) moves.push_back(EndRepositions(s, t.end));
   return moves;
 }
 
@@ -112,16 +111,6 @@ std::vector<RobotCommand> ControllerBank::Update(double t_s, const BlockState& b
     out.push_back({robot, w});
   }
   return out;
-}
-
-BearingCommand ControllerBank::bearing(int robot) const {
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < robots_.size(); ++i) {
-    if (robots_[i] < 0) continue;
-    if (robots_[i] == robot) return bearing_[k];
-    ++k;
-  }
-  return {};
 }
 
 int ControllerBank::TetherOfRobot(int robot) const {

@@ -57,16 +57,6 @@ GraspController::GraspController(const Scenario& s, std::vector<int> tethers, do
   last_N_ = Eigen::VectorXd::Constant(n, cfg_.min_tension_N);
 }
 
-const char* ToString(GraspStatus s) {
-  switch (s) {
-    case GraspStatus::kMet: return "met";
-    case GraspStatus::kOutOfReach: return "out_of_reach";
-    case GraspStatus::kFailed: return "failed";
-    case GraspStatus::kWithinReach: return "within_reach";
-  }
-  return "?";
-}
-
 GraspStatus GraspController::Classify(const WrenchAllocation& a, const AllocationProblem& p,
                                       const std::vector<SpatialContact>& ground) const {
   if (a.status == AllocationStatus::kOk) return GraspStatus::kMet;

@@ -36,9 +36,10 @@ std::vector<TargetPose> ControlTargets(const ControlConfig& c, double start_yaw_
   return out;
 }
 
+double TwistAboutZ(const Eigen::Quaterniond& R_WB) { return 2.0 * std::atan2(R_WB.z(), R_WB.w()); }
+
 double YawUnwrapper::Update(const Eigen::Matrix3d& R_WB) {
-  const Eigen::Quaterniond q(R_WB);
-  const double twist = 2.0 * std::atan2(q.z(), q.w());
+  const double twist = TwistAboutZ(Eigen::Quaterniond(R_WB));
   yaw_rad_ += std::remainder((started_ ? twist - last_twist_rad_ : twist - yaw_rad_), 2.0 * M_PI);
   last_twist_rad_ = twist;
   started_ = true;

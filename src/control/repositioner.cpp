@@ -6,11 +6,14 @@
 
 namespace tethersim {
 
-double TwistAboutZ(const Eigen::Quaterniond& R_WB) { return 2.0 * std::atan2(R_WB.z(), R_WB.w()); }
-
 double TetherBearing(const Eigen::Vector3d& p_attach_W, const Eigen::Vector3d& p_hitch_W) {
   const Eigen::Vector2d d = (p_hitch_W - p_attach_W).head<2>();
   return std::atan2(d.y(), d.x());
+}
+
+bool EndRepositions(const Scenario& s, const TetherEnd& e) {
+  return e.type == TetherEndType::kRobot && e.robot_index >= 0 &&
+         s.robots[static_cast<std::size_t>(e.robot_index)].tracker.type == TrackerType::kVelocity;
 }
 
 Repositioner::Repositioner(const RepositionConfig& cfg, std::vector<bool> moves)

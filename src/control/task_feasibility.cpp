@@ -286,11 +286,7 @@ TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only) {
   // Whether the whole team turns with the object (every controlled tether a
   // repositioning robot's): then a leg's geometry is the start's, turned.
   bool team_turns = c.reposition.enabled && !st.tethers.empty();
-  for (int i : st.tethers) {
-    const TetherEnd& e = s.tethers[static_cast<std::size_t>(i)].end;
-    team_turns = team_turns && e.type == TetherEndType::kRobot &&
-                 s.robots[static_cast<std::size_t>(e.robot_index)].tracker.type == TrackerType::kVelocity;
-  }
+  for (int i : st.tethers) team_turns = team_turns && EndRepositions(s, s.tethers[static_cast<std::size_t>(i)].end);
   for (const PoseTarget& w : path) {
     // Each leg's own motion: along an axis it needs that slide. A body that
     // rolls as it tilts (a lying cylinder) moves without sliding: that part of
@@ -392,10 +388,7 @@ TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only) {
       const double turn = TwistAboutZ(Eigen::Quaterniond(X.linear())) - TwistAboutZ(Eigen::Quaterniond(X0.linear()));
       const Eigen::Vector3d ref1 = X * ReferencePoint_B(s);
       for (std::size_t k = 0; k < at.tethers.size(); ++k) {
-        const TetherEnd& e = s.tethers[static_cast<std::size_t>(at.tethers[k])].end;
-        if (e.type != TetherEndType::kRobot ||
-            s.robots[static_cast<std::size_t>(e.robot_index)].tracker.type != TrackerType::kVelocity)
-          continue;
+        if (!EndRepositions(s, s.tethers[static_cast<std::size_t>(at.tethers[k])].end)) continue;
         Eigen::Vector3d p = at.far_W[k];
         p.head<2>() = Eigen::Rotation2Dd(turn) * (p - ref0).head<2>() + ref1.head<2>();
         at.far_W[k] = p;

@@ -47,9 +47,6 @@ class ControllerBank {
   const std::vector<WinchCommand>& winch_commands() const { return winch_commands_; }
   const GraspCommand& last() const { return last_; }
   const GraspController& grasp() const { return *grasp_; }
-  // The repositioning layer's last command to each robot (zero when
-  // control.reposition is off; robots without a controlled tether: zero).
-  BearingCommand bearing(int robot) const;
   // desired tension of each scenario tether (0 for those it does not command)
   double desired_N(int tether) const;
   double command(int robot) const;   // last forward wheel command of each robot

@@ -32,7 +32,6 @@ enum class GraspStatus {
                          // points), but within reach of the tethers and the ground's whole friction cones: the
                          // residual of an over-determined request, not a wrench the grasp cannot make
 };
-const char* ToString(GraspStatus s);
 
 struct GraspCommand {
   Eigen::VectorXd desired_N;   // per controlled tether

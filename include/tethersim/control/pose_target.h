@@ -21,6 +21,11 @@ struct TargetPose {
   double yaw_rad = 0.0;     // the target's turn about world +z, not wrapped: a full turn is 2 pi, not 0
 };
 
+// The object's turn about world +z: the twist of R_WB about z (swing-twist
+// decomposition), which for R = Rz(yaw) R_tilt with the tilt about a
+// horizontal axis is the yaw itself.
+double TwistAboutZ(const Eigen::Quaterniond& R_WB);
+
 // The object's turn about world +z followed through time, not wrapped (a
 // full turn reads 2 pi): each sample adds the wrapped change of the twist
 // about z since the last.

@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "tethersim/control/pose_target.h"
 #include "tethersim/scenario/scenario.h"
 
 namespace tethersim {
@@ -24,14 +25,14 @@ struct BearingCommand {
   double reach_m = 0.0;            // the horizontal distance from the attachment to the hitch
 };
 
-// The object's turn about world +z: the twist of R_WB about z (swing-twist
-// decomposition), which for R = Rz(yaw) R_tilt with the tilt about a
-// horizontal axis is the yaw itself.
-double TwistAboutZ(const Eigen::Quaterniond& R_WB);
-
 // The bearing of the line from a tether's block attachment to its robot's
 // hitch, seen from above.
 double TetherBearing(const Eigen::Vector3d& p_attach_W, const Eigen::Vector3d& p_hitch_W);
+
+// Whether a tether end's robot repositions when control.reposition is on: a
+// robot end whose robot has a velocity tracker (a torque tracker sets the
+// pull, not the speed, so it keeps its place; a winch's carrier is held).
+bool EndRepositions(const Scenario& s, const TetherEnd& e);
 
 class Repositioner {
  public:
