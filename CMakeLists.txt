@@ -162,6 +162,9 @@ add_library(tethersim_app STATIC
   src/app/run_command.cpp
   src/app/analyze_command.cpp
   src/app/plan_command.cpp
+  src/app/json_input.cpp
+  src/app/output_path.cpp
+  src/app/run_folder_input.cpp
   src/app/sweep_folder.cpp
   src/app/sweep_command.cpp
   src/app/view_command.cpp

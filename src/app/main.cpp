@@ -45,14 +45,17 @@ int Main(int argc, char** argv) {
   run_cmd->add_option("--set", run.overrides, "override a key, e.g. --set block.mass_kg=0.2 (repeatable)")
       ->allow_extra_args(false);
   auto* run_out = run_cmd->add_option("--out", run.out_dir, "output folder (default: out/<scenario name>)");
+  run_cmd->add_option("--as", run.scenario_as,
+                      "read the scenario file as if it were this file: named so in messages, its relative paths "
+                      "(block.mesh_file) resolved from this file's folder (a sweep's runs read its snapshot so)");
   run_cmd->add_flag("--quiet", quiet, "no progress and no closing line");
   run_cmd->add_flag("--view", run.view, "also write DIR/replay.html at the end (as `tethersim view DIR`)");
 
   tethersim::ViewOptions view;
   auto* view_cmd = app.add_subcommand("view", "write DIR/replay.html for a run folder, or DIR/index.html and replays for a sweep folder");
   view_cmd->add_option("dir", view.dir, "run or sweep folder")->required();
-  view_cmd->add_option("--frame-rate", view.frame_rate_hz, "frames per simulated second kept in the page (default 25)")
-      ->check(CLI::PositiveNumber);
+  view_cmd->add_option("--frame-rate", view.frame_rate_hz,
+                       "frames per simulated second kept in the page, above 0 and at most 1000 (default 25)");
   view_cmd->add_option("--js-root", view.js_root, "where Debian's JavaScript packages are (default /usr/share/javascript)");
 
   auto* schema_cmd = app.add_subcommand("schema", "print every scenario key as a Markdown table");

@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
 #include "tethersim/app/analyze_command.h"
 #include "tethersim/app/atomic_file.h"
+#include "tethersim/app/output_path.h"
 #include "tethersim/control/attachment_planner.h"
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/resolved_scenario.h"
@@ -61,6 +63,7 @@ int PlanCommand(const PlanOptions& o) {
   Scenario s;
   try {
     s = LoadScenario(o.scenario_path, o.overrides);
+    CheckOutputFile(o.out_path, "--out " + o.out_path);
   } catch (const InputError& e) {
     std::fprintf(stderr, "tethersim: %s\n", e.what());
     return 2;
@@ -89,6 +92,11 @@ int PlanCommand(const PlanOptions& o) {
     std::printf("no feasible set found: %s; nothing written\n",
                 r.best.feasibility.feasible ? Score(r.best.score).c_str() : r.best.feasibility.reason.c_str());
     return 4;
+  }
+  // A mesh is named relative to the planned file, as a user would write it.
+  if (r.best.scenario.block.shape == ObjectShape::kMesh) {
+    const auto folder = std::filesystem::absolute(o.out_path).parent_path();
+    r.best.scenario.block.mesh_file = std::filesystem::path(r.best.scenario.block.mesh_file).lexically_relative(folder).string();
   }
   const std::string yaml = PlannedYaml(r, s);
   try {

@@ -4,57 +4,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <nlohmann/json.hpp>
-
+#include "run_folder_input.h"
+#include "tethersim/scenario/input_file.h"
 #include "view_pages.h"
 
 namespace tethersim {
 namespace {
 
 namespace fs = std::filesystem;
-using Json = nlohmann::ordered_json;
-
-struct Table {
-  std::vector<std::string> columns;
-  std::vector<float> values;   // row-major
-  std::size_t rows = 0;
-};
-
-Table ReadNumericCsv(const fs::path& p) {
-  const std::string text = ReadText(p);
-  Table t;
-  std::size_t eol = text.find('\n');
-  if (eol == std::string::npos) throw ViewError(p.string() + ": no header line");
-  {
-    std::size_t a = 0;
-    const std::string head = text.substr(0, eol);
-    while (true) {
-      const std::size_t c = head.find(',', a);
-      t.columns.push_back(head.substr(a, c == std::string::npos ? std::string::npos : c - a));
-      if (c == std::string::npos) break;
-      a = c + 1;
-    }
-  }
-  const std::size_t n = t.columns.size();
-  const char* s = text.c_str() + eol + 1;
-  const char* end = text.c_str() + text.size();
-  int line = 2;
-  while (s < end && *s) {
-    for (std::size_t k = 0; k < n; ++k) {
-      char* next = nullptr;
-      const double v = std::strtod(s, &next);
-      const char want = k + 1 < n ? ',' : '\n';
-      if (next == s || (*next != want && !(k + 1 == n && next == end)))
-        throw ViewError(p.string() + ":" + std::to_string(line) + ": expected " + std::to_string(n) + " numbers");
-      t.values.push_back(static_cast<float>(v));
-      s = next + 1;
-    }
-    ++t.rows;
-    ++line;
-  }
-  if (t.rows == 0) throw ViewError(p.string() + ": no rows");
-  return t;
-}
 
 // Rows 0, k, 2k, ... and always the last.
 std::vector<std::size_t> Decimate(std::size_t rows, std::size_t every) {
@@ -64,7 +21,7 @@ std::vector<std::size_t> Decimate(std::size_t rows, std::size_t every) {
   return keep;
 }
 
-std::string Pack(const Table& t, const std::vector<std::size_t>& keep) {
+std::string Pack(const NumericTable& t, const std::vector<std::size_t>& keep) {
   const std::size_t n = t.columns.size();
   std::vector<float> out;
   out.reserve(keep.size() * n);
@@ -92,13 +49,16 @@ fs::path Either(const fs::path& dir, const char* whole, const char* partial) {
 }  // namespace
 
 std::string ReplayPage(const fs::path& dir, const PageLibraries& libs, double frame_rate_hz) {
-  if (!fs::exists(dir / "scene.json"))
-    throw ViewError((dir / "scene.json").string() + ": missing; run the scenario again with this tethersim");
-  const Json scene = Json::parse(ReadText(dir / "scene.json"));
-  const Json summary = Json::parse(ReadText(dir / "summary.json"));
-  const Table series = ReadNumericCsv(Either(dir, "timeseries.csv", "timeseries.partial.csv"));
-  if (series.columns.empty() || series.columns.front() != "time_s")
-    throw ViewError((dir / "timeseries.csv").string() + ": the first column is not time_s");
+  const fs::path scene_file = dir / "scene.json", summary_file = dir / "summary.json";
+  if (!fs::exists(scene_file)) throw ViewError(scene_file.string() + ": missing; run the scenario again with this tethersim");
+  const Json scene = ParseJson(ReadInputFile(scene_file.string(), "a run's scene.json"), scene_file.string());
+  CheckSceneJson(JsonIn(scene, scene_file.string()));
+  const Json summary = ParseJson(ReadInputFile(summary_file.string(), "a run's summary.json"), summary_file.string());
+  CheckRunSummary(JsonIn(summary, summary_file.string()));
+  const fs::path series_file = Either(dir, "timeseries.csv", "timeseries.partial.csv");
+  const NumericTable series =
+      ParseNumericCsv(ReadInputFile(series_file.string(), "a run's time series", kMaxTableBytes), series_file.string());
+  CheckTimeSeries(series, JsonIn(scene, scene_file.string()), series_file.string());
 
   double source_rate_hz = scene["output"]["rate_hz"].get<double>();
   if (series.rows > 1) {
@@ -111,8 +71,8 @@ std::string ReplayPage(const fs::path& dir, const PageLibraries& libs, double fr
   Json data;
   data["scene"] = scene;
   data["summary"] = summary;
-  data["complete"] = summary.value("complete", false);
-  data["failure"] = summary.contains("failure") ? summary["failure"].value("message", "") : "";
+  data["complete"] = summary.at("complete").get<bool>();
+  data["failure"] = summary.at("complete").get<bool>() ? "" : summary.at("failure").at("message").get<std::string>();
   data["source_rate_hz"] = source_rate_hz;
   data["frame_rate_hz"] = source_rate_hz / static_cast<double>(every);
   data["frames"] = keep.size();
@@ -120,17 +80,16 @@ std::string ReplayPage(const fs::path& dir, const PageLibraries& libs, double fr
   data["series"] = Pack(series, keep);
   const fs::path links_csv = Either(dir, "tether_links.csv", "tether_links.partial.csv");
   if (fs::exists(links_csv)) {
-    const Table links = ReadNumericCsv(links_csv);
-    if (links.rows != series.rows)
-      throw ViewError(links_csv.string() + ": " + std::to_string(links.rows) + " rows, the time series has " +
-                      std::to_string(series.rows));
+    const NumericTable links =
+        ParseNumericCsv(ReadInputFile(links_csv.string(), "a run's link positions", kMaxTableBytes), links_csv.string());
+    CheckLinkTable(links, series, JsonIn(scene, scene_file.string()), links_csv.string());
     data["link_columns"] = links.columns;
     data["links"] = Pack(links, keep);
   } else {
     data["link_columns"] = nullptr;
     data["links"] = nullptr;
   }
-  return FillTemplate("viewer/replay.html", {{"TITLE", HtmlEscape(scene.value("scenario", ""))},
+  return FillTemplate("viewer/replay.html", {{"TITLE", HtmlEscape(scene.at("scenario").get<std::string>())},
                                              {"DYGRAPH_CSS", libs.dygraph_css},
                                              {"THREE", libs.three},
                                              {"ORBIT_CONTROLS", libs.orbit_controls},

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "tethersim/app/output_path.h"
 #include "tethersim/app/run_folder.h"
 #include "tethersim/app/simulation.h"
 #include "tethersim/app/view_command.h"
@@ -15,7 +16,12 @@
 namespace tethersim {
 
 int RunCommand(const RunOptions& opt) {
-  Scenario s = LoadScenario(opt.scenario_path, opt.overrides);
+  if (!opt.scenario_as.empty() && opt.scenario_path.empty())
+    throw InputError(Origin{"--as " + opt.scenario_as, 0, 0}, "", "needs a scenario file to read");
+  Scenario s = opt.scenario_as.empty() ? LoadScenario(opt.scenario_path, opt.overrides)
+                                       : LoadScenarioNamed(opt.scenario_path, opt.scenario_as, opt.overrides);
+  const std::string dir = opt.out_dir.empty() ? (std::filesystem::path("out") / s.name).string() : opt.out_dir;
+  CheckOutputFolder(dir, "--out " + dir);
   if (s.plan.before_run) {
     // Plan first (as plan-attachments), then run the plan under the task's name.
     const PlanReport r = PlanAttachments(s);
@@ -34,7 +40,6 @@ int RunCommand(const RunOptions& opt) {
     s.plan.before_run = false;
   }
   const TaskFeasibility feasibility = CheckTask(s);
-  const std::string dir = opt.out_dir.empty() ? (std::filesystem::path("out") / s.name).string() : opt.out_dir;
   PrepareRunFolder(dir);
   try {
     Simulation sim(s);

@@ -18,6 +18,7 @@
 #include "tethersim/scenario/initial_pose.h"
 #include "tethersim/scenario/object_geometry.h"
 #include "tethersim/scenario/input_error.h"
+#include "tethersim/scenario/input_file.h"
 #include "tethersim/scenario/resolved_scenario.h"
 
 namespace tethersim {
@@ -222,6 +223,16 @@ RunResult RunToFolder(Simulation& sim, const TaskFeasibility& feasibility, const
   AtomicFile resolved_file(resolved);
   Scenario ran = s;   // a run stopped at end_step lasted that long
   if (opt.end_step >= 0) ran.duration_s = static_cast<double>(opt.end_step) * s.solver.time_step_s;
+  // The mesh goes with the run: resolved_scenario.yaml names its copy in the
+  // folder, so that the folder re-runs the same bytes wherever it is moved.
+  std::unique_ptr<AtomicFile> mesh_file;
+  if (s.block.shape == ObjectShape::kMesh) {
+    const std::string copy = "block_mesh" + fs::path(s.block.mesh_file).extension().string();
+    mesh_file = std::make_unique<AtomicFile>((fs::path(dir) / copy).string());
+    mesh_file->Write(ReadInputFile(s.block.mesh_file, "a mesh file", kMaxMeshFileBytes));
+    files.push_back({mesh_file.get(), (fs::path(dir) / copy).string()});
+    ran.block.mesh_file = copy;
+  }
   resolved_file.Write(ResolvedScenarioYaml(ran, outside));
   files.push_back({&resolved_file, resolved});
   files.push_back({&summary_file, summary});

@@ -22,6 +22,7 @@
 
 #include "tethersim/app/atomic_file.h"
 #include "tethersim/app/sweep_folder.h"
+#include "tethersim/app/output_path.h"
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/input_file.h"
 #include "tethersim/scenario/sweep_spec.h"
@@ -130,6 +131,7 @@ int SweepCommand(const SweepOptions& opt) {
   const SweepSpec spec = LoadSweep(opt.sweep_path);
   const fs::path dir = opt.out_dir.empty() ? fs::path("out") / "sweeps" / spec.name : fs::path(opt.out_dir);
   const Origin out_origin{"--out " + dir.string(), 0, 0};
+  CheckOutputFolder(dir.string(), out_origin.source);
   const Json plan_json = PlanJson(spec);
   const std::string plan_text = plan_json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
   const SweepPlan plan = ParsePlan(plan_text, "the sweep's plan");
@@ -164,6 +166,9 @@ int SweepCommand(const SweepOptions& opt) {
     WriteFileAtomic((dir / "plan.json").string(), plan_text);
   }
   const std::string base = spec.scenario.empty() ? "" : fs::absolute(dir / "base_scenario.yaml").string();
+  // The runs read the snapshot as the file the user wrote: its relative paths
+  // and the runs' messages are the user's file's.
+  const std::string user_base = spec.scenario.empty() ? "" : fs::absolute(spec.scenario).lexically_normal().string();
   const bool tty = opt.progress && ::isatty(STDERR_FILENO);
   if (todo.empty()) {
     std::fprintf(stderr, "%s: all %zu runs are done already; nothing to do\n", spec.name.c_str(), mine.size());
@@ -200,7 +205,7 @@ int SweepCommand(const SweepOptions& opt) {
       const fs::path rd = run_dirs[static_cast<std::size_t>(i)];
       fs::create_directories(rd, ec);
       std::vector<std::string> args = {"run"};
-      if (!base.empty()) args.push_back(base);
+      if (!base.empty()) args.insert(args.end(), {base, "--as", user_base});
       args.insert(args.end(), {"--quiet", "--out", fs::absolute(rd).string()});
       std::string cmd = opt.self_exe;
       for (const std::string& o : spec.Overrides(r)) args.insert(args.end(), {"--set", o});

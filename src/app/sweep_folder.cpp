@@ -3,80 +3,67 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <set>
 
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/input_file.h"
 #include "tethersim/scenario/name_rule.h"
+#include "json_input.h"
+#include "run_folder_input.h"
 
 namespace tethersim {
 namespace {
 
 namespace fs = std::filesystem;
-using Json = nlohmann::ordered_json;
 
-// The one JSON reader: a parse error is an InputError at its line and column.
-Json ParseJson(const std::string& text, const std::string& file) {
-  try {
-    return Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    const std::size_t at = std::min(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    const std::size_t nl = at == 0 ? std::string::npos : text.rfind('\n', at - 1);
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
-    const int col = 1 + static_cast<int>(at - (nl == std::string::npos ? 0 : nl + 1));
-    std::string why = e.what();
-    const auto colon = why.find(": ", why.find("parse error"));
-    if (colon != std::string::npos && why.find("parse error") != std::string::npos) why = why.substr(colon + 2);
-    throw InputError(Origin{file, line, col}, "", "invalid JSON: " + why);
-  } catch (const Json::exception& e) {  // e.g. a number too large for a double
-    throw InputError(Origin{file, 0, 0}, "", std::string("invalid JSON: ") + e.what());
-  }
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
 }
 
-[[noreturn]] void NotA(const std::string& file, const std::string& what, const std::string& why) {
-  throw InputError(Origin{file, 0, 0}, "", "is not " + what + ": " + why);
+// A metric of the summary as a results.csv cell: a number, true or false,
+// or "" for null (a value that was not finite, or a settle time never reached).
+std::string Cell(const JsonIn& v) {
+  if (v.IsNull()) return "";
+  if (v.json().is_boolean()) return v.Bool() ? "true" : "false";
+  if (v.json().is_number_integer())
+    return v.json().is_number_unsigned() ? std::to_string(v.json().get<unsigned long long>())
+                                         : std::to_string(v.json().get<long long>());
+  if (!v.json().is_number()) v.Fail(std::string("must be a number, true, false or null (got a ") + v.json().type_name() + ")");
+  return Num(v.Number());
 }
 
-std::string Num(const Json& v, const std::string& file) {
-  if (v.is_null()) return "";
-  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
-  if (v.is_number_integer()) return v.is_number_unsigned() ? std::to_string(v.get<unsigned long long>())
-                                                            : std::to_string(v.get<long long>());
-  if (v.is_number()) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.9g", v.get<double>());
-    return buf;
-  }
-  NotA(file, "a run summary", std::string("a metric is a ") + v.type_name() + ", not a number, true, false or null");
+std::vector<std::string> Strings(const JsonIn& list) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < list.Size(); ++i) out.push_back(list.At(i).String());
+  return out;
 }
 
 }  // namespace
 
 SweepPlan ParsePlan(const std::string& text, const std::string& file) {
   const Json j = ParseJson(text, file);
+  const JsonIn in(j, file);
   SweepPlan p;
-  try {
-    p.name = j.at("name").get<std::string>();
-    j.at("scenario").get<std::string>();
-    j.at("set").get<std::vector<std::string>>();
-    p.keys = j.at("keys").get<std::vector<std::string>>();
-    if (!j.at("runs").is_array()) NotA(file, "a sweep plan", "runs must be a list");
-    std::set<std::string> ids;
-    for (const Json& r : j.at("runs")) {
-      SweepPlan::Run run{r.at("id").get<std::string>(), r.at("values").get<std::vector<std::string>>()};
-      if (run.id.rfind("run_", 0) != 0 || !NameProblem(run.id).empty())
-        NotA(file, "a sweep plan", "run id '" + ShowValue(run.id, 60) + "' is not run_<number>");
-      if (!ids.insert(run.id).second) NotA(file, "a sweep plan", "run id " + run.id + " appears twice");
-      if (run.values.size() != p.keys.size())
-        NotA(file, "a sweep plan", run.id + " has " + std::to_string(run.values.size()) + " values for " +
-                                       std::to_string(p.keys.size()) + " keys");
-      p.runs.push_back(std::move(run));
-    }
-  } catch (const Json::exception& e) {
-    NotA(file, "a sweep plan", e.what());
+  p.name = in.At("name").String();
+  if (const std::string why = NameProblem(p.name); !why.empty()) in.At("name").Fail(why);
+  in.At("scenario").String();
+  Strings(in.At("set"));
+  p.keys = Strings(in.At("keys"));
+  const JsonIn runs = in.At("runs");
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < runs.Size(); ++i) {
+    const JsonIn r = runs.At(i);
+    SweepPlan::Run run{r.At("id").String(), Strings(r.At("values"))};
+    if (run.id.rfind("run_", 0) != 0 || !NameProblem(run.id).empty())
+      r.At("id").Fail("'" + ShowValue(run.id, 60) + "' is not run_<number>");
+    if (!ids.insert(run.id).second) r.At("id").Fail(run.id + " appears twice");
+    if (run.values.size() != p.keys.size())
+      r.At("values").Fail("has " + std::to_string(run.values.size()) + " values for " + std::to_string(p.keys.size()) +
+                          " keys");
+    p.runs.push_back(std::move(run));
   }
-  if (const std::string why = NameProblem(p.name); !why.empty()) NotA(file, "a sweep plan", "name " + why);
   p.canonical = j.dump(-1, ' ', false, Json::error_handler_t::replace);
   return p;
 }
@@ -94,38 +81,35 @@ const std::vector<std::string>& ResultColumns() {
 }
 
 std::vector<std::string> ParseRunResult(const std::string& text, bool is_error, const std::string& file) {
-  const Json s = ParseJson(text, file);
+  const Json j = ParseJson(text, file);
+  const JsonIn s(j, file);
   std::map<std::string, std::string> m;
-  try {
-    if (is_error) {
-      m["status"] = "error";
-      m["error"] = s.at("error").get<std::string>();
-    } else {
-      const bool complete = s.at("complete").get<bool>();
-      m["status"] = complete ? "ok" : "failed";
-      if (!complete) m["error"] = s.at("failure").at("message").get<std::string>();
-      if (s.contains("control")) {
-        const Json& c = s.at("control");
-        for (const char* k : {"converged", "settle_time_s", "final_angle_error_rad", "final_x_error_m",
-                              "angle_overshoot_rad", "x_overshoot_m", "infeasible_steps"})
-          m[k] = Num(c.at(k), file);
-      }
-      double rms = 0, mx = 0, st = 0;
-      const Json& tethers = s.at("tethers");
-      if (!tethers.is_array()) NotA(file, "a run summary", "tethers must be a list");
-      for (const Json& t : tethers) {
-        if (t.contains("tracking_rms_error_N") && t.at("tracking_rms_error_N").is_number())
-          rms = std::max(rms, t.at("tracking_rms_error_N").get<double>());
-        if (t.at("max_tension_N").is_number()) mx = std::max(mx, t.at("max_tension_N").get<double>());
-        if (t.at("max_stretch").is_number()) st = std::max(st, t.at("max_stretch").get<double>());
-      }
-      if (s.contains("control")) m["tension_rms_error_N"] = Num(rms, file);
-      m["max_tension_N"] = Num(mx, file);
-      m["max_stretch"] = Num(st, file);
-      for (const char* k : {"simulated_s", "wall_s", "real_time_factor"}) m[k] = Num(s.at(k), file);
+  if (is_error) {
+    m["status"] = "error";
+    m["error"] = s.At("error").String();
+  } else {
+    CheckRunSummary(s);
+    const bool complete = s.At("complete").Bool();
+    m["status"] = complete ? "ok" : "failed";
+    if (!complete) m["error"] = s.At("failure").At("message").String();
+    const bool control = s.Has("control") && !s.At("control").IsNull();
+    if (control) {
+      for (const char* k : {"converged", "settle_time_s", "final_angle_error_rad", "final_x_error_m",
+                            "angle_overshoot_rad", "x_overshoot_m", "infeasible_steps"})
+        m[k] = Cell(s.At("control").At(k));
     }
-  } catch (const Json::exception& e) {
-    NotA(file, is_error ? "a run error record" : "a run summary", e.what());
+    double rms = 0, mx = 0, st = 0, v = 0;
+    const JsonIn tethers = s.At("tethers");
+    for (std::size_t i = 0; i < tethers.Size(); ++i) {
+      const JsonIn t = tethers.At(i);
+      if (t.Has("tracking_rms_error_N") && t.At("tracking_rms_error_N").NumberOrNull(&v)) rms = std::max(rms, v);
+      if (t.At("max_tension_N").NumberOrNull(&v)) mx = std::max(mx, v);
+      if (t.At("max_stretch").NumberOrNull(&v)) st = std::max(st, v);
+    }
+    if (control) m["tension_rms_error_N"] = Num(rms);
+    m["max_tension_N"] = Num(mx);
+    m["max_stretch"] = Num(st);
+    for (const char* k : {"simulated_s", "wall_s", "real_time_factor"}) m[k] = Cell(s.At(k));
   }
   std::vector<std::string> row;
   for (const std::string& c : ResultColumns()) row.push_back(m.count(c) ? m[c] : "");

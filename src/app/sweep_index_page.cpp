@@ -1,13 +1,15 @@
 // The index page of a sweep: results.csv as a sortable table whose rows link
 // each run's replay.
-#include <nlohmann/json.hpp>
-
+#include "json_input.h"
+#include "run_folder_input.h"
+#include "tethersim/app/sweep_folder.h"
+#include "tethersim/scenario/input_error.h"
+#include "tethersim/scenario/input_file.h"
 #include "view_pages.h"
 
 namespace tethersim {
 namespace {
 
-using Json = nlohmann::ordered_json;
 
 // The fields of one CSV record (RFC 4180 quoting); *pos moves past it.
 std::vector<std::string> CsvRecord(const std::string& text, std::size_t* pos) {
@@ -44,7 +46,8 @@ std::vector<std::string> CsvRecord(const std::string& text, std::size_t* pos) {
 
 SweepTable ReadSweepTable(const std::filesystem::path& sweep_dir) {
   const std::filesystem::path results_csv = sweep_dir / "results.csv";
-  const std::string text = ReadText(results_csv);
+  const std::string text = ReadInputFile(results_csv.string(), "a sweep's results.csv", kMaxTableBytes);
+  if (text.find('\0') != std::string::npos) throw InputError(Origin{results_csv.string(), 0, 0}, "", "holds a NUL byte");
   std::size_t pos = 0;
   std::vector<std::string> head = CsvRecord(text, &pos);
   if (head.empty() || head.front() != "run_id") throw ViewError(results_csv.string() + ": the first column is not run_id");
@@ -56,10 +59,12 @@ SweepTable ReadSweepTable(const std::filesystem::path& sweep_dir) {
     t.parameters.push_back(c);
   }
   if (std::filesystem::exists(sweep_dir / "plan.json")) {
-    const Json plan = Json::parse(ReadText(sweep_dir / "plan.json"));
-    t.name = plan.value("name", t.name);
-    t.scenario = plan.value("scenario", "");
-    if (plan.contains("set")) t.fixed = plan["set"].get<std::vector<std::string>>();
+    const std::string plan_file = (sweep_dir / "plan.json").string();
+    const SweepPlan plan = ReadPlan(plan_file);
+    t.name = plan.name;
+    const Json j = ParseJson(ReadInputFile(plan_file, "a sweep plan"), plan_file);
+    t.scenario = j.at("scenario").get<std::string>();
+    t.fixed = j.at("set").get<std::vector<std::string>>();
   }
   while (pos < text.size()) {
     std::vector<std::string> row = CsvRecord(text, &pos);

@@ -2,13 +2,18 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string_view>
 
+#include "run_folder_input.h"
 #include "tethersim/app/atomic_file.h"
+#include "tethersim/scenario/input_error.h"
+#include "tethersim/scenario/input_file.h"
+#include "tethersim/scenario/name_rule.h"
 #include "view_pages.h"
 
 namespace tethersim {
@@ -20,11 +25,9 @@ namespace fs = std::filesystem;
 
 std::string Library(const std::string& js_root, const std::string& rel, const char* package) {
   const fs::path p = fs::path(js_root) / rel;
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw ViewError(p.string() + ": missing; install Debian's " + package + " (bash scripts/setup.sh does)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  std::string text = s.str();
+  std::error_code ec;
+  if (!fs::exists(p, ec)) throw ViewError(p.string() + ": missing; install Debian's " + package + " (bash scripts/setup.sh does)");
+  std::string text = ReadInputFile(p.string(), std::string("a JavaScript library of ") + package, kMaxTableBytes);
   // A source map named by the file is not shipped beside the inlined copy.
   const std::size_t map = text.rfind("//# sourceMappingURL=");
   if (map != std::string::npos) text.erase(map);
@@ -33,12 +36,43 @@ std::string Library(const std::string& js_root, const std::string& rel, const ch
   return text;
 }
 
+// A page `view` writes: refused before any work if a folder is in its place.
+void CheckPagePath(const fs::path& page) {
+  std::error_code ec;
+  if (fs::is_directory(fs::symlink_status(page, ec)))
+    throw InputError(Origin{page.string(), 0, 0}, "", "is a folder; view writes a page here");
+}
+
+// The folder of a sweep's run: runs/<id> with id a run id (run_<digits>),
+// and after symbolic links still inside the sweep folder.
+fs::path RunFolderOf(const fs::path& sweep_dir, const std::string& id, const std::string& results_csv, int line) {
+  bool ok = id.size() > 4 && id.rfind("run_", 0) == 0 && NameProblem(id).empty();
+  for (std::size_t i = 4; ok && i < id.size(); ++i) ok = id[i] >= '0' && id[i] <= '9';
+  if (!ok) throw InputError(Origin{results_csv, line, 1}, "run_id", "'" + ShowValue(id, 60) + "' is not run_<number>");
+  const fs::path run = sweep_dir / "runs" / id;
+  std::error_code ec;
+  const fs::path inside = fs::weakly_canonical(sweep_dir, ec);
+  const fs::path resolved = fs::weakly_canonical(run, ec);
+  if (ec) throw InputError(Origin{run.string(), 0, 0}, "", "cannot resolve the path: " + ec.message());
+  const std::string a = inside.string() + "/", b = resolved.string();
+  if (b.compare(0, a.size(), a) != 0)
+    throw InputError(Origin{run.string(), 0, 0}, "", "leads outside the sweep folder (to " + ShowValue(b, 120) + "); view writes only inside it");
+  return run;
+}
+
 int WriteSweep(const fs::path& dir, const PageLibraries& libs, double rate_hz) {
   const SweepTable table = ReadSweepTable(dir);
   std::vector<std::string> links;
   int written = 0;
-  for (const std::string& id : table.ids) {
-    const fs::path run = dir / "runs" / id;
+  std::vector<fs::path> runs;
+  for (std::size_t k = 0; k < table.ids.size(); ++k) {
+    runs.push_back(RunFolderOf(dir, table.ids[k], (dir / "results.csv").string(), static_cast<int>(k) + 2));
+    CheckPagePath(runs.back() / "replay.html");
+  }
+  CheckPagePath(dir / "index.html");
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const std::string& id = table.ids[k];
+    const fs::path& run = runs[k];
     const bool data = fs::exists(run / "scene.json") && fs::exists(run / "summary.json") &&
                       (fs::exists(run / "timeseries.csv") || fs::exists(run / "timeseries.partial.csv"));
     if (!data) {
@@ -92,14 +126,6 @@ std::string FillTemplate(const std::string& viewer_file, const std::vector<std::
   return out;
 }
 
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw ViewError(p.string() + ": cannot open");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string HtmlEscape(const std::string& s) {
   std::string o;
   for (char c : s) {
@@ -132,17 +158,23 @@ int ViewCommand(const ViewOptions& opt) {
     const bool run = fs::exists(dir / "summary.json");
     if (!sweep && !run)
       throw ViewError(opt.dir + ": neither a run folder (summary.json) nor a sweep folder (results.csv and runs/)");
+    if (!(std::isfinite(opt.frame_rate_hz) && opt.frame_rate_hz > 0 && opt.frame_rate_hz <= kMaxFrameRateHz))
+      throw InputError(Origin{"--frame-rate", 0, 0}, "", "must be a number above 0 and at most " + std::to_string(static_cast<int>(kMaxFrameRateHz)));
     const PageLibraries libs = LoadPageLibraries(opt.js_root);
     if (sweep) return WriteSweep(dir, libs, opt.frame_rate_hz);
     const fs::path page = dir / "replay.html";
+    CheckPagePath(page);
     WriteFileAtomic(page.string(), ReplayPage(dir, libs, opt.frame_rate_hz));
     spdlog::info("{}", page.string());
     return 0;
   } catch (const ViewError& e) {
-    std::fprintf(stderr, "tethersim: view: %s\n", e.what());
+    std::fprintf(stderr, "tethersim: view: %s\n", ShowValue(e.what(), 800).c_str());
+    return 2;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "tethersim: view: %s\n", ShowValue(e.what(), 800).c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "tethersim: view: %s\n", e.what());
+    std::fprintf(stderr, "tethersim: view: %s\n", ShowValue(e.what(), 800).c_str());
     return 1;
   }
 }

@@ -31,7 +31,6 @@ PageLibraries LoadPageLibraries(const std::string& js_root);
 std::string FillTemplate(const std::string& viewer_file, const std::vector<std::pair<std::string, std::string>>& values);
 // An embedded file of viewer/ as it is.
 std::string_view ViewerFile(const std::string& viewer_file);
-std::string ReadText(const std::filesystem::path& p);
 std::string HtmlEscape(const std::string& s);
 // JSON text made safe inside a <script> element ("</" written as "<\/").
 std::string ScriptSafe(const std::string& json);

@@ -324,7 +324,14 @@ void LoadMesh(const ScenarioSource& src, const Reader& r, BlockConfig* b) {
   std::error_code ec;
   if (file.is_relative() && origin.line > 0) file = fs::path(origin.source).parent_path() / file;
   if (b->mesh_file.empty()) r.FailAt(P({"block", "shape"}), "is mesh, but block.mesh_file is not set");
-  if (!fs::is_regular_file(file, ec)) r.FailAt(key, "no such file: " + file.string());
+  if (!fs::exists(file, ec)) r.FailAt(key, "no such file: " + file.string());
+  try {
+    CheckRegularFile(file.string(), "a mesh file");
+  } catch (const InputError& e) {
+    r.FailAt(key, e.what());
+  }
+  if (fs::file_size(file, ec) > kMaxMeshFileBytes)
+    r.FailAt(key, file.string() + " is larger than " + std::to_string(kMaxMeshFileBytes >> 20) + " MiB");
   const MeshFileParts m = ReadMeshFile(file.string(), b->mesh_scale);
   if (!m.error.empty()) r.FailAt(key, file.string() + " " + m.error);
   std::size_t triangles = 0;
@@ -529,6 +536,12 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   }
   Scenario s = LoadScenarioText(ReadInputFile(path, "a scenario file"), path, overrides, origins);
   if (s.name == "unnamed") s.name = NameFrom(std::filesystem::path(path).stem().string());
+  return s;
+}
+
+Scenario LoadScenarioNamed(const std::string& path, const std::string& named, const std::vector<std::string>& overrides) {
+  Scenario s = LoadScenarioText(ReadInputFile(path, "a scenario file"), named, overrides);
+  if (s.name == "unnamed") s.name = NameFrom(std::filesystem::path(named).stem().string());
   return s;
 }
 

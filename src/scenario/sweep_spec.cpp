@@ -114,6 +114,7 @@ class SweepParser {
     const YAML::Node k = entry["key"];
     if (!k.IsDefined()) Fail(entry, where + ".key", "is required");
     const std::string key = Str(k, where + ".key");
+    if (const std::string why = KeyPathProblem(key); !why.empty()) Fail(k, where + ".key", why + " (got '" + ShowValue(key, 60) + "')");
     if (key.empty() || !IsKnownPath(PatternPath(SplitPath(key))))
       Fail(k, where + ".key", "'" + ShowValue(key, 60) + "' is not a scenario key");
     return key;

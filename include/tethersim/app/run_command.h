@@ -9,6 +9,7 @@ namespace tethersim {
 
 struct RunOptions {
   std::string scenario_path;          // empty: the embedded default
+  std::string scenario_as;            // if set, scenario_path is read as this file (LoadScenarioNamed)
   std::vector<std::string> overrides; // "key.path=value"
   std::string out_dir;                // empty: out/<scenario name>
   bool progress = true;               // shown only when stderr is a terminal

@@ -8,6 +8,10 @@
 
 namespace tethersim {
 
+// The highest --frame-rate: a page keeps at most this many frames per
+// simulated second (a run writes output.rate_hz rows per second).
+constexpr double kMaxFrameRateHz = 1000;
+
 struct ViewOptions {
   std::string dir;
   double frame_rate_hz = 25.0;                 // frames kept in the page (the run's rows, decimated)

@@ -16,6 +16,13 @@ namespace tethersim {
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {},
                       const std::vector<std::string>& origins = {});
 
+// LoadScenario with the text read from `path` but the scenario known as the
+// file `named`: in messages, as its source, for its name when it sets none,
+// and for its relative paths (block.mesh_file). A sweep's runs read the sweep
+// folder's snapshot of the base scenario so, as the file the user wrote.
+Scenario LoadScenarioNamed(const std::string& path, const std::string& named,
+                           const std::vector<std::string>& overrides = {});
+
 // The same from YAML text, named `source` in errors (for tests and tools).
 Scenario LoadScenarioText(const std::string& text, const std::string& source,
                           const std::vector<std::string>& overrides = {},

@@ -1,0 +1,18 @@
+// Checks of where a command will write, made before any work starts, so that
+// a long plan, sweep or run does not end in an error it could have had first.
+#pragma once
+
+#include <string>
+
+namespace tethersim {
+
+// Throws InputError (origin `option`, e.g. "--out results") unless dir is an
+// existing folder or can be created: the nearest existing path above it must
+// be a folder this process may write into.
+void CheckOutputFolder(const std::string& dir, const std::string& option);
+
+// Throws InputError unless file can be written: not an existing folder, in an
+// existing folder this process may write into.
+void CheckOutputFile(const std::string& file, const std::string& option);
+
+}  // namespace tethersim
