@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "tethersim/app/build_info.h"
+#include "tethersim/app/output_path.h"
 #include "tethersim/app/run_folder.h"
 #include "tethersim/app/simulation.h"
 #include "tethersim/control/attachment_planner.h"
@@ -371,9 +372,20 @@ py::dict ResultDict(const RunResult& r) {
   return d;
 }
 
-Eigen::Vector3d Point3(const std::vector<double>& v, const char* what) {
+// A command's argument that is not what it must be: tethersim.InputError
+// ("set_wheel_speeds: left: must be a finite number (got nan)").
+[[noreturn]] void BadArgument(const char* command, const char* argument, const std::string& problem) {
+  throw InputError(Origin{command, 0, 0}, argument, problem);
+}
+
+double Finite(double v, const char* command, const char* argument) {
+  if (!std::isfinite(v)) BadArgument(command, argument, "must be a finite number (got " + std::to_string(v) + ")");
+  return v;
+}
+
+Eigen::Vector3d Point3(const std::vector<double>& v, const char* command, const char* argument) {
   if (v.size() != 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
-    throw py::value_error(std::string(what) + " must be 3 finite numbers");
+    BadArgument(command, argument, "must be 3 finite numbers");
   return {v[0], v[1], v[2]};
 }
 
@@ -390,15 +402,30 @@ PYBIND11_MODULE(tethersim, m) {
                                   py::arg("glpk") = GetBuildInfo().glpk_version, py::arg("clp") = GetBuildInfo().clp_version,
                                   py::arg("compiler") = GetBuildInfo().compiler);
 
-  static py::exception<InputError> input_error(m, "InputError", PyExc_Exception);
-  static py::exception<FaultError> fault_error(m, "SimulationFault", PyExc_Exception);
+  // tethersim.Error is the base of tethersim's own errors; InputError (bad
+  // input: a scenario, a key, a command's argument) is also a ValueError.
+  static PyObject* error = PyErr_NewExceptionWithDoc("tethersim.Error", "The base of the errors tethersim raises.",
+                                                     PyExc_Exception, nullptr);
+  static PyObject* input_error = PyErr_NewExceptionWithDoc(
+      "tethersim.InputError",
+      "Bad input: a scenario file or dict, a key, an override, or a command's argument (not finite, out of range).\n"
+      "The message is the CLI's one line. Also a ValueError.",
+      py::make_tuple(py::handle(error), py::handle(PyExc_ValueError)).release().ptr(), nullptr);
+  static PyObject* fault_error = PyErr_NewExceptionWithDoc(
+      "tethersim.SimulationFault", "A simulation broke a limit (a body too fast, a tether overstretched); the message says which.",
+      error, nullptr);
+  m.attr("Error") = py::handle(error);
+  m.attr("InputError") = py::handle(input_error);
+  m.attr("SimulationFault") = py::handle(fault_error);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const InputError& e) {
-      input_error(ShowValue(e.what(), 800).c_str());
+      PyErr_SetString(input_error, ShowValue(e.what(), 800).c_str());
     } catch (const FaultError& e) {
-      fault_error(e.what());
+      PyErr_SetString(fault_error, e.what());
+    } catch (const std::invalid_argument& e) {   // a command the scenario cannot take (not a winch end, ...)
+      PyErr_SetString(input_error, ShowValue(e.what(), 800).c_str());
     }
   });
 
@@ -502,7 +529,7 @@ PYBIND11_MODULE(tethersim, m) {
       .def_property_readonly("robots", [](const PySimulation& p) { return RobotNames(p.sim->scenario()); })
       .def_property_readonly("tethers", [](const PySimulation& p) { return TetherNames(p.sim->scenario()); })
       .def("step", [](PySimulation& p, long n) {
-             if (n < 0) throw py::value_error("step: n must be >= 0");
+             if (n < 0) BadArgument("step", "n", "must be 0 or more (got " + std::to_string(n) + ")");
              const InUse in_use(p);
              bool ok = true;
              {
@@ -529,13 +556,15 @@ PYBIND11_MODULE(tethersim, m) {
       .def("set_wheel_speeds", [](PySimulation& p, const py::object& robot, double left, double right) {
              const InUse in_use(p);
              Note(p, "commands from Python");
-             p.sim->CommandWheelSpeeds(IndexOf(RobotNames(p.sim->scenario()), robot, "robot"), left, right);
+             const int i = IndexOf(RobotNames(p.sim->scenario()), robot, "robot");
+             p.sim->CommandWheelSpeeds(i, Finite(left, "set_wheel_speeds", "left"), Finite(right, "set_wheel_speeds", "right"));
            }, py::arg("robot"), py::arg("left"), py::arg("right"),
            "Wheel speed targets [rad/s], left and right; takes the robot off its built-in tracker.")
       .def("set_wheel_torques", [](PySimulation& p, const py::object& robot, double left, double right) {
              const InUse in_use(p);
              Note(p, "commands from Python");
-             p.sim->CommandWheelTorques(IndexOf(RobotNames(p.sim->scenario()), robot, "robot"), left, right);
+             const int i = IndexOf(RobotNames(p.sim->scenario()), robot, "robot");
+             p.sim->CommandWheelTorques(i, Finite(left, "set_wheel_torques", "left"), Finite(right, "set_wheel_torques", "right"));
            }, py::arg("robot"), py::arg("left"), py::arg("right"),
            "Wheel torques [N m], left and right; takes the robot off its built-in tracker.")
       .def("set_desired_tension", [](PySimulation& p, const py::object& which, double tension) {
@@ -551,10 +580,12 @@ PYBIND11_MODULE(tethersim, m) {
                    for (std::size_t i = 0; tether < 0 && i < s.tethers.size(); ++i)   // the winch it carries
                      if (s.tethers[i].end.type == TetherEndType::kWinch && s.tethers[i].end.robot_index == static_cast<int>(r))
                        tether = static_cast<int>(i);
-                   if (tether < 0) throw py::value_error("robot " + name + " holds no controlled tether");
+                   if (tether < 0) BadArgument("set_desired_tension", "tether_or_robot", "robot " + name + " holds no controlled tether");
                  }
              }
              if (tether < 0) tether = IndexOf(TetherNames(s), which, "tether");
+             if (Finite(tension, "set_desired_tension", "tension") < 0)
+               BadArgument("set_desired_tension", "tension", "must be 0 or more: a tether only pulls (got " + std::to_string(tension) + ")");
              p.sim->CommandDesiredTension(tether, tension);
            }, py::arg("tether_or_robot"), py::arg("tension"),
            "The desired tension [N] the tether's built-in tracker follows, in place of the grasp controller's.")
@@ -570,18 +601,18 @@ PYBIND11_MODULE(tethersim, m) {
       .def("set_far_end_force", [](PySimulation& p, const py::object& tether, const std::vector<double>& f) {
              const InUse in_use(p);
              Note(p, "commands from Python");
-             p.sim->world().CommandFarEndForce(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), Point3(f, "force"));
+             p.sim->world().CommandFarEndForce(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), Point3(f, "set_far_end_force", "force"));
            }, py::arg("tether"), py::arg("force"), "A force end's force [N], world frame, from the next step on (no ramp).")
       .def("set_far_end_position", [](PySimulation& p, const py::object& tether, const std::vector<double>& x) {
              const InUse in_use(p);
              Note(p, "commands from Python");
-             p.sim->world().CommandFarEndPoint(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), Point3(x, "position"));
+             p.sim->world().CommandFarEndPoint(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), Point3(x, "set_far_end_position", "position"));
            }, py::arg("tether"), py::arg("position"),
            "A fixed or path end's anchor [m], world frame, from the next step on (a path is no longer followed).")
       .def("set_winch_torque", [](PySimulation& p, const py::object& tether, double torque) {
              const InUse in_use(p);
              Note(p, "commands from Python");
-             if (!std::isfinite(torque)) throw py::value_error("set_winch_torque: the torque must be finite");
+             Finite(torque, "set_winch_torque", "torque");
              p.sim->CommandWinchTorque(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), torque);
            }, py::arg("tether"), py::arg("torque"),
            "A winch end's motor torque [N m], reel-in positive, clamped to its limits, from the next step on; "
@@ -589,7 +620,7 @@ PYBIND11_MODULE(tethersim, m) {
       .def("set_winch_speed", [](PySimulation& p, const py::object& tether, double speed) {
              const InUse in_use(p);
              Note(p, "commands from Python");
-             if (!std::isfinite(speed)) throw py::value_error("set_winch_speed: the speed must be finite");
+             Finite(speed, "set_winch_speed", "speed");
              p.sim->CommandWinchSpeed(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), speed);
            }, py::arg("tether"), py::arg("speed"),
            "A winch end's drum speed [rad/s], reel-in positive, held with up to its torque limit, from the next "
@@ -606,7 +637,7 @@ PYBIND11_MODULE(tethersim, m) {
              long end_step = -1;
              if (!until.is_none()) {
                const double t = until.cast<double>();
-               if (!std::isfinite(t) || t < 0) throw py::value_error("run: until must be a finite time >= 0 s");
+               if (!(Finite(t, "run", "until") >= 0)) BadArgument("run", "until", "must be a time of 0 s or more");
                end_step = std::lround(t / sim.world().time_step_s());
              }
              if (sim.world().steps() > 0) Note(p, "steps from Python before run(), from t = " + std::to_string(sim.world().time_s()) + " s");
@@ -639,6 +670,7 @@ PYBIND11_MODULE(tethersim, m) {
                  for (const std::string& w : p.outside) all += (all.empty() ? "" : "; ") + w;
                  return all;
                };
+               CheckOutputFolder(opt.dir, "run: out " + opt.dir);
                PrepareRunFolder(opt.dir);
                if (!hook) release.emplace();
                r = RunToFolder(sim, p.feasibility, opt);

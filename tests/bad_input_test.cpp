@@ -3,9 +3,13 @@
 // line starting "tethersim:" that names the key or file, and write nothing.
 #include <gtest/gtest.h>
 #include <fcntl.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/un.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -70,16 +74,16 @@ const std::vector<Case>& Cases() {
       {"sweep_resume_bad_summary", {"sweep", "@IN/sweep_ok.yaml", "--out", "@OUT"},
        "run_0000/summary.json:1:32: invalid JSON", "folder_bad_summary"},
       {"sweep_out_not_a_folder", {"sweep", "@IN/sweep_ok.yaml", "--out", "@IN/regular_file.txt"},
-       "regular_file.txt: exists and is not an empty folder or a sweep folder"},
+       "regular_file.txt: exists and is not a folder"},
       {"merge_bad_plan_json", {"sweep-merge", "@IN/folder_bad_json", "--out", "@OUT"}, "folder_bad_json/plan.json:3:1: invalid JSON"},
       {"merge_plan_types", {"sweep-merge", "@IN/folder_plan_types", "--out", "@OUT"},
-       "folder_plan_types/plan.json: is not a sweep plan: [json.exception.type_error.302] type must be string"},
+       "folder_plan_types/plan.json: name: must be a string (got a number)"},
       {"merge_plan_run_id", {"sweep-merge", "@IN/folder_plan_id", "--out", "@OUT"},
-       "folder_plan_id/plan.json: is not a sweep plan: run id '../../etc' is not run_<number>"},
+       "folder_plan_id/plan.json: runs[0].id: '../../etc' is not run_<number>"},
       {"merge_bad_summary", {"sweep-merge", "@IN/folder_bad_summary", "--out", "@OUT"},
        "folder_bad_summary/runs/run_0000/summary.json:1:32: invalid JSON"},
       {"merge_summary_types", {"sweep-merge", "@IN/folder_summary_types", "--out", "@OUT"},
-       "run_0000/summary.json: is not a run summary: [json.exception.type_error.302] type must be boolean"},
+       "run_0000/summary.json: complete: must be true or false (got a string)"},
       {"merge_summary_number_overflow", {"sweep-merge", "@IN/folder_summary_number_overflow", "--out", "@OUT"},
        "run_0000/summary.json: invalid JSON: [json.exception.out_of_range.406] number overflow"},
       {"merge_different_sweeps", {"sweep-merge", "@IN/folder_ok", "@IN/folder_other_sweep", "--out", "@OUT"},
@@ -97,7 +101,7 @@ const std::vector<Case>& Cases() {
       {"unterminated_quote", {"run", "@IN/unterminated_quote.yaml", "--out", "@OUT"},
        "unterminated_quote.yaml:1:7: a quoted string is not closed"},
       {"unreadable_special_file", {"run", "/proc/self/mem", "--out", "@OUT"}, "/proc/self/mem: cannot read: Input/output error"},
-      {"endless_special_file", {"run", "/dev/zero", "--out", "@OUT"}, "/dev/zero: is larger than 16 MiB"},
+      {"endless_special_file", {"run", "/dev/zero", "--out", "@OUT"}, "/dev/zero: is a character device, not a scenario file"},
       {"scenario_is_a_folder", {"run", "@IN", "--out", "@OUT"}, "bad_input: is a folder, not a scenario file"},
       {"loadall_never_returns", {"run", "@IN/loadall_never_returns.yaml", "--out", "@OUT"},
        "loadall_never_returns.yaml:2:5: a scenario must be a map of keys"},
@@ -157,7 +161,8 @@ const std::vector<Case>& Cases() {
       {"set_huge_size_blamed_on_it", {"run", "--set", "block.size_m=[1e300,1,1]", "--out", "@OUT"},
        "--set block.size_m=[1e300,1,1]: block.size_m: starts the ends of tether"},
       {"set_long_key_shortened", {"run", "--set", kLongKey + "=1", "--out", "@OUT"}, "... (100000 bytes): unknown key"},
-      {"set_control_bytes_escaped", {"run", "--set", "name=a\x1b[31mred", "--out", "@OUT"}, "(got 'a\\x1b[31mred')"},
+      {"set_control_bytes_escaped", {"run", "--set", "name=a\x1b[31mred", "--out", "@OUT"},
+       "--set name=a\\x1b[31mred: name: cannot parse the value: at 1:2: holds a control character, which YAML text cannot (byte 0x1b)"},
       {"file_name_control_bytes", {"run", "@WORK/no\asuch.yaml", "--out", "@OUT"}, "no\\x07such.yaml: cannot open"},
       {"unknown_flag", {"run", "--no-such-flag"}, "--no-such-flag"},
       // The block's body against the tether construction.
@@ -172,6 +177,74 @@ const std::vector<Case>& Cases() {
       {"force_tolerance_rigid_chain",
        {"run", "--set", "tether.construction=rigid_chain", "--set", "solver.force_tolerance_N=1e-4", "--out", "@OUT"},
        "--set solver.force_tolerance_N=1e-4: solver.force_tolerance_N: is read by solver.type sequential_impulse"},
+      // The readers of `view`: a run folder's scene.json, summary.json and
+      // tables, damaged copies of folder_view_run made by the test (@GEN).
+      {"view_scene_not_json", {"view", "@GEN/view_scene_not_json"}, "view_scene_not_json/scene.json:1:2: invalid JSON"},
+      {"view_scene_wrong_shape", {"view", "@GEN/view_scene_wrong_shape"}, "view_scene_wrong_shape/scene.json: scenario: is missing"},
+      {"view_scene_string_for_number", {"view", "@GEN/view_scene_string_for_number"},
+       "scene.json: tethers[0].length_m: must be a number (got a string)"},
+      {"view_scene_robot_index", {"view", "@GEN/view_scene_robot_index"},
+       "scene.json: tethers[0].end.robot_index: must be a whole number from 0 to 1"},
+      {"view_scene_end_type", {"view", "@GEN/view_scene_end_type"},
+       "scene.json: tethers[0].end.type: must be one of fixed, force, path, robot, winch (got 'rocket')"},
+      {"view_scene_robot_name", {"view", "@GEN/view_scene_robot_name"}, "scene.json: robots[0].name: must be a name of"},
+      {"view_summary_string_for_bool", {"view", "@GEN/view_summary_string_for_bool"},
+       "view_summary_string_for_bool/summary.json: complete: must be true or false (got a string)"},
+      {"view_series_not_finite", {"view", "@GEN/view_series_not_finite"},
+       "view_series_not_finite/timeseries.csv:3:2: column block_x_m: is not a finite number"},
+      {"view_series_nan", {"view", "@GEN/view_series_nan"}, "view_series_nan/timeseries.csv:3:2: column block_x_m: expected a number"},
+      {"view_series_short_row", {"view", "@GEN/view_series_short_row"},
+       "view_series_short_row/timeseries.csv:2:53: the row ends after 53 numbers; the header has 54 columns"},
+      {"view_series_no_time", {"view", "@GEN/view_series_no_time"}, "timeseries.csv:1:1: the first column is not time_s"},
+      {"view_series_time_backwards", {"view", "@GEN/view_series_time_backwards"},
+       "timeseries.csv:4:1: column time_s: does not increase"},
+      {"view_series_missing_column", {"view", "@GEN/view_series_missing_column"},
+       "timeseries.csv:1: has no column robot1_heading_rad, which scene.json's scene needs"},
+      {"view_series_fifo", {"view", "@GEN/view_series_fifo"}, "view_series_fifo/timeseries.csv: is a FIFO, not a run's time series"},
+      {"view_page_is_a_folder", {"view", "@GEN/view_page_is_a_folder"}, "view_page_is_a_folder/replay.html: is a folder; view writes a page here"},
+      {"view_frame_rate_nan", {"view", "@IN/folder_view_run", "--frame-rate", "nan"}, "--frame-rate: must be a number above 0 and at most 1000"},
+      {"view_frame_rate_zero", {"view", "@IN/folder_view_run", "--frame-rate", "0"}, "--frame-rate: must be a number above 0 and at most 1000"},
+      {"view_frame_rate_huge", {"view", "@IN/folder_view_run", "--frame-rate", "1e9"}, "--frame-rate: must be a number above 0 and at most 1000"},
+      {"view_js_root_missing", {"view", "@IN/folder_view_run", "--js-root", "@GEN/no_such_folder"}, "three/three.min.js: missing; install"},
+      // A sweep folder names no path outside itself.
+      {"view_sweep_run_outside", {"view", "@GEN/view_sweep_run_outside"},
+       "view_sweep_run_outside/results.csv:2:1: run_id: '../../../escaped' is not run_<number>"},
+      {"view_sweep_run_symlink", {"view", "@GEN/view_sweep_run_symlink"}, "runs/run_0000: leads outside the sweep folder"},
+      {"view_sweep_plan_types", {"view", "@GEN/view_sweep_plan_types"}, "view_sweep_plan_types/plan.json: keys: must be a list (got a string)"},
+      // Special files are refused, never waited on.
+      {"run_fifo_scenario", {"run", "@GEN/fifo.yaml", "--out", "@OUT"}, "fifo.yaml: is a FIFO, not a scenario file (a regular file)"},
+      {"sweep_fifo_file", {"sweep", "@GEN/fifo.yaml", "--out", "@OUT"}, "fifo.yaml: is a FIFO, not a sweep file (a regular file)"},
+      {"mesh_fifo", {"run", "--set", "block.shape=mesh", "--set", "block.mesh_file=@GEN/fifo.obj", "--out", "@OUT"},
+       "fifo.obj: is a FIFO, not a mesh file (a regular file)"},
+      {"merge_summary_fifo", {"sweep-merge", "@GEN/merge_summary_fifo", "--out", "@OUT"}, "run_0000/summary.json: is a FIFO"},
+      {"analyze_socket", {"analyze", "@GEN/socket.yaml"}, "socket.yaml: is a socket, not a scenario file"},
+      // The key path grammar of --set and sweep keys.
+      {"set_empty_part", {"run", "--set", "block..mass_kg=0.2", "--out", "@OUT"},
+       "--set block..mass_kg=0.2: block..mass_kg: an empty part between two dots at character 7"},
+      {"set_leading_dot", {"run", "--set", ".block.mass_kg=0.3", "--out", "@OUT"}, ".block.mass_kg: a key path must not start with a dot"},
+      {"set_trailing_dot", {"run", "--set", "block.mass_kg.=0.3", "--out", "@OUT"}, "block.mass_kg.: a key path must not end with a dot"},
+      {"set_index_not_digits", {"run", "--set", "tethers[x].length_m=0.5", "--out", "@OUT"}, "tethers[x].length_m: a list index is 1 to 9 digits"},
+      {"set_index_not_closed", {"run", "--set", "tethers[1.length_m=0.5", "--out", "@OUT"}, "'[' is not closed at character 8"},
+      {"set_space_in_key", {"run", "--set", "block. mass_kg=0.5", "--out", "@OUT"},
+       "block. mass_kg: a part of a key path is a name of letters, digits and '_' or a list index at character 7"},
+      {"sweep_key_grammar", {"sweep", "@IN/sweep_key_grammar.yaml", "--out", "@OUT"},
+       "sweep_key_grammar.yaml:3:10: parameters[0].key: an empty part between two dots at character 7 (got 'block..mass_kg')"},
+      // Options and output paths checked before any work.
+      {"plan_out_is_a_folder", {"plan-attachments", "@IN/../../scenarios/plan/turn_two_velocity.yaml", "--out", "@GEN"},
+       "gen: is a folder; name the file to write"},
+      {"plan_out_under_a_file", {"plan-attachments", "@IN/../../scenarios/plan/turn_two_velocity.yaml", "--out", "@IN/regular_file.txt/plan.yaml"},
+       "regular_file.txt/plan.yaml: cannot be written: "},
+      {"run_out_under_a_file_before_planning",
+       {"run", "@IN/../../scenarios/plan/turn_two_velocity.yaml", "--set", "plan.before_run=true", "--out", "@IN/regular_file.txt/run"},
+       "regular_file.txt/run: cannot create the folder: "},
+      {"run_as_without_file", {"run", "--as", "x.yaml", "--out", "@OUT"}, "--as x.yaml: needs a scenario file to read"},
+      // Bytes YAML text cannot hold.
+      {"nul_byte", {"run", "@GEN/nul_byte.yaml", "--out", "@OUT"}, "nul_byte.yaml:1:8: holds a NUL byte, which YAML text cannot (byte 0x00)"},
+      {"control_byte", {"run", "@GEN/control_byte.yaml", "--out", "@OUT"},
+       "control_byte.yaml:2:4: holds a control character, which YAML text cannot (byte 0x07)"},
+      // sweep-merge names the key of a type error.
+      {"merge_metric_string", {"sweep-merge", "@GEN/merge_metric_string", "--out", "@OUT"},
+       "run_0000/summary.json: tethers[0].max_tension_N: must be a number or null (got a string)"},
   };
   return cases;
 }
@@ -219,14 +292,81 @@ Outcome Tethersim(const std::vector<std::string>& args, const fs::path& cwd, con
 
 void WriteFile(const fs::path& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
 
+// A copy of the corpus folder `from` as gen/name with, in its file `file`, the
+// text `find` replaced by `put` (which must be there: the damage is real).
+void Damaged(const fs::path& in, const fs::path& gen, const char* from, const char* name, const char* file,
+             const std::string& find, const std::string& put) {
+  fs::copy(in / from, gen / name, fs::copy_options::recursive);
+  const fs::path p = gen / name / file;
+  std::string text = Slurp(p);
+  const std::size_t at = text.find(find);
+  ASSERT_NE(at, std::string::npos) << name << ": '" << find << "' not in " << p;
+  text.replace(at, find.size(), put);
+  WriteFile(p, text);
+}
+
+void MakeFifo(const fs::path& p) {
+  fs::remove(p);
+  ASSERT_EQ(::mkfifo(p.c_str(), 0644), 0) << p;
+}
+
+// The inputs of the cases that cannot be files in the corpus: FIFOs, a
+// socket, symbolic links, bytes a text file cannot hold, damaged copies.
+void MakeGenerated(const fs::path& in, const fs::path& gen) {
+  WriteFile(gen / "name_not_utf8.yaml", "name: caf\xe9\n");
+  WriteFile(gen / "description_not_utf8.yaml", "description: \"\xff\xfe\"\n");
+  WriteFile(gen / "sweep_not_utf8.yaml", "name: ok\nparameters:\n  - key: block.mass_kg\n    values: [0.1]\n# \xc3\x28\n");
+  WriteFile(gen / "nul_byte.yaml", std::string("name: a\0b\n", 10));
+  WriteFile(gen / "control_byte.yaml", "duration_s: 1\nx: \a\n");
+  MakeFifo(gen / "fifo.yaml");
+  MakeFifo(gen / "fifo.obj");
+  {
+    const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+    sockaddr_un addr{};
+    addr.sun_family = AF_UNIX;
+    const std::string path = (gen / "socket.yaml").string();
+    ASSERT_LT(path.size(), sizeof addr.sun_path);
+    std::memcpy(addr.sun_path, path.c_str(), path.size() + 1);
+    ASSERT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0) << path;
+    ::close(fd);
+  }
+  const char* run = "folder_view_run";
+  Damaged(in, gen, run, "view_scene_not_json", "scene.json", "{", "nope");
+  fs::copy(in / run, gen / "view_scene_wrong_shape", fs::copy_options::recursive);
+  WriteFile(gen / "view_scene_wrong_shape" / "scene.json", "{\"a\": 1}\n");
+  Damaged(in, gen, run, "view_scene_string_for_number", "scene.json", "\"length_m\": ", "\"length_m\": \"long\", \"x\": ");
+  Damaged(in, gen, run, "view_scene_robot_index", "scene.json", "\"robot_index\": 0", "\"robot_index\": 7");
+  Damaged(in, gen, run, "view_scene_end_type", "scene.json", "\"type\": \"robot\"", "\"type\": \"rocket\"");
+  Damaged(in, gen, run, "view_scene_robot_name", "scene.json", "\"name\": \"robot1\"", "\"name\": \"../robot1\"");
+  Damaged(in, gen, run, "view_summary_string_for_bool", "summary.json", "\"complete\": true", "\"complete\": \"yes\"");
+  Damaged(in, gen, run, "view_series_not_finite", "timeseries.csv", "\n0.02,6.14035701e-08,", "\n0.02,1e999,");
+  Damaged(in, gen, run, "view_series_nan", "timeseries.csv", "\n0.02,6.14035701e-08,", "\n0.02,nan,");
+  Damaged(in, gen, run, "view_series_short_row", "timeseries.csv", ",0\n0.02,", "\n0.02,");
+  Damaged(in, gen, run, "view_series_no_time", "timeseries.csv", "time_s,", "t_s,");
+  Damaged(in, gen, run, "view_series_time_backwards", "timeseries.csv", "\n0.04,", "\n0.01,");
+  Damaged(in, gen, run, "view_series_missing_column", "timeseries.csv", "robot1_heading_rad", "robot1_heading_deg");
+  fs::copy(in / run, gen / "view_series_fifo", fs::copy_options::recursive);
+  MakeFifo(gen / "view_series_fifo" / "timeseries.csv");
+  fs::copy(in / run, gen / "view_page_is_a_folder", fs::copy_options::recursive);
+  fs::create_directories(gen / "view_page_is_a_folder" / "replay.html");
+  const char* sweep = "folder_view_sweep";
+  Damaged(in, gen, sweep, "view_sweep_run_outside", "results.csv", "\nrun_0000,", "\n../../../escaped,");
+  fs::copy(in / sweep, gen / "view_sweep_run_symlink", fs::copy_options::recursive);
+  fs::create_directories(gen / "outside");
+  fs::remove_all(gen / "view_sweep_run_symlink" / "runs" / "run_0000");
+  fs::create_directory_symlink(gen / "outside", gen / "view_sweep_run_symlink" / "runs" / "run_0000");
+  Damaged(in, gen, sweep, "view_sweep_plan_types", "plan.json", "\"keys\": [", "\"keys\": \"block.mass_kg\", \"k\": [");
+  fs::copy(in / "folder_ok", gen / "merge_summary_fifo", fs::copy_options::recursive);
+  MakeFifo(gen / "merge_summary_fifo" / "runs" / "run_0000" / "summary.json");
+  Damaged(in, gen, "folder_ok", "merge_metric_string", "runs/run_0000/summary.json", "\"max_tension_N\": 1.5", "\"max_tension_N\": \"1.5\"");
+}
+
 TEST(BadInput, EveryCaseExitsTwoWithOneNamingLineAndWritesNothing) {
   const fs::path in = fs::path(TETHERSIM_SOURCE_DIR) / "tests" / "bad_input";
   const fs::path root = tethersim::testing::FreshTempDir("bad_input", "corpus");
   const fs::path gen = root / "gen";
   fs::create_directories(gen);
-  WriteFile(gen / "name_not_utf8.yaml", "name: caf\xe9\n");
-  WriteFile(gen / "description_not_utf8.yaml", "description: \"\xff\xfe\"\n");
-  WriteFile(gen / "sweep_not_utf8.yaml", "name: ok\nparameters:\n  - key: block.mass_kg\n    values: [0.1]\n# \xc3\x28\n");
+  MakeGenerated(in, gen);
   const auto corpus_before = Tree(in);
   for (const Case& c : Cases()) {
     SCOPED_TRACE(c.name);

@@ -77,7 +77,6 @@ void CheckRunSummary(const JsonIn& s) {
   const JsonIn tethers = s.At("tethers");
   for (std::size_t i = 0; i < tethers.Size(); ++i) {
     const JsonIn t = tethers.At(i);
-    t.At("name").String();
     for (const char* k : {"max_tension_N", "max_stretch"}) t.At(k).NumberOrNull(&v);
     if (t.Has("tracking_rms_error_N")) t.At("tracking_rms_error_N").NumberOrNull(&v);
   }
@@ -189,9 +188,14 @@ NumericTable ParseNumericCsv(const std::string& text, const std::string& file) {
       char* next = nullptr;
       const double v = std::strtod(s, &next);
       const char want = k + 1 < n ? ',' : '\n';
-      if (next == s || next > end || (next < end && *next != want) || (next == end && k + 1 < n))
+      if (next == s) FailAt(file, line, column, "column " + t.columns[k] + ": expected a number");
+      const bool row_ends = next == end || *next == '\n';
+      if (k + 1 < n && row_ends)
+        FailAt(file, line, column, "the row ends after " + std::to_string(k + 1) + " numbers; the header has " +
+                                       std::to_string(n) + " columns");
+      if (next < end && *next != want)
         FailAt(file, line, column, "column " + t.columns[k] + ": expected a number and then " +
-                                       (k + 1 < n ? "','" : "the end of the line") + " (a row has " + std::to_string(n) + " numbers)");
+                                       (k + 1 < n ? "','" : "the end of the line (the header has " + std::to_string(n) + " columns)"));
       if (!std::isfinite(v) || std::abs(v) > 3.4e38)
         FailAt(file, line, column, "column " + t.columns[k] + ": is not a finite number");
       t.values.push_back(static_cast<float>(v));
