@@ -555,20 +555,26 @@ PYBIND11_MODULE(tethersim, m) {
            }, "The current timeseries.csv row as a dict of column name to value.")
       .def("set_wheel_speeds", [](PySimulation& p, const py::object& robot, double left, double right) {
              const InUse in_use(p);
-             Note(p, "commands from Python");
              const int i = IndexOf(RobotNames(p.sim->scenario()), robot, "robot");
-             p.sim->CommandWheelSpeeds(i, Finite(left, "set_wheel_speeds", "left"), Finite(right, "set_wheel_speeds", "right"));
+             Finite(left, "set_wheel_speeds", "left");
+             Finite(right, "set_wheel_speeds", "right");
+             Note(p, "commands from Python");
+             p.sim->CommandWheelSpeeds(i, left, right);
            }, py::arg("robot"), py::arg("left"), py::arg("right"),
            "Wheel speed targets [rad/s], left and right; takes the robot off its built-in tracker.")
       .def("set_wheel_torques", [](PySimulation& p, const py::object& robot, double left, double right) {
              const InUse in_use(p);
-             Note(p, "commands from Python");
              const int i = IndexOf(RobotNames(p.sim->scenario()), robot, "robot");
-             p.sim->CommandWheelTorques(i, Finite(left, "set_wheel_torques", "left"), Finite(right, "set_wheel_torques", "right"));
+             Finite(left, "set_wheel_torques", "left");
+             Finite(right, "set_wheel_torques", "right");
+             Note(p, "commands from Python");
+             p.sim->CommandWheelTorques(i, left, right);
            }, py::arg("robot"), py::arg("left"), py::arg("right"),
            "Wheel torques [N m], left and right; takes the robot off its built-in tracker.")
       .def("set_desired_tension", [](PySimulation& p, const py::object& which, double tension) {
              const InUse in_use(p);
+             if (Finite(tension, "set_desired_tension", "tension") < 0)
+               BadArgument("set_desired_tension", "tension", "must be 0 or more: a tether only pulls (got " + std::to_string(tension) + ")");
              Note(p, "commands from Python");
              const Scenario& s = p.sim->scenario();
              int tether = -1;
@@ -584,8 +590,6 @@ PYBIND11_MODULE(tethersim, m) {
                  }
              }
              if (tether < 0) tether = IndexOf(TetherNames(s), which, "tether");
-             if (Finite(tension, "set_desired_tension", "tension") < 0)
-               BadArgument("set_desired_tension", "tension", "must be 0 or more: a tether only pulls (got " + std::to_string(tension) + ")");
              p.sim->CommandDesiredTension(tether, tension);
            }, py::arg("tether_or_robot"), py::arg("tension"),
            "The desired tension [N] the tether's built-in tracker follows, in place of the grasp controller's.")
@@ -600,27 +604,29 @@ PYBIND11_MODULE(tethersim, m) {
            }, py::arg("robot"))
       .def("set_far_end_force", [](PySimulation& p, const py::object& tether, const std::vector<double>& f) {
              const InUse in_use(p);
+             const Eigen::Vector3d force = Point3(f, "set_far_end_force", "force");
              Note(p, "commands from Python");
-             p.sim->world().CommandFarEndForce(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), Point3(f, "set_far_end_force", "force"));
+             p.sim->world().CommandFarEndForce(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), force);
            }, py::arg("tether"), py::arg("force"), "A force end's force [N], world frame, from the next step on (no ramp).")
       .def("set_far_end_position", [](PySimulation& p, const py::object& tether, const std::vector<double>& x) {
              const InUse in_use(p);
+             const Eigen::Vector3d point = Point3(x, "set_far_end_position", "position");
              Note(p, "commands from Python");
-             p.sim->world().CommandFarEndPoint(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), Point3(x, "set_far_end_position", "position"));
+             p.sim->world().CommandFarEndPoint(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), point);
            }, py::arg("tether"), py::arg("position"),
            "A fixed or path end's anchor [m], world frame, from the next step on (a path is no longer followed).")
       .def("set_winch_torque", [](PySimulation& p, const py::object& tether, double torque) {
              const InUse in_use(p);
-             Note(p, "commands from Python");
              Finite(torque, "set_winch_torque", "torque");
+             Note(p, "commands from Python");
              p.sim->CommandWinchTorque(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), torque);
            }, py::arg("tether"), py::arg("torque"),
            "A winch end's motor torque [N m], reel-in positive, clamped to its limits, from the next step on; "
            "the winch leaves its built-in tracker.")
       .def("set_winch_speed", [](PySimulation& p, const py::object& tether, double speed) {
              const InUse in_use(p);
-             Note(p, "commands from Python");
              Finite(speed, "set_winch_speed", "speed");
+             Note(p, "commands from Python");
              p.sim->CommandWinchSpeed(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), speed);
            }, py::arg("tether"), py::arg("speed"),
            "A winch end's drum speed [rad/s], reel-in positive, held with up to its torque limit, from the next "

@@ -148,6 +148,30 @@ tethers:
   fs::remove_all(work);
 }
 
+// A run folder carries what it needs to re-run: its mesh is copied in and
+// named relative to resolved_scenario.yaml, so the folder moved elsewhere
+// (another machine) repeats the run byte for byte.
+TEST(Cli, AMovedRunFolderRepeatsItsRun) {
+  const fs::path work = FreshDir("moved");
+  fs::create_directories(work);
+  const fs::path first = work / "first", moved = work / "elsewhere" / "moved", again = work / "again";
+  const std::string scenario = std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/shapes/l_turn_torque.yaml";
+  ASSERT_EQ(Tethersim("run " + scenario + " --set duration_s=0.3 --quiet --out " + first.string()).status, 0);
+  ASSERT_TRUE(fs::exists(first / "block_mesh.obj"));
+  EXPECT_EQ(Slurp(first / "block_mesh.obj"), Slurp(std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/meshes/l_block.obj"));
+  const std::string resolved = Slurp(first / "resolved_scenario.yaml");
+  EXPECT_NE(resolved.find("  mesh_file: \"block_mesh.obj\"\n"), std::string::npos) << resolved;
+  // Only the comment at the top names where the run came from.
+  EXPECT_EQ(resolved.substr(resolved.find("\nname:")).find(TETHERSIM_SOURCE_DIR), std::string::npos) << resolved;
+  fs::create_directories(moved.parent_path());
+  fs::rename(first, moved);
+  ASSERT_EQ(Tethersim("run " + (moved / "resolved_scenario.yaml").string() + " --quiet --out " + again.string()).status, 0);
+  const std::string a = Slurp(moved / "timeseries.csv");
+  ASSERT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, Slurp(again / "timeseries.csv"));
+  fs::remove_all(work);
+}
+
 TEST(Cli, AStoppedRunsResolvedScenarioStopsTheSameWay) {
   const fs::path a = FreshDir("resolved_fault_a"), b = FreshDir("resolved_fault_b");
   const std::string scenario = std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/statics/friction_onset.yaml";

@@ -133,6 +133,50 @@ TEST(Sweep, EachRunFolderRepeatsItsRun) {
   fs::remove_all(work);
 }
 
+// A sweep's base scenario names its mesh relative to itself; the runs read
+// the sweep folder's snapshot as the user's file, so the mesh is found and a
+// run's error names the file the user wrote, not the snapshot.
+TEST(Sweep, RelativePathsResolveAgainstTheUsersFile) {
+  const fs::path work = Temp("relative");
+  fs::create_directories(work / "scenes" / "meshes");
+  fs::copy_file(std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/meshes/l_block.obj", work / "scenes" / "meshes" / "l.obj");
+  std::string base = Slurp(std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/shapes/l_turn_torque.yaml");
+  const std::string from = "mesh_file: ../meshes/l_block.obj", to = "mesh_file: meshes/l.obj";
+  ASSERT_NE(base.find(from), std::string::npos);
+  base.replace(base.find(from), from.size(), to);
+  std::ofstream(work / "scenes" / "l.yaml") << base;
+  const fs::path spec = WriteSweep(work / "sweeps", R"(
+name: relative
+scenario: ../scenes/l.yaml
+set: ["duration_s=0.05"]
+parameters:
+  - key: block.mass_kg
+    values: [0.5, 0.6]
+)");
+  const fs::path out = work / "out";
+  ASSERT_EQ(Tethersim({"sweep", spec.string(), "--out", out.string(), "--jobs", "2"}), 0);
+  const std::string results = Slurp(out / "results.csv");
+  EXPECT_NE(results.find("\nrun_0000,0.5,ok,"), std::string::npos) << results;
+  EXPECT_NE(results.find("\nrun_0001,0.6,ok,"), std::string::npos) << results;
+  const std::string command = Slurp(out / "runs" / "run_0000" / "command.txt");
+  EXPECT_NE(command.find("'--as' '" + fs::absolute(work / "scenes" / "l.yaml").lexically_normal().string() + "'"), std::string::npos)
+      << command;
+  const std::string summary = Slurp(out / "runs" / "run_0000" / "summary.json");
+  EXPECT_NE(summary.find("\"source\": \"" + fs::absolute(work / "scenes" / "l.yaml").lexically_normal().string() + "\""),
+            std::string::npos) << summary.substr(0, 300);
+  // A run that refuses its scenario (here the snapshot damaged before a
+  // resume) is an error row naming the user's file, not the snapshot.
+  fs::remove(out / "runs" / "run_0001" / "summary.json");
+  std::ofstream(out / "base_scenario.yaml", std::ios::app) << "bogus_key: 1\n";
+  ASSERT_EQ(Tethersim({"sweep", spec.string(), "--out", out.string()}), 0);
+  const std::string rows = Slurp(out / "results.csv");
+  const std::string user_file = fs::absolute(work / "scenes" / "l.yaml").lexically_normal().string();
+  EXPECT_NE(rows.find("\nrun_0001,0.6,error,tethersim: " + user_file + ":"), std::string::npos) << rows;
+  EXPECT_NE(rows.find(": bogus_key: unknown key"), std::string::npos) << rows;
+  EXPECT_EQ(rows.find("base_scenario.yaml"), std::string::npos) << rows;
+  fs::remove_all(work);
+}
+
 TEST(Sweep, ShardsMergeToTheSingleMachineResults) {
   const fs::path work = Temp("shard");
   const fs::path spec = WriteSweep(work, kSweep);

@@ -69,6 +69,36 @@ def test_bad_commands_raise():
         sim.set_far_end_position("tether1", [0, 0])
 
 
+@pytest.mark.parametrize("command, args, message", [
+    ("set_wheel_speeds", ("robot1", float("nan"), 1.0), "set_wheel_speeds: left: must be a finite number \\(got nan\\)"),
+    ("set_wheel_speeds", ("robot1", 1.0, float("inf")), "set_wheel_speeds: right: must be a finite number \\(got inf\\)"),
+    ("set_wheel_torques", ("robot2", float("-inf"), 0.0), "set_wheel_torques: left: must be a finite number"),
+    ("set_wheel_torques", ("robot2", 0.0, float("nan")), "set_wheel_torques: right: must be a finite number"),
+    ("set_desired_tension", ("tether1", float("nan")), "set_desired_tension: tension: must be a finite number"),
+    ("set_desired_tension", ("tether1", -0.1), "set_desired_tension: tension: must be 0 or more"),
+    ("step", (-1,), "step: n: must be 0 or more"),
+    ("run", (float("nan"),), "run: until: must be a finite number"),
+    ("run", (-1.0,), "run: until: must be a time of 0 s or more"),
+])
+def test_command_arguments_are_checked_before_the_step(command, args, message):
+    # A bad argument raises InputError (a tethersim.Error and a ValueError)
+    # and changes nothing: the simulation steps on as if it was never given.
+    sim = tethersim.Simulation(tethersim.load(scene("scenarios/default.yaml"), ["duration_s=0.05"]))
+    builtin = [sim.uses_builtin(r) for r in sim.robots]
+    with pytest.raises(tethersim.InputError, match=message) as e:
+        getattr(sim, command)(*args)
+    assert isinstance(e.value, tethersim.Error) and isinstance(e.value, ValueError)
+    assert [sim.uses_builtin(r) for r in sim.robots] == builtin
+    sim.step(20)
+    assert np.all(np.isfinite(sim.state()["block_position"]))
+
+
+def test_the_errors_share_one_base():
+    assert issubclass(tethersim.InputError, tethersim.Error) and issubclass(tethersim.InputError, ValueError)
+    assert issubclass(tethersim.SimulationFault, tethersim.Error)
+    assert issubclass(tethersim.Error, Exception) and not issubclass(tethersim.SimulationFault, ValueError)
+
+
 def test_far_end_force_and_position():
     sim = tethersim.Simulation(tethersim.load(scene("scenarios/statics/friction_onset.yaml")))
     sim.set_far_end_force("pull", [0.2, 0.0, 0.0])   # at once, in place of the 20 s ramp
@@ -184,7 +214,7 @@ def test_winch_commands():
     sim.set_winch_brake("line", False)
     sim.step(100)
     assert sim.state()["tether_winch_speed"][0] < -0.1
-    with pytest.raises(ValueError, match="set_winch_torque: the torque must be finite"):
+    with pytest.raises(tethersim.InputError, match="set_winch_torque: torque: must be a finite number"):
         sim.set_winch_torque("line", float("nan"))
     fixed = tethersim.Simulation(tethersim.load(scene("scenarios/statics/hanging.yaml")))
     with pytest.raises(ValueError, match="not a winch"):
