@@ -162,6 +162,7 @@ add_library(tethersim_app STATIC
   src/app/run_command.cpp
   src/app/analyze_command.cpp
   src/app/plan_command.cpp
+  src/app/command_line.cpp
   src/app/json_input.cpp
   src/app/output_path.cpp
   src/app/run_folder_input.cpp
@@ -182,10 +183,10 @@ add_dependencies(tethersim_app tethersim_git_commit)
 target_include_directories(tethersim_app PUBLIC include PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(tethersim_app PRIVATE TETHERSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tethersim_app PUBLIC tethersim_world tethersim_control
-  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog)
+  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog CLI11::CLI11)
 
 add_executable(tethersim src/app/main.cpp)
-target_link_libraries(tethersim PRIVATE tethersim_app CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(tethersim PRIVATE tethersim_app spdlog::spdlog)
 
 # The Python module `tethersim` (python/): on by default when pybind11 is
 # found, off under the sanitizers (their runtime cannot be loaded into python3).
@@ -210,7 +211,9 @@ if(TETHERSIM_BUILD_TESTS)
 endif()
 if(TETHERSIM_FUZZ)
   add_executable(scenario_fuzzer fuzz/scenario_fuzzer.cpp)
-  target_link_libraries(scenario_fuzzer PRIVATE tethersim_app)
+  # The readers of view and sweep-merge are private to tethersim_app (src/app).
+  target_include_directories(scenario_fuzzer PRIVATE src/app)
+  target_link_libraries(scenario_fuzzer PRIVATE tethersim_app nlohmann_json::nlohmann_json)
   target_link_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()
 if(TETHERSIM_BUILD_BENCHMARKS)

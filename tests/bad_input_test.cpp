@@ -210,6 +210,8 @@ const std::vector<Case>& Cases() {
       {"view_sweep_run_outside", {"view", "@GEN/view_sweep_run_outside"},
        "view_sweep_run_outside/results.csv:2:1: run_id: '../../../escaped' is not run_<number>"},
       {"view_sweep_run_symlink", {"view", "@GEN/view_sweep_run_symlink"}, "runs/run_0000: leads outside the sweep folder"},
+      {"view_sweep_second_run_damaged", {"view", "@GEN/view_sweep_second_run_damaged"},
+       "view_sweep_second_run_damaged/runs/run_0001/summary.json: simulated_s: is missing"},
       {"view_sweep_plan_types", {"view", "@GEN/view_sweep_plan_types"}, "view_sweep_plan_types/plan.json: keys: must be a list (got a string)"},
       // Special files are refused, never waited on.
       {"run_fifo_scenario", {"run", "@GEN/fifo.yaml", "--out", "@OUT"}, "fifo.yaml: is a FIFO, not a scenario file (a regular file)"},
@@ -355,6 +357,19 @@ void MakeGenerated(const fs::path& in, const fs::path& gen) {
   fs::create_directories(gen / "outside");
   fs::remove_all(gen / "view_sweep_run_symlink" / "runs" / "run_0000");
   fs::create_directory_symlink(gen / "outside", gen / "view_sweep_run_symlink" / "runs" / "run_0000");
+  {
+    // Two runs, the second damaged: no page may be written for the first.
+    const fs::path two = gen / "view_sweep_second_run_damaged";
+    fs::copy(in / sweep, two, fs::copy_options::recursive);
+    fs::copy(two / "runs" / "run_0000", two / "runs" / "run_0001", fs::copy_options::recursive);
+    WriteFile(two / "runs" / "run_0001" / "summary.json", "{\"complete\": true}\n");
+    std::string results = Slurp(two / "results.csv");
+    const std::size_t row = results.find("\nrun_0000,");
+    ASSERT_NE(row, std::string::npos);
+    std::string second = results.substr(row + 1);
+    second.replace(0, 8, "run_0001");
+    WriteFile(two / "results.csv", results + second);
+  }
   Damaged(in, gen, sweep, "view_sweep_plan_types", "plan.json", "\"keys\": [", "\"keys\": \"block.mass_kg\", \"k\": [");
   fs::copy(in / "folder_ok", gen / "merge_summary_fifo", fs::copy_options::recursive);
   MakeFifo(gen / "merge_summary_fifo" / "runs" / "run_0000" / "summary.json");

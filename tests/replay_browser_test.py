@@ -180,9 +180,9 @@ class Replay(unittest.TestCase):
 
 
     def test_quaternion_columns_drive_the_block_when_present(self):
-        # A run whose rows carry the block's orientation quaternion (here
-        # written in: a yaw of 0.4 rad about +z on top of the recorded tilt)
-        # is drawn with it rather than with block_angle_rad.
+        # The block is drawn with the rows' orientation quaternion, not with
+        # block_angle_rad: here the quaternion is rewritten to a yaw of 0.4 rad
+        # about +z on top of the recorded tilt.
         run = fresh("run_quaternion")
         status, err = tethersim("run", "--quiet", "--set", "duration_s=0.3", "--out", run)
         self.assertEqual(status, 0, err)
@@ -191,14 +191,18 @@ class Replay(unittest.TestCase):
             lines = f.read().splitlines()
         head = lines[0].split(",")
         a_col = head.index("block_angle_rad")
+        q_cols = [head.index(c) for c in ("block_qw", "block_qx", "block_qy", "block_qz")]
         yaw = 0.4
-        out = [lines[0] + ",block_qw,block_qx,block_qy,block_qz"]
+        out = [lines[0]]
         for line in lines[1:]:
-            a = float(line.split(",")[a_col])
-            # q = q_z(yaw) * q_y(a)
+            cells = line.split(",")
+            a = float(cells[a_col])
+            # q = q_z(yaw) * q_y(a), written over the run's own quaternion
             cz, sz, cy, sy = math.cos(yaw / 2), math.sin(yaw / 2), math.cos(a / 2), math.sin(a / 2)
             q = (cz * cy, -sz * sy, cz * sy, sz * cy)
-            out.append(line + ",%.9f,%.9f,%.9f,%.9f" % q)
+            for c, v in zip(q_cols, q):
+                cells[c] = "%.9f" % v
+            out.append(",".join(cells))
         with open(path, "w") as f:
             f.write("\n".join(out) + "\n")
         self.assertEqual(tethersim("view", run)[0], 0)

@@ -1,10 +1,14 @@
 // The index page of a sweep: results.csv as a sortable table whose rows link
 // each run's replay.
+#include <algorithm>
+#include <set>
+
 #include "json_input.h"
 #include "run_folder_input.h"
 #include "tethersim/app/sweep_folder.h"
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/input_file.h"
+#include "tethersim/scenario/name_rule.h"
 #include "view_pages.h"
 
 namespace tethersim {
@@ -44,20 +48,47 @@ std::vector<std::string> CsvRecord(const std::string& text, std::size_t* pos) {
 
 }  // namespace
 
-SweepTable ReadSweepTable(const std::filesystem::path& sweep_dir) {
-  const std::filesystem::path results_csv = sweep_dir / "results.csv";
-  const std::string text = ReadInputFile(results_csv.string(), "a sweep's results.csv", kMaxTableBytes);
-  if (text.find('\0') != std::string::npos) throw InputError(Origin{results_csv.string(), 0, 0}, "", "holds a NUL byte");
+SweepTable ParseSweepTable(const std::string& text, const std::string& results_csv) {
+  if (text.find('\0') != std::string::npos) throw InputError(Origin{results_csv, 0, 0}, "", "holds a NUL byte");
   std::size_t pos = 0;
-  std::vector<std::string> head = CsvRecord(text, &pos);
-  if (head.empty() || head.front() != "run_id") throw ViewError(results_csv.string() + ": the first column is not run_id");
+  int line = 1;
+  auto record = [&]() {
+    const std::size_t from = pos;
+    std::vector<std::string> r = CsvRecord(text, &pos);
+    line += static_cast<int>(std::count(text.begin() + static_cast<long>(from), text.begin() + static_cast<long>(pos), '\n'));
+    return r;
+  };
+  const std::vector<std::string> head = record();
+  if (head.empty() || head.front() != "run_id") throw InputError(Origin{results_csv, 1, 1}, "", "the first column is not run_id");
   SweepTable t;
-  t.name = std::filesystem::absolute(sweep_dir).lexically_normal().filename().string();
   t.columns.assign(head.begin() + 1, head.end());
   for (const std::string& c : t.columns) {
     if (c == "status") break;   // the metrics begin here
     t.parameters.push_back(c);
   }
+  std::set<std::string> ids;
+  while (pos < text.size()) {
+    const int row_line = line;
+    std::vector<std::string> row = record();
+    if (row.size() != head.size())
+      throw InputError(Origin{results_csv, row_line, 0}, "",
+                       "a row of " + std::to_string(row.size()) + " fields, the header has " + std::to_string(head.size()));
+    const std::string& id = row.front();
+    bool ok = id.size() > 4 && id.rfind("run_", 0) == 0 && NameProblem(id).empty();
+    for (std::size_t i = 4; ok && i < id.size(); ++i) ok = id[i] >= '0' && id[i] <= '9';
+    if (!ok) throw InputError(Origin{results_csv, row_line, 1}, "run_id", "'" + ShowValue(id, 60) + "' is not run_<number>");
+    if (!ids.insert(id).second) throw InputError(Origin{results_csv, row_line, 1}, "run_id", id + " appears twice");
+    t.ids.push_back(id);
+    t.lines.push_back(row_line);
+    t.cells.emplace_back(row.begin() + 1, row.end());
+  }
+  return t;
+}
+
+SweepTable ReadSweepTable(const std::filesystem::path& sweep_dir) {
+  const std::string results_csv = (sweep_dir / "results.csv").string();
+  SweepTable t = ParseSweepTable(ReadInputFile(results_csv, "a sweep's results.csv", kMaxTableBytes), results_csv);
+  t.name = std::filesystem::absolute(sweep_dir).lexically_normal().filename().string();
   if (std::filesystem::exists(sweep_dir / "plan.json")) {
     const std::string plan_file = (sweep_dir / "plan.json").string();
     const SweepPlan plan = ReadPlan(plan_file);
@@ -65,14 +96,6 @@ SweepTable ReadSweepTable(const std::filesystem::path& sweep_dir) {
     const Json j = ParseJson(ReadInputFile(plan_file, "a sweep plan"), plan_file);
     t.scenario = j.at("scenario").get<std::string>();
     t.fixed = j.at("set").get<std::vector<std::string>>();
-  }
-  while (pos < text.size()) {
-    std::vector<std::string> row = CsvRecord(text, &pos);
-    if (row.size() != head.size())
-      throw ViewError(results_csv.string() + ": a row of " + std::to_string(row.size()) + " fields, the header has " +
-                      std::to_string(head.size()));
-    t.ids.push_back(row.front());
-    t.cells.emplace_back(row.begin() + 1, row.end());
   }
   return t;
 }

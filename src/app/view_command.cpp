@@ -13,7 +13,6 @@
 #include "tethersim/app/atomic_file.h"
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/input_file.h"
-#include "tethersim/scenario/name_rule.h"
 #include "view_pages.h"
 
 namespace tethersim {
@@ -43,12 +42,9 @@ void CheckPagePath(const fs::path& page) {
     throw InputError(Origin{page.string(), 0, 0}, "", "is a folder; view writes a page here");
 }
 
-// The folder of a sweep's run: runs/<id> with id a run id (run_<digits>),
-// and after symbolic links still inside the sweep folder.
-fs::path RunFolderOf(const fs::path& sweep_dir, const std::string& id, const std::string& results_csv, int line) {
-  bool ok = id.size() > 4 && id.rfind("run_", 0) == 0 && NameProblem(id).empty();
-  for (std::size_t i = 4; ok && i < id.size(); ++i) ok = id[i] >= '0' && id[i] <= '9';
-  if (!ok) throw InputError(Origin{results_csv, line, 1}, "run_id", "'" + ShowValue(id, 60) + "' is not run_<number>");
+// The folder of a sweep's run, runs/<id>, refused if after symbolic links
+// it is not inside the sweep folder.
+fs::path RunFolderOf(const fs::path& sweep_dir, const std::string& id) {
   const fs::path run = sweep_dir / "runs" / id;
   std::error_code ec;
   const fs::path inside = fs::weakly_canonical(sweep_dir, ec);
@@ -66,21 +62,26 @@ int WriteSweep(const fs::path& dir, const PageLibraries& libs, double rate_hz) {
   int written = 0;
   std::vector<fs::path> runs;
   for (std::size_t k = 0; k < table.ids.size(); ++k) {
-    runs.push_back(RunFolderOf(dir, table.ids[k], (dir / "results.csv").string(), static_cast<int>(k) + 2));
+    runs.push_back(RunFolderOf(dir, table.ids[k]));
     CheckPagePath(runs.back() / "replay.html");
   }
   CheckPagePath(dir / "index.html");
+  std::vector<bool> data;
+  for (const fs::path& run : runs)
+    data.push_back(fs::exists(run / "scene.json") && fs::exists(run / "summary.json") &&
+                   (fs::exists(run / "timeseries.csv") || fs::exists(run / "timeseries.partial.csv")));
+  // Every run's files are read and checked before the first page is written,
+  // so that a damaged run leaves no pages behind (the pages are rebuilt below
+  // rather than held: a sweep's pages together can exceed memory).
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    if (data[k]) ReplayPage(runs[k], libs, rate_hz);
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    const std::string& id = table.ids[k];
-    const fs::path& run = runs[k];
-    const bool data = fs::exists(run / "scene.json") && fs::exists(run / "summary.json") &&
-                      (fs::exists(run / "timeseries.csv") || fs::exists(run / "timeseries.partial.csv"));
-    if (!data) {
+    if (!data[k]) {
       links.emplace_back();
       continue;
     }
-    WriteFileAtomic((run / "replay.html").string(), ReplayPage(run, libs, rate_hz));
-    links.push_back("runs/" + id + "/replay.html");
+    WriteFileAtomic((runs[k] / "replay.html").string(), ReplayPage(runs[k], libs, rate_hz));
+    links.push_back("runs/" + table.ids[k] + "/replay.html");
     ++written;
   }
   const fs::path index = dir / "index.html";

@@ -47,10 +47,14 @@ struct SweepTable {
   std::vector<std::string> fixed;                   // the sweep's fixed overrides
   std::vector<std::string> columns;                 // results.csv's header after run_id
   std::vector<std::string> parameters;              // the varied keys among them
-  std::vector<std::string> ids;                     // run_id per row
+  std::vector<std::string> ids;                     // run_id per row, each run_<digits>, no two alike
+  std::vector<int> lines;                           // the line of results.csv each row starts on
   std::vector<std::vector<std::string>> cells;      // the rest of each row
 };
 SweepTable ReadSweepTable(const std::filesystem::path& sweep_dir);
+// results.csv's text alone (`file` names it in errors): the columns, the
+// rows, each run id checked.
+SweepTable ParseSweepTable(const std::string& text, const std::string& file);
 // The index page; replay_links[k] is the replay of the k-th row relative to
 // the folder ("" for a run without data).
 std::string SweepIndexPage(const SweepTable& table, const std::vector<std::string>& replay_links);
