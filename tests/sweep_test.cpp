@@ -164,6 +164,19 @@ parameters:
   const std::string summary = Slurp(out / "runs" / "run_0000" / "summary.json");
   EXPECT_NE(summary.find("\"source\": \"" + fs::absolute(work / "scenes" / "l.yaml").lexically_normal().string() + "\""),
             std::string::npos) << summary.substr(0, 300);
+  // A mesh named in the sweep file is relative to the sweep file too; the
+  // row shows the value as written.
+  const fs::path spec2 = WriteSweep(work / "other", R"(
+name: relative_values
+scenario: ../scenes/l.yaml
+set: ["duration_s=0.05"]
+parameters:
+  - key: block.mesh_file
+    values: [../scenes/meshes/l.obj]
+)");
+  ASSERT_EQ(Tethersim({"sweep", spec2.string(), "--out", (work / "out2").string()}), 0);
+  const std::string results2 = Slurp(work / "out2" / "results.csv");
+  EXPECT_NE(results2.find("\nrun_0000,../scenes/meshes/l.obj,ok,"), std::string::npos) << results2;
   // A run that refuses its scenario (here the snapshot damaged before a
   // resume) is an error row naming the user's file, not the snapshot.
   fs::remove(out / "runs" / "run_0001" / "summary.json");

@@ -62,6 +62,25 @@ def test_unknown_key_in_a_dict_and_a_missing_file():
     assert str(e.value) == cli_message("run", "/nonexistent/scene.yaml")
 
 
+def test_special_files_and_output_paths_are_refused_before_any_work(tmp_path):
+    # A FIFO is refused with the CLI's message, never opened and waited on.
+    fifo = tmp_path / "fifo.yaml"
+    os.mkfifo(fifo)
+    with pytest.raises(tethersim.InputError) as e:
+        tethersim.load(str(fifo))
+    assert str(e.value) == cli_message("run", str(fifo))
+    assert "is a FIFO, not a scenario file" in str(e.value)
+    # run(out=...) naming a file: refused before the first step.
+    sim = tethersim.Simulation(tethersim.load(scene("scenarios/passive.yaml"), ["duration_s=0.05"]))
+    blocker = tmp_path / "a_file"
+    blocker.write_text("x")
+    with pytest.raises(tethersim.InputError, match="exists and is not a folder"):
+        sim.run(out=str(blocker))
+    with pytest.raises(tethersim.InputError, match="cannot create the folder"):
+        sim.run(out=str(blocker / "under"))
+    assert sim.steps == 0 and blocker.read_text() == "x"
+
+
 def test_an_infeasible_task_is_refused_as_the_cli_refuses_it():
     path = scene("scenarios/spatial/slide_diagonal_2_velocity.yaml")
     s = tethersim.load(path)

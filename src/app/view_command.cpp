@@ -99,6 +99,14 @@ PageLibraries LoadPageLibraries(const std::string& js_root) {
           Library(js_root, "dygraphs/dygraph.min.css", "libjs-dygraphs")};
 }
 
+void CheckViewerLibraries(const std::string& js_root) {
+  try {
+    LoadPageLibraries(js_root);
+  } catch (const ViewError& e) {
+    throw InputError(Origin{"--view", 0, 0}, "", e.what());
+  }
+}
+
 std::string_view ViewerFile(const std::string& viewer_file) { return ViewerFiles().at(viewer_file); }
 
 std::string FillTemplate(const std::string& viewer_file, const std::vector<std::pair<std::string, std::string>>& values) {

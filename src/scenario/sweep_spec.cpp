@@ -213,11 +213,41 @@ class SweepParser {
   std::string file_;
 };
 
+// The keys whose value is a file path (relative: to the file that names it).
+bool IsFileKey(const std::string& key) { return PatternPath(SplitPath(key)) == "block.mesh_file"; }
+
+// key=value with a relative file path in value made absolute against the
+// sweep file's folder, so that a run (its own process, its command.txt run
+// from anywhere) finds the file the sweep file names.
+std::string Override(const std::string& key, const std::string& value, const std::string& sweep_file) {
+  if (!IsFileKey(key)) return key + "=" + value;
+  std::string path;
+  try {
+    const YAML::Node n = YAML::Load(value);
+    if (!n.IsScalar()) return key + "=" + value;
+    path = n.Scalar();
+  } catch (const YAML::Exception&) {
+    return key + "=" + value;   // the loader names what is wrong with it
+  }
+  if (path.empty() || fs::path(path).is_absolute()) return key + "=" + value;
+  const std::string abs = fs::absolute(fs::path(sweep_file).parent_path() / path).lexically_normal().string();
+  std::string quoted = "\"";
+  for (char c : abs) {
+    if (c == '"' || c == '\\') quoted += '\\';
+    quoted += c;
+  }
+  return key + "=" + quoted + "\"";
+}
+
 }  // namespace
 
 std::vector<std::string> SweepSpec::Overrides(const SweepRunSpec& run) const {
-  std::vector<std::string> o = fixed;
-  for (std::size_t k = 0; k < keys.size(); ++k) o.push_back(keys[k] + "=" + run.values[k]);
+  std::vector<std::string> o;
+  for (const std::string& f : fixed) {
+    const std::size_t eq = f.find('=');
+    o.push_back(eq == std::string::npos ? f : Override(f.substr(0, eq), f.substr(eq + 1), source));
+  }
+  for (std::size_t k = 0; k < keys.size(); ++k) o.push_back(Override(keys[k], run.values[k], source));
   return o;
 }
 

@@ -21,4 +21,8 @@ struct ViewOptions {
 // Exit status: 0 written, 2 bad input (no such run or sweep, a library missing), 1 I/O.
 int ViewCommand(const ViewOptions& opt);
 
+// Throws InputError if the viewer's JavaScript libraries are not under
+// js_root: what `run --view` checks before it runs.
+void CheckViewerLibraries(const std::string& js_root);
+
 }  // namespace tethersim
