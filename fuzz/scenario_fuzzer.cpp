@@ -100,7 +100,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } else if (Take(input, "#error\n")) {
       tethersim::ParseRunResult(input, true, "error.json");
     } else if (Take(input, "#scene\n")) {
-      tethersim::CheckSceneJson(tethersim::JsonIn(tethersim::ParseJson(input, "scene.json"), "scene.json"));
+      const tethersim::Json scene = tethersim::ParseJson(input, "scene.json");
+      tethersim::CheckSceneJson(tethersim::JsonIn(scene, "scene.json"));
+      tethersim::ScriptSafe(scene.dump(-1, ' ', false, tethersim::Json::error_handler_t::replace));   // as the page embeds it
     } else if (Take(input, "#series\n")) {
       const tethersim::NumericTable t = tethersim::ParseNumericCsv(input, "timeseries.csv");
       tethersim::CheckTimeSeries(t, tethersim::JsonIn(DefaultScene(), "scene.json"), "timeseries.csv");
@@ -108,7 +110,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const tethersim::NumericTable t = tethersim::ParseNumericCsv(input, "tether_links.csv");
       tethersim::CheckLinkTable(t, t, tethersim::JsonIn(DefaultScene(), "scene.json"), "tether_links.csv");
     } else if (Take(input, "#results\n")) {
-      tethersim::ParseSweepTable(input, "results.csv");
+      const tethersim::SweepTable table = tethersim::ParseSweepTable(input, "results.csv");
+      tethersim::SweepIndexPage(table, std::vector<std::string>(table.ids.size()));
     } else if (Take(input, "#args\n")) {
       std::vector<std::string> args = Lines(input, 16);
       args.insert(args.begin(), "tethersim");

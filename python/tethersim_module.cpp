@@ -152,10 +152,16 @@ int IndexOf(const std::vector<std::string>& names, const py::handle& key, const 
     for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
     throw py::key_error("no " + std::string(what) + " named '" + ShowValue(name) + "' (the scenario's: " + known + ")");
   }
-  const int i = key.cast<int>();
-  if (i < 0 || static_cast<std::size_t>(i) >= names.size())
-    throw py::index_error(std::string(what) + " index " + std::to_string(i) + " out of range (" +
+  if (!py::isinstance<py::int_>(key) || py::isinstance<py::bool_>(key))
+    throw py::type_error(std::string(what) + " must be a name (str) or an index (int), not " +
+                         py::str(py::type::of(key).attr("__name__")).cast<std::string>());
+  // An index as Python compares it (so 2**100 is out of range, not an overflow).
+  const py::int_ index = py::reinterpret_borrow<py::int_>(key);
+  const bool in_range = index >= py::int_(0) && index < py::int_(names.size());
+  if (!in_range)
+    throw py::index_error(std::string(what) + " index " + py::str(key).cast<std::string>() + " out of range (" +
                           std::to_string(names.size()) + ")");
+  const int i = key.cast<int>();
   return i;
 }
 
@@ -372,6 +378,10 @@ py::dict ResultDict(const RunResult& r) {
   return d;
 }
 
+// The most time steps run(until=...) runs (a week of simulated time at the
+// default 1 ms step): a longer run is an argument error, not an overflow.
+constexpr double kMaxRunSteps = 1e9;
+
 // A command's argument that is not what it must be: tethersim.InputError
 // ("set_wheel_speeds: left: must be a finite number (got nan)").
 [[noreturn]] void BadArgument(const char* command, const char* argument, const std::string& problem) {
@@ -387,6 +397,20 @@ Eigen::Vector3d Point3(const std::vector<double>& v, const char* command, const 
   if (v.size() != 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
     BadArgument(command, argument, "must be 3 finite numbers");
   return {v[0], v[1], v[2]};
+}
+
+// Applies a command whose arguments are checked; one the scenario cannot take
+// (a far-end force on a fixed end, a winch command on a tether without one)
+// is an InputError naming the command, and the run is marked driven from
+// Python only once a command took.
+template <typename F>
+void Command(PySimulation& p, const char* command, F apply) {
+  try {
+    apply();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(Origin{command, 0, 0}, "", e.what());
+  }
+  Note(p, "commands from Python");
 }
 
 }  // namespace
@@ -424,8 +448,6 @@ PYBIND11_MODULE(tethersim, m) {
       PyErr_SetString(input_error, ShowValue(e.what(), 800).c_str());
     } catch (const FaultError& e) {
       PyErr_SetString(fault_error, e.what());
-    } catch (const std::invalid_argument& e) {   // a command the scenario cannot take (not a winch end, ...)
-      PyErr_SetString(input_error, ShowValue(e.what(), 800).c_str());
     }
   });
 
@@ -558,8 +580,7 @@ PYBIND11_MODULE(tethersim, m) {
              const int i = IndexOf(RobotNames(p.sim->scenario()), robot, "robot");
              Finite(left, "set_wheel_speeds", "left");
              Finite(right, "set_wheel_speeds", "right");
-             Note(p, "commands from Python");
-             p.sim->CommandWheelSpeeds(i, left, right);
+             Command(p, "set_wheel_speeds", [&] { p.sim->CommandWheelSpeeds(i, left, right); });
            }, py::arg("robot"), py::arg("left"), py::arg("right"),
            "Wheel speed targets [rad/s], left and right; takes the robot off its built-in tracker.")
       .def("set_wheel_torques", [](PySimulation& p, const py::object& robot, double left, double right) {
@@ -567,15 +588,13 @@ PYBIND11_MODULE(tethersim, m) {
              const int i = IndexOf(RobotNames(p.sim->scenario()), robot, "robot");
              Finite(left, "set_wheel_torques", "left");
              Finite(right, "set_wheel_torques", "right");
-             Note(p, "commands from Python");
-             p.sim->CommandWheelTorques(i, left, right);
+             Command(p, "set_wheel_torques", [&] { p.sim->CommandWheelTorques(i, left, right); });
            }, py::arg("robot"), py::arg("left"), py::arg("right"),
            "Wheel torques [N m], left and right; takes the robot off its built-in tracker.")
       .def("set_desired_tension", [](PySimulation& p, const py::object& which, double tension) {
              const InUse in_use(p);
              if (Finite(tension, "set_desired_tension", "tension") < 0)
                BadArgument("set_desired_tension", "tension", "must be 0 or more: a tether only pulls (got " + std::to_string(tension) + ")");
-             Note(p, "commands from Python");
              const Scenario& s = p.sim->scenario();
              int tether = -1;
              if (py::isinstance<py::str>(which)) {
@@ -590,13 +609,14 @@ PYBIND11_MODULE(tethersim, m) {
                  }
              }
              if (tether < 0) tether = IndexOf(TetherNames(s), which, "tether");
-             p.sim->CommandDesiredTension(tether, tension);
+             Command(p, "set_desired_tension", [&] { p.sim->CommandDesiredTension(tether, tension); });
            }, py::arg("tether_or_robot"), py::arg("tension"),
            "The desired tension [N] the tether's built-in tracker follows, in place of the grasp controller's.")
       .def("use_builtin", [](PySimulation& p, const py::object& robot, bool on) {
              const InUse in_use(p);
+             const int i = IndexOf(RobotNames(p.sim->scenario()), robot, "robot");
+             p.sim->UseBuiltin(i, on);
              if (!on) Note(p, "commands from Python");
-             p.sim->UseBuiltin(IndexOf(RobotNames(p.sim->scenario()), robot, "robot"), on);
            }, py::arg("robot"), py::arg("on") = true,
            "True: the robot back on its built-in tracker and the grasp controller's tension; False: off it.")
       .def("uses_builtin", [](const PySimulation& p, const py::object& robot) {
@@ -604,37 +624,37 @@ PYBIND11_MODULE(tethersim, m) {
            }, py::arg("robot"))
       .def("set_far_end_force", [](PySimulation& p, const py::object& tether, const std::vector<double>& f) {
              const InUse in_use(p);
+             const int i = IndexOf(TetherNames(p.sim->scenario()), tether, "tether");
              const Eigen::Vector3d force = Point3(f, "set_far_end_force", "force");
-             Note(p, "commands from Python");
-             p.sim->world().CommandFarEndForce(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), force);
+             Command(p, "set_far_end_force", [&] { p.sim->world().CommandFarEndForce(i, force); });
            }, py::arg("tether"), py::arg("force"), "A force end's force [N], world frame, from the next step on (no ramp).")
       .def("set_far_end_position", [](PySimulation& p, const py::object& tether, const std::vector<double>& x) {
              const InUse in_use(p);
+             const int i = IndexOf(TetherNames(p.sim->scenario()), tether, "tether");
              const Eigen::Vector3d point = Point3(x, "set_far_end_position", "position");
-             Note(p, "commands from Python");
-             p.sim->world().CommandFarEndPoint(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), point);
+             Command(p, "set_far_end_position", [&] { p.sim->world().CommandFarEndPoint(i, point); });
            }, py::arg("tether"), py::arg("position"),
            "A fixed or path end's anchor [m], world frame, from the next step on (a path is no longer followed).")
       .def("set_winch_torque", [](PySimulation& p, const py::object& tether, double torque) {
              const InUse in_use(p);
+             const int i = IndexOf(TetherNames(p.sim->scenario()), tether, "tether");
              Finite(torque, "set_winch_torque", "torque");
-             Note(p, "commands from Python");
-             p.sim->CommandWinchTorque(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), torque);
+             Command(p, "set_winch_torque", [&] { p.sim->CommandWinchTorque(i, torque); });
            }, py::arg("tether"), py::arg("torque"),
            "A winch end's motor torque [N m], reel-in positive, clamped to its limits, from the next step on; "
            "the winch leaves its built-in tracker.")
       .def("set_winch_speed", [](PySimulation& p, const py::object& tether, double speed) {
              const InUse in_use(p);
+             const int i = IndexOf(TetherNames(p.sim->scenario()), tether, "tether");
              Finite(speed, "set_winch_speed", "speed");
-             Note(p, "commands from Python");
-             p.sim->CommandWinchSpeed(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), speed);
+             Command(p, "set_winch_speed", [&] { p.sim->CommandWinchSpeed(i, speed); });
            }, py::arg("tether"), py::arg("speed"),
            "A winch end's drum speed [rad/s], reel-in positive, held with up to its torque limit, from the next "
            "step on; the winch leaves its built-in tracker.")
       .def("set_winch_brake", [](PySimulation& p, const py::object& tether, bool on) {
              const InUse in_use(p);
-             Note(p, "commands from Python");
-             p.sim->world().CommandWinchBrake(IndexOf(TetherNames(p.sim->scenario()), tether, "tether"), on);
+             const int i = IndexOf(TetherNames(p.sim->scenario()), tether, "tether");
+             Command(p, "set_winch_brake", [&] { p.sim->world().CommandWinchBrake(i, on); });
            }, py::arg("tether"), py::arg("on"), "A winch end's brake on or off, from the next step on.")
       .def("run", [](py::object self, py::object until, py::object out, py::object controller) {
              PySimulation& p = self.cast<PySimulation&>();
@@ -644,6 +664,8 @@ PYBIND11_MODULE(tethersim, m) {
              if (!until.is_none()) {
                const double t = until.cast<double>();
                if (!(Finite(t, "run", "until") >= 0)) BadArgument("run", "until", "must be a time of 0 s or more");
+               if (t / sim.world().time_step_s() > kMaxRunSteps)
+                 BadArgument("run", "until", "is more than " + std::to_string(static_cast<long long>(kMaxRunSteps)) + " time steps");
                end_step = std::lround(t / sim.world().time_step_s());
              }
              if (sim.world().steps() > 0) Note(p, "steps from Python before run(), from t = " + std::to_string(sim.world().time_s()) + " s");
@@ -667,7 +689,8 @@ PYBIND11_MODULE(tethersim, m) {
                r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
              } else {
                RunFolderOptions opt;
-               opt.dir = py::str(py::module_::import("os").attr("fspath")(out)).cast<std::string>();
+               // A str, bytes or path-like; bytes decoded as the file system does.
+               opt.dir = py::module_::import("os").attr("fsdecode")(out).cast<std::string>();
                opt.overrides = p.overrides;
                opt.end_step = end_step;
                opt.after_control = hook;

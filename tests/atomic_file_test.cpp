@@ -2,7 +2,10 @@
 // or not at all.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "tethersim/app/atomic_file.h"
@@ -36,6 +39,23 @@ TEST(AtomicFile, CommitTogetherLeavesNoHalfOfTheSet) {
   }
   EXPECT_EQ(tethersim::testing::Slurp(dir / "timeseries.csv"), "time_s\n0\n");
   EXPECT_EQ(tethersim::testing::Slurp(dir / "summary.json"), "{}\n");
+  fs::remove_all(dir);
+}
+
+// A folder someone sent may hold a symbolic link where the temporary file
+// goes (".<name>.tmp-<pid>"): it is replaced, never written through.
+TEST(AtomicFile, APlantedLinkAtTheTemporaryNameIsNotFollowed) {
+  const fs::path dir = tethersim::testing::FreshTempDir("atomic", "link");
+  fs::create_directories(dir / "outside");
+  const fs::path target = dir / "outside" / "victim.txt";
+  { std::ofstream(target) << "keep"; }
+  const fs::path page = dir / "replay.html";
+  fs::create_symlink(target, dir / (".replay.html.tmp-" + std::to_string(::getpid())));
+  tethersim::WriteFileAtomic(page.string(), "page");
+  EXPECT_EQ(tethersim::testing::Slurp(target), "keep");
+  EXPECT_EQ(tethersim::testing::Slurp(page), "page");
+  EXPECT_FALSE(fs::is_symlink(page));
+  EXPECT_FALSE(fs::exists(dir / (".replay.html.tmp-" + std::to_string(::getpid()))));
   fs::remove_all(dir);
 }
 

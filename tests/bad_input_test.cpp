@@ -192,7 +192,18 @@ const std::vector<Case>& Cases() {
        "view_summary_string_for_bool/summary.json: complete: must be true or false (got a string)"},
       {"view_series_not_finite", {"view", "@GEN/view_series_not_finite"},
        "view_series_not_finite/timeseries.csv:3:2: column block_x_m: is not a finite number"},
-      {"view_series_nan", {"view", "@GEN/view_series_nan"}, "view_series_nan/timeseries.csv:3:2: column block_x_m: expected a number"},
+      {"view_series_nan", {"view", "@GEN/view_series_nan"},
+       "view_series_nan/timeseries.csv:3:2: column block_x_m: is nan, but scene.json's scene needs it"},
+      {"view_series_word", {"view", "@GEN/view_series_word"}, "view_series_word/timeseries.csv:3:2: column block_x_m: expected a number"},
+      {"view_series_header_not_utf8", {"view", "@GEN/view_series_header_not_utf8"},
+       "view_series_header_not_utf8/timeseries.csv:1:8: is not UTF-8 text (byte 0xfe)"},
+      {"view_scene_deeply_nested", {"view", "@GEN/view_scene_deeply_nested"},
+       "view_scene_deeply_nested/scene.json: nests deeper than 64 levels"},
+      {"merge_summary_deeply_nested", {"sweep-merge", "@GEN/merge_summary_deeply_nested", "--out", "@OUT"},
+       "run_0000/summary.json: nests deeper than 64 levels"},
+      {"view_results_not_utf8", {"view", "@GEN/view_results_not_utf8"}, "view_results_not_utf8/results.csv:2:"},
+      {"sweep_resume_run_link", {"sweep", "@IN/sweep_ok.yaml", "--out", "@GEN/sweep_resume_run_link"},
+       "sweep_resume_run_link/runs/run_0000: leads outside"},
       {"view_series_short_row", {"view", "@GEN/view_series_short_row"},
        "view_series_short_row/timeseries.csv:2:53: the row ends after 53 numbers; the header has 54 columns"},
       {"view_series_no_time", {"view", "@GEN/view_series_no_time"}, "timeseries.csv:1:1: the first column is not time_s"},
@@ -209,7 +220,7 @@ const std::vector<Case>& Cases() {
       // A sweep folder names no path outside itself.
       {"view_sweep_run_outside", {"view", "@GEN/view_sweep_run_outside"},
        "view_sweep_run_outside/results.csv:2:1: run_id: '../../../escaped' is not run_<number>"},
-      {"view_sweep_run_symlink", {"view", "@GEN/view_sweep_run_symlink"}, "runs/run_0000: leads outside the sweep folder"},
+      {"view_sweep_run_symlink", {"view", "@GEN/view_sweep_run_symlink"}, "view_sweep_run_symlink/runs/run_0000: leads outside"},
       {"view_sweep_second_run_damaged", {"view", "@GEN/view_sweep_second_run_damaged"},
        "view_sweep_second_run_damaged/runs/run_0001/summary.json: simulated_s: is missing"},
       {"view_sweep_plan_types", {"view", "@GEN/view_sweep_plan_types"}, "view_sweep_plan_types/plan.json: keys: must be a list (got a string)"},
@@ -343,6 +354,16 @@ void MakeGenerated(const fs::path& in, const fs::path& gen) {
   Damaged(in, gen, run, "view_summary_string_for_bool", "summary.json", "\"complete\": true", "\"complete\": \"yes\"");
   Damaged(in, gen, run, "view_series_not_finite", "timeseries.csv", "\n0.02,6.14035701e-08,", "\n0.02,1e999,");
   Damaged(in, gen, run, "view_series_nan", "timeseries.csv", "\n0.02,6.14035701e-08,", "\n0.02,nan,");
+  Damaged(in, gen, run, "view_series_word", "timeseries.csv", "\n0.02,6.14035701e-08,", "\n0.02,x,");
+  Damaged(in, gen, run, "view_series_header_not_utf8", "timeseries.csv", "time_s,", "time_s,\xfe");
+  Damaged(in, gen, run, "view_scene_deeply_nested", "scene.json", "{", "{\"deep\": " + std::string(1000000, '[') + std::string(1000000, ']') + ",");
+  Damaged(in, gen, "folder_ok", "merge_summary_deeply_nested", "runs/run_0000/summary.json", "{",
+          "{\"deep\": " + std::string(1000000, '[') + std::string(1000000, ']') + ",");
+  Damaged(in, gen, "folder_view_sweep", "view_results_not_utf8", "results.csv", "\nrun_0000,0.1,", "\nrun_0000,0.1\xff,");
+  fs::copy(in / "folder_ok", gen / "sweep_resume_run_link", fs::copy_options::recursive);
+  fs::create_directories(gen / "outside_sweep");
+  fs::remove_all(gen / "sweep_resume_run_link" / "runs" / "run_0000");
+  fs::create_directory_symlink(gen / "outside_sweep", gen / "sweep_resume_run_link" / "runs" / "run_0000");
   Damaged(in, gen, run, "view_series_short_row", "timeseries.csv", ",0\n0.02,", "\n0.02,");
   Damaged(in, gen, run, "view_series_no_time", "timeseries.csv", "time_s,", "t_s,");
   Damaged(in, gen, run, "view_series_time_backwards", "timeseries.csv", "\n0.04,", "\n0.01,");
@@ -413,12 +434,14 @@ TEST(BadInput, UnforeseenFailureIsOneLineExitOne) {
   const fs::path in = fs::path(TETHERSIM_SOURCE_DIR) / "tests" / "bad_input";
   const fs::path root = tethersim::testing::FreshTempDir("bad_input", "last_resort");
   fs::create_directories(root);
-  // /proc/self/ is a folder in which no file can be created.
-  const Outcome o = Tethersim({"sweep-merge", (in / "folder_ok").string(), "--out", "/proc/self"}, root, root / "err.txt");
+  // A folder where the merge writes plan.json: the rename into place fails.
+  fs::create_directories(root / "merged" / "plan.json");
+  const Outcome o = Tethersim({"sweep-merge", (in / "folder_ok").string(), "--out", (root / "merged").string()}, root, root / "err.txt");
   EXPECT_EQ(o.status, 1) << o.err;
   EXPECT_EQ(o.err.rfind("tethersim: ", 0), 0u) << o.err;
   EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
-  EXPECT_NE(o.err.find("cannot create"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("cannot rename to"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(root / "merged" / "results.csv"));
   fs::remove_all(root);
 }
 

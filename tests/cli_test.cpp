@@ -1,6 +1,7 @@
 // The tethersim binary as a user runs it: exit statuses, what is (not)
 // written, and byte-identical output for the same scenario.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -169,6 +170,78 @@ TEST(Cli, AMovedRunFolderRepeatsItsRun) {
   const std::string a = Slurp(moved / "timeseries.csv");
   ASSERT_GT(a.size(), 1000u);
   EXPECT_EQ(a, Slurp(again / "timeseries.csv"));
+  fs::remove_all(work);
+}
+
+// `view` takes every kind of run folder tethersim writes: each shape, every
+// end type, winches on the ground and on a robot, no control, a run that
+// stopped early, links, a tether named as a robot, and a folder run into
+// again without the links it had.
+TEST(Cli, ViewReadsEveryKindOfRunFolderTethersimWrites) {
+  const fs::path work = FreshDir("view_kinds");
+  fs::create_directories(work);
+  const std::string src = std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/";
+  std::ofstream(work / "every_end.yaml") << R"(
+name: every_end
+duration_s: 0.1
+control: {enabled: false}
+robots:
+  - {name: a, x_m: -0.75, heading_rad: 3.14159, drive: {mode: velocity, wheel_speed_rad_s: 1.5}}
+tethers:
+  - {name: t1, length_m: 0.7419, block_point_m: [-0.15, 0, 0.25], end: {type: robot, robot: a}}
+  - {name: t2, length_m: 0.6, block_point_m: [0.15, 0, 0.25], end: {type: fixed, point_m: [0.6, 0, 0.4]}}
+  - {name: t3, length_m: 0.6, block_point_m: [0.15, 0.1, 0.25], end: {type: path, path: [[0, 0.6, 0.1, 0.4], [1, 0.62, 0.1, 0.4]]}}
+  - {name: t4, length_m: 0.6, block_point_m: [0.15, -0.1, 0.25], end: {type: force, force_N: [0.3, 0, 0.1], point_m: [0.6, -0.1, 0.4], ramp_s: 0.5}}
+)";
+  const std::string short_run = " --quiet --set duration_s=0.1";
+  const std::vector<std::pair<std::string, int>> runs = {
+      {"--set output.tether_links=true" + short_run, 0},
+      {src + "shapes/cylinder_roll_velocity.yaml" + short_run, 0},
+      {src + "shapes/l_turn_torque.yaml" + short_run + " --set output.tether_links=true", 0},
+      {src + "winch/hoist.yaml" + short_run, 0},
+      {src + "winch/robot_reel.yaml" + short_run + " --set output.tether_links=true", 0},
+      {(work / "every_end.yaml").string() + " --quiet", 0},
+      {src + "passive.yaml" + short_run, 0},
+      {"--set tethers.0.name=robot1" + short_run, 0},
+      {src + "statics/friction_onset.yaml --quiet --set tethers.0.end.force_N=[1e6,0,0] --set tethers.0.end.ramp_s=0", 3},
+  };
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const fs::path dir = work / ("run" + std::to_string(i));
+    const Result r = Tethersim("run " + runs[i].first + " --out " + dir.string());
+    ASSERT_EQ(r.status, runs[i].second) << runs[i].first << ": " << r.err;
+    const Result v = Tethersim("view " + dir.string());
+    EXPECT_EQ(v.status, 0) << runs[i].first << ": " << v.err;
+    EXPECT_TRUE(fs::exists(dir / "replay.html")) << runs[i].first;
+  }
+  // The first folder run into again without links: the old links go, and the
+  // old page with them until `view` writes the new one.
+  const fs::path first = work / "run0";
+  ASSERT_TRUE(fs::exists(first / "tether_links.csv"));
+  ASSERT_EQ(Tethersim("run --quiet --set duration_s=0.2 --out " + first.string()).status, 0);
+  EXPECT_FALSE(fs::exists(first / "tether_links.csv"));
+  EXPECT_FALSE(fs::exists(first / "replay.html"));
+  const Result v = Tethersim("view " + first.string());
+  EXPECT_EQ(v.status, 0) << v.err;
+  fs::remove_all(work);
+}
+
+// The mesh file is read alone: a material library it names (here a FIFO,
+// which would block an importer that opened it) is never opened, and the
+// run's copy of the mesh is all its resolved scenario needs.
+TEST(Cli, AMeshIsReadAloneNeverItsSideFiles) {
+  const fs::path work = FreshDir("mesh_alone");
+  fs::create_directories(work);
+  std::ofstream(work / "l.obj") << "mtllib side.mtl\n"
+                                << Slurp(std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/meshes/l_block.obj");
+  ASSERT_EQ(::mkfifo((work / "side.mtl").c_str(), 0644), 0);
+  std::string scene = Slurp(std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/shapes/l_turn_torque.yaml");
+  const std::string from = "mesh_file: ../meshes/l_block.obj";
+  ASSERT_NE(scene.find(from), std::string::npos);
+  scene.replace(scene.find(from), from.size(), "mesh_file: l.obj");
+  std::ofstream(work / "l.yaml") << scene;
+  const Result r = Tethersim("run " + (work / "l.yaml").string() + " --quiet --set duration_s=0.05 --out " + (work / "out").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(Slurp(work / "out" / "block_mesh.obj"), Slurp(work / "l.obj"));
   fs::remove_all(work);
 }
 

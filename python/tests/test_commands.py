@@ -1,10 +1,13 @@
 """Commands from Python: wheel speeds and torques (the robot leaves its
 built-in tracker), desired tensions for the built-in trackers, the far ends
 of force and fixed tethers, and a controller called at control.rate_hz."""
+import json
+import os
+
 import numpy as np
 import pytest
 import tethersim
-from conftest import read, scene
+from conftest import cli, read, scene
 
 
 def test_wheel_speeds_and_torques_drive_the_robots():
@@ -91,6 +94,34 @@ def test_command_arguments_are_checked_before_the_step(command, args, message):
     assert [sim.uses_builtin(r) for r in sim.robots] == builtin
     sim.step(20)
     assert np.all(np.isfinite(sim.state()["block_position"]))
+
+
+def test_a_run_driven_from_python_is_viewed(tmp_path):
+    # Torques under a velocity tracker leave the speed command column nan in
+    # timeseries.csv ("no command of this kind"): `view` draws the run.
+    sim = tethersim.Simulation(tethersim.load(scene("scenarios/control/hold_velocity.yaml"), ["duration_s=0.1"]))
+    sim.set_wheel_torques("robot1", 0.01, 0.01)
+    out = tmp_path / "driven"
+    sim.run(out=os.fsencode(out))   # bytes, as os.fsencode gives: the folder named, not "b'...'"
+    assert "nan" in (out / "timeseries.csv").read_text()
+    status, err = cli("view", str(out))
+    assert status == 0, err
+    assert (out / "replay.html").exists()
+
+
+def test_command_names_and_indices_are_checked(tmp_path):
+    sim = tethersim.Simulation(tethersim.load(scene("scenarios/passive.yaml")))
+    with pytest.raises(TypeError, match="robot must be a name \\(str\\) or an index \\(int\\), not float"):
+        sim.set_wheel_speeds(1.5, 1, 1)
+    with pytest.raises(IndexError, match="robot index 1267650600228229401496703205376 out of range"):
+        sim.set_wheel_speeds(2 ** 100, 1, 1)
+    with pytest.raises(tethersim.InputError, match="run: until: is more than 1000000000 time steps"):
+        sim.run(until=1e300)
+    # A refused command leaves the run as it was: not driven from Python.
+    with pytest.raises(tethersim.InputError, match="set_far_end_force: .*not a force end"):
+        sim.set_far_end_force("tether1", [1, 0, 0])
+    assert sim.run(until=0.01, out=tmp_path / "run")["complete"]
+    assert json.loads(read(tmp_path / "run" / "summary.json"))["driven_from_outside"] == ""
 
 
 def test_the_errors_share_one_base():

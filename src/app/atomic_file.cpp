@@ -1,5 +1,6 @@
 #include "tethersim/app/atomic_file.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -21,8 +22,18 @@ std::string TempName(const std::string& path) {
 }  // namespace
 
 AtomicFile::AtomicFile(std::string final_path) : final_path_(std::move(final_path)), temp_path_(TempName(final_path_)) {
-  f_ = std::fopen(temp_path_.c_str(), "wb");
-  if (!f_) Fail("cannot create", temp_path_);
+  // A new file, never through a symbolic link: a folder someone sent may hold
+  // a link at the temporary name that leads elsewhere (it is removed, not
+  // followed), or a file left by a killed process with the same pid.
+  int fd = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0 && errno == EEXIST && ::unlink(temp_path_.c_str()) == 0)
+    fd = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0) Fail("cannot create", temp_path_);
+  f_ = ::fdopen(fd, "wb");
+  if (!f_) {
+    ::close(fd);
+    Fail("cannot create", temp_path_);
+  }
   static constexpr std::size_t kBuffer = 1 << 20;
   std::setvbuf(f_, nullptr, _IOFBF, kBuffer);
 }

@@ -67,7 +67,7 @@ CommandLine ParseCommandLine(int argc, const char* const* argv) {
   std::string shard;
   auto* sweep_cmd = app.add_subcommand("sweep", "run every combination of a sweep file, in parallel, resumable");
   sweep_cmd->add_option("sweep", cl.sweep.sweep_path, "sweep YAML file")->required();
-  sweep_cmd->add_option("--jobs,-j", cl.sweep.jobs, "runs at once, 1 to 4096 (default: all cores)")
+  sweep_cmd->add_option("--jobs,-j", cl.sweep.jobs, "runs at once, 1 to 4096; 0 or none: all cores")
       ->check(CLI::Range(0, 4096));
   auto* sweep_out = sweep_cmd->add_option("--out", cl.sweep.out_dir, "sweep folder (default: out/sweeps/<name>)");
   sweep_cmd->add_option("--shard", shard, "K/N: run only the K-th of N disjoint slices");

@@ -9,8 +9,15 @@
 namespace tethersim {
 
 Json ParseJson(const std::string& text, const std::string& file) {
+  // Deeper nesting than tethersim writes (4 levels) is refused as it is read:
+  // a document nested a million deep would exhaust the stack when destroyed.
+  const auto depth_limit = [&](int depth, Json::parse_event_t event, Json&) {
+    if ((event == Json::parse_event_t::object_start || event == Json::parse_event_t::array_start) && depth >= kMaxJsonDepth)
+      throw InputError(Origin{file, 0, 0}, "", "nests deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    return true;
+  };
   try {
-    return Json::parse(text);
+    return Json::parse(text, depth_limit);
   } catch (const Json::parse_error& e) {
     const std::size_t at = std::min(e.byte > 0 ? e.byte - 1 : 0, text.size());
     const std::size_t nl = at == 0 ? std::string::npos : text.rfind('\n', at - 1);

@@ -12,7 +12,11 @@ namespace tethersim {
 
 using Json = nlohmann::ordered_json;
 
-// text parsed as JSON; a syntax error is an InputError at its line and column.
+// The deepest nesting of objects and lists a JSON input may have.
+constexpr int kMaxJsonDepth = 64;
+
+// text parsed as JSON; a syntax error is an InputError at its line and
+// column, nesting deeper than kMaxJsonDepth an InputError naming the file.
 Json ParseJson(const std::string& text, const std::string& file);
 
 // A value inside a parsed JSON document, with the file and the key path

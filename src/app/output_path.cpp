@@ -46,4 +46,16 @@ void CheckOutputFile(const std::string& file, const std::string& option) {
   CheckWritableFolder(parent, option);
 }
 
+fs::path InsideFolder(const fs::path& folder, const fs::path& path) {
+  std::error_code ec;
+  const fs::path inside = fs::weakly_canonical(folder, ec);
+  const fs::path resolved = ec ? fs::path() : fs::weakly_canonical(path, ec);
+  if (ec) throw InputError(Origin{path.string(), 0, 0}, "", "cannot resolve the path: " + ec.message());
+  const std::string a = inside.string() + "/", b = resolved.string();
+  if (b.compare(0, a.size(), a) != 0)
+    throw InputError(Origin{path.string(), 0, 0}, "", "leads outside " + folder.string() + " (to " + ShowValue(b, 120) +
+                                                          "); tethersim writes only inside the folder it is given");
+  return path;
+}
+
 }  // namespace tethersim

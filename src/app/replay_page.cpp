@@ -42,15 +42,20 @@ std::string Pack(const NumericTable& t, const std::vector<std::size_t>& keep) {
   return s;
 }
 
+bool Exists(const fs::path& p) {
+  std::error_code ec;
+  return fs::exists(p, ec);
+}
+
 fs::path Either(const fs::path& dir, const char* whole, const char* partial) {
-  return fs::exists(dir / whole) ? dir / whole : dir / partial;
+  return Exists(dir / whole) ? dir / whole : dir / partial;
 }
 
 }  // namespace
 
 std::string ReplayPage(const fs::path& dir, const PageLibraries& libs, double frame_rate_hz) {
   const fs::path scene_file = dir / "scene.json", summary_file = dir / "summary.json";
-  if (!fs::exists(scene_file)) throw ViewError(scene_file.string() + ": missing; run the scenario again with this tethersim");
+  if (!Exists(scene_file)) throw ViewError(scene_file.string() + ": missing; run the scenario again with this tethersim");
   const Json scene = ParseJson(ReadInputFile(scene_file.string(), "a run's scene.json"), scene_file.string());
   CheckSceneJson(JsonIn(scene, scene_file.string()));
   const Json summary = ParseJson(ReadInputFile(summary_file.string(), "a run's summary.json"), summary_file.string());
@@ -79,7 +84,7 @@ std::string ReplayPage(const fs::path& dir, const PageLibraries& libs, double fr
   data["columns"] = series.columns;
   data["series"] = Pack(series, keep);
   const fs::path links_csv = Either(dir, "tether_links.csv", "tether_links.partial.csv");
-  if (fs::exists(links_csv)) {
+  if (Exists(links_csv)) {
     const NumericTable links =
         ParseNumericCsv(ReadInputFile(links_csv.string(), "a run's link positions", kMaxTableBytes), links_csv.string());
     CheckLinkTable(links, series, JsonIn(scene, scene_file.string()), links_csv.string());
@@ -94,7 +99,7 @@ std::string ReplayPage(const fs::path& dir, const PageLibraries& libs, double fr
                                              {"THREE", libs.three},
                                              {"ORBIT_CONTROLS", libs.orbit_controls},
                                              {"DYGRAPH", libs.dygraph},
-                                             {"DATA", ScriptSafe(data.dump())},
+                                             {"DATA", ScriptSafe(data.dump(-1, ' ', false, Json::error_handler_t::replace))},
                                              {"REPLAY", std::string(ViewerFile("viewer/replay.js"))}});
 }
 

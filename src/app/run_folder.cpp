@@ -178,6 +178,17 @@ RunResult RunToFolder(Simulation& sim, const TaskFeasibility& feasibility, const
   const std::string links_csv = (fs::path(dir) / "tether_links.csv").string();
   const std::string summary = (fs::path(dir) / "summary.json").string();
   std::error_code ec;
+  // The mesh goes with the run, copied before the run starts: resolved_scenario.yaml
+  // names the copy in the folder, so that the folder re-runs the same bytes
+  // wherever it is moved.
+  std::unique_ptr<AtomicFile> mesh_file;
+  std::string mesh_copy;
+  if (s.block.shape == ObjectShape::kMesh) {
+    mesh_copy = "block_mesh" + fs::path(s.block.mesh_file).extension().string();
+    const std::string bytes = ReadInputFile(s.block.mesh_file, "a mesh file", kMaxMeshFileBytes);
+    mesh_file = std::make_unique<AtomicFile>((fs::path(dir) / mesh_copy).string());
+    mesh_file->Write(bytes);
+  }
 
   TimeseriesWriter out(csv, sim.columns());
   std::unique_ptr<TimeseriesWriter> links;
@@ -204,8 +215,11 @@ RunResult RunToFolder(Simulation& sim, const TaskFeasibility& feasibility, const
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.wall_s = wall;
   if (show) std::fprintf(stderr, "\n");
-  fs::remove(csv, ec);
-  fs::remove(partial, ec);
+  // What an earlier run into this folder left is removed (the tables this run
+  // replaces, the links of a run with links, the old run's page), so that the
+  // folder holds this run alone.
+  for (const char* stale : {"timeseries.csv", "timeseries.partial.csv", "tether_links.csv", "tether_links.partial.csv", "replay.html"})
+    fs::remove(fs::path(dir) / stale, ec);
   // The tables, the scene and the summary appear together or not at all.
   AtomicFile summary_file(summary);
   const std::string outside = opt.driven_from_outside ? opt.driven_from_outside() : "";
@@ -223,15 +237,9 @@ RunResult RunToFolder(Simulation& sim, const TaskFeasibility& feasibility, const
   AtomicFile resolved_file(resolved);
   Scenario ran = s;   // a run stopped at end_step lasted that long
   if (opt.end_step >= 0) ran.duration_s = static_cast<double>(opt.end_step) * s.solver.time_step_s;
-  // The mesh goes with the run: resolved_scenario.yaml names its copy in the
-  // folder, so that the folder re-runs the same bytes wherever it is moved.
-  std::unique_ptr<AtomicFile> mesh_file;
-  if (s.block.shape == ObjectShape::kMesh) {
-    const std::string copy = "block_mesh" + fs::path(s.block.mesh_file).extension().string();
-    mesh_file = std::make_unique<AtomicFile>((fs::path(dir) / copy).string());
-    mesh_file->Write(ReadInputFile(s.block.mesh_file, "a mesh file", kMaxMeshFileBytes));
-    files.push_back({mesh_file.get(), (fs::path(dir) / copy).string()});
-    ran.block.mesh_file = copy;
+  if (mesh_file) {
+    files.push_back({mesh_file.get(), (fs::path(dir) / mesh_copy).string()});
+    ran.block.mesh_file = mesh_copy;
   }
   resolved_file.Write(ResolvedScenarioYaml(ran, outside));
   files.push_back({&resolved_file, resolved});

@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <set>
 
 #include "tethersim/scenario/input_error.h"
+#include "tethersim/scenario/input_file.h"
 #include "tethersim/scenario/name_rule.h"
 
 namespace tethersim {
@@ -92,10 +94,12 @@ void CheckRunSummary(const JsonIn& s) {
 void CheckSceneJson(const JsonIn& scene) {
   scene.At("scenario").String();
   const JsonIn block = scene.At("block");
-  const std::string shape = OneOf(block.At("shape"), {"box", "cylinder", "mesh"});
+  // Runs written before the shapes (tethersim 0.1.0 before be8c2e9) have
+  // only size_m and are drawn as a box, as the page does.
+  const std::string shape = block.Has("shape") ? OneOf(block.At("shape"), {"box", "cylinder", "mesh"}) : "box";
   Vec(block.At("size_m"), 3);
   for (std::size_t i = 0; i < 3; ++i) Positive(block.At("size_m").At(i));
-  Pose(block.At("initial"));
+  if (block.Has("initial")) Pose(block.At("initial"));
   if (shape == "cylinder") {
     OneOf(block.At("cylinder_axis"), {"x", "y", "z"});
     Positive(block.At("radius_m"));
@@ -115,11 +119,12 @@ void CheckSceneJson(const JsonIn& scene) {
   const long long last_robot = static_cast<long long>(robots.Size()) - 1;
 
   const JsonIn tethers = scene.At("tethers");
+  std::set<std::string> tether_names;
   for (std::size_t i = 0; i < tethers.Size(); ++i) {
     const JsonIn t = tethers.At(i);
-    if (!names.insert(Name(t.At("name"))).second) t.At("name").Fail("appears twice among the robots and tethers");
+    if (!tether_names.insert(Name(t.At("name"))).second) t.At("name").Fail("appears twice");
     Positive(t.At("length_m"));
-    t.At("links").Integer(1, 100000);
+    t.At("links").Integer(1, kMaxLinks);
     NonNegative(t.At("radius_m"));
     Vec(t.At("block_point_m"), 3);
     const JsonIn end = t.At("end");
@@ -144,16 +149,11 @@ void CheckSceneJson(const JsonIn& scene) {
   const JsonIn control = scene.At("control");
   if (!control.IsNull()) {
     Pose(control.At("target"));
-    for (const char* k : {"target_angle_rad", "target_dx_m", "max_tension_N"}) control.At(k).Number();
+    for (const char* k : {"target_angle_rad", "target_dx_m"}) control.At(k).Number();
+    if (control.Has("max_tension_N")) control.At("max_tension_N").Number();   // written since the tension colours
     for (const char* k : {"angle_tolerance_rad", "x_tolerance_m"}) Positive(control.At(k));
     OneOf(control.At("x_reference"), {"centre", "pivot"});
   }
-}
-
-bool NumericTable::Has(const std::string& column) const {
-  for (const std::string& c : columns)
-    if (c == column) return true;
-  return false;
 }
 
 NumericTable ParseNumericCsv(const std::string& text, const std::string& file) {
@@ -161,15 +161,16 @@ NumericTable ParseNumericCsv(const std::string& text, const std::string& file) {
   const std::size_t eol = text.find('\n');
   if (eol == std::string::npos) FailAt(file, 1, 0, "no header line");
   {
-    std::set<std::string> seen;
-    std::size_t a = 0;
     const std::string head = text.substr(0, eol);
+    CheckUtf8(head, file);
+    std::size_t a = 0;
     while (true) {
       const std::size_t c = head.find(',', a);
       std::string name = head.substr(a, c == std::string::npos ? std::string::npos : c - a);
       const int column = static_cast<int>(t.columns.size()) + 1;
       if (name.empty()) FailAt(file, 1, column, "an empty column name");
-      if (!seen.insert(name).second) FailAt(file, 1, column, "column '" + ShowValue(name, 60) + "' appears twice");
+      if (!t.index.emplace(name, t.columns.size()).second)
+        FailAt(file, 1, column, "column '" + ShowValue(name, 60) + "' appears twice");
       t.columns.push_back(std::move(name));
       if (c == std::string::npos) break;
       a = c + 1;
@@ -183,22 +184,23 @@ NumericTable ParseNumericCsv(const std::string& text, const std::string& file) {
     for (std::size_t k = 0; k < n; ++k) {
       const int column = static_cast<int>(k) + 1;
       const char c0 = *s;
-      if (!((c0 >= '0' && c0 <= '9') || c0 == '-' || c0 == '+' || c0 == '.'))
-        FailAt(file, line, column, "column " + t.columns[k] + ": expected a number");
+      const bool nan = std::strncmp(s, "nan", 3) == 0 || std::strncmp(s, "-nan", 4) == 0;
+      if (!nan && !((c0 >= '0' && c0 <= '9') || c0 == '-' || c0 == '+' || c0 == '.'))
+        FailAt(file, line, column, "column " + ShowValue(t.columns[k], 60) + ": expected a number");
       char* next = nullptr;
       const double v = std::strtod(s, &next);
-      const char want = k + 1 < n ? ',' : '\n';
-      if (next == s) FailAt(file, line, column, "column " + t.columns[k] + ": expected a number");
+      if (next == s) FailAt(file, line, column, "column " + ShowValue(t.columns[k], 60) + ": expected a number");
       const bool row_ends = next == end || *next == '\n';
       if (k + 1 < n && row_ends)
         FailAt(file, line, column, "the row ends after " + std::to_string(k + 1) + " numbers; the header has " +
                                        std::to_string(n) + " columns");
-      if (next < end && *next != want)
-        FailAt(file, line, column, "column " + t.columns[k] + ": expected a number and then " +
+      if (next < end && *next != (k + 1 < n ? ',' : '\n'))
+        FailAt(file, line, column, "column " + ShowValue(t.columns[k], 60) + ": expected a number and then " +
                                        (k + 1 < n ? "','" : "the end of the line (the header has " + std::to_string(n) + " columns)"));
-      if (!std::isfinite(v) || std::abs(v) > 3.4e38)
-        FailAt(file, line, column, "column " + t.columns[k] + ": is not a finite number");
+      if (!nan && !(std::abs(v) <= 3.4e38))
+        FailAt(file, line, column, "column " + ShowValue(t.columns[k], 60) + ": is not a finite number");
       t.values.push_back(static_cast<float>(v));
+      if (k == 0) t.first.push_back(v);
       s = next + 1;
     }
     ++t.rows;
@@ -208,22 +210,39 @@ NumericTable ParseNumericCsv(const std::string& text, const std::string& file) {
   return t;
 }
 
+namespace {
+
+// The column must be there and finite in every row.
+void NeedFinite(const NumericTable& t, const std::string& column, const std::string& file, const char* why) {
+  const auto it = t.index.find(column);
+  if (it == t.index.end()) FailAt(file, 1, 0, "has no column " + ShowValue(column, 80) + ", which " + why);
+  const std::size_t n = t.columns.size();
+  for (std::size_t r = 0; r < t.rows; ++r)
+    if (!std::isfinite(t.values[r * n + it->second]))
+      FailAt(file, static_cast<int>(r) + 2, static_cast<int>(it->second) + 1,
+             "column " + ShowValue(column, 60) + ": is nan, but " + why);
+}
+
+}  // namespace
+
 void CheckTimeSeries(const NumericTable& series, const JsonIn& scene, const std::string& file) {
   if (series.columns.front() != "time_s") FailAt(file, 1, 1, "the first column is not time_s");
-  const std::size_t n = series.columns.size();
+  NeedFinite(series, "time_s", file, "the time is needed in every row");
   for (std::size_t r = 1; r < series.rows; ++r)
-    if (!(series.values[r * n] > series.values[(r - 1) * n]))
+    if (!(series.first[r] > series.first[r - 1]))
       FailAt(file, static_cast<int>(r) + 2, 1, "column time_s: does not increase");
-  auto need = [&](const std::string& column) {
-    if (!series.Has(column)) FailAt(file, 1, 0, "has no column " + ShowValue(column, 80) + ", which scene.json's scene needs");
-  };
-  for (const char* c : {"block_x_m", "block_y_m", "block_z_m"}) need(c);
+  const char* why = "scene.json's scene needs it";
+  for (const char* c : {"block_x_m", "block_y_m", "block_z_m"}) NeedFinite(series, c, file, why);
   const bool quat = series.Has("block_qw") && series.Has("block_qx") && series.Has("block_qy") && series.Has("block_qz");
-  if (!quat) need("block_angle_rad");
+  if (quat) {
+    for (const char* c : {"block_qw", "block_qx", "block_qy", "block_qz"}) NeedFinite(series, c, file, why);
+  } else {
+    NeedFinite(series, "block_angle_rad", file, why);
+  }
   const JsonIn robots = scene.At("robots");
   for (std::size_t i = 0; i < robots.Size(); ++i) {
     const std::string name = robots.At(i).At("name").String();
-    for (const char* c : {"_x_m", "_y_m", "_heading_rad"}) need(name + c);
+    for (const char* c : {"_x_m", "_y_m", "_heading_rad"}) NeedFinite(series, name + c, file, why);
   }
 }
 
@@ -233,12 +252,10 @@ void CheckLinkTable(const NumericTable& links, const NumericTable& series, const
   const JsonIn tethers = scene.At("tethers");
   for (std::size_t i = 0; i < tethers.Size(); ++i) {
     const std::string name = tethers.At(i).At("name").String();
-    const long long n = tethers.At(i).At("links").Integer(1, 100000);
+    const long long n = tethers.At(i).At("links").Integer(1, kMaxLinks);
     for (long long k = 0; k <= n; ++k)
-      for (const char* axis : {"_x_m", "_y_m", "_z_m"}) {
-        const std::string c = name + "_p" + std::to_string(k) + axis;
-        if (!links.Has(c)) FailAt(file, 1, 0, "has no column " + ShowValue(c, 80) + ", which scene.json's tethers need");
-      }
+      for (const char* axis : {"_x_m", "_y_m", "_z_m"})
+        NeedFinite(links, name + "_p" + std::to_string(k) + axis, file, "scene.json's tethers need it");
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "json_input.h"
@@ -16,6 +17,9 @@ namespace tethersim {
 // writes about 13 MB; the page holds every kept frame in memory).
 constexpr std::size_t kMaxTableBytes = std::size_t{1} << 30;
 
+// The most links a tether in scene.json may have (tether.links' range).
+constexpr long long kMaxLinks = 1000;
+
 // The keys of summary.json that sweep-merge and the replay page read: types
 // and ranges as RunSummaryJson writes them.
 void CheckRunSummary(const JsonIn& summary);
@@ -25,19 +29,24 @@ void CheckRunSummary(const JsonIn& summary);
 // their part's vertices, names by the scenario name rule).
 void CheckSceneJson(const JsonIn& scene);
 
-// A CSV table of numbers with a header line, as the run writes it: every cell
-// a finite number, every row as wide as the header, at least one row.
+// A CSV table of numbers with a header line, as the run writes it: a UTF-8
+// header of distinct names, every cell a finite number or nan (a value the
+// run did not have: a command column of the other kind), every row as wide
+// as the header, at least one row.
 struct NumericTable {
   std::vector<std::string> columns;
-  std::vector<float> values;   // row-major
+  std::vector<float> values;      // row-major
+  std::vector<double> first;      // the first column's values at full precision
   std::size_t rows = 0;
-  bool Has(const std::string& column) const;
+  std::unordered_map<std::string, std::size_t> index;   // column name to position
+  bool Has(const std::string& column) const { return index.count(column) > 0; }
 };
 NumericTable ParseNumericCsv(const std::string& text, const std::string& file);
 
-// The time series' columns the page draws from, for the scene: time_s first
-// and increasing, the block's position and attitude, each robot's x, y and
-// heading, and with links each tether's link points.
+// The time series' columns the page draws from, for the scene, present and
+// finite in every row: time_s first and increasing, the block's position and
+// attitude, each robot's x, y and heading, and with links each tether's link
+// points.
 void CheckTimeSeries(const NumericTable& series, const JsonIn& scene, const std::string& file);
 void CheckLinkTable(const NumericTable& links, const NumericTable& series, const JsonIn& scene, const std::string& file);
 

@@ -82,7 +82,9 @@ pid_t Spawn(const std::string& exe, const std::vector<std::string>& args, const 
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::getppid() == 1) ::_exit(127);
     const int devnull = ::open("/dev/null", O_WRONLY);
-    const int efd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    // A new file, not through a symbolic link left in the run folder.
+    ::unlink(err.c_str());
+    const int efd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW, 0644);
     if (devnull >= 0) ::dup2(devnull, STDOUT_FILENO);
     if (efd >= 0) ::dup2(efd, STDERR_FILENO);
     ::execv(exe.c_str(), argv.data());
@@ -128,15 +130,18 @@ int SweepCommand(const SweepOptions& opt) {
   if (opt.shard_n < 1 || opt.shard_k < 1 || opt.shard_k > opt.shard_n)
     throw InputError(Origin{"--shard " + std::to_string(opt.shard_k) + "/" + std::to_string(opt.shard_n), 0, 0}, "",
                      "K must be between 1 and N");
-  const SweepSpec spec = LoadSweep(opt.sweep_path);
+  // The output folder is checked before the runs are validated (which takes
+  // about 0.6 ms a run).
+  const SweepSpec spec = ParseSweepText(ReadInputFile(opt.sweep_path, "a sweep file"), opt.sweep_path);
   const fs::path dir = opt.out_dir.empty() ? fs::path("out") / "sweeps" / spec.name : fs::path(opt.out_dir);
   const Origin out_origin{"--out " + dir.string(), 0, 0};
   CheckOutputFolder(dir.string(), out_origin.source);
+  ValidateSweep(spec);
   const Json plan_json = PlanJson(spec);
   const std::string plan_text = plan_json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
   const SweepPlan plan = ParsePlan(plan_text, "the sweep's plan");
   std::error_code ec;
-  const bool resuming = fs::exists(dir / "plan.json");
+  const bool resuming = fs::exists(dir / "plan.json", ec);
   if (resuming) {
     if (ReadPlan(dir / "plan.json").canonical != plan.canonical)
       throw InputError(out_origin, "", "holds another sweep (its plan.json differs); choose another folder");
@@ -149,6 +154,7 @@ int SweepCommand(const SweepOptions& opt) {
   for (const SweepRunSpec& r : spec.runs) {
     run_dirs.push_back(dir / "runs" / r.id);
     if (r.index % opt.shard_n != opt.shard_k - 1) continue;
+    if (resuming) InsideFolder(dir, run_dirs.back());   // a run folder of a resumed sweep may be a link
     mine.push_back(r.index);
     if (!RunDone(run_dirs.back())) {
       todo.push_back(r.index);
@@ -266,12 +272,14 @@ int SweepCommand(const SweepOptions& opt) {
 int SweepMergeCommand(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
   if (shard_dirs.empty()) throw InputError(Origin{"sweep-merge", 0, 0}, "", "needs at least one shard folder");
   if (out_dir.empty()) throw InputError(Origin{"--out ''", 0, 0}, "", "names no folder");
+  CheckOutputFolder(out_dir, "--out " + out_dir);
   SweepPlan plan;
   std::string plan_text;
   for (const std::string& d : shard_dirs) {
     const fs::path p = fs::path(d) / "plan.json";
-    if (!fs::is_directory(d)) throw InputError(Origin{d, 0, 0}, "", "is not a folder (a shard sweep folder expected)");
-    if (!fs::exists(p)) throw InputError(Origin{d, 0, 0}, "", "is not a sweep folder (no plan.json)");
+    std::error_code ec;
+    if (!fs::is_directory(d, ec)) throw InputError(Origin{d, 0, 0}, "", "is not a folder (a shard sweep folder expected)");
+    if (!fs::exists(p, ec)) throw InputError(Origin{d, 0, 0}, "", "is not a sweep folder (no plan.json)");
     const std::string text = ReadInputFile(p.string(), "a sweep plan");
     const SweepPlan pj = ParsePlan(text, p.string());
     if (plan_text.empty()) {
@@ -295,7 +303,7 @@ int SweepMergeCommand(const std::vector<std::string>& shard_dirs, const std::str
   }
   const Origin out_origin{"--out " + out_dir, 0, 0};
   std::error_code ec;
-  if (fs::exists(out_dir) && !fs::is_directory(out_dir))
+  if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec))
     throw InputError(out_origin, "", "exists and is not a folder");
   fs::create_directories(out_dir, ec);
   if (ec) throw InputError(out_origin, "", "cannot create the folder: " + ec.message());

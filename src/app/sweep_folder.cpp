@@ -42,6 +42,11 @@ std::vector<std::string> Strings(const JsonIn& list) {
 
 }  // namespace
 
+bool IsRunId(const std::string& id) {
+  if (id.size() < 5 || id.size() > 11 || id.rfind("run_", 0) != 0) return false;
+  return id.find_first_not_of("0123456789", 4) == std::string::npos;
+}
+
 SweepPlan ParsePlan(const std::string& text, const std::string& file) {
   const Json j = ParseJson(text, file);
   const JsonIn in(j, file);
@@ -56,7 +61,7 @@ SweepPlan ParsePlan(const std::string& text, const std::string& file) {
   for (std::size_t i = 0; i < runs.Size(); ++i) {
     const JsonIn r = runs.At(i);
     SweepPlan::Run run{r.At("id").String(), Strings(r.At("values"))};
-    if (run.id.rfind("run_", 0) != 0 || !NameProblem(run.id).empty())
+    if (!IsRunId(run.id))
       r.At("id").Fail("'" + ShowValue(run.id, 60) + "' is not run_<number>");
     if (!ids.insert(run.id).second) r.At("id").Fail(run.id + " appears twice");
     if (run.values.size() != p.keys.size())
@@ -116,12 +121,16 @@ std::vector<std::string> ParseRunResult(const std::string& text, bool is_error, 
   return row;
 }
 
-bool RunDone(const fs::path& dir) { return fs::exists(dir / "summary.json") || fs::exists(dir / "error.json"); }
+bool RunDone(const fs::path& dir) {
+  std::error_code ec;
+  return fs::exists(dir / "summary.json", ec) || fs::exists(dir / "error.json", ec);
+}
 
 std::vector<std::string> ReadRunResult(const fs::path& dir) {
   for (const bool is_error : {false, true}) {
     const fs::path f = dir / (is_error ? "error.json" : "summary.json");
-    if (fs::exists(f)) return ParseRunResult(ReadInputFile(f.string(), "a JSON file"), is_error, f.string());
+    std::error_code ec;
+    if (fs::exists(f, ec)) return ParseRunResult(ReadInputFile(f.string(), "a JSON file"), is_error, f.string());
   }
   std::vector<std::string> row(ResultColumns().size());
   row[0] = "missing";

@@ -50,6 +50,7 @@ std::vector<std::string> CsvRecord(const std::string& text, std::size_t* pos) {
 
 SweepTable ParseSweepTable(const std::string& text, const std::string& results_csv) {
   if (text.find('\0') != std::string::npos) throw InputError(Origin{results_csv, 0, 0}, "", "holds a NUL byte");
+  CheckUtf8(text, results_csv);
   std::size_t pos = 0;
   int line = 1;
   auto record = [&]() {
@@ -74,9 +75,7 @@ SweepTable ParseSweepTable(const std::string& text, const std::string& results_c
       throw InputError(Origin{results_csv, row_line, 0}, "",
                        "a row of " + std::to_string(row.size()) + " fields, the header has " + std::to_string(head.size()));
     const std::string& id = row.front();
-    bool ok = id.size() > 4 && id.rfind("run_", 0) == 0 && NameProblem(id).empty();
-    for (std::size_t i = 4; ok && i < id.size(); ++i) ok = id[i] >= '0' && id[i] <= '9';
-    if (!ok) throw InputError(Origin{results_csv, row_line, 1}, "run_id", "'" + ShowValue(id, 60) + "' is not run_<number>");
+    if (!IsRunId(id)) throw InputError(Origin{results_csv, row_line, 1}, "run_id", "'" + ShowValue(id, 60) + "' is not run_<number>");
     if (!ids.insert(id).second) throw InputError(Origin{results_csv, row_line, 1}, "run_id", id + " appears twice");
     t.ids.push_back(id);
     t.lines.push_back(row_line);
@@ -111,7 +110,7 @@ std::string SweepIndexPage(const SweepTable& table, const std::vector<std::strin
   for (std::size_t i = 0; i < table.ids.size(); ++i)
     rows.push_back({{"id", table.ids[i]}, {"cells", table.cells[i]}, {"replay", replay_links[i]}});
   data["rows"] = rows;
-  return FillTemplate("viewer/sweep_index.html", {{"TITLE", HtmlEscape(table.name)}, {"DATA", ScriptSafe(data.dump())}});
+  return FillTemplate("viewer/sweep_index.html", {{"TITLE", HtmlEscape(table.name)}, {"DATA", ScriptSafe(data.dump(-1, ' ', false, Json::error_handler_t::replace))}});
 }
 
 }  // namespace tethersim

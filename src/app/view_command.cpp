@@ -11,6 +11,7 @@
 
 #include "run_folder_input.h"
 #include "tethersim/app/atomic_file.h"
+#include "tethersim/app/output_path.h"
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/input_file.h"
 #include "view_pages.h"
@@ -22,10 +23,20 @@ const std::map<std::string, std::string_view>& ViewerFiles();   // generated fro
 namespace {
 namespace fs = std::filesystem;
 
+// The filesystem's answers without its exceptions (a name too long, a folder
+// that may not be read): false.
+bool Exists(const fs::path& p) {
+  std::error_code ec;
+  return fs::exists(p, ec);
+}
+bool IsFolder(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_directory(p, ec);
+}
+
 std::string Library(const std::string& js_root, const std::string& rel, const char* package) {
   const fs::path p = fs::path(js_root) / rel;
-  std::error_code ec;
-  if (!fs::exists(p, ec)) throw ViewError(p.string() + ": missing; install Debian's " + package + " (bash scripts/setup.sh does)");
+  if (!Exists(p)) throw ViewError(p.string() + ": missing; install Debian's " + package + " (bash scripts/setup.sh does)");
   std::string text = ReadInputFile(p.string(), std::string("a JavaScript library of ") + package, kMaxTableBytes);
   // A source map named by the file is not shipped beside the inlined copy.
   const std::size_t map = text.rfind("//# sourceMappingURL=");
@@ -42,34 +53,20 @@ void CheckPagePath(const fs::path& page) {
     throw InputError(Origin{page.string(), 0, 0}, "", "is a folder; view writes a page here");
 }
 
-// The folder of a sweep's run, runs/<id>, refused if after symbolic links
-// it is not inside the sweep folder.
-fs::path RunFolderOf(const fs::path& sweep_dir, const std::string& id) {
-  const fs::path run = sweep_dir / "runs" / id;
-  std::error_code ec;
-  const fs::path inside = fs::weakly_canonical(sweep_dir, ec);
-  const fs::path resolved = fs::weakly_canonical(run, ec);
-  if (ec) throw InputError(Origin{run.string(), 0, 0}, "", "cannot resolve the path: " + ec.message());
-  const std::string a = inside.string() + "/", b = resolved.string();
-  if (b.compare(0, a.size(), a) != 0)
-    throw InputError(Origin{run.string(), 0, 0}, "", "leads outside the sweep folder (to " + ShowValue(b, 120) + "); view writes only inside it");
-  return run;
-}
-
 int WriteSweep(const fs::path& dir, const PageLibraries& libs, double rate_hz) {
   const SweepTable table = ReadSweepTable(dir);
   std::vector<std::string> links;
   int written = 0;
   std::vector<fs::path> runs;
   for (std::size_t k = 0; k < table.ids.size(); ++k) {
-    runs.push_back(RunFolderOf(dir, table.ids[k]));
+    runs.push_back(InsideFolder(dir, dir / "runs" / table.ids[k]));
     CheckPagePath(runs.back() / "replay.html");
   }
   CheckPagePath(dir / "index.html");
   std::vector<bool> data;
   for (const fs::path& run : runs)
-    data.push_back(fs::exists(run / "scene.json") && fs::exists(run / "summary.json") &&
-                   (fs::exists(run / "timeseries.csv") || fs::exists(run / "timeseries.partial.csv")));
+    data.push_back(Exists(run / "scene.json") && Exists(run / "summary.json") &&
+                   (Exists(run / "timeseries.csv") || Exists(run / "timeseries.partial.csv")));
   // Every run's files are read and checked before the first page is written,
   // so that a damaged run leaves no pages behind (the pages are rebuilt below
   // rather than held: a sweep's pages together can exceed memory).
@@ -162,9 +159,9 @@ std::string ScriptSafe(const std::string& json) {
 int ViewCommand(const ViewOptions& opt) {
   const fs::path dir(opt.dir);
   try {
-    if (!fs::is_directory(dir)) throw ViewError(opt.dir + ": no such folder");
-    const bool sweep = fs::exists(dir / "results.csv") && fs::is_directory(dir / "runs");
-    const bool run = fs::exists(dir / "summary.json");
+    if (!IsFolder(dir)) throw ViewError(opt.dir + ": no such folder");
+    const bool sweep = Exists(dir / "results.csv") && IsFolder(dir / "runs");
+    const bool run = Exists(dir / "summary.json");
     if (!sweep && !run)
       throw ViewError(opt.dir + ": neither a run folder (summary.json) nor a sweep folder (results.csv and runs/)");
     if (!(std::isfinite(opt.frame_rate_hz) && opt.frame_rate_hz > 0 && opt.frame_rate_hz <= kMaxFrameRateHz))

@@ -1,14 +1,33 @@
 #include "tethersim/scenario/mesh_file.h"
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <array>
 #include <map>
+#include <string>
+#include <utility>
 
 namespace tethersim {
 namespace {
+
+// The importer's file system: the one mesh file and nothing else. A format's
+// side files (an OBJ's material library, a glTF's external buffers) are not
+// read, so that the mesh file alone is the solid (a run folder's copy of it
+// is complete) and no file a mesh names (a FIFO, a device) is opened.
+class OnlyTheMeshFile : public Assimp::DefaultIOSystem {
+ public:
+  explicit OnlyTheMeshFile(std::string path) : path_(std::move(path)) {}
+  bool Exists(const char* file) const override { return path_ == file && DefaultIOSystem::Exists(file); }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    return path_ == file ? DefaultIOSystem::Open(file, mode) : nullptr;
+  }
+
+ private:
+  std::string path_;
+};
 
 void Collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, double scale, MeshFileParts* out) {
   const aiMatrix4x4 X = parent * node.mTransformation;
@@ -46,6 +65,7 @@ void Collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
 MeshFileParts ReadMeshFile(const std::string& path, double scale) {
   MeshFileParts out;
   Assimp::Importer importer;
+  importer.SetIOHandler(new OnlyTheMeshFile(path));   // the importer owns it
   // No smoothing, no normals: only the positions and the faces are used.
   const aiScene* scene =
       importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_SortByPType);

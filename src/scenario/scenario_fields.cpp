@@ -522,8 +522,8 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
         "shape cylinder: a multiple of 4: faces of the prism inscribed in the cylinder that stands for it where the controller plans on "
         "vertices (its support at the start, the feasibility check, the drawings); the physics uses the true cylinder");
   k.Str(b.mesh_file, "block.mesh_file",
-        "shape mesh: the mesh file (OBJ, STL, PLY, OFF...), relative to the scenario file that names it (from --set or a "
-        "sweep file: to the working directory); each mesh in it (an OBJ "
+        "shape mesh: the mesh file (OBJ, STL, PLY, OFF...), relative to the file that names it (a scenario or sweep "
+        "file; from --set: to the working directory), read alone (no material or buffer files beside it); each mesh in it (an OBJ "
         "object or group) is a closed convex part, and the parts do not overlap; the body frame's origin is the solid's "
         "centroid, its axes the file's",
         "config");

@@ -2,6 +2,7 @@
 // a long plan, sweep or run does not end in an error it could have had first.
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 namespace tethersim {
@@ -14,5 +15,10 @@ void CheckOutputFolder(const std::string& dir, const std::string& option);
 // Throws InputError unless file can be written: not an existing folder, in an
 // existing folder this process may write into.
 void CheckOutputFile(const std::string& file, const std::string& option);
+
+// path (inside folder, by its name) as it is, after throwing InputError if it
+// leads outside folder once symbolic links are followed: nothing a folder
+// says makes tethersim write outside it.
+std::filesystem::path InsideFolder(const std::filesystem::path& folder, const std::filesystem::path& path);
 
 }  // namespace tethersim

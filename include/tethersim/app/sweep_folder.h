@@ -20,6 +20,9 @@ struct SweepPlan {
   std::string canonical;              // the JSON re-dumped compactly, for comparing plans
 };
 
+// A run id as sweeps name their runs: "run_" and 1 to 7 digits.
+bool IsRunId(const std::string& id);
+
 // The plan in text (plan.json's content; `file` names it in errors).
 SweepPlan ParsePlan(const std::string& text, const std::string& file);
 SweepPlan ReadPlan(const std::filesystem::path& file);
