@@ -99,6 +99,7 @@ target_link_libraries(tethersim_math PUBLIC Eigen3::Eigen PRIVATE PkgConfig::CLP
 add_library(tethersim_scenario STATIC
   src/scenario/input_error.cpp
   src/scenario/input_file.cpp
+  src/scenario/key_path.cpp
   src/scenario/name_rule.cpp
   src/scenario/schema.cpp
   src/scenario/yaml_layers.cpp

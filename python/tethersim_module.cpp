@@ -26,6 +26,7 @@
 #include "tethersim/control/object_estimate.h"
 #include "tethersim/control/task_feasibility.h"
 #include "tethersim/scenario/input_error.h"
+#include "tethersim/scenario/key_path.h"
 #include "tethersim/scenario/scenario_fields.h"
 #include "tethersim/scenario/scenario_loader.h"
 #include "tethersim/scenario/schema.h"
@@ -473,6 +474,7 @@ PYBIND11_MODULE(tethersim, m) {
            "Every key with its value, nested as in a scenario file (what resolved_scenario.yaml holds);\n"
            "tethersim.load(s.to_dict()) gives the same scenario.")
       .def("__getitem__", [](const PyScenario& s, const std::string& key) {
+             if (const std::string why = KeyPathProblem(key); !why.empty()) throw py::key_error(key + ": " + why);
              py::object v = ScenarioDict(s.scenario);
              std::string rest = key;
              for (char& c : rest)

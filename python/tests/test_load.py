@@ -133,6 +133,11 @@ def test_keys_by_path_and_the_schema():
         s["block.no_such_key"]
     with pytest.raises(IndexError):
         s["robots[5].x_m"]
+    # The key path grammar of --set: no empty parts, no leading or trailing dot.
+    for bad, why in [("block..mass_kg", "an empty part between two dots"), (".block.mass_kg", "must not start with a dot"),
+                     ("block.mass_kg.", "must not end with a dot"), ("robots[x].x_m", "a list index is 1 to 9 digits")]:
+        with pytest.raises(KeyError, match=why):
+            s[bad]
     keys = {k["path"]: k for k in tethersim.schema()}
     assert keys["block.mass_kg"]["unit"] == "kg" and keys["block.mass_kg"]["min_open"]
     assert keys["solver.type"]["choices"][0] == "sequential_impulse"

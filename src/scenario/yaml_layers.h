@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tethersim/scenario/input_error.h"
+#include "tethersim/scenario/key_path.h"
 #include "tethersim/scenario/schema.h"
 
 namespace tethersim {
@@ -19,13 +20,6 @@ using KeyPath = std::vector<std::string>;
 std::string DisplayPath(const KeyPath& path);  // robots[0].x_m
 std::string PatternPath(const KeyPath& path);  // robots[].x_m
 KeyPath SplitPath(const std::string& dotted);  // "robots.0.x_m" or "robots[0].x_m"
-
-// What is wrong with a key path written by a user (--set, a sweep's key), or
-// "" if nothing. The grammar: parts joined by single dots, each part a name
-// ([A-Za-z_][A-Za-z0-9_]*) followed by any number of [index] groups, or a
-// bare index; an index is 1 to 9 digits. So block.mass_kg, tethers[1].length_m
-// and tethers.1.length_m; not block..mass_kg, .block.mass_kg or block.mass_kg.
-std::string KeyPathProblem(const std::string& dotted);
 
 // The value of a key of config/*.yaml as YAML text, for the schema table.
 std::string ConfigDefaultText(const std::string& dotted);
