@@ -34,6 +34,21 @@ Result Tethersim(const std::string& args) {
 
 fs::path FreshDir(const std::string& name) { return tethersim::testing::FreshTempDir("cli", name); }
 
+// A scene with every kind of tether end: a driving robot, a fixed point, a
+// path, a force.
+const char* const kEveryEndScene = R"(
+name: every_end
+duration_s: 1.0
+control: {enabled: false}
+robots:
+  - {name: a, x_m: -0.75, heading_rad: 3.14159, drive: {mode: velocity, wheel_speed_rad_s: 1.5}}
+tethers:
+  - {name: t1, length_m: 0.7419, block_point_m: [-0.15, 0, 0.25], end: {type: robot, robot: a}}
+  - {name: t2, length_m: 0.6, block_point_m: [0.15, 0, 0.25], end: {type: fixed, point_m: [0.6, 0, 0.4]}}
+  - {name: t3, length_m: 0.6, block_point_m: [0.15, 0.1, 0.25], end: {type: path, path: [[0, 0.6, 0.1, 0.4], [1, 0.62, 0.1, 0.4]]}}
+  - {name: t4, length_m: 0.6, block_point_m: [0.15, -0.1, 0.25], end: {type: force, force_N: [0.3, 0, 0.1], point_m: [0.6, -0.1, 0.4], ramp_s: 0.5}}
+)";
+
 TEST(Cli, BadInputExitsTwoWithOneLineAndWritesNothing) {
   const fs::path bad = FreshDir("bad_yaml");
   fs::create_directories(bad);
@@ -113,18 +128,7 @@ TEST(Cli, PlanAttachmentsWritesAFeasibleScenarioOrNothing) {
 TEST(Cli, ResolvedScenarioRepeatsTheRunByteForByte) {
   const fs::path work = FreshDir("resolved");
   fs::create_directories(work);
-  std::ofstream(work / "every_end.yaml") << R"(
-name: every_end
-duration_s: 1.0
-control: {enabled: false}
-robots:
-  - {name: a, x_m: -0.75, heading_rad: 3.14159, drive: {mode: velocity, wheel_speed_rad_s: 1.5}}
-tethers:
-  - {name: t1, length_m: 0.7419, block_point_m: [-0.15, 0, 0.25], end: {type: robot, robot: a}}
-  - {name: t2, length_m: 0.6, block_point_m: [0.15, 0, 0.25], end: {type: fixed, point_m: [0.6, 0, 0.4]}}
-  - {name: t3, length_m: 0.6, block_point_m: [0.15, 0.1, 0.25], end: {type: path, path: [[0, 0.6, 0.1, 0.4], [1, 0.62, 0.1, 0.4]]}}
-  - {name: t4, length_m: 0.6, block_point_m: [0.15, -0.1, 0.25], end: {type: force, force_N: [0.3, 0, 0.1], point_m: [0.6, -0.1, 0.4], ramp_s: 0.5}}
-)";
+  std::ofstream(work / "every_end.yaml") << kEveryEndScene;
   const std::vector<std::pair<std::string, std::string>> runs = {
       {(work / "every_end.yaml").string(), " --set sensor.noise_std_N=0.013 --set seed=7 --set block.mass_kg=0.1234567"},
       {std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/paper/rotate_translate_05_torque.yaml",
@@ -181,18 +185,7 @@ TEST(Cli, ViewReadsEveryKindOfRunFolderTethersimWrites) {
   const fs::path work = FreshDir("view_kinds");
   fs::create_directories(work);
   const std::string src = std::string(TETHERSIM_SOURCE_DIR) + "/scenarios/";
-  std::ofstream(work / "every_end.yaml") << R"(
-name: every_end
-duration_s: 0.1
-control: {enabled: false}
-robots:
-  - {name: a, x_m: -0.75, heading_rad: 3.14159, drive: {mode: velocity, wheel_speed_rad_s: 1.5}}
-tethers:
-  - {name: t1, length_m: 0.7419, block_point_m: [-0.15, 0, 0.25], end: {type: robot, robot: a}}
-  - {name: t2, length_m: 0.6, block_point_m: [0.15, 0, 0.25], end: {type: fixed, point_m: [0.6, 0, 0.4]}}
-  - {name: t3, length_m: 0.6, block_point_m: [0.15, 0.1, 0.25], end: {type: path, path: [[0, 0.6, 0.1, 0.4], [1, 0.62, 0.1, 0.4]]}}
-  - {name: t4, length_m: 0.6, block_point_m: [0.15, -0.1, 0.25], end: {type: force, force_N: [0.3, 0, 0.1], point_m: [0.6, -0.1, 0.4], ramp_s: 0.5}}
-)";
+  std::ofstream(work / "every_end.yaml") << kEveryEndScene;
   const std::string short_run = " --quiet --set duration_s=0.1";
   const std::vector<std::pair<std::string, int>> runs = {
       {"--set output.tether_links=true" + short_run, 0},
@@ -200,7 +193,7 @@ tethers:
       {src + "shapes/l_turn_torque.yaml" + short_run + " --set output.tether_links=true", 0},
       {src + "winch/hoist.yaml" + short_run, 0},
       {src + "winch/robot_reel.yaml" + short_run + " --set output.tether_links=true", 0},
-      {(work / "every_end.yaml").string() + " --quiet", 0},
+      {(work / "every_end.yaml").string() + short_run, 0},
       {src + "passive.yaml" + short_run, 0},
       {"--set tethers.0.name=robot1" + short_run, 0},
       {src + "statics/friction_onset.yaml --quiet --set tethers.0.end.force_N=[1e6,0,0] --set tethers.0.end.ramp_s=0", 3},
