@@ -184,7 +184,10 @@ PyScenario Load(const py::object& what, const std::vector<std::string>& override
     const std::string text = py::module_::import("json").attr("dumps")(what, py::arg("indent") = 1).cast<std::string>();
     return {LoadScenarioText(text, "<dict>", overrides), overrides};
   }
-  const std::string path = py::str(py::module_::import("os").attr("fspath")(what)).cast<std::string>();
+  // A str, bytes or path-like, as the file system's bytes; "" names no file
+  // (it is not the embedded default, which load({}) gives).
+  const std::string path = py::module_::import("os").attr("fsencode")(what).cast<std::string>();
+  if (path.empty()) throw InputError(Origin{"''", 0, 0}, "", "an empty path names no file");
   return {LoadScenario(path, overrides), overrides};
 }
 
@@ -664,11 +667,16 @@ PYBIND11_MODULE(tethersim, m) {
              Simulation& sim = *p.sim;
              long end_step = -1;
              if (!until.is_none()) {
+               if (py::isinstance<py::bool_>(until) || !(py::isinstance<py::float_>(until) || py::isinstance<py::int_>(until)))
+                 throw py::type_error("run: until must be a time in seconds (a float or an int) or None, not " +
+                                      py::str(py::type::of(until).attr("__name__")).cast<std::string>());
                const double t = until.cast<double>();
                if (!(Finite(t, "run", "until") >= 0)) BadArgument("run", "until", "must be a time of 0 s or more");
                if (t / sim.world().time_step_s() > kMaxRunSteps)
                  BadArgument("run", "until", "is more than " + std::to_string(static_cast<long long>(kMaxRunSteps)) + " time steps");
                end_step = std::lround(t / sim.world().time_step_s());
+               if (end_step < sim.world().steps())
+                 BadArgument("run", "until", "is before the simulation's time, " + std::to_string(sim.world().time_s()) + " s");
              }
              if (sim.world().steps() > 0) Note(p, "steps from Python before run(), from t = " + std::to_string(sim.world().time_s()) + " s");
              Simulation::ControlHook hook;
@@ -691,8 +699,9 @@ PYBIND11_MODULE(tethersim, m) {
                r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
              } else {
                RunFolderOptions opt;
-               // A str, bytes or path-like; bytes decoded as the file system does.
-               opt.dir = py::module_::import("os").attr("fsdecode")(out).cast<std::string>();
+               // A str, bytes or path-like, as the file system's bytes (a name that
+               // is not UTF-8 too); a NUL byte in it is refused below.
+               opt.dir = py::module_::import("os").attr("fsencode")(out).cast<std::string>();
                opt.overrides = p.overrides;
                opt.end_step = end_step;
                opt.after_control = hook;

@@ -85,7 +85,7 @@ const std::vector<Case>& Cases() {
       {"merge_summary_types", {"sweep-merge", "@IN/folder_summary_types", "--out", "@OUT"},
        "run_0000/summary.json: complete: must be true or false (got a string)"},
       {"merge_summary_number_overflow", {"sweep-merge", "@IN/folder_summary_number_overflow", "--out", "@OUT"},
-       "run_0000/summary.json: invalid JSON: [json.exception.out_of_range.406] number overflow"},
+       "run_0000/summary.json: invalid JSON: a number is too large for a double"},
       {"merge_different_sweeps", {"sweep-merge", "@IN/folder_ok", "@IN/folder_other_sweep", "--out", "@OUT"},
        "folder_other_sweep: a different sweep from"},
       {"merge_not_a_sweep_folder", {"sweep-merge", "@IN", "--out", "@OUT"}, "bad_input: is not a sweep folder (no plan.json)"},
@@ -255,6 +255,22 @@ const std::vector<Case>& Cases() {
       {"nul_byte", {"run", "@GEN/nul_byte.yaml", "--out", "@OUT"}, "nul_byte.yaml:1:8: holds a NUL byte, which YAML text cannot (byte 0x00)"},
       {"control_byte", {"run", "@GEN/control_byte.yaml", "--out", "@OUT"},
        "control_byte.yaml:2:4: holds a control character, which YAML text cannot (byte 0x07)"},
+      // Outputs that are not files, names too long, names the columns reserve.
+      {"plan_out_fifo", {"plan-attachments", "@IN/../../scenarios/plan/turn_two_velocity.yaml", "--out", "@GEN/fifo.yaml"},
+       "fifo.yaml: exists and is not a regular file (a device, a FIFO or a socket)"},
+      {"plan_out_name_too_long", {"plan-attachments", "@IN/../../scenarios/plan/turn_two_velocity.yaml", "--out", "@GEN/" + std::string(250, 'b') + ".yaml"},
+       "the file's name is longer than 240 bytes"},
+      {"sweep_out_link_loop", {"sweep", "@IN/sweep_ok.yaml", "--out", "@GEN/loop"}, "loop: is a symbolic link that leads nowhere (or to itself)"},
+      {"run_scenario_empty", {"run", "", "--out", "@OUT"}, "scenario '': names no file"},
+      {"robot_name_reserved", {"run", "--set", "robots.0.name=block", "--set", "tethers.0.end.robot=block", "--out", "@OUT"},
+       "robots[0].name: 'block' is reserved: timeseries.csv's own columns begin with it"},
+      {"tether_name_reserved", {"run", "--set", "tethers.1.name=support", "--out", "@OUT"},
+       "tethers[1].name: 'support' is reserved"},
+      {"view_sweep_stopped", {"view", "@GEN/view_sweep_stopped"}, "view_sweep_stopped: a sweep folder without results.csv (the sweep was stopped)"},
+      {"sweep_resume_run_is_a_file", {"sweep", "@IN/sweep_ok.yaml", "--out", "@GEN/sweep_resume_run_is_a_file"},
+       "sweep_resume_run_is_a_file/runs/run_0000: is not a folder (a run folder of the sweep)"},
+      {"run_view_page_is_a_folder", {"run", "--set", "duration_s=0.01", "--view", "--out", "@GEN/run_view_page_is_a_folder"},
+       "run_view_page_is_a_folder/replay.html: is a folder; view writes a page here"},
       // sweep-merge names the key of a type error.
       {"merge_metric_string", {"sweep-merge", "@GEN/merge_metric_string", "--out", "@OUT"},
        "run_0000/summary.json: tethers[0].max_tension_N: must be a number or null (got a string)"},
@@ -271,8 +287,14 @@ std::string Replace(std::string s, const std::string& from, const std::string& t
 std::map<std::string, std::string> Tree(const fs::path& dir) {
   std::map<std::string, std::string> t;
   if (!fs::exists(dir)) return t;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    t[e.path().string()] = e.is_regular_file() ? Slurp(e.path()) : std::string("<dir>");
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    std::error_code ec;
+    if (e.is_symlink(ec)) {
+      t[e.path().string()] = "<link to " + fs::read_symlink(e.path(), ec).string() + ">";
+    } else {
+      t[e.path().string()] = e.is_regular_file(ec) ? Slurp(e.path()) : std::string(e.is_directory(ec) ? "<dir>" : "<special>");
+    }
+  }
   return t;
 }
 
@@ -364,6 +386,13 @@ void MakeGenerated(const fs::path& in, const fs::path& gen) {
   fs::create_directories(gen / "outside_sweep");
   fs::remove_all(gen / "sweep_resume_run_link" / "runs" / "run_0000");
   fs::create_directory_symlink(gen / "outside_sweep", gen / "sweep_resume_run_link" / "runs" / "run_0000");
+  fs::create_directory_symlink(gen / "loop", gen / "loop");
+  fs::copy(in / "folder_view_sweep", gen / "view_sweep_stopped", fs::copy_options::recursive);
+  fs::remove(gen / "view_sweep_stopped" / "results.csv");
+  fs::copy(in / "folder_ok", gen / "sweep_resume_run_is_a_file", fs::copy_options::recursive);
+  fs::remove_all(gen / "sweep_resume_run_is_a_file" / "runs" / "run_0000");
+  WriteFile(gen / "sweep_resume_run_is_a_file" / "runs" / "run_0000", "not a folder\n");
+  fs::create_directories(gen / "run_view_page_is_a_folder" / "replay.html" / "x");
   Damaged(in, gen, run, "view_series_short_row", "timeseries.csv", ",0\n0.02,", "\n0.02,");
   Damaged(in, gen, run, "view_series_no_time", "timeseries.csv", "time_s,", "t_s,");
   Damaged(in, gen, run, "view_series_time_backwards", "timeseries.csv", "\n0.04,", "\n0.01,");

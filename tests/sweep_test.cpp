@@ -153,7 +153,7 @@ parameters:
   - key: block.mass_kg
     values: [0.5, 0.6]
 )");
-  const fs::path out = work / "out";
+  const fs::path out = work / "o'ut";   // a quote in the path: command.txt still re-runs
   ASSERT_EQ(Tethersim({"sweep", spec.string(), "--out", out.string(), "--jobs", "2"}), 0);
   const std::string results = Slurp(out / "results.csv");
   EXPECT_NE(results.find("\nrun_0000,0.5,ok,"), std::string::npos) << results;
@@ -161,6 +161,9 @@ parameters:
   const std::string command = Slurp(out / "runs" / "run_0000" / "command.txt");
   EXPECT_NE(command.find("'--as' '" + fs::absolute(work / "scenes" / "l.yaml").lexically_normal().string() + "'"), std::string::npos)
       << command;
+  const std::string series = Slurp(out / "runs" / "run_0000" / "timeseries.csv");
+  ASSERT_EQ(std::system(("sh \"" + (out / "runs" / "run_0000" / "command.txt").string() + "\" 2>/dev/null").c_str()), 0);
+  EXPECT_EQ(Slurp(out / "runs" / "run_0000" / "timeseries.csv"), series);
   const std::string summary = Slurp(out / "runs" / "run_0000" / "summary.json");
   EXPECT_NE(summary.find("\"source\": \"" + fs::absolute(work / "scenes" / "l.yaml").lexically_normal().string() + "\""),
             std::string::npos) << summary.substr(0, 300);
@@ -200,6 +203,9 @@ TEST(Sweep, ShardsMergeToTheSingleMachineResults) {
                  (work / "merged").string()}),
             0);
   EXPECT_EQ(Deterministic(work / "merged" / "results.csv"), Deterministic(work / "all" / "results.csv"));
+  // The merged folder (results.csv, no runs/) is viewed as an index.
+  ASSERT_EQ(Tethersim({"view", (work / "merged").string()}), 0);
+  EXPECT_TRUE(fs::exists(work / "merged" / "index.html"));
   // Shard 1/3 alone holds runs 0, 3, 6.
   const std::string s1 = Slurp(work / "s1" / "results.csv");
   EXPECT_NE(s1.find("run_0003"), std::string::npos);

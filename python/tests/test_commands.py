@@ -117,11 +117,19 @@ def test_command_names_and_indices_are_checked(tmp_path):
         sim.set_wheel_speeds(2 ** 100, 1, 1)
     with pytest.raises(tethersim.InputError, match="run: until: is more than 1000000000 time steps"):
         sim.run(until=1e300)
+    with pytest.raises(TypeError, match="until must be a time in seconds"):
+        sim.run(until="1")
+    with pytest.raises(TypeError, match="not bool"):
+        sim.run(until=True)
+    with pytest.raises(tethersim.InputError, match="run: out .*holds a NUL byte"):
+        sim.run(out=str(tmp_path / "a\0b"))
     # A refused command leaves the run as it was: not driven from Python.
     with pytest.raises(tethersim.InputError, match="set_far_end_force: .*not a force end"):
         sim.set_far_end_force("tether1", [1, 0, 0])
     assert sim.run(until=0.01, out=tmp_path / "run")["complete"]
     assert json.loads(read(tmp_path / "run" / "summary.json"))["driven_from_outside"] == ""
+    with pytest.raises(tethersim.InputError, match="run: until: is before the simulation's time"):
+        sim.run(until=0.005)
 
 
 def test_the_errors_share_one_base():

@@ -79,6 +79,13 @@ def test_special_files_and_output_paths_are_refused_before_any_work(tmp_path):
     with pytest.raises(tethersim.InputError, match="cannot create the folder"):
         sim.run(out=str(blocker / "under"))
     assert sim.steps == 0 and blocker.read_text() == "x"
+    # A path as bytes is the file's name; "" and a NUL byte name no file.
+    s = tethersim.load(os.fsencode(scene("scenarios/passive.yaml")))
+    assert s.name == "passive"
+    with pytest.raises(tethersim.InputError, match="an empty path names no file"):
+        tethersim.load("")
+    with pytest.raises(tethersim.InputError, match="the path holds a NUL byte"):
+        tethersim.load(scene("scenarios/passive.yaml") + "\0.other")
 
 
 def test_an_infeasible_task_is_refused_as_the_cli_refuses_it():

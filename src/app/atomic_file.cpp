@@ -14,7 +14,8 @@ namespace tethersim {
 namespace {
 std::string TempName(const std::string& path) {
   std::filesystem::path p(path);
-  return (p.parent_path() / ("." + p.filename().string() + ".tmp-" + std::to_string(::getpid()))).string();
+  // The name cut to 200 bytes, so that the temporary name stays under NAME_MAX.
+  return (p.parent_path() / ("." + p.filename().string().substr(0, 200) + ".tmp-" + std::to_string(::getpid()))).string();
 }
 [[noreturn]] void Fail(const std::string& what, const std::string& path) {
   throw std::runtime_error(what + " " + path + ": " + std::strerror(errno));

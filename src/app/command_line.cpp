@@ -31,7 +31,7 @@ CommandLine ParseCommandLine(int argc, const char* const* argv) {
   app.set_version_flag("--version", VersionLine(), "print tethersim's version, commit, Bullet's version and the compiler");
 
   auto* run_cmd = app.add_subcommand("run", "run a scenario headless; with no file, the embedded default");
-  run_cmd->add_option("scenario", cl.run.scenario_path, "scenario YAML file");
+  auto* run_file = run_cmd->add_option("scenario", cl.run.scenario_path, "scenario YAML file");
   // One value per --set, so that a scenario file after it stays the positional.
   run_cmd->add_option("--set", cl.run.overrides, "override a key, e.g. --set block.mass_kg=0.2 (repeatable)")
       ->allow_extra_args(false);
@@ -52,14 +52,14 @@ CommandLine ParseCommandLine(int argc, const char* const* argv) {
 
   auto* analyze_cmd = app.add_subcommand(
       "analyze", "which motions the tethers can produce from the scenario's start (exit 4 if its task cannot be done)");
-  analyze_cmd->add_option("scenario", cl.analyze_path, "scenario YAML file (default: the embedded default)");
+  auto* analyze_file = analyze_cmd->add_option("scenario", cl.analyze_path, "scenario YAML file (default: the embedded default)");
   analyze_cmd->add_option("--set", cl.analyze_overrides, "override a key (repeatable)")->allow_extra_args(false);
 
   auto* plan_cmd = app.add_subcommand(
       "plan-attachments",
       "propose tether attachment points and robot starts for the scenario's task, and write a scenario that runs it "
       "(exit 4 if no feasible set is found)");
-  plan_cmd->add_option("scenario", cl.plan.scenario_path, "scenario YAML file (default: the embedded default)");
+  auto* plan_file = plan_cmd->add_option("scenario", cl.plan.scenario_path, "scenario YAML file (default: the embedded default)");
   plan_cmd->add_option("--set", cl.plan.overrides, "override a key, e.g. --set plan.robots=3 (repeatable)")
       ->allow_extra_args(false);
   auto* plan_out = plan_cmd->add_option("--out", cl.plan.out_path, "the scenario file to write")->required();
@@ -92,6 +92,7 @@ CommandLine ParseCommandLine(int argc, const char* const* argv) {
   }
   if (*run_cmd) {
     cl.command = Subcommand::kRun;
+    RejectEmpty(run_file, cl.run.scenario_path, "file");
     RejectEmpty(run_out, cl.run.out_dir, "folder");
     if (run_cmd->count("--as") > 0 && cl.run.scenario_as.empty()) throw InputError(Origin{"--as ''", 0, 0}, "", "names no file");
     if (cl.quiet) cl.run.progress = false;
@@ -105,8 +106,10 @@ CommandLine ParseCommandLine(int argc, const char* const* argv) {
     cl.command = Subcommand::kSchema;
   } else if (*analyze_cmd) {
     cl.command = Subcommand::kAnalyze;
+    RejectEmpty(analyze_file, cl.analyze_path, "file");
   } else if (*plan_cmd) {
     cl.command = Subcommand::kPlanAttachments;
+    RejectEmpty(plan_file, cl.plan.scenario_path, "file");
     RejectEmpty(plan_out, cl.plan.out_path, "file");
   } else if (*sweep_cmd) {
     cl.command = Subcommand::kSweep;

@@ -27,7 +27,10 @@ Json ParseJson(const std::string& text, const std::string& file) {
     const auto colon = why.find(": ", why.find("parse error"));
     if (colon != std::string::npos && why.find("parse error") != std::string::npos) why = why.substr(colon + 2);
     throw InputError(Origin{file, line, col}, "", "invalid JSON: " + why);
-  } catch (const Json::exception& e) {  // e.g. a number too large for a double
+  } catch (const Json::out_of_range& e) {
+    throw InputError(Origin{file, 0, 0}, "", e.id == 406 ? "invalid JSON: a number is too large for a double"
+                                                         : std::string("invalid JSON: ") + e.what());
+  } catch (const Json::exception& e) {
     throw InputError(Origin{file, 0, 0}, "", std::string("invalid JSON: ") + e.what());
   }
 }

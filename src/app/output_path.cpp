@@ -23,8 +23,11 @@ void CheckWritableFolder(const fs::path& folder, const std::string& option) {
 
 void CheckOutputFolder(const std::string& dir, const std::string& option) {
   if (dir.empty()) Fail(option, "names no folder");
+  if (dir.find('\0') != std::string::npos) Fail(option, "holds a NUL byte");
   std::error_code ec;
   fs::path p = fs::absolute(dir, ec).lexically_normal();
+  if (fs::is_symlink(fs::symlink_status(p, ec)) && !fs::exists(p, ec))
+    Fail(option, "is a symbolic link that leads nowhere (or to itself)");
   if (fs::exists(p, ec)) {
     if (!fs::is_directory(p, ec)) Fail(option, "exists and is not a folder");
     CheckWritableFolder(p, option);
@@ -37,10 +40,15 @@ void CheckOutputFolder(const std::string& dir, const std::string& option) {
 
 void CheckOutputFile(const std::string& file, const std::string& option) {
   if (file.empty()) Fail(option, "names no file");
+  if (file.find('\0') != std::string::npos) Fail(option, "holds a NUL byte");
   std::error_code ec;
   const fs::path p = fs::absolute(file, ec).lexically_normal();
   if (fs::is_directory(p, ec)) Fail(option, "is a folder; name the file to write");
   if (!p.has_filename()) Fail(option, "names no file");
+  if (fs::exists(p, ec) && !fs::is_regular_file(p, ec))
+    Fail(option, "exists and is not a regular file (a device, a FIFO or a socket); name a file to write");
+  if (p.filename().string().size() > kMaxFileNameBytes)
+    Fail(option, "the file's name is longer than " + std::to_string(kMaxFileNameBytes) + " bytes");
   const fs::path parent = p.parent_path();
   if (!fs::is_directory(parent, ec)) Fail(option, "cannot be written: " + parent.string() + " is not a folder");
   CheckWritableFolder(parent, option);

@@ -75,7 +75,7 @@ void CheckRunSummary(const JsonIn& s) {
   if (!complete) s.At("failure").At("message").String();
   double v = 0;
   for (const char* k : {"simulated_s", "wall_s", "real_time_factor"})
-    if (s.At(k).NumberOrNull(&v) && v < 0) s.At(k).Fail("must be 0 or more");
+    if (s.At(k).Number() < 0) s.At(k).Fail("must be 0 or more");
   const JsonIn tethers = s.At("tethers");
   for (std::size_t i = 0; i < tethers.Size(); ++i) {
     const JsonIn t = tethers.At(i);
@@ -92,7 +92,7 @@ void CheckRunSummary(const JsonIn& s) {
 }
 
 void CheckSceneJson(const JsonIn& scene) {
-  scene.At("scenario").String();
+  Name(scene.At("scenario"));
   const JsonIn block = scene.At("block");
   // Runs written before the shapes (tethersim 0.1.0 before be8c2e9) have
   // only size_m and are drawn as a box, as the page does.
@@ -109,8 +109,9 @@ void CheckSceneJson(const JsonIn& scene) {
 
   const JsonIn robot = scene.At("robot");
   Vec(robot.At("chassis_size_m"), 3);
+  for (std::size_t i = 0; i < 3; ++i) Positive(robot.At("chassis_size_m").At(i));
   Vec(robot.At("hitch_m"), 3);
-  for (const char* k : {"chassis_z_m", "wheel_radius_m", "wheel_width_m", "wheelbase_m", "track_m"}) NonNegative(robot.At(k));
+  for (const char* k : {"chassis_z_m", "wheel_radius_m", "wheel_width_m", "wheelbase_m", "track_m"}) Positive(robot.At(k));
 
   const JsonIn robots = scene.At("robots");
   std::set<std::string> names;
@@ -140,6 +141,7 @@ void CheckSceneJson(const JsonIn& scene) {
       if (end.Has("robot_index")) end.At("robot_index").Integer(0, last_robot);
     } else if (type == "path") {
       const JsonIn path = end.At("path_t_s_xyz_m");
+      if (path.Size() == 0) path.Fail("a path needs at least one waypoint");
       for (std::size_t k = 0; k < path.Size(); ++k) Vec(path.At(k), 4);
     }
   }
@@ -253,9 +255,14 @@ void CheckLinkTable(const NumericTable& links, const NumericTable& series, const
   for (std::size_t i = 0; i < tethers.Size(); ++i) {
     const std::string name = tethers.At(i).At("name").String();
     const long long n = tethers.At(i).At("links").Integer(1, kMaxLinks);
-    for (long long k = 0; k <= n; ++k)
-      for (const char* axis : {"_x_m", "_y_m", "_z_m"})
-        NeedFinite(links, name + "_p" + std::to_string(k) + axis, file, "scene.json's tethers need it");
+    for (long long k = 0; k <= n; ++k) {
+      const std::string point = name + "_p" + std::to_string(k);
+      for (const char* axis : {"_x_m", "_y_m", "_z_m"}) NeedFinite(links, point + axis, file, "scene.json's tethers need it");
+      // The page reads a point's y and z right after its x.
+      const std::size_t x = links.index.at(point + "_x_m");
+      if (links.index.at(point + "_y_m") != x + 1 || links.index.at(point + "_z_m") != x + 2)
+        FailAt(file, 1, static_cast<int>(x) + 1, "columns " + ShowValue(point, 60) + "_x_m, _y_m, _z_m must follow each other");
+    }
   }
 }
 

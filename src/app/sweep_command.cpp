@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <stdexcept>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -93,6 +94,13 @@ pid_t Spawn(const std::string& exe, const std::vector<std::string>& args, const 
   return pid;
 }
 
+// a as one shell word: in single quotes, each ' written as '\''.
+std::string ShellQuoted(const std::string& a) {
+  std::string q = "'";
+  for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
 std::string FirstLine(const fs::path& p) {
   std::ifstream in(p);
   std::string line;
@@ -136,7 +144,6 @@ int SweepCommand(const SweepOptions& opt) {
   const fs::path dir = opt.out_dir.empty() ? fs::path("out") / "sweeps" / spec.name : fs::path(opt.out_dir);
   const Origin out_origin{"--out " + dir.string(), 0, 0};
   CheckOutputFolder(dir.string(), out_origin.source);
-  ValidateSweep(spec);
   const Json plan_json = PlanJson(spec);
   const std::string plan_text = plan_json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
   const SweepPlan plan = ParsePlan(plan_text, "the sweep's plan");
@@ -145,16 +152,22 @@ int SweepCommand(const SweepOptions& opt) {
   if (resuming) {
     if (ReadPlan(dir / "plan.json").canonical != plan.canonical)
       throw InputError(out_origin, "", "holds another sweep (its plan.json differs); choose another folder");
-  } else if (fs::exists(dir) && (!fs::is_directory(dir) || !fs::is_empty(dir, ec))) {
+  } else if (fs::exists(dir, ec) && (!fs::is_directory(dir, ec) || !fs::is_empty(dir, ec))) {
     throw InputError(out_origin, "", "exists and is not an empty folder or a sweep folder; choose another folder");
   }
+  ValidateSweep(spec);
 
   std::vector<fs::path> run_dirs;
   std::vector<int> mine, todo;
   for (const SweepRunSpec& r : spec.runs) {
     run_dirs.push_back(dir / "runs" / r.id);
     if (r.index % opt.shard_n != opt.shard_k - 1) continue;
-    if (resuming) InsideFolder(dir, run_dirs.back());   // a run folder of a resumed sweep may be a link
+    if (resuming) {
+      // A run folder of a resumed sweep may be a link, or not a folder at all.
+      InsideFolder(dir, run_dirs.back());
+      if (fs::exists(run_dirs.back(), ec) && !fs::is_directory(run_dirs.back(), ec))
+        throw InputError(Origin{run_dirs.back().string(), 0, 0}, "", "is not a folder (a run folder of the sweep)");
+    }
     mine.push_back(r.index);
     if (!RunDone(run_dirs.back())) {
       todo.push_back(r.index);
@@ -210,12 +223,13 @@ int SweepCommand(const SweepOptions& opt) {
       const SweepRunSpec& r = spec.runs[static_cast<std::size_t>(i)];
       const fs::path rd = run_dirs[static_cast<std::size_t>(i)];
       fs::create_directories(rd, ec);
+      if (ec) throw std::runtime_error("cannot create " + rd.string() + ": " + ec.message());
       std::vector<std::string> args = {"run"};
       if (!base.empty()) args.insert(args.end(), {base, "--as", user_base});
       args.insert(args.end(), {"--quiet", "--out", fs::absolute(rd).string()});
       std::string cmd = opt.self_exe;
       for (const std::string& o : spec.Overrides(r)) args.insert(args.end(), {"--set", o});
-      for (const std::string& a : args) cmd += " '" + a + "'";
+      for (const std::string& a : args) cmd += " " + ShellQuoted(a);
       WriteFileAtomic((rd / "command.txt").string(), cmd + "\n");
       const pid_t pid = Spawn(opt.self_exe, args, rd);
       if (pid < 0) {
@@ -309,6 +323,11 @@ int SweepMergeCommand(const std::vector<std::string>& shard_dirs, const std::str
   if (ec) throw InputError(out_origin, "", "cannot create the folder: " + ec.message());
   WriteFileAtomic((fs::path(out_dir) / "plan.json").string(), plan_text);
   WriteResults(plan, run_dirs, all, out_dir);
+  std::size_t missing = 0;
+  for (const fs::path& d : run_dirs) missing += RunDone(d) ? 0 : 1;
+  if (missing > 0)
+    std::fprintf(stderr, "tethersim: sweep-merge: %zu of %zu runs are in none of the shard folders: their rows say missing\n",
+                 missing, run_dirs.size());
   std::fprintf(stderr, "merged %zu shard folders, %zu runs -> %s\n", shard_dirs.size(), all.size(),
                (fs::path(out_dir) / "results.csv").string().c_str());
   return 0;

@@ -88,7 +88,8 @@ SweepTable ReadSweepTable(const std::filesystem::path& sweep_dir) {
   const std::string results_csv = (sweep_dir / "results.csv").string();
   SweepTable t = ParseSweepTable(ReadInputFile(results_csv, "a sweep's results.csv", kMaxTableBytes), results_csv);
   t.name = std::filesystem::absolute(sweep_dir).lexically_normal().filename().string();
-  if (std::filesystem::exists(sweep_dir / "plan.json")) {
+  std::error_code ec;
+  if (std::filesystem::exists(sweep_dir / "plan.json", ec)) {
     const std::string plan_file = (sweep_dir / "plan.json").string();
     const SweepPlan plan = ReadPlan(plan_file);
     t.name = plan.name;

@@ -72,6 +72,7 @@ int WriteSweep(const fs::path& dir, const PageLibraries& libs, double rate_hz) {
   // rather than held: a sweep's pages together can exceed memory).
   for (std::size_t k = 0; k < runs.size(); ++k)
     if (data[k]) ReplayPage(runs[k], libs, rate_hz);
+  if (!IsFolder(dir / "runs")) spdlog::info("{}: no runs/ folder (a merged sweep): the index has no replays", dir.string());
   for (std::size_t k = 0; k < runs.size(); ++k) {
     if (!data[k]) {
       links.emplace_back();
@@ -96,12 +97,13 @@ PageLibraries LoadPageLibraries(const std::string& js_root) {
           Library(js_root, "dygraphs/dygraph.min.css", "libjs-dygraphs")};
 }
 
-void CheckViewerLibraries(const std::string& js_root) {
+void CheckCanView(const std::string& js_root, const std::string& run_dir) {
   try {
     LoadPageLibraries(js_root);
   } catch (const ViewError& e) {
     throw InputError(Origin{"--view", 0, 0}, "", e.what());
   }
+  CheckPagePath(fs::path(run_dir) / "replay.html");
 }
 
 std::string_view ViewerFile(const std::string& viewer_file) { return ViewerFiles().at(viewer_file); }
@@ -147,11 +149,16 @@ std::string HtmlEscape(const std::string& s) {
 }
 
 std::string ScriptSafe(const std::string& json) {
+  // '<' occurs in JSON text only inside strings, where \u003c is the same
+  // character: no "</script>", "<!--" or "<script" can end or confuse the element.
   std::string out;
   out.reserve(json.size());
-  for (std::size_t i = 0; i < json.size(); ++i) {
-    out += json[i];
-    if (json[i] == '<' && i + 1 < json.size() && json[i + 1] == '/') out += '\\';
+  for (char c : json) {
+    if (c == '<') {
+      out += "\\u003c";
+    } else {
+      out += c;
+    }
   }
   return out;
 }
@@ -160,10 +167,15 @@ int ViewCommand(const ViewOptions& opt) {
   const fs::path dir(opt.dir);
   try {
     if (!IsFolder(dir)) throw ViewError(opt.dir + ": no such folder");
-    const bool sweep = Exists(dir / "results.csv") && IsFolder(dir / "runs");
+    // A sweep folder: results.csv, with runs/ (a sweep's or shard's) or without
+    // (a merged folder: an index with no replays).
+    const bool sweep = Exists(dir / "results.csv");
     const bool run = Exists(dir / "summary.json");
+    if (!sweep && !run && Exists(dir / "plan.json"))
+      throw ViewError(opt.dir + ": a sweep folder without results.csv (the sweep was stopped): run the sweep again to "
+                                "finish it, then view it");
     if (!sweep && !run)
-      throw ViewError(opt.dir + ": neither a run folder (summary.json) nor a sweep folder (results.csv and runs/)");
+      throw ViewError(opt.dir + ": neither a run folder (summary.json) nor a sweep folder (results.csv)");
     if (!(std::isfinite(opt.frame_rate_hz) && opt.frame_rate_hz > 0 && opt.frame_rate_hz <= kMaxFrameRateHz))
       throw InputError(Origin{"--frame-rate", 0, 0}, "", "must be a number above 0 and at most " + std::to_string(static_cast<int>(kMaxFrameRateHz)));
     const PageLibraries libs = LoadPageLibraries(opt.js_root);

@@ -32,7 +32,7 @@ std::string FillTemplate(const std::string& viewer_file, const std::vector<std::
 // An embedded file of viewer/ as it is.
 std::string_view ViewerFile(const std::string& viewer_file);
 std::string HtmlEscape(const std::string& s);
-// JSON text made safe inside a <script> element ("</" written as "<\/").
+// JSON text made safe inside a <script> element (every '<' written as \u003c).
 std::string ScriptSafe(const std::string& json);
 
 // The replay page of a run folder (timeseries.csv or .partial.csv, scene.json,

@@ -29,6 +29,7 @@ const char* KindOf(mode_t mode) {
 void CheckRegularFile(const std::string& path, const std::string& what) {
   const Origin where{path, 0, 0};
   if (path.empty()) throw InputError(Origin{"''", 0, 0}, "", "an empty path names no file");
+  if (path.find('\0') != std::string::npos) throw InputError(where, "", "the path holds a NUL byte");
   struct stat st{};
   if (::stat(path.c_str(), &st) != 0) throw InputError(where, "", std::string("cannot open: ") + std::strerror(errno));
   if (S_ISDIR(st.st_mode)) throw InputError(where, "", "is a folder, not " + what);

@@ -268,6 +268,15 @@ class ReadVisitor : public FieldVisitor {
   KeyPath prefix_;
 };
 
+// Names that begin timeseries.csv's own columns (block_x_m, pivot_x_m,
+// support_x_m, control_status, time_s): a robot or tether so named would
+// write a column twice.
+bool ReservedName(const std::string& name) {
+  for (const char* r : {"block", "pivot", "support", "control", "time"})
+    if (name == r) return true;
+  return false;
+}
+
 // Checks of one list item's names and references that the declaration's
 // ranges cannot express.
 void CheckNames(const Reader& r, Scenario& s) {
@@ -275,6 +284,8 @@ void CheckNames(const Reader& r, Scenario& s) {
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
     const std::string& name = s.robots[i].name;
     if (const std::string why = NameProblem(name); !why.empty()) r.FailAt(Item("robots", i, {"name"}), why);
+    if (ReservedName(name))
+      r.FailAt(Item("robots", i, {"name"}), "'" + name + "' is reserved: timeseries.csv's own columns begin with it (block, pivot, support, control, time)");
     if (!robot_index.emplace(name, static_cast<int>(i)).second)
       r.FailAt(Item("robots", i, {"name"}), "duplicate robot name '" + name + "'");
   }
@@ -283,6 +294,8 @@ void CheckNames(const Reader& r, Scenario& s) {
   for (std::size_t i = 0; i < s.tethers.size(); ++i) {
     TetherSpec& ts = s.tethers[i];
     if (const std::string why = NameProblem(ts.name); !why.empty()) r.FailAt(Item("tethers", i, {"name"}), why);
+    if (ReservedName(ts.name))
+      r.FailAt(Item("tethers", i, {"name"}), "'" + ts.name + "' is reserved: timeseries.csv's own columns begin with it (block, pivot, support, control, time)");
     if (!tether_names.insert(ts.name).second)
       r.FailAt(Item("tethers", i, {"name"}), "duplicate tether name '" + ts.name + "'");
     TetherEnd& e = ts.end;

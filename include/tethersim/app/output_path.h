@@ -2,10 +2,15 @@
 // a long plan, sweep or run does not end in an error it could have had first.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 
 namespace tethersim {
+
+// The longest file name written (Linux's NAME_MAX less room for the
+// temporary name's suffix).
+constexpr std::size_t kMaxFileNameBytes = 240;
 
 // Throws InputError (origin `option`, e.g. "--out results") unless dir is an
 // existing folder or can be created: the nearest existing path above it must

@@ -22,7 +22,8 @@ struct ViewOptions {
 int ViewCommand(const ViewOptions& opt);
 
 // Throws InputError if the viewer's JavaScript libraries are not under
-// js_root: what `run --view` checks before it runs.
-void CheckViewerLibraries(const std::string& js_root);
+// js_root or a folder stands where run_dir's replay.html goes: what `run
+// --view` checks before it runs.
+void CheckCanView(const std::string& js_root, const std::string& run_dir);
 
 }  // namespace tethersim
