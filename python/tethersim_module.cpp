@@ -382,6 +382,9 @@ py::dict ResultDict(const RunResult& r) {
   return d;
 }
 
+// The highest seed (the key seed's range: integers a double holds exactly).
+constexpr std::uint64_t kMaxSeed = 9007199254740992ULL;
+
 // The most time steps run(until=...) runs (a week of simulated time at the
 // default 1 ms step): a longer run is an argument error, not an overflow.
 constexpr double kMaxRunSteps = 1e9;
@@ -548,6 +551,27 @@ PYBIND11_MODULE(tethersim, m) {
   py::class_<PySimulation>(m, "Simulation",
                            "One simulation of a scenario: its own world, built-in controllers and metrics.")
       .def(py::init<const PyScenario&>(), py::arg("scenario"))
+      .def("reset", [](PySimulation& p, const py::object& seed) {
+             const InUse in_use(p);
+             Scenario s = p.sim->scenario();
+             std::vector<std::string> overrides = p.overrides;
+             if (!seed.is_none()) {
+               if (!py::isinstance<py::int_>(seed) || py::isinstance<py::bool_>(seed))
+                 throw py::type_error("reset: seed must be an int or None, not " +
+                                      py::str(py::type::of(seed).attr("__name__")).cast<std::string>());
+               const py::int_ n = py::reinterpret_borrow<py::int_>(seed);
+               if (n < py::int_(0) || n > py::int_(kMaxSeed))
+                 BadArgument("reset", "seed", "must be a whole number from 0 to " + std::to_string(kMaxSeed) + " (the key seed's range)");
+               s.seed = n.cast<std::uint64_t>();
+               overrides.push_back("seed=" + std::to_string(s.seed));
+             }
+             p.sim = std::make_unique<Simulation>(s);
+             p.overrides = overrides;
+             p.outside.clear();
+           }, py::arg("seed") = py::none(),
+           "Starts the simulation again from the scenario's start: a new world, controllers and metrics, nothing\n"
+           "of the earlier steps or commands kept. With seed, the sensor noise generator's seed (the key seed) is\n"
+           "replaced; without, the scenario's seed gives the same run again, step for step.")
       .def_property_readonly("time", [](const PySimulation& p) { return p.sim->world().time_s(); }, "simulated time [s]")
       .def_property_readonly("steps", [](const PySimulation& p) { return p.sim->world().steps(); })
       .def_property_readonly("time_step", [](const PySimulation& p) { return p.sim->world().time_step_s(); }, "[s]")

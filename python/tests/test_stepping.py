@@ -191,3 +191,29 @@ def test_one_simulation_is_used_by_one_thread_at_a_time():
     t.join()
     assert errors == ["this Simulation is in use by another thread"]
     sim.state()   # free again once run() returned
+
+
+def test_reset_starts_again_and_a_seed_changes_the_noise(tmp_path):
+    s = tethersim.load(scene("scenarios/default.yaml"), ["duration_s=0.3", "sensor.noise_std_N=0.02", "seed=3"])
+    sim = tethersim.Simulation(s)
+    sim.run(until=0.2)
+    first = sim.row()
+    sim.set_wheel_speeds("robot1", 1.0, 1.0)
+    sim.reset()
+    assert sim.steps == 0 and sim.time == 0.0 and sim.uses_builtin("robot1")
+    sim.run(until=0.2)
+    assert sim.row() == first   # the same scenario and seed: the same run
+    sim.reset(seed=4)
+    sim.run(until=0.2)
+    again = sim.row()
+    assert again["time_s"] == first["time_s"] and again["tether1_tension_N"] != first["tether1_tension_N"]
+    # The seed is the run's: its folder says so and its resolved scenario repeats it.
+    sim.reset(seed=4)
+    sim.run(out=tmp_path / "seeded")
+    assert "seed: 4" in (tmp_path / "seeded" / "resolved_scenario.yaml").read_text()
+    assert "seed=4" in json.loads(read(tmp_path / "seeded" / "summary.json"))["overrides"]
+    with pytest.raises(tethersim.InputError, match="reset: seed: must be a whole number from 0"):
+        sim.reset(seed=-1)
+    with pytest.raises(TypeError, match="seed must be an int"):
+        sim.reset(seed=1.5)
+
