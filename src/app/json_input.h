@@ -36,7 +36,6 @@ class JsonIn {
   std::size_t Size() const;
 
   bool IsNull() const { return v_->is_null(); }
-  bool IsObject() const { return v_->is_object(); }
   void RequireObject() const;
   double Number() const;
   // A finite number, or null (the writer's form of a value that was not finite).
