@@ -382,9 +382,6 @@ py::dict ResultDict(const RunResult& r) {
   return d;
 }
 
-// The highest seed (the key seed's range: integers a double holds exactly).
-constexpr std::uint64_t kMaxSeed = 9007199254740992ULL;
-
 // The most time steps run(until=...) runs (a week of simulated time at the
 // default 1 ms step): a longer run is an argument error, not an overflow.
 constexpr double kMaxRunSteps = 1e9;
@@ -560,8 +557,9 @@ PYBIND11_MODULE(tethersim, m) {
                  throw py::type_error("reset: seed must be an int or None, not " +
                                       py::str(py::type::of(seed).attr("__name__")).cast<std::string>());
                const py::int_ n = py::reinterpret_borrow<py::int_>(seed);
-               if (n < py::int_(0) || n > py::int_(kMaxSeed))
-                 BadArgument("reset", "seed", "must be a whole number from 0 to " + std::to_string(kMaxSeed) + " (the key seed's range)");
+               const auto max_seed = static_cast<std::uint64_t>(FindKey("seed")->max);   // the key seed's range
+               if (n < py::int_(0) || n > py::int_(max_seed))
+                 BadArgument("reset", "seed", "must be a whole number from 0 to " + std::to_string(max_seed) + " (the key seed's range)");
                s.seed = n.cast<std::uint64_t>();
                overrides.push_back("seed=" + std::to_string(s.seed));
              }

@@ -4,7 +4,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -98,9 +97,7 @@ CommandLine ParseCommandLine(int argc, const char* const* argv) {
     if (cl.quiet) cl.run.progress = false;
   } else if (*view_cmd) {
     cl.command = Subcommand::kView;
-    if (!(std::isfinite(cl.view.frame_rate_hz) && cl.view.frame_rate_hz > 0 && cl.view.frame_rate_hz <= kMaxFrameRateHz))
-      throw InputError(Origin{"--frame-rate", 0, 0}, "",
-                       "must be a number above 0 and at most " + std::to_string(static_cast<int>(kMaxFrameRateHz)));
+    CheckFrameRate(cl.view.frame_rate_hz);
     RejectEmpty(js_root, cl.view.js_root, "folder");
   } else if (*schema_cmd) {
     cl.command = Subcommand::kSchema;

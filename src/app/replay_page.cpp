@@ -42,11 +42,6 @@ std::string Pack(const NumericTable& t, const std::vector<std::size_t>& keep) {
   return s;
 }
 
-bool Exists(const fs::path& p) {
-  std::error_code ec;
-  return fs::exists(p, ec);
-}
-
 fs::path Either(const fs::path& dir, const char* whole, const char* partial) {
   return Exists(dir / whole) ? dir / whole : dir / partial;
 }

@@ -8,6 +8,7 @@
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/input_file.h"
 #include "tethersim/scenario/name_rule.h"
+#include "tethersim/scenario/schema.h"
 
 namespace tethersim {
 namespace {
@@ -62,6 +63,9 @@ void Parts(const JsonIn& parts) {
     }
   }
 }
+
+// The most links a tether in scene.json may have: tether.links' range.
+long long MaxLinks() { return static_cast<long long>(FindKey("tether.links")->max); }
 
 [[noreturn]] void FailAt(const std::string& file, int line, int column, const std::string& problem) {
   throw InputError(Origin{file, line, column}, "", problem);
@@ -125,7 +129,7 @@ void CheckSceneJson(const JsonIn& scene) {
     const JsonIn t = tethers.At(i);
     if (!tether_names.insert(Name(t.At("name"))).second) t.At("name").Fail("appears twice");
     Positive(t.At("length_m"));
-    t.At("links").Integer(1, kMaxLinks);
+    t.At("links").Integer(1, MaxLinks());
     NonNegative(t.At("radius_m"));
     Vec(t.At("block_point_m"), 3);
     const JsonIn end = t.At("end");
@@ -254,7 +258,7 @@ void CheckLinkTable(const NumericTable& links, const NumericTable& series, const
   const JsonIn tethers = scene.At("tethers");
   for (std::size_t i = 0; i < tethers.Size(); ++i) {
     const std::string name = tethers.At(i).At("name").String();
-    const long long n = tethers.At(i).At("links").Integer(1, kMaxLinks);
+    const long long n = tethers.At(i).At("links").Integer(1, MaxLinks());
     for (long long k = 0; k <= n; ++k) {
       const std::string point = name + "_p" + std::to_string(k);
       for (const char* axis : {"_x_m", "_y_m", "_z_m"}) NeedFinite(links, point + axis, file, "scene.json's tethers need it");

@@ -17,8 +17,6 @@ namespace tethersim {
 // writes about 13 MB; the page holds every kept frame in memory).
 constexpr std::size_t kMaxTableBytes = std::size_t{1} << 30;
 
-// The most links a tether in scene.json may have (tether.links' range).
-constexpr long long kMaxLinks = 1000;
 
 // The keys of summary.json that sweep-merge and the replay page read: types
 // and ranges as RunSummaryJson writes them.

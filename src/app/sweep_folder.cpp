@@ -53,8 +53,8 @@ SweepPlan ParsePlan(const std::string& text, const std::string& file) {
   SweepPlan p;
   p.name = in.At("name").String();
   if (const std::string why = NameProblem(p.name); !why.empty()) in.At("name").Fail(why);
-  in.At("scenario").String();
-  Strings(in.At("set"));
+  p.scenario = in.At("scenario").String();
+  p.fixed = Strings(in.At("set"));
   p.keys = Strings(in.At("keys"));
   const JsonIn runs = in.At("runs");
   std::set<std::string> ids;

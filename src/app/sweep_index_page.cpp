@@ -90,12 +90,10 @@ SweepTable ReadSweepTable(const std::filesystem::path& sweep_dir) {
   t.name = std::filesystem::absolute(sweep_dir).lexically_normal().filename().string();
   std::error_code ec;
   if (std::filesystem::exists(sweep_dir / "plan.json", ec)) {
-    const std::string plan_file = (sweep_dir / "plan.json").string();
-    const SweepPlan plan = ReadPlan(plan_file);
+    const SweepPlan plan = ReadPlan(sweep_dir / "plan.json");
     t.name = plan.name;
-    const Json j = ParseJson(ReadInputFile(plan_file, "a sweep plan"), plan_file);
-    t.scenario = j.at("scenario").get<std::string>();
-    t.fixed = j.at("set").get<std::vector<std::string>>();
+    t.scenario = plan.scenario;
+    t.fixed = plan.fixed;
   }
   return t;
 }

@@ -23,12 +23,8 @@ const std::map<std::string, std::string_view>& ViewerFiles();   // generated fro
 namespace {
 namespace fs = std::filesystem;
 
-// The filesystem's answers without its exceptions (a name too long, a folder
+// The filesystem's answer without its exceptions (a name too long, a folder
 // that may not be read): false.
-bool Exists(const fs::path& p) {
-  std::error_code ec;
-  return fs::exists(p, ec);
-}
 bool IsFolder(const fs::path& p) {
   std::error_code ec;
   return fs::is_directory(p, ec);
@@ -97,6 +93,12 @@ PageLibraries LoadPageLibraries(const std::string& js_root) {
           Library(js_root, "dygraphs/dygraph.min.css", "libjs-dygraphs")};
 }
 
+void CheckFrameRate(double frame_rate_hz) {
+  if (!(std::isfinite(frame_rate_hz) && frame_rate_hz > 0 && frame_rate_hz <= kMaxFrameRateHz))
+    throw InputError(Origin{"--frame-rate", 0, 0}, "",
+                     "must be a number above 0 and at most " + std::to_string(static_cast<int>(kMaxFrameRateHz)));
+}
+
 void CheckCanView(const std::string& js_root, const std::string& run_dir) {
   try {
     LoadPageLibraries(js_root);
@@ -104,6 +106,11 @@ void CheckCanView(const std::string& js_root, const std::string& run_dir) {
     throw InputError(Origin{"--view", 0, 0}, "", e.what());
   }
   CheckPagePath(fs::path(run_dir) / "replay.html");
+}
+
+bool Exists(const fs::path& p) {
+  std::error_code ec;
+  return fs::exists(p, ec);
 }
 
 std::string_view ViewerFile(const std::string& viewer_file) { return ViewerFiles().at(viewer_file); }
@@ -176,8 +183,7 @@ int ViewCommand(const ViewOptions& opt) {
                                 "finish it, then view it");
     if (!sweep && !run)
       throw ViewError(opt.dir + ": neither a run folder (summary.json) nor a sweep folder (results.csv)");
-    if (!(std::isfinite(opt.frame_rate_hz) && opt.frame_rate_hz > 0 && opt.frame_rate_hz <= kMaxFrameRateHz))
-      throw InputError(Origin{"--frame-rate", 0, 0}, "", "must be a number above 0 and at most " + std::to_string(static_cast<int>(kMaxFrameRateHz)));
+    CheckFrameRate(opt.frame_rate_hz);
     const PageLibraries libs = LoadPageLibraries(opt.js_root);
     if (sweep) return WriteSweep(dir, libs, opt.frame_rate_hz);
     const fs::path page = dir / "replay.html";

@@ -32,6 +32,9 @@ std::string FillTemplate(const std::string& viewer_file, const std::vector<std::
 // An embedded file of viewer/ as it is.
 std::string_view ViewerFile(const std::string& viewer_file);
 std::string HtmlEscape(const std::string& s);
+// Whether p exists; false too where the file system cannot say (a name too
+// long, a folder that may not be read, a loop of links).
+bool Exists(const std::filesystem::path& p);
 // JSON text made safe inside a <script> element (every '<' written as \u003c).
 std::string ScriptSafe(const std::string& json);
 

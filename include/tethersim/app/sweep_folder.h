@@ -15,6 +15,8 @@ struct SweepPlan {
     std::vector<std::string> values;  // one per key
   };
   std::string name;
+  std::string scenario;               // the base scenario file ("" = the embedded default)
+  std::vector<std::string> fixed;     // the sweep's fixed overrides (its set)
   std::vector<std::string> keys;
   std::vector<Run> runs;
   std::string canonical;              // the JSON re-dumped compactly, for comparing plans

@@ -21,6 +21,10 @@ struct ViewOptions {
 // Exit status: 0 written, 2 bad input (no such run or sweep, a library missing), 1 I/O.
 int ViewCommand(const ViewOptions& opt);
 
+// Throws InputError unless frame_rate_hz is finite, above 0 and at most
+// kMaxFrameRateHz (--frame-rate).
+void CheckFrameRate(double frame_rate_hz);
+
 // Throws InputError if the viewer's JavaScript libraries are not under
 // js_root or a folder stands where run_dir's replay.html goes: what `run
 // --view` checks before it runs.
