@@ -59,4 +59,12 @@ TEST(AtomicFile, APlantedLinkAtTheTemporaryNameIsNotFollowed) {
   fs::remove_all(dir);
 }
 
+TEST(AtomicFile, AKilledWritersTemporaryNameIsKnown) {
+  EXPECT_TRUE(tethersim::IsOthersTemporaryName(".timeseries.csv.tmp-1"));
+  EXPECT_FALSE(tethersim::IsOthersTemporaryName(".timeseries.csv.tmp-" + std::to_string(::getpid())));
+  EXPECT_FALSE(tethersim::IsOthersTemporaryName("timeseries.csv.tmp-1"));
+  EXPECT_FALSE(tethersim::IsOthersTemporaryName(".timeseries.csv.tmp-"));
+  EXPECT_FALSE(tethersim::IsOthersTemporaryName(".notes.tmp-12x"));
+}
+
 }  // namespace

@@ -210,9 +210,13 @@ TEST(Cli, ViewReadsEveryKindOfRunFolderTethersimWrites) {
   // old page with them until `view` writes the new one.
   const fs::path first = work / "run0";
   ASSERT_TRUE(fs::exists(first / "tether_links.csv"));
+  std::ofstream(first / ".timeseries.csv.tmp-1") << "a killed run's";   // pid 1 is never a run's
+  std::ofstream(first / "block_mesh.stl") << "an earlier run's mesh";
   ASSERT_EQ(Tethersim("run --quiet --set duration_s=0.2 --out " + first.string()).status, 0);
   EXPECT_FALSE(fs::exists(first / "tether_links.csv"));
   EXPECT_FALSE(fs::exists(first / "replay.html"));
+  EXPECT_FALSE(fs::exists(first / ".timeseries.csv.tmp-1"));
+  EXPECT_FALSE(fs::exists(first / "block_mesh.stl"));
   const Result v = Tethersim("view " + first.string());
   EXPECT_EQ(v.status, 0) << v.err;
   fs::remove_all(work);

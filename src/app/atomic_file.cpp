@@ -80,6 +80,13 @@ void CommitTogether(const std::vector<std::pair<AtomicFile*, std::string>>& file
   }
 }
 
+bool IsOthersTemporaryName(const std::string& name) {
+  const std::size_t tmp = name.rfind(".tmp-");
+  return name.size() > 1 && name[0] == '.' && tmp != std::string::npos && tmp + 5 < name.size() &&
+         name.find_first_not_of("0123456789", tmp + 5) == std::string::npos &&
+         name.compare(tmp + 5, std::string::npos, std::to_string(::getpid())) != 0;
+}
+
 void WriteFileAtomic(const std::string& path, const std::string& text) {
   AtomicFile f(path);
   f.Write(text);

@@ -222,15 +222,10 @@ RunResult RunToFolder(Simulation& sim, const TaskFeasibility& feasibility, const
     fs::remove(fs::path(dir) / stale, ec);
   // An earlier run's mesh copy of another format, and the temporary files of
   // a run that was killed (".<name>.tmp-<pid>", never this process's).
-  const std::string own_tmp = ".tmp-" + std::to_string(::getpid());
   std::vector<fs::path> leftovers;
   for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
-    const bool old_mesh = name.rfind("block_mesh.", 0) == 0 && name != mesh_copy;
-    const std::size_t tmp = name.rfind(".tmp-");
-    const bool old_tmp = name.size() > 1 && name[0] == '.' && tmp != std::string::npos &&
-                         name.find_first_not_of("0123456789", tmp + 5) == std::string::npos && name.compare(tmp, std::string::npos, own_tmp) != 0;
-    if (old_mesh || old_tmp) leftovers.push_back(e.path());
+    if ((name.rfind("block_mesh.", 0) == 0 && name != mesh_copy) || IsOthersTemporaryName(name)) leftovers.push_back(e.path());
   }
   for (const fs::path& p : leftovers) fs::remove(p, ec);
   // The tables, the scene and the summary appear together or not at all.

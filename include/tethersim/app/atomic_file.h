@@ -9,6 +9,11 @@
 
 namespace tethersim {
 
+// Whether file_name is the temporary name of a file another process was
+// writing (".<name>.tmp-<pid>", the pid not this process's): what a killed
+// run leaves behind.
+bool IsOthersTemporaryName(const std::string& file_name);
+
 // Writes text to path atomically. Throws std::runtime_error on failure.
 void WriteFileAtomic(const std::string& path, const std::string& text);
 
