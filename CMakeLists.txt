@@ -182,6 +182,7 @@ add_custom_target(tethersim_git_commit
   COMMENT "" VERBATIM)
 add_dependencies(tethersim_app tethersim_git_commit)
 target_include_directories(tethersim_app PUBLIC include PRIVATE ${CMAKE_BINARY_DIR}/generated)
+# The version is the project() line's, here and in the packages (cmake/install.cmake).
 target_compile_definitions(tethersim_app PRIVATE TETHERSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tethersim_app PUBLIC tethersim_world tethersim_control
   PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog CLI11::CLI11)
@@ -200,11 +201,26 @@ endif()
 option(TETHERSIM_BUILD_PYTHON "Build the Python module (needs pybind11)" ${TETHERSIM_PYTHON_DEFAULT})
 if(TETHERSIM_BUILD_PYTHON)
   find_package(pybind11 CONFIG REQUIRED)
+  # A package: tethersim/__init__.py over the extension tethersim._tethersim,
+  # with its type stubs (PEP 561), laid out in build/python as installed.
   pybind11_add_module(tethersim_python python/tethersim_module.cpp)
-  set_target_properties(tethersim_python PROPERTIES OUTPUT_NAME tethersim
-                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+  set_target_properties(tethersim_python PROPERTIES OUTPUT_NAME _tethersim
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/tethersim)
   target_link_libraries(tethersim_python PRIVATE tethersim_app)
+  set(TETHERSIM_PYTHON_FILES python/tethersim/__init__.py python/tethersim/__init__.pyi python/tethersim/py.typed)
+  set(TETHERSIM_PYTHON_COPIES)
+  foreach(f ${TETHERSIM_PYTHON_FILES})
+    get_filename_component(name ${f} NAME)
+    add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/python/tethersim/${name}
+                       COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURCE_DIR}/${f} ${CMAKE_BINARY_DIR}/python/tethersim/${name}
+                       DEPENDS ${CMAKE_SOURCE_DIR}/${f})
+    list(APPEND TETHERSIM_PYTHON_COPIES ${CMAKE_BINARY_DIR}/python/tethersim/${name})
+  endforeach()
+  add_custom_target(tethersim_python_files ALL DEPENDS ${TETHERSIM_PYTHON_COPIES})
+  add_dependencies(tethersim_python tethersim_python_files)
 endif()
+
+include(cmake/install.cmake)
 
 if(TETHERSIM_BUILD_TESTS)
   enable_testing()

@@ -420,7 +420,7 @@ void Command(PySimulation& p, const char* command, F apply) {
 }  // namespace
 }  // namespace tethersim
 
-PYBIND11_MODULE(tethersim, m) {
+PYBIND11_MODULE(_tethersim, m) {
   using namespace tethersim;
   m.doc() = "tethersim: robots pulling a block through tethers (Bullet), stepped and commanded from Python";
   m.attr("__version__") = GetBuildInfo().version;

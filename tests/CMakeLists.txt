@@ -95,9 +95,14 @@ if(TETHERSIM_BUILD_PYTHON)
     add_test(NAME Python.${case}
              COMMAND ${TETHERSIM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/python/tests/test_${case}.py)
     set_tests_properties(Python.${case} PROPERTIES LABELS python TIMEOUT 600
-      ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:tethersim_python>;TETHERSIM_BINARY=$<TARGET_FILE:tethersim>;PYTHONDONTWRITEBYTECODE=1")
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;TETHERSIM_BINARY=$<TARGET_FILE:tethersim>;PYTHONDONTWRITEBYTECODE=1")
   endforeach()
 endif()
+# Installed as a user installs it: cmake --install into a fresh prefix, then
+# the CLI, the Python module and examples/cpp against the CMake package
+# (scripts/package_test.sh; CI also builds and installs the .deb).
+add_test(NAME Install.prefix COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/package_test.sh --prefix ${CMAKE_BINARY_DIR})
+set_tests_properties(Install.prefix PROPERTIES LABELS install TIMEOUT 900)
 # The report's experiments with winches, a mixed team and a 1 kg block (`winch`).
 tethersim_scene_test(winch_scenes_test LABEL winch FILTER "Winch*-*KnownFailing*" KNOWN "*KnownFailing*")
 
