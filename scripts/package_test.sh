@@ -96,6 +96,12 @@ CPP
 g++ pc_check.cpp $(pkg-config --cflags --libs tethersim) -Wl,-rpath,"$(pkg-config --variable=libdir tethersim)" -o pc_check
 ./pc_check || fail "the pkg-config program did not step the default scenario"
 
+echo "== every installed header compiles on its own"
+incdir=$(pkg-config --variable=includedir tethersim)
+for h in $(cd "$incdir" && find tethersim -name '*.h' | sort); do
+  echo "#include <$h>" | g++ -std=c++20 -fsyntax-only $(pkg-config --cflags tethersim) -x c++ - || fail "$h does not compile alone"
+done
+
 echo "== one version everywhere"
 cli_version=$("$bin" --version | awk '{print $2}')
 config_version=$(find "${prefix:-/usr/lib}" -path '*/cmake/tethersim/tethersimConfigVersion.cmake' | head -1)
