@@ -92,7 +92,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     if (Take(input, "#sweep\n")) {
       const tethersim::SweepSpec s = tethersim::ParseSweepText(input, "fuzz_sweep.yaml");
-      if (s.scenario.empty() && s.runs.size() <= kMaxValidatedRuns) tethersim::ValidateSweep(s);
+      if (s.scenario.empty() && s.run_count <= kMaxValidatedRuns) tethersim::ValidateSweep(s, tethersim::ShardRuns(s.run_count, 1, 1));
     } else if (Take(input, "#plan\n")) {
       tethersim::ParsePlan(input, "plan.json");
     } else if (Take(input, "#summary\n")) {

@@ -37,12 +37,6 @@ using Json = nlohmann::ordered_json;
 volatile std::sig_atomic_t g_interrupted = 0;
 void OnSignal(int) { g_interrupted = 1; }
 
-Json PlanJson(const SweepSpec& s) {
-  Json runs = Json::array();
-  for (const SweepRunSpec& r : s.runs) runs.push_back({{"id", r.id}, {"values", r.values}});
-  return {{"name", s.name}, {"scenario", s.scenario}, {"set", s.fixed}, {"keys", s.keys}, {"runs", runs}};
-}
-
 std::string CsvField(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string q = "\"";
@@ -53,22 +47,34 @@ std::string CsvField(const std::string& s) {
   return q + "\"";
 }
 
-// results.csv: a header and one row per run of `indices`, read from the run
-// folders (every folder read before anything is written).
-void WriteResults(const SweepPlan& plan, const std::vector<fs::path>& run_dirs_by_index, const std::vector<int>& indices,
-                  const fs::path& out) {
+// results.csv: a header and one row per run of `indices` (in order), each
+// from run_dir(i), streamed through a temporary file: a damaged result stops
+// it with nothing written, and memory does not grow with the run count.
+void WriteResults(const SweepSpec& spec, const std::vector<std::size_t>& indices,
+                  const std::function<fs::path(std::size_t)>& run_dir, AtomicFile& file) {
   std::string text = "run_id";
-  for (const auto& k : plan.keys) text.append(",").append(CsvField(k));
+  for (const auto& k : spec.keys) text.append(",").append(CsvField(k));
   for (const std::string& c : ResultColumns()) text.append(",").append(c);
   text += "\n";
-  for (int i : indices) {
-    const SweepPlan::Run& run = plan.runs[static_cast<std::size_t>(i)];
+  for (const std::size_t i : indices) {
+    const SweepRunSpec run = spec.Run(i);
     text += run.id;
     for (const auto& v : run.values) text.append(",").append(CsvField(v));
-    for (const std::string& f : ReadRunResult(run_dirs_by_index[static_cast<std::size_t>(i)])) text.append(",").append(CsvField(f));
+    for (const std::string& f : ReadRunResult(run_dir(i))) text.append(",").append(CsvField(f));
     text += "\n";
+    if (text.size() > (1u << 20)) {
+      file.Write(text);
+      text.clear();
+    }
   }
-  WriteFileAtomic((out / "results.csv").string(), text);
+  file.Write(text);
+}
+
+void WriteResults(const SweepSpec& spec, const std::vector<std::size_t>& indices,
+                  const std::function<fs::path(std::size_t)>& run_dir, const fs::path& out) {
+  AtomicFile file((out / "results.csv").string());
+  WriteResults(spec, indices, run_dir, file);
+  file.Commit();
 }
 
 // Starts `tethersim run` for one run; the child dies with the sweep.
@@ -139,49 +145,48 @@ int SweepCommand(const SweepOptions& opt) {
     throw InputError(Origin{"--shard " + std::to_string(opt.shard_k) + "/" + std::to_string(opt.shard_n), 0, 0}, "",
                      "K must be between 1 and N");
   // The output folder is checked before the runs are validated (which takes
-  // about 0.6 ms a run).
-  const SweepSpec spec = ParseSweepText(ReadInputFile(opt.sweep_path, "a sweep file"), opt.sweep_path);
+  // about 0.6 ms a run). A shard expands, validates and records only its own
+  // runs: its start does not grow with the sweep.
+  const std::string sweep_text = ReadInputFile(opt.sweep_path, "a sweep file");
+  const SweepSpec spec = ParseSweepText(sweep_text, opt.sweep_path);
   const fs::path dir = opt.out_dir.empty() ? fs::path("out") / "sweeps" / spec.name : fs::path(opt.out_dir);
   const Origin out_origin{"--out " + dir.string(), 0, 0};
   CheckOutputFolder(dir.string(), out_origin.source);
-  const Json plan_json = PlanJson(spec);
-  const std::string plan_text = plan_json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+  const std::vector<std::size_t> mine = ShardRuns(spec.run_count, opt.shard_k, opt.shard_n);
+  const std::string plan_text = PlanText(spec, opt.shard_k, opt.shard_n, mine);
   const SweepPlan plan = ParsePlan(plan_text, "the sweep's plan");
   std::error_code ec;
   const bool resuming = fs::exists(dir / "plan.json", ec);
   if (resuming) {
     if (ReadPlan(dir / "plan.json").canonical != plan.canonical)
-      throw InputError(out_origin, "", "holds another sweep (its plan.json differs); choose another folder");
+      throw InputError(out_origin, "", "holds another sweep or shard (its plan.json differs); choose another folder");
   } else if (fs::exists(dir, ec) && (!fs::is_directory(dir, ec) || !fs::is_empty(dir, ec))) {
     throw InputError(out_origin, "", "exists and is not an empty folder or a sweep folder; choose another folder");
   }
-  ValidateSweep(spec);
-
-  std::vector<fs::path> run_dirs;
-  std::vector<int> mine, todo;
-  for (const SweepRunSpec& r : spec.runs) {
-    run_dirs.push_back(dir / "runs" / r.id);
-    if (r.index % opt.shard_n != opt.shard_k - 1) continue;
+  auto run_dir = [&](std::size_t i) { return dir / "runs" / SweepRunId(i); };
+  std::vector<std::size_t> todo;
+  for (const std::size_t i : mine) {
     if (resuming) {
       // A run folder of a resumed sweep may be a link, or not a folder at all.
-      InsideFolder(dir, run_dirs.back());
-      if (fs::exists(run_dirs.back(), ec) && !fs::is_directory(run_dirs.back(), ec))
-        throw InputError(Origin{run_dirs.back().string(), 0, 0}, "", "is not a folder (a run folder of the sweep)");
+      InsideFolder(dir, run_dir(i));
+      if (fs::exists(run_dir(i), ec) && !fs::is_directory(run_dir(i), ec))
+        throw InputError(Origin{run_dir(i).string(), 0, 0}, "", "is not a folder (a run folder of the sweep)");
     }
-    mine.push_back(r.index);
-    if (!RunDone(run_dirs.back())) {
-      todo.push_back(r.index);
+    if (!RunDone(run_dir(i))) {
+      todo.push_back(i);
     } else {
-      ReadRunResult(run_dirs.back());  // a damaged result stops the sweep now, not after the runs
+      ReadRunResult(run_dir(i));  // a damaged result stops the sweep now, not after the runs
     }
   }
+  ValidateSweep(spec, todo);
   fs::create_directories(dir / "runs", ec);
   if (ec) throw InputError(out_origin, "", "cannot create the folder: " + ec.message());
   if (!resuming) {
     // Snapshots: every run reads the base scenario from the sweep folder, so
-    // that its command.txt re-runs exactly what it ran.
+    // that its command.txt re-runs exactly what it ran; sweep.yaml lets
+    // sweep-merge find the values of runs in shards it is not given.
     if (!spec.scenario.empty()) fs::copy_file(spec.scenario, dir / "base_scenario.yaml", fs::copy_options::overwrite_existing);
-    fs::copy_file(opt.sweep_path, dir / "sweep.yaml", fs::copy_options::overwrite_existing);
+    WriteFileAtomic((dir / "sweep.yaml").string(), sweep_text);
     WriteFileAtomic((dir / "plan.json").string(), plan_text);
   }
   const std::string base = spec.scenario.empty() ? "" : fs::absolute(dir / "base_scenario.yaml").string();
@@ -191,7 +196,7 @@ int SweepCommand(const SweepOptions& opt) {
   const bool tty = opt.progress && ::isatty(STDERR_FILENO);
   if (todo.empty()) {
     std::fprintf(stderr, "%s: all %zu runs are done already; nothing to do\n", spec.name.c_str(), mine.size());
-    WriteResults(plan, run_dirs, mine, dir);
+    WriteResults(spec, mine, run_dir, dir);
     return 0;
   }
   if (mine.size() != todo.size())
@@ -204,7 +209,7 @@ int SweepCommand(const SweepOptions& opt) {
   ::sigaction(SIGTERM, &sa, nullptr);
 
   const int jobs = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::map<pid_t, int> running;
+  std::map<pid_t, std::size_t> running;
   std::size_t next = 0, done = 0, failed = 0;
   const auto t0 = std::chrono::steady_clock::now();
   auto show = [&]() {
@@ -219,9 +224,9 @@ int SweepCommand(const SweepOptions& opt) {
   show();
   while ((next < todo.size() || !running.empty()) && !g_interrupted) {
     while (next < todo.size() && static_cast<int>(running.size()) < jobs) {
-      const int i = todo[next++];
-      const SweepRunSpec& r = spec.runs[static_cast<std::size_t>(i)];
-      const fs::path rd = run_dirs[static_cast<std::size_t>(i)];
+      const std::size_t i = todo[next++];
+      const SweepRunSpec r = spec.Run(i);
+      const fs::path rd = run_dir(i);
       fs::create_directories(rd, ec);
       if (ec) throw std::runtime_error("cannot create " + rd.string() + ": " + ec.message());
       std::vector<std::string> args = {"run"};
@@ -229,7 +234,7 @@ int SweepCommand(const SweepOptions& opt) {
       args.insert(args.end(), {"--quiet", "--out", fs::absolute(rd).string()});
       std::string cmd = opt.self_exe;
       for (const std::string& o : spec.Overrides(r)) args.insert(args.end(), {"--set", o});
-      for (const std::string& a : args) cmd += " " + ShellQuoted(a);
+      for (const std::string& a : args) cmd.append(" ").append(ShellQuoted(a));
       WriteFileAtomic((rd / "command.txt").string(), cmd + "\n");
       const pid_t pid = Spawn(opt.self_exe, args, rd);
       if (pid < 0) {
@@ -246,9 +251,9 @@ int SweepCommand(const SweepOptions& opt) {
     }
     auto it = running.find(pid);
     if (it == running.end()) continue;
-    const int i = it->second;
+    const std::size_t i = it->second;
     running.erase(it);
-    const fs::path rd = run_dirs[static_cast<std::size_t>(i)];
+    const fs::path rd = run_dir(i);
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     if (code != 0 && code != 3) {
       // Rejected input or a crash: the row carries the reason.
@@ -264,7 +269,7 @@ int SweepCommand(const SweepOptions& opt) {
       show();
     } else {
       const std::string row = code == 0 ? "done" : (code == 3 ? "failed (simulation stopped)" : "error");
-      std::fprintf(stderr, "%s %s %s (%zu/%zu)\n", spec.name.c_str(), spec.runs[static_cast<std::size_t>(i)].id.c_str(),
+      std::fprintf(stderr, "%s %s %s (%zu/%zu)\n", spec.name.c_str(), SweepRunId(i).c_str(),
                    row.c_str(), done, todo.size());
     }
   }
@@ -275,7 +280,7 @@ int SweepCommand(const SweepOptions& opt) {
     return 130;
   }
   if (tty) std::fprintf(stderr, "\n");
-  WriteResults(plan, run_dirs, mine, dir);
+  WriteResults(spec, mine, run_dir, dir);
   struct rusage self {};
   ::getrusage(RUSAGE_SELF, &self);
   std::fprintf(stderr, "%s: %zu runs, %zu failed -> %s (sweep process peak memory %.1f MiB)\n", spec.name.c_str(), done,
@@ -287,47 +292,69 @@ int SweepMergeCommand(const std::vector<std::string>& shard_dirs, const std::str
   if (shard_dirs.empty()) throw InputError(Origin{"sweep-merge", 0, 0}, "", "needs at least one shard folder");
   if (out_dir.empty()) throw InputError(Origin{"--out ''", 0, 0}, "", "names no folder");
   CheckOutputFolder(out_dir, "--out " + out_dir);
-  SweepPlan plan;
-  std::string plan_text;
+  // The shards' plans, one at a time (each lists only its own runs): the same
+  // sweep, each shard once. The runs' values come from the first shard's
+  // snapshot of the sweep file, and every shard's listed runs must be them.
+  SweepPlan sweep;   // the first shard's, without its runs
+  SweepSpec spec;
+  std::map<int, std::string> by_shard;
   for (const std::string& d : shard_dirs) {
-    const fs::path p = fs::path(d) / "plan.json";
     std::error_code ec;
     if (!fs::is_directory(d, ec)) throw InputError(Origin{d, 0, 0}, "", "is not a folder (a shard sweep folder expected)");
+    const fs::path p = fs::path(d) / "plan.json", y = fs::path(d) / "sweep.yaml";
     if (!fs::exists(p, ec)) throw InputError(Origin{d, 0, 0}, "", "is not a sweep folder (no plan.json)");
-    const std::string text = ReadInputFile(p.string(), "a sweep plan");
-    const SweepPlan pj = ParsePlan(text, p.string());
-    if (plan_text.empty()) {
-      plan = pj;
-      plan_text = text;
-    } else if (pj.canonical != plan.canonical) {
+    SweepPlan pj = ParsePlan(ReadInputFile(p.string(), "a sweep plan"), p.string());
+    if (by_shard.empty()) {
+      if (!fs::exists(y, ec)) throw InputError(Origin{d, 0, 0}, "", "is not a sweep folder (no sweep.yaml)");
+      spec = ParseSweepText(ReadInputFile(y.string(), "a sweep file"), y.string());
+      if (spec.keys != pj.keys || spec.run_count != pj.run_count)
+        throw InputError(Origin{y.string(), 0, 0}, "", "does not expand to the keys and runs of " + p.string());
+      spec.name = pj.name;
+      spec.scenario = pj.scenario;
+      sweep = pj;
+      sweep.runs.clear();
+    } else if (pj.sweep_canonical != sweep.sweep_canonical) {
       throw InputError(Origin{d, 0, 0}, "", "a different sweep from " + ShowValue(shard_dirs.front()) +
                                                 " (plan.json differs)");
     }
-  }
-  std::vector<fs::path> run_dirs;
-  std::vector<int> all;
-  for (std::size_t i = 0; i < plan.runs.size(); ++i) {
-    const std::string& id = plan.runs[i].id;
-    fs::path found = fs::path(shard_dirs.front()) / "runs" / id;
-    for (const std::string& d : shard_dirs)
-      if (RunDone(fs::path(d) / "runs" / id)) found = fs::path(d) / "runs" / id;
-    ReadRunResult(found);  // every result read before anything is written
-    run_dirs.push_back(found);
-    all.push_back(static_cast<int>(i));
+    if (!by_shard.emplace(pj.shard_k, d).second)
+      throw InputError(Origin{d, 0, 0}, "", "holds shard " + std::to_string(pj.shard_k) + "/" + std::to_string(pj.shard_n) +
+                                                ", as " + ShowValue(by_shard[pj.shard_k]) + " does");
+    for (std::size_t j = 0; j < pj.runs.size(); ++j)
+      if (pj.runs[j].values != spec.Run(pj.runs[j].index).values)
+        throw InputError(Origin{p.string(), 0, 0}, "runs[" + std::to_string(j) + "].values",
+                         "are not " + pj.runs[j].id + "'s values in the sweep file");
   }
   const Origin out_origin{"--out " + out_dir, 0, 0};
   std::error_code ec;
   if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec))
     throw InputError(out_origin, "", "exists and is not a folder");
+  // A folder made here is removed again if the merge fails: a failed merge
+  // leaves nothing behind.
+  const bool made = !fs::exists(out_dir, ec);
   fs::create_directories(out_dir, ec);
   if (ec) throw InputError(out_origin, "", "cannot create the folder: " + ec.message());
-  WriteFileAtomic((fs::path(out_dir) / "plan.json").string(), plan_text);
-  WriteResults(plan, run_dirs, all, out_dir);
+  const std::vector<std::size_t> all = ShardRuns(spec.run_count, 1, 1);
   std::size_t missing = 0;
-  for (const fs::path& d : run_dirs) missing += RunDone(d) ? 0 : 1;
+  auto run_dir = [&](std::size_t i) {
+    const auto it = by_shard.find(static_cast<int>(i % static_cast<std::size_t>(sweep.shard_n)) + 1);
+    const fs::path d = it == by_shard.end() ? fs::path() : fs::path(it->second) / "runs" / SweepRunId(i);
+    if (d.empty() || !RunDone(d)) ++missing;
+    return d.empty() ? fs::path(out_dir) / "runs" / SweepRunId(i) : d;   // no folder: the row says missing
+  };
+  try {
+    AtomicFile results((fs::path(out_dir) / "results.csv").string());
+    WriteResults(spec, all, run_dir, results);
+    AtomicFile plan((fs::path(out_dir) / "plan.json").string());
+    WritePlan(spec, 1, 1, all, [&](const std::string& piece) { plan.Write(piece); });
+    CommitTogether({{&results, results.final_path()}, {&plan, plan.final_path()}});
+  } catch (...) {
+    if (made) fs::remove(out_dir, ec);   // only if empty
+    throw;
+  }
   if (missing > 0)
     std::fprintf(stderr, "tethersim: sweep-merge: %zu of %zu runs are in none of the shard folders: their rows say missing\n",
-                 missing, run_dirs.size());
+                 missing, all.size());
   std::fprintf(stderr, "merged %zu shard folders, %zu runs -> %s\n", shard_dirs.size(), all.size(),
                (fs::path(out_dir) / "results.csv").string().c_str());
   return 0;

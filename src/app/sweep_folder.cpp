@@ -47,6 +47,32 @@ bool IsRunId(const std::string& id) {
   return id.find_first_not_of("0123456789", 4) == std::string::npos;
 }
 
+void WritePlan(const SweepSpec& spec, int shard_k, int shard_n, const std::vector<std::size_t>& runs,
+               const std::function<void(const std::string&)>& out) {
+  const Json head = {{"name", spec.name}, {"scenario", spec.scenario}, {"set", spec.fixed}, {"keys", spec.keys},
+                     {"run_count", spec.run_count}, {"shard", {{"k", shard_k}, {"n", shard_n}}}};
+  std::string text = head.dump(-1, ' ', false, Json::error_handler_t::replace);
+  text.pop_back();   // the closing brace: the runs follow
+  text += ",\n\"runs\": [";
+  for (std::size_t j = 0; j < runs.size(); ++j) {
+    const SweepRunSpec r = spec.Run(runs[j]);
+    text += j ? ",\n  " : "\n  ";
+    text += Json({{"id", r.id}, {"values", r.values}}).dump(-1, ' ', false, Json::error_handler_t::replace);
+    if (text.size() > (1u << 20)) {
+      out(text);
+      text.clear();
+    }
+  }
+  text += "\n]}\n";
+  out(text);
+}
+
+std::string PlanText(const SweepSpec& spec, int shard_k, int shard_n, const std::vector<std::size_t>& runs) {
+  std::string text;
+  WritePlan(spec, shard_k, shard_n, runs, [&](const std::string& piece) { text += piece; });
+  return text;
+}
+
 SweepPlan ParsePlan(const std::string& text, const std::string& file) {
   const Json j = ParseJson(text, file);
   const JsonIn in(j, file);
@@ -56,13 +82,24 @@ SweepPlan ParsePlan(const std::string& text, const std::string& file) {
   p.scenario = in.At("scenario").String();
   p.fixed = Strings(in.At("set"));
   p.keys = Strings(in.At("keys"));
+  p.run_count = static_cast<std::size_t>(in.At("run_count").Integer(0, static_cast<long long>(kMaxSweepRuns)));
+  const JsonIn shard = in.At("shard");
+  shard.RequireObject();
+  p.shard_n = static_cast<int>(shard.At("n").Integer(1, 999999));
+  p.shard_k = static_cast<int>(shard.At("k").Integer(1, p.shard_n));
   const JsonIn runs = in.At("runs");
   std::set<std::string> ids;
   for (std::size_t i = 0; i < runs.Size(); ++i) {
     const JsonIn r = runs.At(i);
-    SweepPlan::Run run{r.At("id").String(), Strings(r.At("values"))};
+    SweepPlan::Run run{0, r.At("id").String(), Strings(r.At("values"))};
     if (!IsRunId(run.id))
       r.At("id").Fail("'" + ShowValue(run.id, 60) + "' is not run_<number>");
+    run.index = std::stoul(run.id.substr(4));
+    if (run.index >= p.run_count)
+      r.At("id").Fail(run.id + " is beyond the sweep's " + std::to_string(p.run_count) + " runs");
+    if (run.id != SweepRunId(run.index)) r.At("id").Fail("'" + run.id + "' is not written as the sweep writes it (" + SweepRunId(run.index) + ")");
+    if (static_cast<int>(run.index % static_cast<std::size_t>(p.shard_n)) != p.shard_k - 1)
+      r.At("id").Fail(run.id + " is not a run of shard " + std::to_string(p.shard_k) + "/" + std::to_string(p.shard_n));
     if (!ids.insert(run.id).second) r.At("id").Fail(run.id + " appears twice");
     if (run.values.size() != p.keys.size())
       r.At("values").Fail("has " + std::to_string(run.values.size()) + " values for " + std::to_string(p.keys.size()) +
@@ -70,6 +107,10 @@ SweepPlan ParsePlan(const std::string& text, const std::string& file) {
     p.runs.push_back(std::move(run));
   }
   p.canonical = j.dump(-1, ' ', false, Json::error_handler_t::replace);
+  Json sweep = j;
+  sweep.erase("runs");
+  sweep["shard"].erase("k");
+  p.sweep_canonical = sweep.dump(-1, ' ', false, Json::error_handler_t::replace);
   return p;
 }
 

@@ -287,60 +287,71 @@ SweepSpec ParseSweepText(const std::string& text, const std::string& path) {
   const YAML::Node params = root["parameters"];
   if (!params.IsDefined() || !params.IsSequence() || params.size() == 0)
     p.Fail(params.IsDefined() ? params : root, "parameters", "must be a non-empty list");
-  std::vector<Block> blocks;
   std::size_t runs = 1;
   for (std::size_t i = 0; i < params.size(); ++i) {
     const std::string where = "parameters[" + std::to_string(i) + "]";
-    blocks.push_back(p.Entry(params[i], where));
-    const Block& b = blocks.back();
+    Block b = p.Entry(params[i], where);
     for (std::size_t k = 0; k < b.keys.size(); ++k) {
       if (std::find(s.keys.begin(), s.keys.end(), b.keys[k]) != s.keys.end())
         p.Fail(params[i], where, "varies " + b.keys[k] + " twice");
       s.keys.push_back(b.keys[k]);
       s.key_origins.push_back(b.origins[k]);
     }
-    // The run count, before the product is built.
     if (b.rows.size() > kMaxSweepRuns / runs)
       p.Fail(params[i], "parameters", "expands to more than " + std::to_string(kMaxSweepRuns) + " runs");
     runs *= b.rows.size();
+    s.blocks.push_back({std::move(b.rows)});
   }
-  // The Cartesian product of the entries, the last varying fastest.
-  s.runs.reserve(runs);
-  std::vector<std::size_t> at(blocks.size(), 0);
-  for (std::size_t i = 0; i < runs; ++i) {
-    std::vector<std::string> row;
-    row.reserve(s.keys.size());
-    for (std::size_t b = 0; b < blocks.size(); ++b) {
-      const auto& add = blocks[b].rows[at[b]];
-      row.insert(row.end(), add.begin(), add.end());
-    }
-    for (std::size_t b = blocks.size(); b-- > 0;) {
-      if (++at[b] < blocks[b].rows.size()) break;
-      at[b] = 0;
-    }
-    char id[32];
-    std::snprintf(id, sizeof id, "run_%04zu", i);
-    s.runs.push_back({static_cast<int>(i), id, std::move(row)});
-  }
+  s.run_count = runs;
   return s;
 }
 
-void ValidateSweep(const SweepSpec& spec) {
+std::string SweepRunId(std::size_t index) {
+  char id[32];
+  std::snprintf(id, sizeof id, "run_%04zu", index);
+  return id;
+}
+
+SweepRunSpec SweepSpec::Run(std::size_t index) const {
+  SweepRunSpec r{static_cast<int>(index), SweepRunId(index), {}};
+  r.values.reserve(keys.size());
+  // Mixed radix, the last entry fastest: the digit of entry b is the index
+  // divided by the product of the later entries' sizes, modulo its own.
+  std::vector<std::size_t> digit(blocks.size());
+  std::size_t rest = index;
+  for (std::size_t b = blocks.size(); b-- > 0;) {
+    digit[b] = rest % blocks[b].rows.size();
+    rest /= blocks[b].rows.size();
+  }
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    const std::vector<std::string>& add = blocks[b].rows[digit[b]];
+    r.values.insert(r.values.end(), add.begin(), add.end());
+  }
+  return r;
+}
+
+std::vector<std::size_t> ShardRuns(std::size_t run_count, int shard_k, int shard_n) {
+  std::vector<std::size_t> out;
+  const auto n = static_cast<std::size_t>(shard_n);
+  for (std::size_t i = static_cast<std::size_t>(shard_k - 1); i < run_count; i += n) out.push_back(i);
+  return out;
+}
+
+void ValidateSweep(const SweepSpec& spec, const std::vector<std::size_t>& runs, const ValidatedRun& each) {
   const std::string text =
       spec.scenario.empty() ? std::string() : ReadInputFile(spec.scenario, "a scenario file");
   auto load = [&](const std::vector<std::string>& overrides, const std::vector<std::string>& origins) {
-    if (spec.scenario.empty()) {
-      LoadScenario("", overrides, origins);
-    } else {
-      LoadScenarioText(text, spec.scenario, overrides, origins);
-    }
+    return spec.scenario.empty() ? LoadScenario("", overrides, origins)
+                                 : LoadScenarioText(text, spec.scenario, overrides, origins);
   };
   load({}, {});
   load(spec.fixed, spec.fixed_origins);
   const std::vector<std::string> origins = spec.OverrideOrigins();
-  for (const SweepRunSpec& r : spec.runs) {
+  for (const std::size_t i : runs) {
+    const SweepRunSpec r = spec.Run(i);
     try {
-      load(spec.Overrides(r), origins);
+      const Scenario s = load(spec.Overrides(r), origins);
+      if (each) each(i, s);
     } catch (const InputError& e) {
       std::string values;
       for (std::size_t k = 0; k < spec.keys.size(); ++k)
@@ -352,7 +363,7 @@ void ValidateSweep(const SweepSpec& spec) {
 
 SweepSpec LoadSweep(const std::string& path) {
   SweepSpec s = ParseSweepText(ReadInputFile(path, "a sweep file"), path);
-  ValidateSweep(s);
+  ValidateSweep(s, ShardRuns(s.run_count, 1, 1));
   return s;
 }
 

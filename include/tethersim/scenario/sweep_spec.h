@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,15 @@ struct SweepRunSpec {
   std::vector<std::string> values;            // one per SweepSpec::keys, as YAML text
 };
 
+// One entry of a sweep file's parameters: its keys and its rows of values
+// (a {key, values} or {key, range} entry has one key; zip and random several).
+struct SweepBlock {
+  std::vector<std::vector<std::string>> rows;   // each: one value per key of the entry, as YAML text
+};
+
+// A sweep, expanded lazily: run i's values are found from i (the Cartesian
+// product of the entries, the last varying fastest), so that a shard of a
+// million-run sweep holds only the entries, never the million runs.
 struct SweepSpec {
   std::string name;
   std::string source;                         // the sweep file
@@ -22,8 +32,11 @@ struct SweepSpec {
   std::vector<std::string> fixed_origins;     // where each fixed override is written ("sweep.yaml:3:7")
   std::vector<std::string> keys;              // the varied key paths, in column order
   std::vector<std::string> key_origins;       // where each varied key is written
-  std::vector<SweepRunSpec> runs;
+  std::vector<SweepBlock> blocks;             // the entries, in order
+  std::size_t run_count = 0;                  // the product of the entries' row counts
 
+  // Run i (0 <= i < run_count): its id and values.
+  SweepRunSpec Run(std::size_t index) const;
   // The overrides of one run: fixed, then its key=value pairs.
   std::vector<std::string> Overrides(const SweepRunSpec& run) const;
   // Where each of Overrides(run) comes from, for errors.
@@ -33,17 +46,29 @@ struct SweepSpec {
 // The most runs a sweep may expand to.
 constexpr std::size_t kMaxSweepRuns = 1000000;
 
-// Parses and expands a sweep file, then validates it (ValidateSweep); every
+// A run's id: "run_" and its index, at least four digits ("run_0007").
+std::string SweepRunId(std::size_t index);
+
+// The runs of shard k of n (1 <= k <= n): the indices i with i % n == k - 1,
+// so that shards agree on their runs without reading each other.
+std::vector<std::size_t> ShardRuns(std::size_t run_count, int shard_k, int shard_n);
+
+// Parses a sweep file, then validates every run (ValidateSweep); every
 // problem is an InputError naming the file, line and key.
 SweepSpec LoadSweep(const std::string& path);
 
-// Parses and expands sweep text named `path` (the base scenario is resolved
-// beside it) without reading any other file.
+// Parses sweep text named `path` (the base scenario is resolved beside it)
+// without reading any other file.
 SweepSpec ParseSweepText(const std::string& text, const std::string& path);
 
-// Loads the base scenario, the base with the fixed overrides, and every run's
-// scenario through the scenario loader, so that a sweep that starts has no
-// run its input dooms. Throws the first InputError, naming the run.
-void ValidateSweep(const SweepSpec& spec);
+// Called with each validated run's index and scenario (for estimates).
+struct Scenario;
+using ValidatedRun = std::function<void(std::size_t index, const Scenario& scenario)>;
+
+// Loads the base scenario, the base with the fixed overrides, and the
+// scenario of every run in `runs` through the scenario loader, so that a
+// sweep that starts has no run its input dooms. Throws the first
+// InputError, naming the run. each (if set) sees every run's scenario.
+void ValidateSweep(const SweepSpec& spec, const std::vector<std::size_t>& runs, const ValidatedRun& each = {});
 
 }  // namespace tethersim
