@@ -7,9 +7,12 @@ tether straight behind it.
 
     /usr/bin/python3 examples/proportional_three.py [--gain M_S_PER_N] [--set key=value ...] [--out DIR]
 """
+from __future__ import annotations
+
 import argparse
 import math
 import os
+from typing import Callable, List, Optional, Sequence
 
 import numpy as np
 import tethersim
@@ -17,13 +20,14 @@ import tethersim
 SCENE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scenarios", "spatial", "turn_three_velocity.yaml")
 
 
-def proportional_controller(sim, robots, tethers, gain_m_s_N=0.5, steer_1_s=2.0,
-                            wheel_radius_m=0.025, half_track_m=0.065, max_rad_s=8.0):
+def proportional_controller(sim: tethersim.Simulation, robots: List[int], tethers: List[int], gain_m_s_N: float = 0.5,
+                            steer_1_s: float = 2.0, wheel_radius_m: float = 0.025, half_track_m: float = 0.065,
+                            max_rad_s: float = 8.0) -> Callable[[tethersim.Simulation], None]:
     """controller(sim) for sim.run: robot robots[k] pulls tether tethers[k]."""
     for r in robots:
         sim.use_builtin(r, False)
 
-    def control(sim):
+    def control(sim: tethersim.Simulation) -> None:
         s = sim.state()
         error_N = s["desired_tension"][tethers] - s["tether_tension"][tethers]
         forward = np.clip(gain_m_s_N * error_N / wheel_radius_m, -max_rad_s, max_rad_s)
@@ -38,10 +42,15 @@ def proportional_controller(sim, robots, tethers, gain_m_s_N=0.5, steer_1_s=2.0,
     return control
 
 
-def run(overrides=(), gain_m_s_N=0.5, out=None):
+def run(overrides: Sequence[str] = (), gain_m_s_N: float = 0.5, out: Optional[str] = None) -> tethersim.RunResult:
     scenario = tethersim.load(SCENE, list(overrides))
     sim = tethersim.Simulation(scenario)
-    robots = [scenario.tether_robot(t) for t in range(len(scenario.tethers))]
+    robots: List[int] = []
+    for t in range(len(scenario.tethers)):
+        r = scenario.tether_robot(t)
+        if r is None:
+            raise ValueError("%s: tether %s holds no robot" % (SCENE, scenario.tethers[t]))
+        robots.append(r)
     m = scenario.robot_model
     control = proportional_controller(sim, robots, list(range(len(robots))), gain_m_s_N,
                                       wheel_radius_m=m["wheel_radius_m"], half_track_m=0.5 * m["track_m"],

@@ -9,41 +9,46 @@ keep its tether in line behind it. The built-in trackers are switched off.
 prints the settle time; with the default scenario (scenarios/paper/rotate_velocity.yaml)
 it converges as `tethersim run` does.
 """
+from __future__ import annotations
+
 import argparse
 import math
 import os
 import sys
+from typing import Any, Callable, List, Mapping, Optional, Sequence, Tuple
 
+import numpy as np
+import numpy.typing as npt
 import tethersim
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT = os.path.join(HERE, "..", "scenarios", "paper", "rotate_velocity.yaml")
 
 
-def clamp(x, lo, hi):
+def clamp(x: float, lo: float, hi: float) -> float:
     return min(max(x, lo), hi)
 
 
 class VelocityTracker:
     """One robot's tracker: tension error -> chassis step -> wheel speed targets [rad/s]."""
 
-    def __init__(self, cfg, robot_model, dt_s):
+    def __init__(self, cfg: Mapping[str, Any], robot_model: Mapping[str, Any], dt_s: float) -> None:
         self.cfg = cfg
-        self.r = robot_model["wheel_radius_m"]
-        self.half_track = 0.5 * robot_model["track_m"]
-        self.max_speed = robot_model["max_wheel_speed_rad_s"]
+        self.r: float = robot_model["wheel_radius_m"]
+        self.half_track: float = 0.5 * robot_model["track_m"]
+        self.max_speed: float = robot_model["max_wheel_speed_rad_s"]
         self.dt = dt_s
-        self.filtered = None   # low-passed measured tension [N]
+        self.filtered: Optional[float] = None   # low-passed measured tension [N]
 
-    def update(self, desired_N, measured_N, heading_error_rad):
+    def update(self, desired_N: float, measured_N: float, heading_error_rad: float) -> Tuple[float, float]:
         c = self.cfg
         if self.filtered is None:
             self.filtered = measured_N
         else:
-            a = self.dt / (c["error_filter_s"] + self.dt) if c["error_filter_s"] > 0 else 1.0
+            a: float = self.dt / (c["error_filter_s"] + self.dt) if c["error_filter_s"] > 0 else 1.0
             self.filtered += a * (measured_N - self.filtered)
         e = desired_N - self.filtered
-        step = 0.0 if abs(e) <= c["tension_tolerance_N"] else c["step_gain_m_N"] * e
+        step: float = 0.0 if abs(e) <= c["tension_tolerance_N"] else c["step_gain_m_N"] * e
         if e < 0:
             step *= c["overshoot_scale"]
         value = clamp(c["position_gain_1_s"] * step / self.r, -self.max_speed, self.max_speed)
@@ -52,7 +57,7 @@ class VelocityTracker:
                 clamp(value + steer, -self.max_speed, self.max_speed))
 
 
-def heading_error(heading, attach, hitch):
+def heading_error(heading: float, attach: npt.NDArray[np.float64], hitch: npt.NDArray[np.float64]) -> float:
     """The heading from the block attachment to the hitch, minus the robot's, wrapped to [-pi, pi]."""
     dx, dy = hitch[0] - attach[0], hitch[1] - attach[1]
     if math.hypot(dx, dy) < 1e-9:
@@ -60,17 +65,17 @@ def heading_error(heading, attach, hitch):
     return math.remainder(math.atan2(dy, dx) - heading, 2.0 * math.pi)
 
 
-def make_controller(scenario, sim):
+def make_controller(scenario: tethersim.Scenario, sim: tethersim.Simulation) -> Callable[[tethersim.Simulation], None]:
     """The controller for sim.run: a Python tracker per robot that holds a tether."""
     dt = sim.control_every * sim.time_step
-    pairs = []   # (tether index, robot index, tracker)
+    pairs: List[Tuple[int, int, VelocityTracker]] = []   # (tether index, robot index, tracker)
     for t in range(len(scenario.tethers)):
         r = scenario.tether_robot(t)
         if r is not None:
             pairs.append((t, r, VelocityTracker(scenario.tracker(r), scenario.robot_model, dt)))
             sim.use_builtin(r, False)
 
-    def control(sim):
+    def control(sim: tethersim.Simulation) -> None:
         s = sim.state()
         measured = s["tether_block_end"] if scenario["control.measured_tension"] == "block_end" else s["tether_tension"]
         for t, r, tracker in pairs:
@@ -81,22 +86,23 @@ def make_controller(scenario, sim):
     return control
 
 
-def run(path=DEFAULT, overrides=(), out=None):
+def run(path: str = DEFAULT, overrides: Sequence[str] = (), out: Optional[str] = None) -> tethersim.RunResult:
     scenario = tethersim.load(path, list(overrides))
     sim = tethersim.Simulation(scenario)
     return sim.run(out=out, controller=make_controller(scenario, sim))
 
 
-def main():
+def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("scenario", nargs="?", default=DEFAULT)
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     p.add_argument("--out")
     a = p.parse_args()
     r = run(a.scenario, a.set, a.out)
-    if r["converged"]:
+    settle_time_s = r["settle_time_s"]   # None exactly when not converged
+    if r["converged"] and settle_time_s is not None:
         print("converged: inside the tolerances from t = %.3f s (angle error %+.4f rad, x error %+.4f m), %.1fx real time"
-              % (r["settle_time_s"], r["final_angle_error_rad"], r["final_x_error_m"], r["real_time_factor"]))
+              % (settle_time_s, r["final_angle_error_rad"], r["final_x_error_m"], r["real_time_factor"]))
     else:
         print("NOT converged after %.1f s" % r["simulated_s"])
         sys.exit(1)

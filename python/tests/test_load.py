@@ -152,3 +152,105 @@ def test_keys_by_path_and_the_schema():
     # The tracker and robot model views are cut from the same dict.
     assert s.tracker("robot2") == s.to_dict()["robots"][1]["tracker"]
     assert s.robot_model["wheel_radius_m"] == s["robot.wheel_radius_m"]
+
+
+def navigate(d, key):
+    """What s[key] gave when it navigated to_dict() part by part (the reference)."""
+    v = d
+    for part in key.replace("[", ".").replace("]", ".").split("."):
+        if not part:
+            continue
+        if isinstance(v, list):
+            if not part.isdigit():
+                raise KeyError(key)
+            if int(part) >= len(v):
+                raise IndexError(key)
+            v = v[int(part)]
+        elif isinstance(v, dict) and part in v:
+            v = v[part]
+        else:
+            raise KeyError(key)
+    return v
+
+
+def outcome(f, key):
+    try:
+        return ("value", f(key))
+    except (KeyError, IndexError) as e:
+        return (type(e).__name__, None)
+
+
+def every_path(v, at=""):
+    """Every path to_dict() holds: sections, lists, items, keys, a path end's points."""
+    yield at
+    if isinstance(v, dict):
+        for k, x in v.items():
+            yield from every_path(x, at + "." + k if at else k)
+    elif isinstance(v, list):
+        for i, x in enumerate(v):
+            yield from every_path(x, "%s[%d]" % (at, i))
+
+
+def schema_paths(d):
+    """The schema's paths with each [] as every index of its list and one past its end."""
+    out = []
+    for k in tethersim.schema():
+        paths = [k["path"]]
+        while any("[]" in p for p in paths):
+            grown = []
+            for p in paths:
+                if "[]" not in p:
+                    grown.append(p)
+                    continue
+                head, tail = p.split("[]", 1)
+                try:
+                    n = len(navigate(d, head))
+                except (KeyError, IndexError, TypeError):
+                    n = 0
+                grown += ["%s[%d]%s" % (head, i, tail) for i in range(n + 1)]
+            paths = grown
+        out += paths
+    return out
+
+
+LOOKUP_CASES = [
+    ("scenarios/paper/rotate_velocity.yaml", []),
+    ("scenarios/spatial/path_l_velocity.yaml", []),           # control.path items
+    ("scenarios/winch/rotate_torque.yaml", []),               # winch ends
+    ("scenarios/statics/hanging.yaml", ["tethers.0.end.type=path", "tethers.0.end.path=[[0,0,0,1.5],[0.2,0,0,20]]"]),
+]
+
+
+@pytest.mark.parametrize("path,overrides", LOOKUP_CASES, ids=[c[0].split("/")[-1] for c in LOOKUP_CASES])
+def test_a_key_by_path_is_the_dict_navigated(path, overrides):
+    """s[key] reads only the key, with the values and errors of navigating to_dict()."""
+    s = tethersim.load(scene(path), overrides)
+    d = s.to_dict()
+    keys = [p for p in every_path(d) if p]
+    keys += schema_paths(d)
+    keys += [k.replace("[", ".").replace("]", "") for k in keys if "[" in k]   # robots.0.x_m
+    keys += ["robots[01].x_m", "robots[0]", "robots", "block", "control", "robots[0].tracker", "robots[999999999]",
+             "block.mass_kg.x", "block.size_m[0]", "block.size_m.0", "robots.x_m", "robots[0].no_such_key",
+             "no_such_key", "block.no_such_key", "robots[0][0]", "tethers[0].end.path[0]", "tethers[0].end.path[0][1]",
+             "tethers[0].end.path[7]", "tethers[0].end.path.x", "control.path[0]", "control.path[0].x"]
+    seen = set()
+    for key in keys:
+        got, expected = outcome(lambda k: s[k], key), outcome(lambda k: navigate(d, k), key)
+        assert got == expected, key
+        seen.add(got[0])
+    assert seen == {"value", "KeyError", "IndexError"}
+    # What it gives is new each time: changing it changes nothing.
+    s["block"]["mass_kg"] = -1.0
+    assert s["block.mass_kg"] == d["block"]["mass_kg"]
+
+
+def test_a_waypoint_by_index():
+    s = tethersim.load(scene("scenarios/statics/hanging.yaml"), LOOKUP_CASES[3][1])
+    assert s["tethers[0].end.path[1]"] == (0.2, 0.0, 0.0, 20.0)
+    assert s["tethers[0].end.path"] == [(0.0, 0.0, 0.0, 1.5), (0.2, 0.0, 0.0, 20.0)]
+    with pytest.raises(IndexError):
+        s["tethers[0].end.path[2]"]
+    with pytest.raises(KeyError):
+        s["tethers[0].end.path[1].t_s"]
+    with pytest.raises(KeyError):
+        s["tethers[0].end.force_N"]   # not used by a path end

@@ -80,7 +80,7 @@ def test_state_shapes_and_values():
     assert np.allclose(st["tether_links"][:, -1], st["robot_hitch"], atol=1e-3)
     assert st["robot_position"].shape == (3, 3) and st["robot_wheel_speeds"].shape == (3, 4)
     assert st["contact_points"].shape[1] == 3 and st["contact_points"].shape[0] >= 3
-    assert st["support_type"] == 3   # resting on its face
+    assert st["support_type"] == "face"   # resting on its face
     row = sim.row()
     assert row["time_s"] == st["time"] and row["tether2_tension_N"] == st["tether_tension"][1]
     assert row["robot3_x_m"] == st["robot_position"][2, 0]
