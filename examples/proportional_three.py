@@ -17,7 +17,12 @@ from typing import Callable, List, Optional, Sequence
 import numpy as np
 import tethersim
 
-SCENE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scenarios", "spatial", "turn_three_velocity.yaml")
+HERE = os.path.dirname(os.path.abspath(__file__))
+# The scenarios beside the source tree's examples/ or, installed, in
+# <prefix>/share/tethersim/scenarios (the examples are in <prefix>/share/doc/tethersim/examples).
+SCENARIOS = next((d for d in (os.path.join(HERE, "..", "scenarios"), os.path.join(HERE, "..", "..", "..", "tethersim", "scenarios"))
+                  if os.path.isdir(d)), os.path.join(HERE, "..", "scenarios"))
+SCENE = os.path.join(SCENARIOS, "spatial", "turn_three_velocity.yaml")
 
 
 def proportional_controller(sim: tethersim.Simulation, robots: List[int], tethers: List[int], gain_m_s_N: float = 0.5,

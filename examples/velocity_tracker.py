@@ -22,7 +22,11 @@ import numpy.typing as npt
 import tethersim
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULT = os.path.join(HERE, "..", "scenarios", "paper", "rotate_velocity.yaml")
+# The scenarios beside the source tree's examples/ or, installed, in
+# <prefix>/share/tethersim/scenarios (the examples are in <prefix>/share/doc/tethersim/examples).
+SCENARIOS = next((d for d in (os.path.join(HERE, "..", "scenarios"), os.path.join(HERE, "..", "..", "..", "tethersim", "scenarios"))
+                  if os.path.isdir(d)), os.path.join(HERE, "..", "scenarios"))
+DEFAULT = os.path.join(SCENARIOS, "paper", "rotate_velocity.yaml")
 
 
 def clamp(x: float, lo: float, hi: float) -> float:

@@ -42,7 +42,8 @@ case "$mode" in
     [ "$(command -v tethersim)" = /usr/bin/tethersim ] || fail "tethersim on PATH is $(command -v tethersim), not /usr/bin/tethersim"
     # The build tree's module (scripts/setup.sh's .pth) would be found first.
     python() { /usr/bin/python3 -c 'import sys; sys.path[:] = [p for p in sys.path if "/build/python" not in p]
-exec(compile(open(sys.argv[1]).read(), sys.argv[1], "exec"))' "$@"; }
+sys.argv = sys.argv[1:]
+exec(compile(open(sys.argv[0]).read(), sys.argv[0], "exec"), {"__name__": "__main__", "__file__": sys.argv[0]})' "$@"; }
     ;;
   *) fail "unknown mode $mode" ;;
 esac
@@ -66,6 +67,14 @@ assert r["complete"] and r["steps"] == 200, r
 print(tethersim.__version__)
 PY
 py_version=$(python import_check.py)
+
+echo "== the installed Python example, and mypy --strict on the examples with the installed stubs"
+python "$doc/examples/velocity_tracker.py" --set control.stop_after_settled_s=2
+if /usr/bin/python3 -c "import mypy" 2>/dev/null; then
+  cp "$doc"/examples/*.py .
+  PYTHONPATH=$pydir MYPYPATH=$pydir /usr/bin/python3 -m mypy --strict --no-incremental --cache-dir /dev/null ./*.py >mypy.txt ||
+    fail "mypy --strict on the installed examples: $(cat mypy.txt)"
+fi
 
 echo "== examples/cpp against the installed CMake package"
 cp -r "$doc/examples/cpp" example
