@@ -72,7 +72,8 @@ echo "== the installed Python example, and mypy --strict on the examples with th
 python "$doc/examples/velocity_tracker.py" --set control.stop_after_settled_s=2
 if /usr/bin/python3 -c "import mypy" 2>/dev/null; then
   cp "$doc"/examples/*.py .
-  PYTHONPATH=$pydir MYPYPATH=$pydir /usr/bin/python3 -m mypy --strict --no-incremental --cache-dir /dev/null ./*.py >mypy.txt ||
+  # Under a prefix, mypy is shown the package; /usr/lib/python3/dist-packages it reads itself.
+  env ${prefix:+MYPYPATH=$pydir} /usr/bin/python3 -m mypy --strict --no-incremental --cache-dir /dev/null ./*.py >mypy.txt ||
     fail "mypy --strict on the installed examples: $(cat mypy.txt)"
 fi
 
