@@ -169,6 +169,9 @@ add_library(tethersim_app STATIC
   src/app/run_folder_input.cpp
   src/app/sweep_folder.cpp
   src/app/sweep_command.cpp
+  src/app/sweep_check.cpp
+  src/app/sweep_run.cpp
+  src/app/disk_space.cpp
   src/app/view_command.cpp
   src/app/replay_page.cpp
   src/app/sweep_index_page.cpp

@@ -67,6 +67,8 @@ install(FILES ${CMAKE_BINARY_DIR}/generated/tethersim.pc DESTINATION ${CMAKE_INS
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tethersim/config)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tethersim/scenarios)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
+# The job-array script `tethersim sweep --check` names.
+install(PROGRAMS ${CMAKE_SOURCE_DIR}/scripts/slurm_sweep.sh DESTINATION ${CMAKE_INSTALL_DATADIR}/tethersim/scripts)
 install(FILES ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # The Python package where Debian's python3 looks for packaged modules

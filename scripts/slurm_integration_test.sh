@@ -2,7 +2,8 @@
 # Integration test of the Slurm path, for real: installs Debian's slurm-wlm
 # and munge if missing, starts munged, slurmctld and slurmd as a one-node
 # cluster from a generated slurm.conf in a temporary folder, submits
-# scripts/slurm_sweep.sh as a job array with sbatch, merges the shards, and
+# the job array `tethersim sweep --check` prints (scripts/slurm_sweep.sh, four
+# tasks, throttled) with sbatch, merges the shards, and
 # checks that results.csv equals a local sweep's (wall-clock columns aside).
 # Stops the daemons it started, by their process ids. Prints "1 passed, 0 failed"
 # or "0 passed, 1 failed".
@@ -82,13 +83,17 @@ name: slurm_check
 set: ["duration_s=0.5"]
 parameters:
   - key: block.mass_kg
-    values: [0.1, 0.2, 0.3]
+    values: [0.1, 0.2, 0.3, 0.4]
   - key: tether.links
     values: [8, 12]
 YAML
 out="$tmp/out"
-TETHERSIM="$bin" sbatch --wait --array=1-3 --chdir="$root" --output="$tmp/job-%A_%a.log" \
-  scripts/slurm_sweep.sh "$sweep" "$out" >"$tmp/sbatch.log" 2>&1 || fail "sbatch failed"
+# The array as `sweep --check` prints it (4 shards, throttled), run to the end.
+"$bin" sweep "$sweep" --check --shards 4 --out "$out" >"$tmp/check.log" 2>&1 || fail "sweep --check failed"
+line=$(sed -n 's/^  Slurm: *//p' "$tmp/check.log")
+case "$line" in sbatch\ --array=1-4%*) ;; *) fail "sweep --check printed no Slurm line for 4 shards: $line" ;; esac
+eval "sbatch --wait --chdir='$root' --output='$tmp/job-%A_%a.log' ${line#sbatch }" >"$tmp/sbatch.log" 2>&1 || fail "sbatch failed"
+for k in 1 2 3 4; do [ -f "$out/shard_$k/results.csv" ] || fail "array task $k wrote no results.csv"; done
 "$bin" sweep-merge "$out"/shard_* --out "$out/merged" 2>>"$tmp/sbatch.log" || fail "merge failed"
 "$bin" sweep "$sweep" --out "$tmp/local" 2>>"$tmp/sbatch.log" || fail "local sweep failed"
 strip() { python3 -c 'import csv,sys
@@ -100,6 +105,6 @@ if [ "$(strip "$out/merged/results.csv")" != "$(strip "$tmp/local/results.csv")"
   fail "the merged results.csv differs from the local sweep's"
 fi
 rows=$(($(wc -l <"$out/merged/results.csv") - 1))
-[ "$rows" -eq 6 ] || fail "expected 6 rows, got $rows"
-echo "slurm integration: 3 array tasks, $rows runs merged, identical to the local sweep"
+[ "$rows" -eq 8 ] || fail "expected 8 rows, got $rows"
+echo "slurm integration: 4 array tasks from sweep --check's line, $rows runs merged, identical to the local sweep"
 echo "1 passed, 0 failed"

@@ -1,21 +1,30 @@
 #!/usr/bin/env bash
-# A Slurm job array that runs one shard of a sweep per array task, then
-# merges. Submit from the repository root:
+# A Slurm job array that runs one shard of a sweep per array task; merge
+# after the array. `tethersim sweep SWEEP --check` prints these lines for
+# the sweep with its shard count:
 #
-#   sbatch --array=1-4 scripts/slurm_sweep.sh scenarios/sweeps/torque_gains.yaml out/sweeps/torque_gains
-#   # after the array: build/tethersim sweep-merge out/sweeps/torque_gains/shard_* --out out/sweeps/torque_gains/merged
+#   sbatch --array=1-N%100 --export=ALL,TETHERSIM=/path/to/tethersim slurm_sweep.sh SWEEP OUT
+#   tethersim sweep-merge OUT/shard_* --out OUT/merged
 #
+# (%100: at most 100 tasks at once.) Each task expands and validates only its
+# own runs and writes only OUT/shard_K. A task preempted or requeued
+# (--requeue) starts again where it was: finished runs are kept, the rest run.
 # The same with GNU parallel on one machine or over ssh hosts:
 #
-#   parallel -j4 build/tethersim sweep SWEEP --shard {}/4 --jobs 1 --out OUT/shard_{} ::: 1 2 3 4
+#   parallel -j4 tethersim sweep SWEEP --shard {}/4 --jobs 1 --out OUT/shard_{} ::: 1 2 3 4
 #
 #SBATCH --job-name=tethersim-sweep
 #SBATCH --cpus-per-task=1
+#SBATCH --requeue
+#SBATCH --open-mode=append
 #SBATCH --output=slurm-%A_%a.out
 set -euo pipefail
 sweep=${1:?sweep file}
 out=${2:?output folder}
 k=${SLURM_ARRAY_TASK_ID:?run as an array job: sbatch --array=1-N}
 n=${SLURM_ARRAY_TASK_COUNT:-${SLURM_ARRAY_TASK_MAX:?}}
-exec "${TETHERSIM:-build/tethersim}" sweep "$sweep" --shard "$k/$n" --jobs "${SLURM_CPUS_PER_TASK:-1}" \
-  --out "$out/shard_$k"
+# TETHERSIM, else the source tree's build, else tethersim on PATH.
+if [ -z "${TETHERSIM:-}" ]; then
+  if [ -x build/tethersim ]; then TETHERSIM=build/tethersim; else TETHERSIM=tethersim; fi
+fi
+exec "$TETHERSIM" sweep "$sweep" --shard "$k/$n" --jobs "${SLURM_CPUS_PER_TASK:-1}" --out "$out/shard_$k"

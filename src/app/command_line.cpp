@@ -70,6 +70,12 @@ CommandLine ParseCommandLine(int argc, const char* const* argv) {
       ->check(CLI::Range(0, 4096));
   auto* sweep_out = sweep_cmd->add_option("--out", cl.sweep.out_dir, "sweep folder (default: out/sweeps/<name>)");
   sweep_cmd->add_option("--shard", shard, "K/N: run only the K-th of N disjoint slices");
+  sweep_cmd->add_flag("--check", cl.sweep.check,
+                      "validate every run, estimate the output and CPU time, print the Slurm and GNU parallel commands; run nothing");
+  auto* shards_opt = sweep_cmd->add_option("--shards", cl.sweep.check_shards, "with --check: the shards to write the commands for")
+      ->check(CLI::Range(1, 999999));
+  sweep_cmd->add_flag("--ignore-disk-space", cl.sweep.ignore_disk_space,
+                      "start (or pass --check) even when the estimated output exceeds the free space");
 
   auto* merge_cmd = app.add_subcommand("sweep-merge", "merge shard folders of one sweep into one results.csv");
   merge_cmd->add_option("shards", cl.merge_dirs, "shard sweep folders")->required();
@@ -112,6 +118,10 @@ CommandLine ParseCommandLine(int argc, const char* const* argv) {
     cl.command = Subcommand::kSweep;
     RejectEmpty(sweep_out, cl.sweep.out_dir, "folder");
     if (sweep_cmd->count("--shard") > 0) ParseShard(shard, &cl.sweep.shard_k, &cl.sweep.shard_n);
+    if (cl.sweep.check && sweep_cmd->count("--shard") > 0)
+      throw InputError(Origin{"--check", 0, 0}, "", "checks the whole sweep: it takes no --shard (use --shards N for the commands)");
+    if (!cl.sweep.check && shards_opt->count() > 0)
+      throw InputError(Origin{"--shards", 0, 0}, "", "only goes with --check");
   } else {
     cl.command = Subcommand::kSweepMerge;
     RejectEmpty(merge_out, cl.merge_out, "folder");
@@ -128,7 +138,7 @@ int RunCommandLine(CommandLine cl, const std::string& self_exe) {
     case Subcommand::kPlanAttachments: return PlanCommand(cl.plan);
     case Subcommand::kSweep:
       cl.sweep.self_exe = self_exe;
-      return SweepCommand(cl.sweep);
+      return cl.sweep.check ? SweepCheckCommand(cl.sweep) : SweepCommand(cl.sweep);
     case Subcommand::kView: return ViewCommand(cl.view);
     case Subcommand::kSweepMerge: return SweepMergeCommand(cl.merge_dirs, cl.merge_out);
     case Subcommand::kRun:

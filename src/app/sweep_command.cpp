@@ -1,8 +1,6 @@
 #include "tethersim/app/sweep_command.h"
 
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -22,11 +20,15 @@
 #include <thread>
 
 #include "tethersim/app/atomic_file.h"
+#include "tethersim/app/output_estimate.h"
 #include "tethersim/app/sweep_folder.h"
 #include "tethersim/app/output_path.h"
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/input_file.h"
+#include "tethersim/scenario/scenario.h"
 #include "tethersim/scenario/sweep_spec.h"
+#include "disk_space.h"
+#include "sweep_run.h"
 
 namespace tethersim {
 namespace {
@@ -75,36 +77,6 @@ void WriteResults(const SweepSpec& spec, const std::vector<std::size_t>& indices
   AtomicFile file((out / "results.csv").string());
   WriteResults(spec, indices, run_dir, file);
   file.Commit();
-}
-
-// Starts `tethersim run` for one run; the child dies with the sweep.
-pid_t Spawn(const std::string& exe, const std::vector<std::string>& args, const fs::path& dir) {
-  std::vector<char*> argv;
-  argv.push_back(const_cast<char*>(exe.c_str()));
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const std::string err = (dir / "stderr.txt").string();
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() == 1) ::_exit(127);
-    const int devnull = ::open("/dev/null", O_WRONLY);
-    // A new file, not through a symbolic link left in the run folder.
-    ::unlink(err.c_str());
-    const int efd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW, 0644);
-    if (devnull >= 0) ::dup2(devnull, STDOUT_FILENO);
-    if (efd >= 0) ::dup2(efd, STDERR_FILENO);
-    ::execv(exe.c_str(), argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
-// a as one shell word: in single quotes, each ' written as '\''.
-std::string ShellQuoted(const std::string& a) {
-  std::string q = "'";
-  for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
 }
 
 std::string FirstLine(const fs::path& p) {
@@ -178,7 +150,18 @@ int SweepCommand(const SweepOptions& opt) {
       ReadRunResult(run_dir(i));  // a damaged result stops the sweep now, not after the runs
     }
   }
-  ValidateSweep(spec, todo);
+  // The runs to do, validated, and what they will write: refused with the
+  // numbers, before anything is written, if the file system cannot hold it.
+  double estimate = 0.0;
+  ValidateSweep(spec, todo, [&](std::size_t, const Scenario& s) { estimate += EstimateRunOutput(s).total_bytes(); });
+  if (!opt.ignore_disk_space) {
+    const double free_bytes = static_cast<double>(FreeBytesAt(dir));
+    if (estimate > free_bytes)
+      throw InputError(out_origin, "", "the " + std::to_string(todo.size()) + " runs' estimated output, " + ShowBytes(estimate) +
+                                           ", is more than the " + ShowBytes(free_bytes) +
+                                           " free there: keep less (output.timeseries, output.rate_hz, output.tether_links, "
+                                           "output.compress) or pass --ignore-disk-space");
+  }
   fs::create_directories(dir / "runs", ec);
   if (ec) throw InputError(out_origin, "", "cannot create the folder: " + ec.message());
   if (!resuming) {
@@ -229,14 +212,11 @@ int SweepCommand(const SweepOptions& opt) {
       const fs::path rd = run_dir(i);
       fs::create_directories(rd, ec);
       if (ec) throw std::runtime_error("cannot create " + rd.string() + ": " + ec.message());
-      std::vector<std::string> args = {"run"};
-      if (!base.empty()) args.insert(args.end(), {base, "--as", user_base});
-      args.insert(args.end(), {"--quiet", "--out", fs::absolute(rd).string()});
+      const std::vector<std::string> args = SweepRunArguments(spec, r, base, user_base, rd);
       std::string cmd = opt.self_exe;
-      for (const std::string& o : spec.Overrides(r)) args.insert(args.end(), {"--set", o});
       for (const std::string& a : args) cmd.append(" ").append(ShellQuoted(a));
       WriteFileAtomic((rd / "command.txt").string(), cmd + "\n");
-      const pid_t pid = Spawn(opt.self_exe, args, rd);
+      const pid_t pid = SpawnRun(opt.self_exe, args, rd / "stderr.txt");
       if (pid < 0) {
         std::fprintf(stderr, "tethersim: cannot start a run: %s\n", std::strerror(errno));
         return 1;

@@ -30,12 +30,22 @@ std::unique_ptr<btMLCPSolverInterface> MakeMlcp(SolverType t) {
   }
 }
 
+// The collision pools' initial size (see BulletScene's constructor).
+constexpr int kManifoldPoolSize = 256;
+
 bool Finite(const btVector3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 
 }  // namespace
 
 BulletScene::BulletScene(const Scenario& s) : scenario(s), dt_s(s.solver.time_step_s), rng_(s.seed) {
-  config_ = std::make_unique<btDefaultCollisionConfiguration>();
+  // Bullet's pools start with 4096 manifolds and collision algorithms, zeroed
+  // at construction (about 13 ms, a quarter of a short run); a scene of a
+  // block, its tethers and a few robots needs far fewer, and the pools hand
+  // out heap memory past their size.
+  btDefaultCollisionConstructionInfo pools;
+  pools.m_defaultMaxPersistentManifoldPoolSize = kManifoldPoolSize;
+  pools.m_defaultMaxCollisionAlgorithmPoolSize = kManifoldPoolSize;
+  config_ = std::make_unique<btDefaultCollisionConfiguration>(pools);
   dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   mlcp_ = MakeMlcp(s.solver.type);

@@ -15,6 +15,9 @@ struct SweepOptions {
   int shard_n = 1;
   bool progress = true;    // a bar on a terminal, else a line per run
   std::string self_exe;    // the tethersim binary that runs each run
+  bool check = false;      // sweep --check: validate every run, estimate, print the cluster commands; run nothing
+  int check_shards = 0;    // the shards --check writes its commands for (0: about 100 runs each, at most 1000)
+  bool ignore_disk_space = false;   // run (or pass --check) even when the estimate exceeds the free space
 };
 
 // "K/N" for --shard, strictly (digits, one slash, nothing else, 1 <= K <= N);
@@ -26,6 +29,14 @@ void ParseShard(const std::string& text, int* k, int* n);
 // overrides, the options, a damaged sweep folder) throws InputError before
 // anything is written.
 int SweepCommand(const SweepOptions& opt);
+
+// sweep --check: parses the sweep file and validates every run's scenario
+// (what a shard leaves to this, checking only its own runs), then prints the
+// run count, the output and CPU time estimated (the CPU from two short runs
+// of run 0), the free space, and the Slurm and GNU parallel command lines
+// for opt.check_shards shards. Exit 0, or 2 (InputError) for bad input or
+// an estimate the free space cannot hold (unless opt.ignore_disk_space).
+int SweepCheckCommand(const SweepOptions& opt);
 
 // Merges the run folders of shard sweeps (the same sweep file) into
 // out_dir/results.csv, identical to a single-machine sweep's. A damaged or

@@ -1,0 +1,33 @@
+#include "disk_space.h"
+
+#include <sys/statvfs.h>
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace tethersim {
+
+namespace fs = std::filesystem;
+
+std::uint64_t FreeBytesAt(const fs::path& path) {
+  fs::path p = fs::absolute(path);
+  std::error_code ec;
+  while (!fs::exists(p, ec) && p.has_parent_path() && p != p.parent_path()) p = p.parent_path();
+  struct statvfs st {};
+  if (::statvfs(p.c_str(), &st) != 0) throw std::runtime_error("cannot read the free space of " + p.string());
+  return static_cast<std::uint64_t>(st.f_bavail) * static_cast<std::uint64_t>(st.f_frsize);
+}
+
+std::string ShowBytes(double bytes) {
+  static const char* units[] = {"B", "kB", "MB", "GB", "TB", "PB", "EB"};
+  int u = 0;
+  while (bytes >= 1000.0 && u < 6) {
+    bytes /= 1000.0;
+    ++u;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, u == 0 ? "%.0f %s" : "%.1f %s", bytes, units[u]);
+  return buf;
+}
+
+}  // namespace tethersim

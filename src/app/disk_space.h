@@ -1,0 +1,18 @@
+// The free space of a file system, for refusing output it cannot hold, and
+// byte counts shown to people.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+namespace tethersim {
+
+// Bytes an unprivileged writer may still use on the file system that holds
+// path, or would hold it: its nearest existing ancestor is asked.
+std::uint64_t FreeBytesAt(const std::filesystem::path& path);
+
+// "12.3 GB", "850 kB", "17 B" (powers of 1000).
+std::string ShowBytes(double bytes);
+
+}  // namespace tethersim
