@@ -46,6 +46,7 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # The files in config/ and scenarios/default.yaml are compiled into the binary,
 # so that tethersim runs from any folder with the defaults it was built with.
@@ -155,7 +156,10 @@ target_link_libraries(tethersim_control PUBLIC tethersim_math tethersim_scenario
 # Running a scenario: the loop, writers, summaries.
 add_library(tethersim_app STATIC
   src/app/atomic_file.cpp
+  src/app/gzip.cpp
   src/app/timeseries_writer.cpp
+  src/app/output_columns.cpp
+  src/app/output_estimate.cpp
   src/app/run_metrics.cpp
   src/app/simulation.cpp
   src/app/scene_json.cpp
@@ -185,7 +189,7 @@ target_include_directories(tethersim_app PUBLIC include PRIVATE ${CMAKE_BINARY_D
 # The version is the project() line's, here and in the packages (cmake/install.cmake).
 target_compile_definitions(tethersim_app PRIVATE TETHERSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tethersim_app PUBLIC tethersim_world tethersim_control
-  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog CLI11::CLI11)
+  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog CLI11::CLI11 ZLIB::ZLIB)
 
 add_executable(tethersim src/app/main.cpp)
 target_link_libraries(tethersim PRIVATE tethersim_app spdlog::spdlog)

@@ -22,10 +22,11 @@ def load():
 
 
 def read_csv(path):
-    """A CSV of numbers as {column: numpy array}."""
+    """A CSV of numbers (plain, or gzip when its name ends in .gz) as {column: numpy array}."""
     plt, np = load()
     import csv
-    with open(path) as f:
+    from _run_files import open_table
+    with open_table(path) as f:
         rows = list(csv.reader(f))
     header, data = rows[0], rows[1:]
     cols = {}

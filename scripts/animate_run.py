@@ -16,6 +16,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import _mpl  # noqa: E402
+from _run_files import find_table  # noqa: E402
 
 plt, np = _mpl.load()
 from matplotlib import animation  # noqa: E402
@@ -39,10 +40,12 @@ def main():
     ap.add_argument("--block-size", nargs=3, type=float, metavar=("X_M", "Y_M", "Z_M"),
                     help="the block's size when the run has no scene.json (default 0.3 0.3 0.5)")
     args = ap.parse_args()
-    links_path = os.path.join(args.run_dir, "tether_links.csv")
-    if not os.path.exists(links_path):
-        sys.exit(f"{links_path} is missing: run the scenario with --set output.tether_links=true")
-    d = _mpl.read_csv(os.path.join(args.run_dir, "timeseries.csv"))
+    links_path = find_table(args.run_dir, "tether_links")
+    series_path = find_table(args.run_dir, "timeseries")
+    if links_path is None or series_path is None:
+        sys.exit(f"{os.path.join(args.run_dir, 'tether_links.csv')} is missing: run the scenario with "
+                 "--set output.tether_links=true")
+    d = _mpl.read_csv(series_path)
     links = _mpl.read_csv(links_path)
     summary = json.load(open(os.path.join(args.run_dir, "summary.json")))
     scene_path = os.path.join(args.run_dir, "scene.json")

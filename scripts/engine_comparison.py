@@ -14,6 +14,10 @@ import json
 import math
 import os
 import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from _run_files import find_table, open_table  # noqa: E402
 
 SCENARIO = "scenarios/engine/tip_over.yaml"
 RUNS = [("multibody", s) for s in ("sequential_impulse", "dantzig", "lemke", "pgs")] + \
@@ -51,8 +55,9 @@ def main():
             print(f"| {construction} | {solver} | not finished in {args.timeout:.0f} s of wall time | | | | |", flush=True)
             continue
         summary = json.load(open(os.path.join(out, "summary.json")))
-        csv_path = os.path.join(out, "timeseries.csv" if rc == 0 else "timeseries.partial.csv")
-        rows = list(csv.DictReader(open(csv_path)))
+        csv_path = find_table(out, "timeseries", (".csv", ".csv.gz") if rc == 0 else (".partial.csv", ".partial.csv.gz"))
+        with open_table(csv_path) as f:
+            rows = list(csv.DictReader(f))
         tipped = next((float(r["time_s"]) for r in rows if float(r["block_angle_rad"]) < -1.45), None)
         end = tipped if tipped is not None else float(rows[-1]["time_s"])
         window = [r for r in rows if 0.5 <= float(r["time_s"]) <= end]

@@ -16,6 +16,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from _run_files import find_table, open_table  # noqa: E402
+
 EXACT_N = 0.580770
 SCENARIO = "scenarios/statics/suspended_symmetric.yaml"
 SI, DZ = "sequential_impulse", "dantzig"
@@ -41,7 +44,8 @@ def run(binary, construction, solver, iterations, split, direct):
         summary = json.load(open(os.path.join(out, "summary.json")))
         if rc != 0:
             return {"failed": summary.get("failure", {}).get("message", f"exit {rc}")}
-        rows = list(csv.DictReader(open(os.path.join(out, "timeseries.csv"))))
+        with open_table(find_table(out, "timeseries", (".csv", ".csv.gz"))) as f:
+            rows = list(csv.DictReader(f))
     t_end = float(rows[-1]["time_s"])
     settled = [r for r in rows if float(r["time_s"]) >= 1.0]
     last5 = [r for r in rows if float(r["time_s"]) >= t_end - 5.0]

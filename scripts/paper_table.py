@@ -22,6 +22,9 @@ import subprocess
 import time
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from _run_files import find_table, open_table  # noqa: E402
+
 CASES = [("rotate", "-0.5 rad"), ("translate", "0.3 m (with -0.08 rad)"), ("rotate_translate_05", "-0.5 rad, 0.3 m"),
          ("rotate_translate_06", "-0.6 rad, 0.3 m"), ("rotate_translate_04", "-0.4 rad, 0.3 m")]
 
@@ -41,9 +44,9 @@ def run_one(binary, scenario, out_dir, sets):
 
 def hold_noise(out_dir, name, tethers, window_s=20.0):
     """Each tether's tension std over the run's last window_s (the hold), in N."""
-    path = os.path.join(out_dir, name, "timeseries.csv")
+    path = find_table(os.path.join(out_dir, name), "timeseries", (".csv", ".csv.gz"))
     try:
-        with open(path, newline="") as f:
+        with open_table(path or os.path.join(out_dir, name, "timeseries.csv")) as f:
             rows = list(csv.DictReader(f))
     except OSError:
         return [None] * len(tethers)

@@ -18,6 +18,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import _mpl  # noqa: E402
+from _run_files import find_table  # noqa: E402
 
 plt, np = _mpl.load()
 
@@ -29,9 +30,10 @@ def main():
     args = ap.parse_args()
     out = args.out or args.run_dir
     os.makedirs(out, exist_ok=True)
-    csv_path = os.path.join(args.run_dir, "timeseries.csv")
-    if not os.path.exists(csv_path):
-        csv_path = os.path.join(args.run_dir, "timeseries.partial.csv")
+    csv_path = find_table(args.run_dir, "timeseries")
+    if csv_path is None:
+        sys.exit(f"{args.run_dir}: no timeseries.csv (nor .csv.gz, .partial.csv): the run kept its summary only "
+                 "(output.timeseries: false)")
     d = _mpl.read_csv(csv_path)
     summary = json.load(open(os.path.join(args.run_dir, "summary.json")))
     t = d["time_s"]

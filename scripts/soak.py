@@ -16,6 +16,9 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from _run_files import find_table, open_table  # noqa: E402
+
 
 def run(binary, scenario, seconds, out):
     before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
@@ -38,7 +41,8 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         _, rss_short = run(args.binary, args.scenario, 60, os.path.join(tmp, "short"))
         wall, rss_long = run(args.binary, args.scenario, 3600 * args.hours, os.path.join(tmp, "long"))
-        rows = list(csv.DictReader(open(os.path.join(tmp, "long", "timeseries.csv"))))
+        with open_table(find_table(os.path.join(tmp, "long"), "timeseries", (".csv", ".csv.gz"))) as f:
+            rows = list(csv.DictReader(f))
     target = -0.5
     drift = max(abs(float(r["block_angle_rad"]) - target) for r in rows if float(r["time_s"]) >= 60)
     final = float(rows[-1]["block_angle_rad"])

@@ -77,6 +77,9 @@ tethersim_test(sweep_test LABEL cli LIBS)
 add_dependencies(sweep_test tethersim)
 tethersim_test(bad_input_test LABEL cli LIBS)
 add_dependencies(bad_input_test tethersim)
+# The output budget: what output.* writes, the .gz tables, EstimateRunOutput against real runs.
+tethersim_test(output_budget_test LABEL cli LIBS tethersim_app nlohmann_json::nlohmann_json)
+add_dependencies(output_budget_test tethersim)
 tethersim_test(plots_test LABEL cli LIBS)
 add_dependencies(plots_test tethersim)
 

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -212,6 +213,23 @@ const std::vector<Case>& Cases() {
       {"view_series_missing_column", {"view", "@GEN/view_series_missing_column"},
        "timeseries.csv:1: has no column robot1_heading_rad, which scene.json's scene needs"},
       {"view_series_fifo", {"view", "@GEN/view_series_fifo"}, "view_series_fifo/timeseries.csv: is a FIFO, not a run's time series"},
+      // Compressed tables (output.compress) read as the plain ones; a run that kept its summary only.
+      {"view_series_gz_truncated", {"view", "@GEN/view_series_gz_truncated"},
+       "view_series_gz_truncated/timeseries.csv.gz: is cut short (the gzip data ends before its trailer)"},
+      {"view_series_gz_damaged", {"view", "@GEN/view_series_gz_damaged"},
+       "view_series_gz_damaged/timeseries.csv.gz: damaged gzip data"},
+      {"view_series_gz_not_gzip", {"view", "@GEN/view_series_gz_not_gzip"},
+       "view_series_gz_not_gzip/timeseries.csv.gz: is not gzip data"},
+      {"view_series_gz_trailing_bytes", {"view", "@GEN/view_series_gz_trailing_bytes"},
+       "view_series_gz_trailing_bytes/timeseries.csv.gz: has bytes after the end of its gzip data"},
+      {"view_series_gz_word", {"view", "@GEN/view_series_gz_word"},
+       "view_series_gz_word/timeseries.csv.gz:3:2: column block_x_m: expected a number"},
+      {"view_summary_only", {"view", "@GEN/view_summary_only"}, "view_summary_only: no timeseries.csv, .csv.gz or .partial.csv: nothing to replay"},
+      {"run_view_summary_only", {"run", "--set", "duration_s=0.01", "--set", "output.timeseries=false", "--view", "--out", "@OUT"},
+       "--view: output.timeseries is false"},
+      {"run_links_without_timeseries",
+       {"run", "--set", "duration_s=0.01", "--set", "output.timeseries=false", "--set", "output.tether_links=true", "--out", "@OUT"},
+       "output.tether_links: needs output.timeseries: true"},
       {"view_page_is_a_folder", {"view", "@GEN/view_page_is_a_folder"}, "view_page_is_a_folder/replay.html: is a folder; view writes a page here"},
       {"view_frame_rate_nan", {"view", "@IN/folder_view_run", "--frame-rate", "nan"}, "--frame-rate: must be a number above 0 and at most 1000"},
       {"view_frame_rate_zero", {"view", "@IN/folder_view_run", "--frame-rate", "0"}, "--frame-rate: must be a number above 0 and at most 1000"},
@@ -399,6 +417,28 @@ void MakeGenerated(const fs::path& in, const fs::path& gen) {
   Damaged(in, gen, run, "view_series_missing_column", "timeseries.csv", "robot1_heading_rad", "robot1_heading_deg");
   fs::copy(in / run, gen / "view_series_fifo", fs::copy_options::recursive);
   MakeFifo(gen / "view_series_fifo" / "timeseries.csv");
+  {
+    // timeseries.csv as timeseries.csv.gz (gzip -n: no name, no time), then damaged.
+    auto gzipped = [&](const char* name) {
+      fs::copy(in / run, gen / name, fs::copy_options::recursive);
+      const fs::path csv = gen / name / "timeseries.csv";
+      EXPECT_EQ(std::system(("gzip -n '" + csv.string() + "'").c_str()), 0);
+      return gen / name / "timeseries.csv.gz";
+    };
+    const fs::path cut = gzipped("view_series_gz_truncated");
+    fs::resize_file(cut, fs::file_size(cut) / 2);
+    const fs::path damaged = gzipped("view_series_gz_damaged");
+    std::string bytes = Slurp(damaged);
+    for (std::size_t i = 20; i < 60 && i < bytes.size(); ++i) bytes[i] = static_cast<char>(0xff);
+    WriteFile(damaged, bytes);
+    WriteFile(gzipped("view_series_gz_not_gzip"), "time_s,block_x_m\n0,0\n");
+    const fs::path trailing = gzipped("view_series_gz_trailing_bytes");
+    WriteFile(trailing, Slurp(trailing) + "more");
+    Damaged(in, gen, run, "view_series_gz_word", "timeseries.csv", "\n0.02,6.14035701e-08,", "\n0.02,x,");
+    EXPECT_EQ(std::system(("gzip -n '" + (gen / "view_series_gz_word" / "timeseries.csv").string() + "'").c_str()), 0);
+    fs::copy(in / run, gen / "view_summary_only", fs::copy_options::recursive);
+    fs::remove(gen / "view_summary_only" / "timeseries.csv");
+  }
   fs::copy(in / run, gen / "view_page_is_a_folder", fs::copy_options::recursive);
   fs::create_directories(gen / "view_page_is_a_folder" / "replay.html");
   const char* sweep = "folder_view_sweep";

@@ -179,7 +179,8 @@ TEST(Cli, AMovedRunFolderRepeatsItsRun) {
 
 // `view` takes every kind of run folder tethersim writes: each shape, every
 // end type, winches on the ground and on a robot, no control, a run that
-// stopped early, links, a tether named as a robot, and a folder run into
+// stopped early, links, a tether named as a robot, compressed tables (whole
+// and partial), and a folder run into
 // again without the links it had.
 TEST(Cli, ViewReadsEveryKindOfRunFolderTethersimWrites) {
   const fs::path work = FreshDir("view_kinds");
@@ -197,6 +198,9 @@ TEST(Cli, ViewReadsEveryKindOfRunFolderTethersimWrites) {
       {src + "passive.yaml" + short_run, 0},
       {"--set tethers.0.name=robot1" + short_run, 0},
       {src + "statics/friction_onset.yaml --quiet --set tethers.0.end.force_N=[1e6,0,0] --set tethers.0.end.ramp_s=0", 3},
+      {"--set output.tether_links=true --set output.compress=true" + short_run, 0},
+      {src + "statics/friction_onset.yaml --quiet --set tethers.0.end.force_N=[1e6,0,0] --set tethers.0.end.ramp_s=0 "
+             "--set output.compress=true", 3},
   };
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const fs::path dir = work / ("run" + std::to_string(i));

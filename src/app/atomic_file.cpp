@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "tethersim/app/gzip.h"
+
 namespace tethersim {
 namespace {
 std::string TempName(const std::string& path) {
@@ -22,7 +24,9 @@ std::string TempName(const std::string& path) {
 }
 }  // namespace
 
-AtomicFile::AtomicFile(std::string final_path) : final_path_(std::move(final_path)), temp_path_(TempName(final_path_)) {
+AtomicFile::AtomicFile(std::string final_path, bool gzip)
+    : final_path_(std::move(final_path)), temp_path_(TempName(final_path_)) {
+  if (gzip) gzip_ = std::make_unique<GzipEncoder>();
   // A new file, never through a symbolic link: a folder someone sent may hold
   // a link at the temporary name that leads elsewhere (it is removed, not
   // followed), or a file left by a killed process with the same pid.
@@ -45,11 +49,23 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::Write(const char* data, std::size_t n) {
+  if (!f_) throw std::logic_error("AtomicFile: write after flush " + temp_path_);
+  if (gzip_) {
+    packed_.clear();
+    gzip_->Compress(data, n, &packed_);
+    data = packed_.data();
+    n = packed_.size();
+  }
   if (std::fwrite(data, 1, n, f_) != n) Fail("cannot write", temp_path_);
 }
 
 void AtomicFile::Flush() {
   if (!f_) return;
+  if (gzip_) {
+    packed_.clear();
+    gzip_->Finish(&packed_);
+    if (std::fwrite(packed_.data(), 1, packed_.size(), f_) != packed_.size()) Fail("cannot write", temp_path_);
+  }
   const bool ok = std::fflush(f_) == 0 && ::fsync(::fileno(f_)) == 0;
   const int err = errno;
   std::fclose(f_);

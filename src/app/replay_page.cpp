@@ -42,10 +42,6 @@ std::string Pack(const NumericTable& t, const std::vector<std::size_t>& keep) {
   return s;
 }
 
-fs::path Either(const fs::path& dir, const char* whole, const char* partial) {
-  return Exists(dir / whole) ? dir / whole : dir / partial;
-}
-
 }  // namespace
 
 std::string ReplayPage(const fs::path& dir, const PageLibraries& libs, double frame_rate_hz) {
@@ -55,9 +51,11 @@ std::string ReplayPage(const fs::path& dir, const PageLibraries& libs, double fr
   CheckSceneJson(JsonIn(scene, scene_file.string()));
   const Json summary = ParseJson(ReadInputFile(summary_file.string(), "a run's summary.json"), summary_file.string());
   CheckRunSummary(JsonIn(summary, summary_file.string()));
-  const fs::path series_file = Either(dir, "timeseries.csv", "timeseries.partial.csv");
-  const NumericTable series =
-      ParseNumericCsv(ReadInputFile(series_file.string(), "a run's time series", kMaxTableBytes), series_file.string());
+  const fs::path series_file = FindRunTable(dir, "timeseries");
+  if (series_file.empty())
+    throw ViewError(dir.string() + ": no timeseries.csv, .csv.gz or .partial.csv: nothing to replay (a run with "
+                                   "output.timeseries: false keeps its summary only)");
+  const NumericTable series = ParseNumericCsv(ReadRunTable(series_file.string(), "a run's time series"), series_file.string());
   CheckTimeSeries(series, JsonIn(scene, scene_file.string()), series_file.string());
 
   double source_rate_hz = scene["output"]["rate_hz"].get<double>();
@@ -78,10 +76,9 @@ std::string ReplayPage(const fs::path& dir, const PageLibraries& libs, double fr
   data["frames"] = keep.size();
   data["columns"] = series.columns;
   data["series"] = Pack(series, keep);
-  const fs::path links_csv = Either(dir, "tether_links.csv", "tether_links.partial.csv");
-  if (Exists(links_csv)) {
-    const NumericTable links =
-        ParseNumericCsv(ReadInputFile(links_csv.string(), "a run's link positions", kMaxTableBytes), links_csv.string());
+  const fs::path links_csv = FindRunTable(dir, "tether_links");
+  if (!links_csv.empty()) {
+    const NumericTable links = ParseNumericCsv(ReadRunTable(links_csv.string(), "a run's link positions"), links_csv.string());
     CheckLinkTable(links, series, JsonIn(scene, scene_file.string()), links_csv.string());
     data["link_columns"] = links.columns;
     data["links"] = Pack(links, keep);

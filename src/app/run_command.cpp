@@ -22,6 +22,8 @@ int RunCommand(const RunOptions& opt) {
                                        : LoadScenarioNamed(opt.scenario_path, opt.scenario_as, opt.overrides);
   const std::string dir = opt.out_dir.empty() ? (std::filesystem::path("out") / s.name).string() : opt.out_dir;
   CheckOutputFolder(dir, "--out " + dir);
+  if (opt.view && !s.output.timeseries)
+    throw InputError(Origin{"--view", 0, 0}, "", "output.timeseries is false: the run keeps no time series to replay");
   if (opt.view) CheckCanView(ViewOptions{}.js_root, dir);
   if (s.plan.before_run) {
     // Plan first (as plan-attachments), then run the plan under the task's name.

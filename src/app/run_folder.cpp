@@ -173,10 +173,9 @@ void PrepareRunFolder(const std::string& dir) {
 RunResult RunToFolder(Simulation& sim, const TaskFeasibility& feasibility, const RunFolderOptions& opt) {
   const Scenario& s = sim.scenario();
   const std::string& dir = opt.dir;
-  const std::string csv = (fs::path(dir) / "timeseries.csv").string();
-  const std::string partial = (fs::path(dir) / "timeseries.partial.csv").string();
-  const std::string links_csv = (fs::path(dir) / "tether_links.csv").string();
-  const std::string summary = (fs::path(dir) / "summary.json").string();
+  auto in_dir = [&](const std::string& name) { return (fs::path(dir) / name).string(); };
+  const std::string ext = s.output.compress ? ".csv.gz" : ".csv";
+  const std::string summary = in_dir("summary.json");
   std::error_code ec;
   // The mesh goes with the run, copied before the run starts: resolved_scenario.yaml
   // names the copy in the folder, so that the folder re-runs the same bytes
@@ -186,13 +185,15 @@ RunResult RunToFolder(Simulation& sim, const TaskFeasibility& feasibility, const
   if (s.block.shape == ObjectShape::kMesh) {
     mesh_copy = "block_mesh" + fs::path(s.block.mesh_file).extension().string();
     const std::string bytes = ReadInputFile(s.block.mesh_file, "a mesh file", kMaxMeshFileBytes);
-    mesh_file = std::make_unique<AtomicFile>((fs::path(dir) / mesh_copy).string());
+    mesh_file = std::make_unique<AtomicFile>(in_dir(mesh_copy));
     mesh_file->Write(bytes);
   }
 
-  TimeseriesWriter out(csv, sim.columns());
+  std::unique_ptr<TimeseriesWriter> out;
+  if (s.output.timeseries) out = std::make_unique<TimeseriesWriter>(in_dir("timeseries" + ext), sim.columns(), s.output.compress);
   std::unique_ptr<TimeseriesWriter> links;
-  if (s.output.tether_links) links = std::make_unique<TimeseriesWriter>(links_csv, sim.link_columns());
+  if (s.output.tether_links)
+    links = std::make_unique<TimeseriesWriter>(in_dir("tether_links" + ext), sim.link_columns(), s.output.compress);
   const bool show = opt.progress && ::isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
   auto last_shown = t0;
@@ -208,7 +209,8 @@ RunResult RunToFolder(Simulation& sim, const TaskFeasibility& feasibility, const
                  std::string(static_cast<std::size_t>(bar), '#').c_str(), 100 * frac, sim_s, s.duration_s,
                  wall > 0 ? sim_s / wall : 0.0);
   };
-  RunResult r = sim.Run([&](const std::vector<double>& row) { out.Row(row); },
+  RunResult r = sim.Run(out ? Simulation::RowSink([&](const std::vector<double>& row) { out->Row(row); })
+                            : Simulation::RowSink(),
                         links ? Simulation::RowSink([&](const std::vector<double>& row) { links->Row(row); })
                               : Simulation::RowSink(),
                         progress, opt.end_step, opt.after_control);
@@ -218,8 +220,9 @@ RunResult RunToFolder(Simulation& sim, const TaskFeasibility& feasibility, const
   // What an earlier run into this folder left is removed (the tables this run
   // replaces, the links of a run with links, the old run's page), so that the
   // folder holds this run alone.
-  for (const char* stale : {"timeseries.csv", "timeseries.partial.csv", "tether_links.csv", "tether_links.partial.csv", "replay.html"})
-    fs::remove(fs::path(dir) / stale, ec);
+  for (const char* stale : {"timeseries", "timeseries.partial", "tether_links", "tether_links.partial"})
+    for (const char* e : {".csv", ".csv.gz"}) fs::remove(fs::path(dir) / (std::string(stale) + e), ec);
+  fs::remove(fs::path(dir) / "replay.html", ec);
   // An earlier run's mesh copy of another format, and the temporary files of
   // a run that was killed (".<name>.tmp-<pid>", never this process's).
   std::vector<fs::path> leftovers;
@@ -228,30 +231,35 @@ RunResult RunToFolder(Simulation& sim, const TaskFeasibility& feasibility, const
     if ((name.rfind("block_mesh.", 0) == 0 && name != mesh_copy) || IsOthersTemporaryName(name)) leftovers.push_back(e.path());
   }
   for (const fs::path& p : leftovers) fs::remove(p, ec);
-  // The tables, the scene and the summary appear together or not at all.
-  AtomicFile summary_file(summary);
-  const std::string outside = opt.driven_from_outside ? opt.driven_from_outside() : "";
-  Json summary_json = SummaryJson(s, opt.overrides, r, wall, feasibility);
-  summary_json["driven_from_outside"] = outside;
-  summary_file.Write(summary_json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
-  const std::string scene = (fs::path(dir) / "scene.json").string();
-  AtomicFile scene_file(scene);
+  // The tables, the scene and the summary appear together or not at all;
+  // summary.json names them.
+  const std::string table_ext = (r.fault ? ".partial" : "") + ext;
+  std::vector<std::pair<AtomicFile*, std::string>> files;
+  if (out) files.push_back({&out->file(), "timeseries" + table_ext});
+  if (links) files.push_back({&links->file(), "tether_links" + table_ext});
+  AtomicFile scene_file(in_dir("scene.json"));
   scene_file.Write(SceneJson(s));
-  std::vector<std::pair<AtomicFile*, std::string>> files = {{&out.file(), r.fault ? partial : csv}};
-  if (links)
-    files.push_back({&links->file(), (fs::path(dir) / (r.fault ? "tether_links.partial.csv" : "tether_links.csv")).string()});
-  files.push_back({&scene_file, scene});
-  const std::string resolved = (fs::path(dir) / "resolved_scenario.yaml").string();
-  AtomicFile resolved_file(resolved);
+  files.push_back({&scene_file, "scene.json"});
   Scenario ran = s;   // a run stopped at end_step lasted that long
   if (opt.end_step >= 0) ran.duration_s = static_cast<double>(opt.end_step) * s.solver.time_step_s;
   if (mesh_file) {
-    files.push_back({mesh_file.get(), (fs::path(dir) / mesh_copy).string()});
+    files.push_back({mesh_file.get(), mesh_copy});
     ran.block.mesh_file = mesh_copy;
   }
+  const std::string outside = opt.driven_from_outside ? opt.driven_from_outside() : "";
+  AtomicFile resolved_file(in_dir("resolved_scenario.yaml"));
   resolved_file.Write(ResolvedScenarioYaml(ran, outside));
-  files.push_back({&resolved_file, resolved});
-  files.push_back({&summary_file, summary});
+  files.push_back({&resolved_file, "resolved_scenario.yaml"});
+  AtomicFile summary_file(summary);
+  files.push_back({&summary_file, "summary.json"});
+  Json summary_json = SummaryJson(s, opt.overrides, r, wall, feasibility);
+  summary_json["driven_from_outside"] = outside;
+  summary_json["files"] = Json::array();
+  for (std::pair<AtomicFile*, std::string>& f : files) {
+    summary_json["files"].push_back(f.second);
+    f.second = in_dir(f.second);
+  }
+  summary_file.Write(summary_json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
   CommitTogether(files);
   return r;
 }

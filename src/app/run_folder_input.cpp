@@ -5,6 +5,7 @@
 #include <cstring>
 #include <set>
 
+#include "tethersim/app/gzip.h"
 #include "tethersim/scenario/input_error.h"
 #include "tethersim/scenario/input_file.h"
 #include "tethersim/scenario/name_rule.h"
@@ -160,6 +161,19 @@ void CheckSceneJson(const JsonIn& scene) {
     for (const char* k : {"angle_tolerance_rad", "x_tolerance_m"}) Positive(control.At(k));
     OneOf(control.At("x_reference"), {"centre", "pivot"});
   }
+}
+
+std::filesystem::path FindRunTable(const std::filesystem::path& dir, const std::string& stem) {
+  for (const char* end : {".csv", ".csv.gz", ".partial.csv", ".partial.csv.gz"}) {
+    const std::filesystem::path p = dir / (stem + end);
+    std::error_code ec;
+    if (std::filesystem::exists(p, ec)) return p;
+  }
+  return {};
+}
+
+std::string ReadRunTable(const std::string& path, const std::string& what) {
+  return IsGzipName(path) ? ReadGzipInputFile(path, what, kMaxTableBytes) : ReadInputFile(path, what, kMaxTableBytes);
 }
 
 NumericTable ParseNumericCsv(const std::string& text, const std::string& file) {

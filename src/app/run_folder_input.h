@@ -1,10 +1,12 @@
 // Readers of the files in a run folder that `view` and `sweep-merge` take as
-// input (summary.json, scene.json, timeseries.csv, tether_links.csv): each
+// input (summary.json, scene.json, timeseries.csv, tether_links.csv, or
+// their .csv.gz): each
 // checks the file against the shape tethersim writes and throws InputError
 // naming the file and the key, or the CSV line and column.
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -13,9 +15,19 @@
 
 namespace tethersim {
 
-// CSV tables larger than this are refused (a 200 s run at the default rate
-// writes about 13 MB; the page holds every kept frame in memory).
+// CSV tables larger than this are refused, a .csv.gz one when it
+// decompresses to more (a 200 s run at the default rate writes about 13 MB;
+// the page holds every kept frame in memory).
 constexpr std::size_t kMaxTableBytes = std::size_t{1} << 30;
+
+// A run folder's table `stem` ("timeseries", "tether_links"): the first of
+// stem.csv, stem.csv.gz, stem.partial.csv, stem.partial.csv.gz that exists,
+// or an empty path if none does (a run with output.timeseries false).
+std::filesystem::path FindRunTable(const std::filesystem::path& dir, const std::string& stem);
+
+// A table's text: the file's bytes, decompressed when its name ends in .gz;
+// at most kMaxTableBytes either way. InputError naming the file otherwise.
+std::string ReadRunTable(const std::string& path, const std::string& what);
 
 
 // The keys of summary.json that sweep-merge and the replay page read: types

@@ -5,25 +5,13 @@
 #include <limits>
 #include <stdexcept>
 
+#include "tethersim/app/output_columns.h"
 #include "tethersim/control/controller_bank.h"
 #include "tethersim/control/object_estimate.h"
 #include "tethersim/control/pose_target.h"
 #include "tethersim/scenario/initial_pose.h"
 
 namespace tethersim {
-namespace {
-
-// Whether a robot's built-in commands are wheel torques: its tether's tracker
-// is a torque tracker. A station keeper (a robot carrying a winch) sends
-// wheel speeds.
-bool TorqueCommanded(const Scenario& s, int robot) {
-  for (const TetherSpec& t : s.tethers)
-    if (t.end.type == TetherEndType::kRobot && t.end.robot_index == robot)
-      return s.robots[static_cast<std::size_t>(robot)].tracker.type == TrackerType::kTorque;
-  return false;
-}
-
-}  // namespace
 
 // Scores the block's pose against the final target at each control step:
 // converged means inside both tolerances from the settle time to the end,
@@ -87,40 +75,12 @@ Simulation::Simulation(const Scenario& s)
   metrics_.tethers.resize(s.tethers.size());
   for (std::size_t i = 0; i < s.tethers.size(); ++i) metrics_.tethers[i].name = s.tethers[i].name;
   metrics_.control.enabled = control_ != nullptr;
-  columns_ = {"time_s",        "block_x_m",      "block_y_m",           "block_z_m",     "block_angle_rad",
-              "block_vx_m_s",  "block_vz_m_s",   "block_omega_y_rad_s", "pivot_x_m",     "pivot_y_m",
-              "block_roll_rad", "block_pitch_rad", "block_yaw_rad",     "block_qw",      "block_qx",
-              "block_qy",      "block_qz",       "block_vy_m_s",        "block_omega_x_rad_s", "block_omega_z_rad_s",
-              "support_type",  "support_points", "support_x_m",         "support_y_m"};
-  for (const TetherSpec& t : s.tethers) {
-    for (const char* c : {"_tension_N", "_block_end_N", "_far_end_N", "_angle_rad", "_stretch"})
-      columns_.push_back(t.name + c);
-    if (control_) columns_.push_back(t.name + "_desired_N");
-    if (t.end.type == TetherEndType::kWinch)
-      for (const char* c : {"_winch_length_m", "_winch_speed_m_s", "_winch_torque_N_m"}) columns_.push_back(t.name + c);
-  }
-  for (const RobotSpec& r : s.robots) {
-    for (const char* c : {"_x_m", "_y_m", "_heading_rad", "_speed_m_s", "_wheel_torque_N_m"})
-      columns_.push_back(r.name + c);
-    if (control_)
-      columns_.push_back(r.name + (TorqueCommanded(s, static_cast<int>(&r - s.robots.data())) ? "_command_N_m" : "_command_rad_s"));
-  }
-  if (control_) {
-    for (const char* c : {"control_holding", "control_status", "control_residual_N", "control_residual_N_m",
-                          "control_waypoint", "control_stalled"})
-      columns_.push_back(c);
-  }
+  columns_ = TimeseriesColumns(s);
 }
 
 Simulation::~Simulation() = default;
 
-std::vector<std::string> Simulation::link_columns() const {
-  std::vector<std::string> c = {"time_s"};
-  for (const TetherSpec& t : scenario_.tethers)
-    for (int k = 0; k <= scenario_.tether.links; ++k)
-      for (const char* a : {"_x_m", "_y_m", "_z_m"}) c.push_back(t.name + "_p" + std::to_string(k) + a);
-  return c;
-}
+std::vector<std::string> Simulation::link_columns() const { return LinkColumns(scenario_); }
 
 void Simulation::Sample(std::vector<double>* row) const {
   row->clear();
@@ -248,7 +208,7 @@ RunResult Simulation::Run(const RowSink& rows, const RowSink& links, const Progr
                           const ControlHook& after_control) {
   const double dt = world_.time_step_s();
   const long total = end_step >= 0 ? end_step : std::lround(scenario_.duration_s / dt);
-  const long every = std::max<long>(1, std::lround(1.0 / (scenario_.output.rate_hz * dt)));
+  const long every = OutputEvery(scenario_);
   std::vector<double> row;
   auto emit = [&]() {
     if (rows) {

@@ -6,8 +6,8 @@
 
 namespace tethersim {
 
-TimeseriesWriter::TimeseriesWriter(const std::string& final_path, const std::vector<std::string>& columns)
-    : file_(final_path), width_(columns.size()) {
+TimeseriesWriter::TimeseriesWriter(const std::string& final_path, const std::vector<std::string>& columns, bool gzip)
+    : file_(final_path, gzip), width_(columns.size()) {
   std::string header;
   for (std::size_t i = 0; i < columns.size(); ++i) header += (i ? "," : "") + columns[i];
   header += '\n';

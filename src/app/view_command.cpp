@@ -62,7 +62,7 @@ int WriteSweep(const fs::path& dir, const PageLibraries& libs, double rate_hz) {
   std::vector<bool> data;
   for (const fs::path& run : runs)
     data.push_back(Exists(run / "scene.json") && Exists(run / "summary.json") &&
-                   (Exists(run / "timeseries.csv") || Exists(run / "timeseries.partial.csv")));
+                   !FindRunTable(run, "timeseries").empty());
   // Every run's files are read and checked before the first page is written,
   // so that a damaged run leaves no pages behind (the pages are rebuilt below
   // rather than held: a sweep's pages together can exceed memory).

@@ -38,8 +38,9 @@ bool Exists(const std::filesystem::path& p);
 // JSON text made safe inside a <script> element (every '<' written as \u003c).
 std::string ScriptSafe(const std::string& json);
 
-// The replay page of a run folder (timeseries.csv or .partial.csv, scene.json,
-// summary.json, and tether_links.csv when present).
+// The replay page of a run folder (timeseries.csv or .partial.csv, or their
+// .csv.gz, scene.json, summary.json, and tether_links.csv when present); a
+// ViewError for a run that kept no time series.
 std::string ReplayPage(const std::filesystem::path& run_dir, const PageLibraries& libs, double frame_rate_hz);
 
 // A sweep folder's results.csv (and plan.json, when there, for the name, the

@@ -581,8 +581,13 @@ void VisitScenario(FieldVisitor& v, Scenario& s) {
   k.List(s.tethers, "tethers", "the tethers; each item has the keys tethers[].*", [&](TetherSpec& ts) { VisitTether(k, ts); });
 
   k.NonNeg(s.sensor.noise_std_N, "sensor.noise_std_N", "N", "Gaussian noise added to each end sensor reading");
-  k.Pos(s.output.rate_hz, "output.rate_hz", "Hz", "timeseries.csv rows per simulated second");
+  k.Pos(s.output.rate_hz, "output.rate_hz", "Hz",
+        "timeseries.csv (and tether_links.csv) rows per simulated second: every n-th physics step is sampled, not averaged");
+  k.Bool(s.output.timeseries, "output.timeseries",
+         "write timeseries.csv; false keeps the summary only (summary.json, scene.json, resolved_scenario.yaml)");
   k.Bool(s.output.tether_links, "output.tether_links", "also write tether_links.csv with link joint positions");
+  k.Bool(s.output.compress, "output.compress",
+         "write the CSVs gzip-compressed: timeseries.csv.gz, tether_links.csv.gz (the same bytes inside)");
   k.Pos(s.limits.max_speed_m_s, "limits.max_speed_m_s", "m/s", "a body faster than this stops the run (exit 3)");
   k.Pos(s.limits.max_stretch, "limits.max_stretch", "", "a tether stretched past this fraction stops the run (exit 3)");
   k.Pos(s.limits.max_distance_m, "limits.max_distance_m", "m", "a body farther than this from the origin stops the run (exit 3)");

@@ -436,6 +436,8 @@ Scenario Build(const ScenarioSource& src) {
   const double dt = s.solver.time_step_s;
   if (s.output.rate_hz * dt > 1.0 + 1e-12)
     r.FailAt(P({"output", "rate_hz"}), "must be at most 1 / solver.time_step_s (" + Fmt(1.0 / dt) + " Hz)");
+  if (s.output.tether_links && !s.output.timeseries)
+    r.FailAt(P({"output", "tether_links"}), "needs output.timeseries: true (tether_links.csv is read row by row beside timeseries.csv)");
   if (c.enabled && c.rate_hz * dt > 1.0 + 1e-12)
     r.FailAt(P({"control", "rate_hz"}), "must be at most 1 / solver.time_step_s (" + Fmt(1.0 / dt) + " Hz)");
   if (s.duration_s / dt > 1e9) r.FailAt(P({"duration_s"}), "needs more than 1e9 steps; lengthen the time step");

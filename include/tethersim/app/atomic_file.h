@@ -1,13 +1,17 @@
 // Files that appear whole or not at all: written beside the target under a
-// temporary name, flushed, then renamed over it.
+// temporary name, flushed, then renamed over it; gzip-compressed as they are
+// written when asked (a run's tables under output.compress).
 #pragma once
 
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace tethersim {
+
+class GzipEncoder;
 
 // Whether file_name is the temporary name of a file another process was
 // writing (".<name>.tmp-<pid>", the pid not this process's): what a killed
@@ -18,10 +22,12 @@ bool IsOthersTemporaryName(const std::string& file_name);
 void WriteFileAtomic(const std::string& path, const std::string& text);
 
 // A file written in pieces under a temporary name; Commit() renames it to its
-// final name. Destroyed uncommitted, the temporary file is removed.
+// final name. Destroyed uncommitted, the temporary file is removed. With
+// gzip, the bytes written are compressed on the way (streamed: never held
+// whole) and the gzip stream is ended by Flush.
 class AtomicFile {
  public:
-  explicit AtomicFile(std::string final_path);
+  explicit AtomicFile(std::string final_path, bool gzip = false);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -41,6 +47,8 @@ class AtomicFile {
   std::string temp_path_;
   std::FILE* f_ = nullptr;
   bool committed_ = false;
+  std::unique_ptr<GzipEncoder> gzip_;
+  std::string packed_;   // compressed bytes on their way to f_
 };
 
 // Commits files that belong together (a run's CSV and its summary): all are

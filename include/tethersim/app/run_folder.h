@@ -1,5 +1,7 @@
-// A run's folder: timeseries.csv (timeseries.partial.csv after a fault),
-// tether_links.csv (with output.tether_links), scene.json and summary.json,
+// A run's folder: timeseries.csv (timeseries.partial.csv after a fault; none
+// with output.timeseries false), tether_links.csv (with output.tether_links),
+// each .csv.gz instead with output.compress, scene.json,
+// resolved_scenario.yaml and summary.json (whose "files" names them all),
 // written atomically and together. The one writer behind `tethersim run` and
 // the Python module's Simulation.run.
 #pragma once

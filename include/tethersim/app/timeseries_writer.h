@@ -1,5 +1,6 @@
 // CSV tables with a header of unit-named columns and rows of numbers printed
-// the same way on every run ("%.9g"), into an AtomicFile.
+// the same way on every run ("%.9g"), into an AtomicFile (gzip-compressed
+// with gzip: the same bytes inside).
 #pragma once
 
 #include <string>
@@ -11,7 +12,7 @@ namespace tethersim {
 
 class TimeseriesWriter {
  public:
-  TimeseriesWriter(const std::string& final_path, const std::vector<std::string>& columns);
+  TimeseriesWriter(const std::string& final_path, const std::vector<std::string>& columns, bool gzip = false);
   void Row(const std::vector<double>& values);
   long rows() const { return rows_; }
   void Commit() { file_.Commit(); }

@@ -225,9 +225,12 @@ struct SensorConfig {
   double noise_std_N;
 };
 
+// What a run keeps of itself (config/run.yaml, output:).
 struct OutputConfig {
-  double rate_hz;
-  bool tether_links;
+  double rate_hz;       // rows per simulated second: every n-th physics step sampled, not averaged
+  bool timeseries;      // write timeseries.csv (false: the summary only)
+  bool tether_links;    // write tether_links.csv, at rate_hz
+  bool compress;        // the CSVs gzip-compressed (timeseries.csv.gz, ...)
 };
 
 struct LimitsConfig {
