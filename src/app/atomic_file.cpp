@@ -17,7 +17,9 @@ namespace {
 std::string TempName(const std::string& path) {
   std::filesystem::path p(path);
   // The name cut to 200 bytes, so that the temporary name stays under NAME_MAX.
-  return (p.parent_path() / ("." + p.filename().string().substr(0, 200) + ".tmp-" + std::to_string(::getpid()))).string();
+  std::string name = ".";
+  name.append(p.filename().string(), 0, 200).append(".tmp-").append(std::to_string(::getpid()));
+  return (p.parent_path() / name).string();
 }
 [[noreturn]] void Fail(const std::string& what, const std::string& path) {
   throw std::runtime_error(what + " " + path + ": " + std::strerror(errno));

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <thread>
 
 #include "tethersim/app/output_estimate.h"
 #include "tethersim/app/output_path.h"
@@ -108,18 +109,21 @@ int SweepCheckCommand(const SweepOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   auto last = t0;
   const bool tty = ::isatty(STDERR_FILENO);
-  ValidateSweep(spec, ShardRuns(spec.run_count, 1, 1), [&](std::size_t i, const Scenario& s) {
+  std::size_t checked = 0;
+  const int threads = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  ValidateSweep(spec, ShardRuns(spec.run_count, 1, 1), [&](std::size_t, const Scenario& s) {
     const OutputEstimate e = EstimateRunOutput(s);
     out.timeseries_bytes += e.timeseries_bytes;
     out.links_bytes += e.links_bytes;
     out.other_bytes += e.other_bytes;
     simulated_s += s.duration_s;
+    ++checked;
     const auto now = std::chrono::steady_clock::now();
     if (now - last > std::chrono::seconds(tty ? 1 : 30)) {
       last = now;
-      std::fprintf(stderr, tty ? "\rchecked %zu of %zu runs " : "checked %zu of %zu runs\n", i + 1, spec.run_count);
+      std::fprintf(stderr, tty ? "\rchecked %zu of %zu runs " : "checked %zu of %zu runs\n", checked, spec.run_count);
     }
-  });
+  }, threads);
   const double check_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (tty && check_s > 1) std::fprintf(stderr, "\r%*s\r", 40, "");
   const double n = static_cast<double>(spec.run_count);

@@ -153,7 +153,8 @@ int SweepCommand(const SweepOptions& opt) {
   // The runs to do, validated, and what they will write: refused with the
   // numbers, before anything is written, if the file system cannot hold it.
   double estimate = 0.0;
-  ValidateSweep(spec, todo, [&](std::size_t, const Scenario& s) { estimate += EstimateRunOutput(s).total_bytes(); });
+  const int jobs = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  ValidateSweep(spec, todo, [&](std::size_t, const Scenario& s) { estimate += EstimateRunOutput(s).total_bytes(); }, jobs);
   if (!opt.ignore_disk_space) {
     const double free_bytes = static_cast<double>(FreeBytesAt(dir));
     if (estimate > free_bytes)
@@ -191,7 +192,6 @@ int SweepCommand(const SweepOptions& opt) {
   ::sigaction(SIGINT, &sa, nullptr);
   ::sigaction(SIGTERM, &sa, nullptr);
 
-  const int jobs = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0, done = 0, failed = 0;
   const auto t0 = std::chrono::steady_clock::now();

@@ -3,6 +3,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <atomic>
+#include <mutex>
+#include <optional>
+#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -337,7 +341,7 @@ std::vector<std::size_t> ShardRuns(std::size_t run_count, int shard_k, int shard
   return out;
 }
 
-void ValidateSweep(const SweepSpec& spec, const std::vector<std::size_t>& runs, const ValidatedRun& each) {
+void ValidateSweep(const SweepSpec& spec, const std::vector<std::size_t>& runs, const ValidatedRun& each, int threads) {
   const std::string text =
       spec.scenario.empty() ? std::string() : ReadInputFile(spec.scenario, "a scenario file");
   auto load = [&](const std::vector<std::string>& overrides, const std::vector<std::string>& origins) {
@@ -347,18 +351,44 @@ void ValidateSweep(const SweepSpec& spec, const std::vector<std::size_t>& runs, 
   load({}, {});
   load(spec.fixed, spec.fixed_origins);
   const std::vector<std::string> origins = spec.OverrideOrigins();
-  for (const std::size_t i : runs) {
-    const SweepRunSpec r = spec.Run(i);
-    try {
-      const Scenario s = load(spec.Overrides(r), origins);
-      if (each) each(i, s);
-    } catch (const InputError& e) {
-      std::string values;
-      for (std::size_t k = 0; k < spec.keys.size(); ++k)
-        values += (k ? ", " : "") + spec.keys[k] + "=" + r.values[k];
-      throw InputError(Origin{}, "", ShowValue(e.what(), 480) + " (in " + r.id + ": " + ShowValue(values, 120) + ")");
+  // The workers take the runs in order; one that fails keeps the others to
+  // the runs before it, so that the error is always the first run's.
+  std::atomic<std::size_t> next{0};
+  std::size_t first_bad = runs.size();
+  std::optional<InputError> error;
+  std::mutex m;
+  auto work = [&]() {
+    for (std::size_t j; (j = next.fetch_add(1)) < runs.size();) {
+      {
+        const std::lock_guard<std::mutex> lock(m);
+        if (j > first_bad) return;
+      }
+      const SweepRunSpec r = spec.Run(runs[j]);
+      try {
+        const Scenario s = load(spec.Overrides(r), origins);
+        if (each) {
+          const std::lock_guard<std::mutex> lock(m);
+          each(runs[j], s);
+        }
+      } catch (const InputError& e) {
+        std::string values;
+        for (std::size_t k = 0; k < spec.keys.size(); ++k)
+          values += (k ? ", " : "") + spec.keys[k] + "=" + r.values[k];
+        const std::lock_guard<std::mutex> lock(m);
+        if (j < first_bad) {
+          first_bad = j;
+          error.emplace(Origin{}, "", ShowValue(e.what(), 480) + " (in " + r.id + ": " + ShowValue(values, 120) + ")");
+        }
+        return;
+      }
     }
-  }
+  };
+  const int n = std::clamp(threads, 1, 64);
+  std::vector<std::thread> pool;
+  for (int t = 1; t < n && static_cast<std::size_t>(t) < runs.size(); ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (error) throw *error;
 }
 
 SweepSpec LoadSweep(const std::string& path) {

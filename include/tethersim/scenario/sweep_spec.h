@@ -61,14 +61,17 @@ SweepSpec LoadSweep(const std::string& path);
 // without reading any other file.
 SweepSpec ParseSweepText(const std::string& text, const std::string& path);
 
-// Called with each validated run's index and scenario (for estimates).
+// Called with each validated run's index and scenario (for estimates), one
+// call at a time but not in index order.
 struct Scenario;
 using ValidatedRun = std::function<void(std::size_t index, const Scenario& scenario)>;
 
 // Loads the base scenario, the base with the fixed overrides, and the
 // scenario of every run in `runs` through the scenario loader, so that a
 // sweep that starts has no run its input dooms. Throws the first
-// InputError, naming the run. each (if set) sees every run's scenario.
-void ValidateSweep(const SweepSpec& spec, const std::vector<std::size_t>& runs, const ValidatedRun& each = {});
+// InputError (the first run's of those that fail), naming the run. each (if
+// set) sees every run's scenario. The runs are loaded by `threads` threads.
+void ValidateSweep(const SweepSpec& spec, const std::vector<std::size_t>& runs, const ValidatedRun& each = {},
+                   int threads = 1);
 
 }  // namespace tethersim
