@@ -75,6 +75,11 @@ tethersim_scene_test(tether_limits_test LABEL physics FILTER "LongChain.*:LightT
 tethersim_scene_test(ground_friction_test LABEL physics FILTER "Isotropic/*:BulletRows/*" KNOWN "Oblique/*")
 tethersim_test(sweep_test LABEL cli LIBS)
 add_dependencies(sweep_test tethersim)
+# A sweep at scale (scripts/sweep_at_scale.py): 2,000 runs through 20 shards,
+# one killed and resumed, merged; docs/sweeps.md has the 100,000-run figures.
+add_test(NAME Sweep.AtScale COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/sweep_at_scale.py
+         --runs 2000 --shards 20 --jobs 2 --binary $<TARGET_FILE:tethersim>)
+set_tests_properties(Sweep.AtScale PROPERTIES LABELS scale TIMEOUT 900)
 tethersim_test(bad_input_test LABEL cli LIBS)
 add_dependencies(bad_input_test tethersim)
 # The output budget: what output.* writes, the .gz tables, EstimateRunOutput against real runs.

@@ -5,7 +5,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -257,6 +260,134 @@ TEST(Sweep, LongValuesReachTheRunsWhole) {
                                              size + "]\n");
   ASSERT_EQ(Tethersim({"sweep", spec.string(), "--out", (work / "out").string()}), 0);
   EXPECT_NE(Slurp(work / "out" / "runs" / "run_0000" / "command.txt").find("block.size_m=" + size), std::string::npos);
+  fs::remove_all(work);
+}
+
+// The command's stdout and exit status (stderr dropped).
+std::string Stdout(const std::vector<std::string>& args, int* status) {
+  std::string cmd = TETHERSIM_BINARY;
+  for (const std::string& a : args) {
+    cmd += " '";
+    for (char c : a) cmd += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    cmd += "'";
+  }
+  FILE* p = ::popen((cmd + " 2>/dev/null").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+  const int st = ::pclose(p);
+  *status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return out;
+}
+
+const char* kNineRuns = R"(
+name: nine
+set: ["duration_s=0.02"]
+parameters:
+  - key: block.mass_kg
+    values: [0.1, MASS, 0.2]
+  - key: block.ground_mu
+    values: [0.3, 0.5, 0.7]
+)";
+
+std::string NineRuns(const std::string& mass) {
+  std::string text = kNineRuns;
+  return text.replace(text.find("MASS"), 4, mass);
+}
+
+// A shard expands, validates and records only its own runs: a run its input
+// dooms stops the shards that hold it and `sweep --check`, not the others.
+TEST(Sweep, AShardValidatesAndRecordsOnlyItsOwnRuns) {
+  const fs::path work = Temp("own_runs");
+  const fs::path spec = WriteSweep(work, NineRuns("-1"));   // runs 3, 4, 5 have a negative mass
+  // Shard 1/3 holds runs 0, 3, 6: run 3 is refused before anything is written.
+  EXPECT_EQ(Tethersim({"sweep", spec.string(), "--shard", "1/3", "--out", (work / "s1").string()}), 2);
+  EXPECT_FALSE(fs::exists(work / "s1"));
+  // Shard 1/9 holds run 0 only, which is fine.
+  ASSERT_EQ(Tethersim({"sweep", spec.string(), "--shard", "1/9", "--out", (work / "s19").string()}), 0);
+  const std::string plan = Slurp(work / "s19" / "plan.json");
+  EXPECT_NE(plan.find("\"run_count\":9"), std::string::npos) << plan;
+  EXPECT_NE(plan.find("\"shard\":{\"k\":1,\"n\":9}"), std::string::npos) << plan;
+  EXPECT_NE(plan.find("run_0000"), std::string::npos);
+  EXPECT_EQ(plan.find("run_0001"), std::string::npos) << "a shard's plan lists another shard's run";
+  int status = 0;
+  const std::string check = Stdout({"sweep", spec.string(), "--check", "--out", (work / "checked").string()}, &status);
+  EXPECT_EQ(status, 2);
+  EXPECT_FALSE(fs::exists(work / "checked"));
+  // The error names the first doomed run, whatever order the threads took.
+  const fs::path err = work / "check_err.txt";
+  EXPECT_EQ(WEXITSTATUS(std::system((std::string(TETHERSIM_BINARY) + " sweep '" + spec.string() + "' --check --jobs 2 --out '" +
+                                     (work / "checked").string() + "' 2>'" + err.string() + "' >/dev/null").c_str())),
+            2);
+  EXPECT_NE(Slurp(err).find("(in run_0003: "), std::string::npos) << Slurp(err);
+  fs::remove_all(work);
+}
+
+// `sweep --check` of a valid sweep: the count, the estimates, and the cluster
+// command lines for the shards asked for; running those shards and the merge
+// gives the single-machine sweep's results.
+TEST(Sweep, CheckPrintsTheCountTheEstimatesAndTheCommands) {
+  const fs::path work = Temp("check");
+  const fs::path spec = WriteSweep(work, NineRuns("0.15"));
+  int status = 0;
+  const std::string out = Stdout({"sweep", spec.string(), "--check", "--shards", "4", "--out", (work / "out").string()}, &status);
+  ASSERT_EQ(status, 0) << out;
+  EXPECT_FALSE(fs::exists(work / "out")) << "--check wrote the sweep folder";
+  EXPECT_NE(out.find(": 9 runs of 2 varied keys; every run's scenario is valid"), std::string::npos) << out;
+  EXPECT_NE(out.find("output (estimated): "), std::string::npos) << out;
+  EXPECT_NE(out.find("CPU time (estimated): "), std::string::npos) << out;
+  EXPECT_NE(out.find("as 4 shards of up to 3 runs"), std::string::npos) << out;
+  EXPECT_NE(out.find("sbatch --array=1-4%100 "), std::string::npos) << out;
+  EXPECT_NE(out.find("--shard {}/4 --jobs 1 --out "), std::string::npos) << out;
+  EXPECT_NE(out.find(" sweep-merge "), std::string::npos) << out;
+  // --shards goes with --check only, --check takes no --shard.
+  EXPECT_EQ(Tethersim({"sweep", spec.string(), "--shards", "4", "--out", (work / "x").string()}), 2);
+  EXPECT_EQ(Tethersim({"sweep", spec.string(), "--check", "--shard", "1/2"}), 2);
+  fs::remove_all(work);
+}
+
+// An estimate the free space cannot hold is refused before anything is
+// written, with --check too; --ignore-disk-space lets --check pass.
+TEST(Sweep, OutputTheDiskCannotHoldIsRefused) {
+  const fs::path work = Temp("disk");
+  // 100 runs of 10^6 s at 1 kHz: about 4 x 10^14 bytes, far beyond any disk here.
+  const fs::path spec = WriteSweep(work, "name: huge\nset: [\"duration_s=1000000\", \"output.rate_hz=1000\"]\n"
+                                         "parameters:\n  - key: block.mass_kg\n    range: {start: 0.1, stop: 0.2, count: 100}\n");
+  const fs::path err = work / "err.txt";
+  const std::string cmd = std::string(TETHERSIM_BINARY) + " sweep '" + spec.string() + "' --out '" + (work / "out").string() + "'";
+  EXPECT_EQ(WEXITSTATUS(std::system((cmd + " 2>'" + err.string() + "'").c_str())), 2);
+  EXPECT_NE(Slurp(err).find("estimated output, "), std::string::npos) << Slurp(err);
+  EXPECT_NE(Slurp(err).find(" free there"), std::string::npos) << Slurp(err);
+  EXPECT_FALSE(fs::exists(work / "out"));
+  EXPECT_EQ(WEXITSTATUS(std::system((cmd + " --check >/dev/null 2>&1").c_str())), 2);
+  EXPECT_EQ(WEXITSTATUS(std::system((cmd + " --check --ignore-disk-space >/dev/null 2>&1").c_str())), 0);
+  EXPECT_FALSE(fs::exists(work / "out"));
+  fs::remove_all(work);
+}
+
+// sweep-merge takes every shard once, of one sweep, with the sweep file's
+// values; runs of shards it is not given are rows that say missing.
+TEST(Sweep, MergeTakesEachShardOnceWithTheSweepsValues) {
+  const fs::path work = Temp("merge_shards");
+  const fs::path spec = WriteSweep(work, NineRuns("0.15"));
+  for (const char* k : {"1/3", "2/3"})
+    ASSERT_EQ(Tethersim({"sweep", spec.string(), "--shard", k, "--out", (work / (std::string("s") + k[0])).string()}), 0);
+  ASSERT_EQ(Tethersim({"sweep-merge", (work / "s1").string(), (work / "s2").string(), "--out", (work / "m").string()}), 0);
+  const std::string csv = Slurp(work / "m" / "results.csv");
+  EXPECT_NE(csv.find("run_0002,0.1,0.7,missing"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("run_0008,0.2,0.7,missing"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("run_0004,0.15,0.5,ok"), std::string::npos) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 10);
+  // The same shard twice.
+  fs::copy(work / "s1", work / "s1_copy", fs::copy_options::recursive);
+  EXPECT_EQ(Tethersim({"sweep-merge", (work / "s1").string(), (work / "s1_copy").string(), "--out", (work / "m2").string()}), 2);
+  EXPECT_FALSE(fs::exists(work / "m2"));
+  // A shard whose listed values are not the sweep file's.
+  std::string plan = Slurp(work / "s2" / "plan.json");
+  plan.replace(plan.find("\"0.5\""), 5, "\"0.6\"");
+  std::ofstream(work / "s2" / "plan.json") << plan;
+  EXPECT_EQ(Tethersim({"sweep-merge", (work / "s1").string(), (work / "s2").string(), "--out", (work / "m3").string()}), 2);
+  EXPECT_FALSE(fs::exists(work / "m3"));
   fs::remove_all(work);
 }
 
