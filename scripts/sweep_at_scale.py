@@ -11,9 +11,13 @@ folders. Checks what must hold and prints what it measured:
 - the killed shard, resumed: no run lost, none run twice;
 - the merge: wall time and peak memory; results.csv holds every run, in order,
   each with status ok, its values those of the sweep file;
-- per-run overhead (CPU seconds per run) and disk use.
+- per-run overhead (CPU seconds per run) and disk use;
+- with --remerge M: the finished runs laid out again as M shard folders
+  (each made by `tethersim sweep --shard K/M` over hard links to the run
+  folders, so that it finds every run done and runs nothing), and the merge
+  of those M folders measured the same way.
 
-    scripts/sweep_at_scale.py [--runs 100000] [--shards 100] [--jobs 2] [--binary build/tethersim] [--work DIR]
+    scripts/sweep_at_scale.py [--runs 100000] [--shards 100] [--jobs 2] [--remerge 1000] [--binary build/tethersim] [--work DIR]
 
 Exit status 0 when every check holds, 1 otherwise. Standard library only.
 """
@@ -78,6 +82,7 @@ def main():
     ap.add_argument("--shards", type=int, default=100)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--binary", default="build/tethersim")
+    ap.add_argument("--remerge", type=int, default=0, help="also merge the runs laid out as this many shard folders")
     ap.add_argument("--work", help="a folder to work in (default: a temporary one, removed after)")
     args = ap.parse_args()
     args.binary = os.path.abspath(args.binary)
@@ -176,16 +181,74 @@ def run(args):
             fail("the resumed shard did not resume from its %d finished runs" % s.killed_with)
     cpu = sum(s.cpu_s for s in done)
 
-    t0 = time.monotonic()
-    merged = os.path.join(args.work, "merged")
     shard_dirs = sorted(glob.glob(os.path.join(args.work, "shards", "shard_*")))
+    merged, merge_s, merge_mib = merge(args, shard_dirs, "merged")
+    check_merged(args, merged)
+    disk = du(os.path.join(args.work, "shards"))
+    print("%d runs in %d shards, %d at a time: %.1f s wall, %.3f s of CPU a run (%.1f runs/s)"
+          % (args.runs, args.shards, args.jobs, shards_s, cpu / args.runs, args.runs / shards_s))
+    print("shard start: first run after %.3f s at most (median %.3f s); peak memory %.1f MiB at most; "
+          "plan.json %.1f kB at most" % (max(firsts), sorted(firsts)[len(firsts) // 2], max(peaks), max(plans) / 1000))
+    print("disk: %.2f GB in all, %.1f kB a run" % (disk / 1e9, disk / args.runs / 1000))
+    print("merge of %d shard folders: %.1f s wall, peak memory %.1f MiB; results.csv %.1f MB"
+          % (len(shard_dirs), merge_s, merge_mib, os.path.getsize(os.path.join(merged, "results.csv")) / 1e6))
+    if args.remerge:
+        dirs = relayout(args, sweep, args.remerge)
+        remerged, remerge_s, remerge_mib = merge(args, dirs, "remerged")
+        check_merged(args, remerged)
+        with open(os.path.join(merged, "results.csv")) as a, open(os.path.join(remerged, "results.csv")) as b:
+            if a.read() != b.read():
+                fail("the merge of %d shard folders differs from the merge of %d" % (args.remerge, args.shards))
+        print("merge of %d shard folders: %.1f s wall, peak memory %.1f MiB; results.csv the same bytes"
+              % (len(dirs), remerge_s, remerge_mib))
+    print("sweep_at_scale: all checks hold")
+
+
+def merge(args, shard_dirs, name):
+    """sweep-merge of shard_dirs into work/name: (folder, wall s, peak MiB)."""
+    t0 = time.monotonic()
+    merged = os.path.join(args.work, name)
     p = subprocess.Popen([args.binary, "sweep-merge", *shard_dirs, "--out", merged],
                          stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     _, status, use = os.wait4(p.pid, 0)
     err = p.stderr.read()
-    merge_s = time.monotonic() - t0
     if os.waitstatus_to_exitcode(status) != 0:
         fail("sweep-merge: " + err.strip())
+    return merged, time.monotonic() - t0, use.ru_maxrss / 1024
+
+
+def relayout(args, sweep, m):
+    """The finished runs as m shard folders: hard links to the run folders'
+    files, the sweep file's snapshot and a plan.json for shard K of m as the
+    sweep writes it (its run ids and values taken from the first layout's
+    plans), so that sweep-merge reads them as it reads shards that ran."""
+    src, values = {}, {}
+    for d in glob.glob(os.path.join(args.work, "shards", "shard_*")):
+        with open(os.path.join(d, "plan.json")) as f:
+            plan = json.load(f)
+        for r in plan["runs"]:
+            src[int(r["id"][4:])] = os.path.join(d, "runs", r["id"])
+            values[int(r["id"][4:])] = r["values"]
+    head = {k: plan[k] for k in ("name", "scenario", "set", "keys", "run_count")}
+    dirs = []
+    for k in range(1, m + 1):
+        out = os.path.join(args.work, "relayout", "shard_%d" % k)
+        runs = []
+        for i in range(k - 1, args.runs, m):
+            to = os.path.join(out, "runs", os.path.basename(src[i]))
+            os.makedirs(to)
+            for f in os.listdir(src[i]):
+                os.link(os.path.join(src[i], f), os.path.join(to, f))
+            runs.append(json.dumps({"id": os.path.basename(src[i]), "values": values[i]}, separators=(",", ":")))
+        shutil.copy(sweep, os.path.join(out, "sweep.yaml"))
+        text = json.dumps(dict(head, shard={"k": k, "n": m}), separators=(",", ":"))[:-1]
+        with open(os.path.join(out, "plan.json"), "w") as f:
+            f.write(text + ',\n"runs": [\n  ' + ",\n  ".join(runs) + "\n]}\n")
+        dirs.append(out)
+    return dirs
+
+
+def check_merged(args, merged):
     with open(os.path.join(merged, "results.csv")) as f:
         rows = list(csv.reader(f))
     header, rows = rows[0], rows[1:]
@@ -205,16 +268,6 @@ def run(args):
         mu = 0.3 + (i % mu_count) / (mu_count - 1) * 0.4
         if abs(float(rows[i][1]) - mass) > 1e-9 or abs(float(rows[i][2]) - mu) > 1e-9:
             fail("run %d's values %s, %s are not the sweep's %g, %g" % (i, rows[i][1], rows[i][2], mass, mu))
-
-    disk = du(os.path.join(args.work, "shards"))
-    print("%d runs in %d shards, %d at a time: %.1f s wall, %.3f s of CPU a run (%.1f runs/s)"
-          % (args.runs, args.shards, args.jobs, shards_s, cpu / args.runs, args.runs / shards_s))
-    print("shard start: first run after %.3f s at most (median %.3f s); peak memory %.1f MiB at most; "
-          "plan.json %.1f kB at most" % (max(firsts), sorted(firsts)[len(firsts) // 2], max(peaks), max(plans) / 1000))
-    print("disk: %.2f GB in all, %.1f kB a run" % (disk / 1e9, disk / args.runs / 1000))
-    print("merge of %d shard folders: %.1f s wall, peak memory %.1f MiB; results.csv %.1f MB"
-          % (len(shard_dirs), merge_s, use.ru_maxrss / 1024, os.path.getsize(os.path.join(merged, "results.csv")) / 1e6))
-    print("sweep_at_scale: all checks hold")
 
 
 if __name__ == "__main__":
