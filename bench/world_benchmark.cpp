@@ -27,9 +27,9 @@ std::string Construction(int64_t c) { return c == 1 ? "tree" : "multibody"; }
 // 0 sequential impulse (the defaults: every row warm-started whole, the pins
 // solved directly, 10 iterations), 1 Dantzig, 2 the defaults with the early
 // exit at 1e-4 N (docs/tether-construction.md, "The early exit"), 3 the
-// defaults before stop 27 as the paper scenes ran them (Bullet's own warm
-// starting, the pins row by row, 100 iterations), 4 the defaults of stop 27
-// (every row warm-started, the joints at 0.8, the pins row by row at
+// defaults before commit 4dffcdf as the paper scenes ran them (Bullet's own
+// warm starting, the pins row by row, 100 iterations), 4 the defaults of
+// commit 4dffcdf (every row warm-started, the joints at 0.8, the pins row by row at
 // pin_erp 0.02, 50 iterations).
 std::vector<std::string> Solver(int64_t v) {
   if (v == 1) return {"solver.type=dantzig"};

@@ -175,8 +175,8 @@ INSTANTIATE_TEST_SUITE_P(Shapes, ShapesConverge, ::testing::ValuesIn(kScenes), N
 // The L turned +45 degrees by torque trackers, at the defaults: at 4.9 s,
 // with the tensions about 0.1 N, the block breaks away and spins up to 2
 // rad/s in 0.15 s, past the target, and never comes back (final yaw error
-// 0.49 rad). Seen since stop 27 (every multibody row warm-started from its
-// whole last impulse); it converged with warmstarting_factor 0.85, 100
+// 0.49 rad). Seen since commit 4dffcdf (every multibody row warm-started
+// from its whole last impulse); it converged with warmstarting_factor 0.85, 100
 // iterations, pin_erp 0.2, Bullet's friction rows, a rigid block or no
 // articulated warm starting, and with one build of the direct pins whose
 // sums differed from this one's only in rounding: it is on an edge, not

@@ -122,10 +122,11 @@ TEST(Example1, SymmetricMatchesHeavyChainWithTheEarlyExit) {
   EXPECT_LT(r.result.metrics.solver_iterations.mean(), kMeanIterationsBelow);
 }
 
-// The pins iterated row by row (solver.direct_pins false) at stop 27's
-// settings, the ones that path needs: 50 iterations, the joints' share 0.8,
-// pin_erp 0.02 (docs/tether-construction.md: at the defaults' pin_erp 0.1 the
-// pins ring). Measured at stop 27: +0.006 %, stretch 0.0008 %, noise 0.43 %.
+// The pins iterated row by row (solver.direct_pins false) at the defaults of
+// commit 4dffcdf, the settings that path needs: 50 iterations, the joints'
+// share 0.8, pin_erp 0.02 (docs/tether-construction.md: at the defaults'
+// pin_erp 0.1 the pins ring). Measured at those settings: +0.006 %, stretch
+// 0.0008 %, noise 0.43 %.
 TEST(Example1, SymmetricMatchesHeavyChainWithThePinsRowByRow) {
   ExpectSymmetricMatchesCatenary({"solver.direct_pins=false", "solver.iterations=50",
                                   "solver.joint_warmstarting_factor=0.8", "solver.pin_erp=0.02"},

@@ -57,14 +57,14 @@ double MaxStray_m(const testing::Recorded& r) {
 
 TEST(WinchOnRobotsKnownFailing, CarriersHoldTheirPlaceWhileTheirDrumsPull) {
   // Over the first 20 s of rotate_on_robots (settled at 7.6 s), measured at
-  // stop 27's defaults: held by control.winch_robot_hold 0.106 mm at most; on
-  // wheels held at zero speed alone (gain 0) 0.363 mm. Before static friction
-  // held at the defaults (Bullet's warm starting, 100 iterations) the wheels
-  // alone let them stray 1.8 mm and the hold 0.25 mm (docs/winches.md). At
-  // today's defaults (the pins solved directly, 10 iterations) the held
-  // carrier slips sideways while its wheels correct: 0.257 mm held against
-  // 0.115 mm standing (0.185 against 0.354 mm at 50 iterations); the hold
-  // corrects along the heading only.
+  // the defaults of commit 4dffcdf: held by control.winch_robot_hold 0.106 mm
+  // at most; on wheels held at zero speed alone (gain 0) 0.363 mm. Before
+  // static friction held at the defaults (Bullet's warm starting, 100
+  // iterations) the wheels alone let them stray 1.8 mm and the hold 0.25 mm
+  // (docs/winches.md). At the defaults (the pins solved directly, 10
+  // iterations) the held carrier slips sideways while its wheels correct:
+  // 0.257 mm held against 0.115 mm standing (0.185 against 0.354 mm at 50
+  // iterations); the hold corrects along the heading only.
   const auto held = RunAndRecord("scenarios/winch/rotate_on_robots.yaml", {"duration_s=20"});
   const auto standing =
       RunAndRecord("scenarios/winch/rotate_on_robots.yaml", {"duration_s=20", "control.winch_robot_hold.gain_1_s=0"});

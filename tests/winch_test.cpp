@@ -33,10 +33,10 @@ constexpr double kNoiseTol = 1e-3;       // std/mean after the start
 constexpr double kStretchTol = 5e-5;     // of the tether's length
 constexpr double kStart_s = 0.2;         // samples before this are the start
 // The two tests of an accelerating drum on a lowered or a rolling load run with
-// the pins' error reduction at 0.2 too: at stop 27's 0.02 the chain's end pins
-// lagged while the drum accelerated, 3.3e-6 off the brake's closed form and,
-// on the robot, 1.3e-4 on the acceleration, 1.5e-4 on the tensions, stretch
-// 4.8e-5 (docs/winches.md). That is the solver's drift, not the winch model
+// the pins' error reduction at 0.2 too: at 0.02 (the defaults of commit
+// 4dffcdf) the chain's end pins lagged while the drum accelerated, 3.3e-6 off
+// the brake's closed form and, on the robot, 1.3e-4 on the acceleration,
+// 1.5e-4 on the tensions, stretch 4.8e-5 (docs/winches.md). That is the solver's drift, not the winch model
 // these test; the same tests at the defaults are known_failing.
 const std::string kPinsCorrected = "solver.pin_erp=0.2";
 
