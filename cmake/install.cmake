@@ -66,7 +66,9 @@ install(FILES ${CMAKE_BINARY_DIR}/generated/tethersim.pc DESTINATION ${CMAKE_INS
 # Read-only data: the defaults (also compiled into the binary) and the scenarios.
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tethersim/config)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tethersim/scenarios)
-install(DIRECTORY ${CMAKE_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
+# The examples beside the scenarios they run (share/doc may be left out of
+# minimal images by dpkg's path-exclude).
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tethersim/examples)
 # The job-array script `tethersim sweep --check` names.
 install(PROGRAMS ${CMAKE_SOURCE_DIR}/scripts/slurm_sweep.sh DESTINATION ${CMAKE_INSTALL_DATADIR}/tethersim/scripts)
 install(FILES ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -18,10 +18,8 @@ import numpy as np
 import tethersim
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-# The scenarios beside the source tree's examples/ or, installed, in
-# <prefix>/share/tethersim/scenarios (the examples are in <prefix>/share/doc/tethersim/examples).
-SCENARIOS = next((d for d in (os.path.join(HERE, "..", "scenarios"), os.path.join(HERE, "..", "..", "..", "tethersim", "scenarios"))
-                  if os.path.isdir(d)), os.path.join(HERE, "..", "scenarios"))
+# The scenarios beside examples/, in the source tree and installed (share/tethersim/).
+SCENARIOS = os.path.join(HERE, "..", "scenarios")
 SCENE = os.path.join(SCENARIOS, "spatial", "turn_three_velocity.yaml")
 
 

@@ -54,8 +54,9 @@ struct PyScenario {
 // feasibility and the overrides.
 struct PySimulation {
   explicit PySimulation(const PyScenario& s)
-      : feasibility(CheckTask(s.scenario)), overrides(s.overrides), sim(std::make_unique<Simulation>(s.scenario)) {}
+      : feasibility(CheckTask(s.scenario)), start(s), overrides(s.overrides), sim(std::make_unique<Simulation>(s.scenario)) {}
   TaskFeasibility feasibility;
+  PyScenario start;                      // the scenario it was made from (reset() without a seed)
   std::vector<std::string> overrides;
   std::unique_ptr<Simulation> sim;
   std::vector<std::string> outside;                 // what has driven it besides its scenario
@@ -808,8 +809,8 @@ PYBIND11_MODULE(_tethersim, m) {
            "tethersim.InputError when the scenario's task is infeasible, as tethersim run refuses it.")
       .def("reset", [](PySimulation& p, const py::object& seed) {
              const InUse in_use(p);
-             Scenario s = p.sim->scenario();
-             std::vector<std::string> overrides = p.overrides;
+             Scenario s = p.start.scenario;
+             std::vector<std::string> overrides = p.start.overrides;
              if (!seed.is_none()) {
                if (!py::isinstance<py::int_>(seed) || py::isinstance<py::bool_>(seed))
                  throw py::type_error("reset: seed must be an int or None, not " +

@@ -25,7 +25,6 @@ case "$mode" in
     bin=$prefix/bin/tethersim
     pydir=$prefix/lib/python3/dist-packages
     share=$prefix/share
-    doc=$prefix/share/doc/tethersim
     cmake_args=(-DCMAKE_PREFIX_PATH="$prefix")
     export PKG_CONFIG_PATH=$prefix/lib/pkgconfig
     python() { PYTHONPATH=$pydir /usr/bin/python3 "$@"; }
@@ -37,13 +36,20 @@ case "$mode" in
     bin=/usr/bin/tethersim
     pydir=/usr/lib/python3/dist-packages
     share=/usr/share
-    doc=/usr/share/doc/tethersim
     cmake_args=()
     [ "$(command -v tethersim)" = /usr/bin/tethersim ] || fail "tethersim on PATH is $(command -v tethersim), not /usr/bin/tethersim"
-    # The build tree's module (scripts/setup.sh's .pth) would be found first.
-    python() { /usr/bin/python3 -c 'import sys; sys.path[:] = [p for p in sys.path if "/build/python" not in p]
-sys.argv = sys.argv[1:]
-exec(compile(open(sys.argv[0]).read(), sys.argv[0], "exec"), {"__name__": "__main__", "__file__": sys.argv[0]})' "$@"; }
+    # scripts/setup.sh's .pth names the build tree's module, which Python and
+    # mypy would find first: it is moved aside while the installed one is used.
+    pth=$(/usr/bin/python3 -c 'import site; print(site.getsitepackages()[0])')/tethersim.pth
+    if [ -f "$pth" ]; then
+      mv "$pth" "$work/tethersim.pth"
+      trap 'mv "$work/tethersim.pth" "$pth"; rm -rf "$work"' EXIT
+    fi
+    python() { /usr/bin/python3 "$@"; }
+    # Every declared dependency is a package of this Debian release.
+    for dep in $(dpkg-deb -f "$deb" Depends | tr ',' '\n' | sed 's/(.*)//; s/|.*//; s/ //g'); do
+      apt-cache show "$dep" >/dev/null 2>&1 || fail "the dependency $dep is not a package apt knows"
+    done
     ;;
   *) fail "unknown mode $mode" ;;
 esac
@@ -69,16 +75,16 @@ PY
 py_version=$(python import_check.py)
 
 echo "== the installed Python example, and mypy --strict on the examples with the installed stubs"
-python "$doc/examples/velocity_tracker.py" --set control.stop_after_settled_s=2
+python "$share/tethersim/examples/velocity_tracker.py" --set control.stop_after_settled_s=2
 if /usr/bin/python3 -c "import mypy" 2>/dev/null; then
-  cp "$doc"/examples/*.py .
+  cp "$share"/tethersim/examples/*.py .
   # Under a prefix, mypy is shown the package; /usr/lib/python3/dist-packages it reads itself.
   env ${prefix:+MYPYPATH=$pydir} /usr/bin/python3 -m mypy --strict --no-incremental --cache-dir /dev/null ./*.py >mypy.txt ||
     fail "mypy --strict on the installed examples: $(cat mypy.txt)"
 fi
 
 echo "== examples/cpp against the installed CMake package"
-cp -r "$doc/examples/cpp" example
+cp -r "$share/tethersim/examples/cpp" example
 cmake -S example -B example/build -DCMAKE_BUILD_TYPE=Release "${cmake_args[@]}" >/dev/null
 cmake --build example/build -j "$(nproc)" >/dev/null
 scene=$share/tethersim/scenarios/paper/rotate_velocity.yaml

@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-PACKAGES=(build-essential cmake pkg-config libbullet-dev libeigen3-dev libyaml-cpp-dev libcli11-dev
+PACKAGES=(build-essential dpkg-dev file cmake pkg-config libbullet-dev libeigen3-dev libyaml-cpp-dev libcli11-dev
           libspdlog-dev nlohmann-json3-dev zlib1g-dev libassimp-dev coinor-libclp-dev libglpk-dev libgtest-dev libbenchmark-dev clang libclang-rt-14-dev
           python3-matplotlib python3-numpy python3-pil pybind11-dev python3-dev python3-pytest python3-mypy
           libjs-three libjs-dygraphs chromium chromium-driver python3-selenium)

@@ -3,10 +3,12 @@
 # after the array. `tethersim sweep SWEEP --check` prints these lines for
 # the sweep with its shard count:
 #
-#   sbatch --array=1-N%100 --export=ALL,TETHERSIM=/path/to/tethersim slurm_sweep.sh SWEEP OUT
+#   sbatch --array=1-N%100 --export=ALL,TETHERSIM=/path/to/tethersim slurm_sweep.sh SWEEP OUT N
 #   tethersim sweep-merge OUT/shard_* --out OUT/merged
 #
-# (%100: at most 100 tasks at once.) Each task expands and validates only its
+# (%100: at most 100 tasks at once. N, the shard count, is given so that a
+# resubmitted subset, --array=7,42, still runs shards 7 and 42 of N; without
+# it, the array's task count is taken.) Each task expands and validates only its
 # own runs and writes only OUT/shard_K. A task preempted or requeued
 # (--requeue) starts again where it was: finished runs are kept, the rest run.
 # The same with GNU parallel on one machine or over ssh hosts:
@@ -22,7 +24,7 @@ set -euo pipefail
 sweep=${1:?sweep file}
 out=${2:?output folder}
 k=${SLURM_ARRAY_TASK_ID:?run as an array job: sbatch --array=1-N}
-n=${SLURM_ARRAY_TASK_COUNT:-${SLURM_ARRAY_TASK_MAX:?}}
+n=${3:-${SLURM_ARRAY_TASK_COUNT:-${SLURM_ARRAY_TASK_MAX:?}}}
 # TETHERSIM, else the source tree's build, else tethersim on PATH.
 if [ -z "${TETHERSIM:-}" ]; then
   if [ -x build/tethersim ]; then TETHERSIM=build/tethersim; else TETHERSIM=tethersim; fi

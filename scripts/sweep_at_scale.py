@@ -8,14 +8,17 @@ folders. Checks what must hold and prints what it measured:
 - `sweep --check`: its time and its estimates of output and CPU;
 - each shard: the time from its start to its first run's start, its peak
   memory, and the size of its plan.json (it lists only its own runs);
-- the killed shard, resumed: no run lost, none run twice;
+- the killed shard, resumed: no run lost, none finished before the kill run
+  again (its summary.json the same file);
+- every shard's peak memory under 50 MiB (the one bound asserted; times are
+  measured and printed, not asserted);
 - the merge: wall time and peak memory; results.csv holds every run, in order,
   each with status ok, its values those of the sweep file;
 - per-run overhead (CPU seconds per run) and disk use;
 - with --remerge M: the finished runs laid out again as M shard folders
-  (each made by `tethersim sweep --shard K/M` over hard links to the run
-  folders, so that it finds every run done and runs nothing), and the merge
-  of those M folders measured the same way.
+  (hard links to the run folders' files, the sweep file's snapshot and a
+  plan.json for shard K of M as the sweep writes it), and the merge of those
+  M folders measured the same way and checked to give the same bytes.
 
     scripts/sweep_at_scale.py [--runs 100000] [--shards 100] [--jobs 2] [--remerge 1000] [--binary build/tethersim] [--work DIR]
 
@@ -134,8 +137,8 @@ def run(args):
             if s.first_run_s is None and first_run_started(s.dir):
                 s.first_run_s = time.monotonic() - s.t0
             if not killed and s.k == victim and s.first_run_s is not None:
-                runs_done = len(glob.glob(os.path.join(s.dir, "runs", "*", "summary.json")))
-                if runs_done >= 3:
+                finished = glob.glob(os.path.join(s.dir, "runs", "*", "summary.json"))
+                if len(finished) >= 3:
                     s.p.send_signal(signal.SIGKILL)
                     killed = True
             pid, status, use = os.wait4(s.p.pid, os.WNOHANG)
@@ -147,12 +150,17 @@ def run(args):
             if s.status == -signal.SIGKILL:
                 if os.path.exists(os.path.join(s.dir, "results.csv")):
                     fail("the killed shard wrote results.csv")
-                left = len(glob.glob(os.path.join(s.dir, "runs", "*", "summary.json")))
+                # The runs finished before the kill, by their summaries' inode
+                # and time: a resumed shard must not run them again.
+                kept = {f: (os.stat(f).st_ino, os.stat(f).st_mtime_ns)
+                        for f in glob.glob(os.path.join(s.dir, "runs", "*", "summary.json"))}
+                left = len(kept)
                 print("shard %d killed with SIGKILL after %d of its runs; started again" % (s.k, left))
                 again = Shard(args, sweep, s.k)
                 again.first_run_s = s.first_run_s
                 again.cpu_s = s.cpu_s
                 again.killed_with = left
+                again.kept = kept
                 running.append(again)
                 continue
             if s.status != 0:
@@ -177,9 +185,16 @@ def run(args):
         expected = (args.runs - s.k + args.shards) // args.shards
         if plan["shard"] != {"k": s.k, "n": args.shards} or len(plan["runs"]) != expected:
             fail("shard %d's plan.json lists %d runs, not its own %d" % (s.k, len(plan["runs"]), expected))
-        if hasattr(s, "killed_with") and "resuming: %d of" % s.killed_with not in text:
-            fail("the resumed shard did not resume from its %d finished runs" % s.killed_with)
+        if hasattr(s, "killed_with"):
+            if "resuming: %d of" % s.killed_with not in text:
+                fail("the resumed shard did not resume from its %d finished runs" % s.killed_with)
+            again = [f for f, was in s.kept.items() if (os.stat(f).st_ino, os.stat(f).st_mtime_ns) != was]
+            if again:
+                fail("the resumed shard ran %d finished runs again, the first %s" % (len(again), again[0]))
     cpu = sum(s.cpu_s for s in done)
+    # The issue's bound on a shard's memory (not a time: that is measured, not asserted).
+    if max(peaks) >= 50:
+        fail("a shard's peak memory was %.1f MiB, not under 50" % max(peaks))
 
     shard_dirs = sorted(glob.glob(os.path.join(args.work, "shards", "shard_*")))
     merged, merge_s, merge_mib = merge(args, shard_dirs, "merged")

@@ -41,8 +41,9 @@ struct Probe {
 // Runs run 0 as the sweep would, cut to duration_s (and not stopped early),
 // in a temporary folder; returns the CPU time the process took.
 Probe ProbeRun(const SweepOptions& opt, const SweepSpec& spec, double duration_s) {
-  char tmpl[] = "/tmp/tethersim_sweep_check.XXXXXX";
-  const char* made = ::mkdtemp(tmpl);
+  const char* tmpdir = std::getenv("TMPDIR");
+  std::string tmpl = (tmpdir && *tmpdir ? std::string(tmpdir) : std::string("/tmp")) + "/tethersim_sweep_check.XXXXXX";
+  const char* made = ::mkdtemp(tmpl.data());
   Probe p;
   if (made == nullptr) {
     p.why = "cannot make a temporary folder";
@@ -102,6 +103,9 @@ int SweepCheckCommand(const SweepOptions& opt) {
   const fs::path dir = opt.out_dir.empty() ? fs::path("out") / "sweeps" / spec.name : fs::path(opt.out_dir);
   const Origin out_origin{"--out " + dir.string(), 0, 0};
   CheckOutputFolder(dir.string(), out_origin.source);
+  if (static_cast<std::size_t>(opt.check_shards) > spec.run_count)
+    throw InputError(Origin{"--shards " + std::to_string(opt.check_shards), 0, 0}, "",
+                     "is more than the sweep's " + std::to_string(spec.run_count) + " runs");
 
   // Every run validated, and what each writes and simulates summed.
   OutputEstimate out;
@@ -165,8 +169,9 @@ int SweepCheckCommand(const SweepOptions& opt) {
   std::printf("as %zu shards of up to %zu runs", shards, per);
   if (total_cpu_s >= 0) std::printf(" (about %s of CPU each)", Seconds(total_cpu_s / static_cast<double>(shards)).c_str());
   std::printf(":\n");
-  std::printf("  Slurm:        sbatch --array=1-%zu%%100 --export=ALL,TETHERSIM=%s %s %s %s\n", shards,
-              ShellQuoted(exe).c_str(), ShellQuoted(SlurmScript(opt.self_exe)).c_str(), sweep.c_str(), folder.c_str());
+  std::printf("  Slurm:        sbatch --array=1-%zu%%100 --export=ALL,TETHERSIM=%s %s %s %s %zu\n", shards,
+              ShellQuoted(exe).c_str(), ShellQuoted(SlurmScript(opt.self_exe)).c_str(), sweep.c_str(), folder.c_str(), shards);
+  if (shards > 1000) std::printf("                (more than 1,000 tasks: Slurm's default MaxArraySize is 1001)\n");
   std::printf("  GNU parallel: parallel -j %u %s sweep %s --shard {}/%zu --jobs 1 --out %s/shard_{} ::: $(seq 1 %zu)\n",
               std::max(1u, static_cast<unsigned>(::sysconf(_SC_NPROCESSORS_ONLN))), ShellQuoted(exe).c_str(), sweep.c_str(),
               shards, folder.c_str(), shards);

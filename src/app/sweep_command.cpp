@@ -117,7 +117,7 @@ int SweepCommand(const SweepOptions& opt) {
     throw InputError(Origin{"--shard " + std::to_string(opt.shard_k) + "/" + std::to_string(opt.shard_n), 0, 0}, "",
                      "K must be between 1 and N");
   // The output folder is checked before the runs are validated (which takes
-  // about 0.6 ms a run). A shard expands, validates and records only its own
+  // about 0.9 ms a run). A shard expands, validates and records only its own
   // runs: its start does not grow with the sweep.
   const std::string sweep_text = ReadInputFile(opt.sweep_path, "a sweep file");
   const SweepSpec spec = ParseSweepText(sweep_text, opt.sweep_path);
@@ -163,16 +163,19 @@ int SweepCommand(const SweepOptions& opt) {
                                            " free there: keep less (output.timeseries, output.rate_hz, output.tether_links, "
                                            "output.compress) or pass --ignore-disk-space");
   }
+  // plan.json first, so that a sweep killed at any point after it is
+  // resumed; then the snapshots (again, if a kill came between): every run
+  // reads the base scenario from the sweep folder, so that its command.txt
+  // re-runs exactly what it ran, and sweep.yaml lets sweep-merge find the
+  // values of runs in shards it is not given.
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(out_origin, "", "cannot create the folder: " + ec.message());
+  if (!resuming) WriteFileAtomic((dir / "plan.json").string(), plan_text);
+  if (!spec.scenario.empty() && !fs::exists(dir / "base_scenario.yaml", ec))
+    WriteFileAtomic((dir / "base_scenario.yaml").string(), ReadInputFile(spec.scenario, "a scenario file"));
+  if (!fs::exists(dir / "sweep.yaml", ec)) WriteFileAtomic((dir / "sweep.yaml").string(), sweep_text);
   fs::create_directories(dir / "runs", ec);
   if (ec) throw InputError(out_origin, "", "cannot create the folder: " + ec.message());
-  if (!resuming) {
-    // Snapshots: every run reads the base scenario from the sweep folder, so
-    // that its command.txt re-runs exactly what it ran; sweep.yaml lets
-    // sweep-merge find the values of runs in shards it is not given.
-    if (!spec.scenario.empty()) fs::copy_file(spec.scenario, dir / "base_scenario.yaml", fs::copy_options::overwrite_existing);
-    WriteFileAtomic((dir / "sweep.yaml").string(), sweep_text);
-    WriteFileAtomic((dir / "plan.json").string(), plan_text);
-  }
   const std::string base = spec.scenario.empty() ? "" : fs::absolute(dir / "base_scenario.yaml").string();
   // The runs read the snapshot as the file the user wrote: its relative paths
   // and the runs' messages are the user's file's.
@@ -193,7 +196,7 @@ int SweepCommand(const SweepOptions& opt) {
   ::sigaction(SIGTERM, &sa, nullptr);
 
   std::map<pid_t, std::size_t> running;
-  std::size_t next = 0, done = 0, failed = 0;
+  std::size_t next = 0, done = 0, failed = 0, stopped = 0;
   const auto t0 = std::chrono::steady_clock::now();
   auto show = [&]() {
     if (!tty) return;
@@ -235,6 +238,18 @@ int SweepCommand(const SweepOptions& opt) {
     running.erase(it);
     const fs::path rd = run_dir(i);
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    // A run stopped from outside (Slurm's SIGTERM to the whole job at
+    // preemption, Ctrl-C to the process group, a kill) before the sweep saw
+    // the signal itself: no error row; it stays to do, for a resumed sweep.
+    const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+    if (sig == SIGTERM || sig == SIGINT || sig == SIGHUP || sig == SIGKILL) {
+      ++done;
+      ++stopped;
+      if (!tty && !g_interrupted)
+        std::fprintf(stderr, "%s %s stopped by signal %d: it runs again when the sweep is resumed (%zu/%zu)\n",
+                     spec.name.c_str(), SweepRunId(i).c_str(), sig, done, todo.size());
+      continue;
+    }
     if (code != 0 && code != 3) {
       // Rejected input or a crash: the row carries the reason.
       std::string why = code == 2 ? FirstLine(rd / "stderr.txt")
@@ -261,6 +276,9 @@ int SweepCommand(const SweepOptions& opt) {
   }
   if (tty) std::fprintf(stderr, "\n");
   WriteResults(spec, mine, run_dir, dir);
+  if (stopped > 0)
+    std::fprintf(stderr, "%s: %zu runs were stopped by a signal: their rows say missing; run the same command again to run them\n",
+                 spec.name.c_str(), stopped);
   struct rusage self {};
   ::getrusage(RUSAGE_SELF, &self);
   std::fprintf(stderr, "%s: %zu runs, %zu failed -> %s (sweep process peak memory %.1f MiB)\n", spec.name.c_str(), done,
@@ -272,27 +290,37 @@ int SweepMergeCommand(const std::vector<std::string>& shard_dirs, const std::str
   if (shard_dirs.empty()) throw InputError(Origin{"sweep-merge", 0, 0}, "", "needs at least one shard folder");
   if (out_dir.empty()) throw InputError(Origin{"--out ''", 0, 0}, "", "names no folder");
   CheckOutputFolder(out_dir, "--out " + out_dir);
+  for (const std::string& d : shard_dirs) {
+    std::error_code ec;
+    if (fs::exists(out_dir, ec) && fs::equivalent(out_dir, d, ec))
+      throw InputError(Origin{"--out " + out_dir, 0, 0}, "", "is one of the shard folders; merge into another folder");
+  }
   // The shards' plans, one at a time (each lists only its own runs): the same
   // sweep, each shard once. The runs' values come from the first shard's
   // snapshot of the sweep file, and every shard's listed runs must be them.
   SweepPlan sweep;   // the first shard's, without its runs
   SweepSpec spec;
+  std::string sweep_text;
   std::map<int, std::string> by_shard;
   for (const std::string& d : shard_dirs) {
     std::error_code ec;
     if (!fs::is_directory(d, ec)) throw InputError(Origin{d, 0, 0}, "", "is not a folder (a shard sweep folder expected)");
     const fs::path p = fs::path(d) / "plan.json", y = fs::path(d) / "sweep.yaml";
     if (!fs::exists(p, ec)) throw InputError(Origin{d, 0, 0}, "", "is not a sweep folder (no plan.json)");
-    SweepPlan pj = ParsePlan(ReadInputFile(p.string(), "a sweep plan"), p.string());
+    SweepPlan pj = ReadPlan(p);
     if (by_shard.empty()) {
       if (!fs::exists(y, ec)) throw InputError(Origin{d, 0, 0}, "", "is not a sweep folder (no sweep.yaml)");
-      spec = ParseSweepText(ReadInputFile(y.string(), "a sweep file"), y.string());
+      sweep_text = ReadInputFile(y.string(), "a sweep file");
+      spec = ParseSweepText(sweep_text, y.string());
       if (spec.keys != pj.keys || spec.run_count != pj.run_count)
         throw InputError(Origin{y.string(), 0, 0}, "", "does not expand to the keys and runs of " + p.string());
       spec.name = pj.name;
       spec.scenario = pj.scenario;
       sweep = pj;
       sweep.runs.clear();
+    } else if (pj.shard_n != sweep.shard_n) {
+      throw InputError(Origin{d, 0, 0}, "", "is a shard of " + std::to_string(pj.shard_n) + ", " + ShowValue(shard_dirs.front()) +
+                                                " of " + std::to_string(sweep.shard_n) + ": merge the shards of one sharding");
     } else if (pj.sweep_canonical != sweep.sweep_canonical) {
       throw InputError(Origin{d, 0, 0}, "", "a different sweep from " + ShowValue(shard_dirs.front()) +
                                                 " (plan.json differs)");
@@ -327,7 +355,11 @@ int SweepMergeCommand(const std::vector<std::string>& shard_dirs, const std::str
     WriteResults(spec, all, run_dir, results);
     AtomicFile plan((fs::path(out_dir) / "plan.json").string());
     WritePlan(spec, 1, 1, all, [&](const std::string& piece) { plan.Write(piece); });
-    CommitTogether({{&results, results.final_path()}, {&plan, plan.final_path()}});
+    // The sweep file's snapshot too: the merged folder is a sweep folder of
+    // every run, which sweep-merge and view read as they read a shard.
+    AtomicFile snapshot((fs::path(out_dir) / "sweep.yaml").string());
+    snapshot.Write(sweep_text);
+    CommitTogether({{&results, results.final_path()}, {&plan, plan.final_path()}, {&snapshot, snapshot.final_path()}});
   } catch (...) {
     if (made) fs::remove(out_dir, ec);   // only if empty
     throw;

@@ -82,6 +82,8 @@ SweepPlan ParsePlan(const std::string& text, const std::string& file) {
   p.scenario = in.At("scenario").String();
   p.fixed = Strings(in.At("set"));
   p.keys = Strings(in.At("keys"));
+  if (!in.Has("run_count"))
+    in.Fail("written by a tethersim before 0.1.0 (no run_count): run the sweep again into a new folder");
   p.run_count = static_cast<std::size_t>(in.At("run_count").Integer(0, static_cast<long long>(kMaxSweepRuns)));
   const JsonIn shard = in.At("shard");
   shard.RequireObject();
@@ -115,7 +117,9 @@ SweepPlan ParsePlan(const std::string& text, const std::string& file) {
 }
 
 SweepPlan ReadPlan(const fs::path& file) {
-  return ParsePlan(ReadInputFile(file.string(), "a sweep plan"), file.string());
+  // A whole sweep's plan lists every run: about 60 bytes a run, 60 MB at
+  // the most runs a sweep may have; the tables' limit holds it.
+  return ParsePlan(ReadInputFile(file.string(), "a sweep plan", kMaxTableBytes), file.string());
 }
 
 const std::vector<std::string>& ResultColumns() {

@@ -109,7 +109,8 @@ class Reader {
       Fail(l, p, "must be a list of 3 numbers [x, y, z] (got " + Text(l) + ")");
     Eigen::Vector3d v;
     for (int i = 0; i < 3; ++i) {
-      Located e{l.node[static_cast<std::size_t>(i)], l.origin};
+      // Through a const node: the defaults' tree is shared by the threads that load runs.
+      Located e{std::as_const(l.node)[static_cast<std::size_t>(i)], l.origin};
       v[i] = ScalarNumber(e, p);
       if (positive && !(v[i] > 0)) Fail(l, p, "each component must be > 0 (got " + Text(l) + ")");
     }
@@ -122,7 +123,7 @@ class Reader {
       Fail(l, p, "must be a non-empty list of [t_s, x_m, y_m, z_m]");
     std::vector<Waypoint> out;
     for (std::size_t i = 0; i < l.node.size(); ++i) {
-      const YAML::Node w = l.node[i];
+      const YAML::Node w = std::as_const(l.node)[i];
       if (!w.IsSequence() || w.size() != 4)
         Fail(l, p, "item " + std::to_string(i) + " must be [t_s, x_m, y_m, z_m]");
       double vals[4];

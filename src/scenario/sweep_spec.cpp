@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -356,6 +357,7 @@ void ValidateSweep(const SweepSpec& spec, const std::vector<std::size_t>& runs, 
   std::atomic<std::size_t> next{0};
   std::size_t first_bad = runs.size();
   std::optional<InputError> error;
+  std::exception_ptr other;   // anything but an InputError, rethrown after the join
   std::mutex m;
   auto work = [&]() {
     for (std::size_t j; (j = next.fetch_add(1)) < runs.size();) {
@@ -380,6 +382,11 @@ void ValidateSweep(const SweepSpec& spec, const std::vector<std::size_t>& runs, 
           error.emplace(Origin{}, "", ShowValue(e.what(), 480) + " (in " + r.id + ": " + ShowValue(values, 120) + ")");
         }
         return;
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(m);
+        if (!other) other = std::current_exception();
+        first_bad = 0;   // the others stop too
+        return;
       }
     }
   };
@@ -388,6 +395,7 @@ void ValidateSweep(const SweepSpec& spec, const std::vector<std::size_t>& runs, 
   for (int t = 1; t < n && static_cast<std::size_t>(t) < runs.size(); ++t) pool.emplace_back(work);
   work();
   for (std::thread& t : pool) t.join();
+  if (other) std::rethrow_exception(other);
   if (error) throw *error;
 }
 
