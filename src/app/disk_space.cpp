@@ -30,4 +30,16 @@ std::string ShowBytes(double bytes) {
   return buf;
 }
 
+std::string ShowSeconds(double s) {
+  char buf[48];
+  if (s >= 7200) {
+    std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
+  } else if (s >= 120) {
+    std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.3g s", s);
+  }
+  return buf;
+}
+
 }  // namespace tethersim

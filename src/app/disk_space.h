@@ -1,5 +1,5 @@
 // The free space of a file system, for refusing output it cannot hold, and
-// byte counts shown to people.
+// byte counts and durations shown to people.
 #pragma once
 
 #include <cstdint>
@@ -14,5 +14,8 @@ std::uint64_t FreeBytesAt(const std::filesystem::path& path);
 
 // "12.3 GB", "850 kB", "17 B" (powers of 1000).
 std::string ShowBytes(double bytes);
+
+// "12.3 s", "4.5 min", "10.8 h" (hours from 2 h, minutes from 2 min).
+std::string ShowSeconds(double s);
 
 }  // namespace tethersim

@@ -72,18 +72,6 @@ Probe ProbeRun(const SweepOptions& opt, const SweepSpec& spec, double duration_s
   return p;
 }
 
-std::string Seconds(double s) {
-  char buf[48];
-  if (s >= 7200) {
-    std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
-  } else if (s >= 120) {
-    std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
-  } else {
-    std::snprintf(buf, sizeof buf, "%.3g s", s);
-  }
-  return buf;
-}
-
 // The Slurm script: installed beside the binary's share/, or in the source
 // tree the build folder is in.
 std::string SlurmScript(const std::string& exe) {
@@ -152,8 +140,8 @@ int SweepCheckCommand(const SweepOptions& opt) {
     total_cpu_s = n * start + rate * simulated_s;
     std::printf("CPU time (estimated): %s, %s a run on average (measured on %s: %.3f s to start and write a run, %.3g s "
                 "of CPU per simulated second; %s simulated in all); runs that settle and stop early take less\n",
-                Seconds(total_cpu_s).c_str(), Seconds(total_cpu_s / n).c_str(), SweepRunId(0).c_str(), start, rate,
-                Seconds(simulated_s).c_str());
+                ShowSeconds(total_cpu_s).c_str(), ShowSeconds(total_cpu_s / n).c_str(), SweepRunId(0).c_str(), start, rate,
+                ShowSeconds(simulated_s).c_str());
   } else {
     std::printf("CPU time: not estimated (%s could not be run as a probe: %s)\n", SweepRunId(0).c_str(),
                 (a.ok ? b.why : a.why).c_str());
@@ -167,7 +155,7 @@ int SweepCheckCommand(const SweepOptions& opt) {
   const std::string exe = fs::absolute(opt.self_exe).lexically_normal().string();
   const std::string sweep = ShellQuoted(opt.sweep_path), folder = ShellQuoted(dir.string());
   std::printf("as %zu shards of up to %zu runs", shards, per);
-  if (total_cpu_s >= 0) std::printf(" (about %s of CPU each)", Seconds(total_cpu_s / static_cast<double>(shards)).c_str());
+  if (total_cpu_s >= 0) std::printf(" (about %s of CPU each)", ShowSeconds(total_cpu_s / static_cast<double>(shards)).c_str());
   std::printf(":\n");
   std::printf("  Slurm:        sbatch --array=1-%zu%%100 --export=ALL,TETHERSIM=%s %s %s %s %zu\n", shards,
               ShellQuoted(exe).c_str(), ShellQuoted(SlurmScript(opt.self_exe)).c_str(), sweep.c_str(), folder.c_str(), shards);

@@ -86,15 +86,6 @@ std::string FirstLine(const fs::path& p) {
   return line;
 }
 
-std::string Duration(double s) {
-  char buf[32];
-  if (s >= 3600) {
-    std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s / 3600), static_cast<int>(std::fmod(s, 3600) / 60));
-  } else {
-    std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s / 60), static_cast<int>(std::fmod(s, 60)));
-  }
-  return buf;
-}
 
 }  // namespace
 
@@ -205,7 +196,7 @@ int SweepCommand(const SweepOptions& opt) {
     const int bar = static_cast<int>(30.0 * static_cast<double>(done) / static_cast<double>(todo.size()));
     std::fprintf(stderr, "\r%s [%-30s] %zu/%zu done, %zu failed, ETA %s ", spec.name.c_str(),
                  std::string(static_cast<std::size_t>(bar), '#').c_str(), done, todo.size(), failed,
-                 done ? Duration(eta).c_str() : "?");
+                 done ? ShowSeconds(eta).c_str() : "?");
   };
   show();
   while ((next < todo.size() || !running.empty()) && !g_interrupted) {
