@@ -120,7 +120,9 @@ target_link_libraries(tethersim_scenario PUBLIC tethersim_math Eigen3::Eigen PRI
 add_library(tethersim_world STATIC
   src/world/world.cpp
   src/world/bullet_scene.cpp
-  src/world/tether_chain.cpp
+  src/world/tether_chain_build.cpp
+  src/world/tether_chain_step.cpp
+  src/world/tether_chain_read.cpp
   src/world/rope_constraint.cpp
   src/world/drum_limit.cpp
   src/world/unilateral_row.cpp
@@ -142,15 +144,22 @@ add_library(tethersim_control STATIC
   src/control/ground_contacts.cpp
   src/control/robot_limits.cpp
   src/control/progress_monitor.cpp
+  src/control/motion.cpp
   src/control/task_feasibility.cpp
-  src/control/attachment_planner.cpp
+  src/control/planner_geometry.cpp
+  src/control/surface_points.cpp
+  src/control/attachment_candidates.cpp
+  src/control/planned_scenario.cpp
+  src/control/waystations.cpp
+  src/control/plan_score.cpp
+  src/control/attachment_search.cpp
   src/control/grasp_controller.cpp
   src/control/tension_tracker.cpp
   src/control/winch_tracker.cpp
   src/control/station_keeping.cpp
   src/control/repositioner.cpp
   src/control/controller_bank.cpp)
-target_include_directories(tethersim_control PUBLIC include)
+target_include_directories(tethersim_control PUBLIC include PRIVATE src)
 target_link_libraries(tethersim_control PUBLIC tethersim_math tethersim_scenario)
 
 # Running a scenario: the loop, writers, summaries.

@@ -34,7 +34,7 @@ add_library(tethersim::tethersim ALIAS tethersim_library)
 # write the CSV, with what they include. The others stay in the source tree.
 set(TETHERSIM_PUBLIC_HEADERS
   app/atomic_file.h app/build_info.h app/run_folder.h app/run_metrics.h app/simulation.h app/timeseries_writer.h
-  control/task_feasibility.h math/polyhedron.h
+  control/motion.h control/task_feasibility.h math/polyhedron.h
   scenario/input_error.h scenario/scenario.h scenario/scenario_loader.h
   state/sim_state.h world/world.h)
 foreach(h ${TETHERSIM_PUBLIC_HEADERS})

@@ -144,9 +144,9 @@ TEST(WithAttachments, BuildsTheTethersAndRobotsAndKeepsTheirNamesAndTrackers) {
 
 TEST(PlanScore, CountsUnbalancedMotionsFirstThenTheWeakestMargin) {
   TaskFeasibility f;
-  f.motions = {{"slide +x", true, true, 0.8, "N", ""},
-               {"turn +z", true, true, 0.1, "N m", ""},
-               {"tip over -x edge", false, false, -5.0, "N m", ""}};
+  f.motions = {{Motion::kSlidePlusX, "slide +x", true, true, 0.8, "N", ""},
+               {Motion::kTurnPlusZ, "turn +z", true, true, 0.1, "N m", ""},
+               {Motion::kTipOver, "tip over -x edge", false, false, -5.0, "N m", ""}};
   const PlanScore a = ScoreOf(f, 0.5);
   EXPECT_EQ(a.unbalanced, 0);
   EXPECT_DOUBLE_EQ(a.margin_N, 0.2);   // 0.1 N m at 0.5 m; the unneeded motion does not count

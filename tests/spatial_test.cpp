@@ -103,26 +103,27 @@ namespace {
 // (tether 2 pulls the block back: +0.160 N m measured); -0.5 rad lies before
 // the balance angle (0.540 rad) and has none; with wheels that grip at mu
 // 0.15 the tethers can neither hold it nor bring it back.
-const MotionMargin* Find(const TaskFeasibility& f, const std::string& motion) {
+const MotionMargin* Find(const TaskFeasibility& f, Motion kind) {
   for (const MotionMargin& m : f.motions)
-    if (m.motion.rfind(motion, 0) == 0) return &m;
+    if (m.kind == kind) return &m;
   return nullptr;
 }
 
 TEST(Spatial, PastTheBalanceAngleTheTethersMustBeAbleToBringTheBlockBack) {
   const std::string file = testing::SourcePath("scenarios/paper/rotate_translate_06_velocity.yaml");
   const TaskFeasibility f = AnalyzeTask(LoadScenario(file));
-  const MotionMargin* back = Find(f, "bring back at target");
+  const MotionMargin* back = Find(f, Motion::kBringBack);
   ASSERT_NE(back, nullptr);
   EXPECT_TRUE(back->needed);
+  EXPECT_EQ(back->motion, "bring back at target (past the balance angle)");
   EXPECT_NEAR(back->margin, 0.160, 0.002);
   EXPECT_TRUE(f.feasible);
-  EXPECT_EQ(Find(AnalyzeTask(LoadScenario(testing::SourcePath("scenarios/paper/rotate_velocity.yaml"))), "bring back"),
+  EXPECT_EQ(Find(AnalyzeTask(LoadScenario(testing::SourcePath("scenarios/paper/rotate_velocity.yaml"))), Motion::kBringBack),
             nullptr);
   const TaskFeasibility weak = AnalyzeTask(LoadScenario(file, {"robot.wheel_ground_mu=0.15"}));
   EXPECT_FALSE(weak.feasible);
-  ASSERT_NE(Find(weak, "bring back at target"), nullptr);
-  EXPECT_LT(Find(weak, "bring back at target")->margin, 0.0);
+  ASSERT_NE(Find(weak, Motion::kBringBack), nullptr);
+  EXPECT_LT(Find(weak, Motion::kBringBack)->margin, 0.0);
 }
 
 }  // namespace

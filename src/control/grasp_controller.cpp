@@ -22,7 +22,7 @@ WrenchLawParams LawFor(const Scenario& s) {
   WrenchLawParams p = WrenchLawFromScenario(s);
   p.integrate_yaw = false;
   for (const MotionMargin& m : AnalyzeTask(s).motions)
-    if ((m.motion == "turn +z" || m.motion == "turn -z") && m.feasible) p.integrate_yaw = true;
+    if ((m.kind == Motion::kTurnPlusZ || m.kind == Motion::kTurnMinusZ) && m.feasible) p.integrate_yaw = true;
   return p;
 }
 

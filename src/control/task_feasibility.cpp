@@ -109,9 +109,10 @@ std::string Limit(const Scenario& s, const Start& st, const std::vector<int>& at
   return out;
 }
 
-MotionMargin Margin(const Scenario& s, const Start& st, const std::string& name, const Eigen::Vector3d& O,
+MotionMargin Margin(const Scenario& s, const Start& st, Motion kind, const std::string& name, const Eigen::Vector3d& O,
                     const std::vector<SpatialContact>& ground, const Wrench& direction, const char* unit) {
   MotionMargin m;
+  m.kind = kind;
   m.motion = name;
   m.unit = unit;
   if (st.tethers.empty()) {
@@ -322,18 +323,18 @@ TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only) {
     if (dtilt > c.angle_tolerance_rad) tip_further = true;
     if (dtilt < -c.angle_tolerance_rad) tip_back = true;
   }
-  const char* slide_names[4] = {"slide +x", "slide -x", "slide +y", "slide -y"};
+  const Motion slide_kinds[4] = {Motion::kSlidePlusX, Motion::kSlideMinusX, Motion::kSlidePlusY, Motion::kSlideMinusY};
   const Eigen::Vector2d slide_dirs[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-  auto slide = [&](const std::string& name, const Eigen::Vector2d& dir, bool needed) {
+  auto slide = [&](Motion kind, const std::string& name, const Eigen::Vector2d& dir, bool needed) {
     if (needed_only && !needed) return;
     Wrench d = Wrench::Zero();
     d.head<2>() = dir;
-    MotionMargin m = Margin(s, st, name, O, Sliding(st.support_W, O, dir, 0.0, mu), d, "N");
+    MotionMargin m = Margin(s, st, kind, name, O, Sliding(st.support_W, O, dir, 0.0, mu), d, "N");
     m.needed = needed;
     out.motions.push_back(m);
   };
   // The axes, and each waypoint's own direction when it is not along one.
-  for (int k = 0; k < 4; ++k) slide(slide_names[k], slide_dirs[k], need[k]);
+  for (int k = 0; k < 4; ++k) slide(slide_kinds[k], MotionName(slide_kinds[k]), slide_dirs[k], need[k]);
   Eigen::Vector2d from = Eigen::Vector2d::Zero();
   double from_yaw = 0.0;
   for (std::size_t k = 0; k < path.size(); ++k) {
@@ -343,16 +344,17 @@ TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only) {
     from_yaw = path[k].yaw_rad;
     if (step.norm() <= c.x_tolerance_m || std::abs(step.x()) < 1e-9 || std::abs(step.y()) < 1e-9) continue;
     char name[96];
-    std::snprintf(name, sizeof name, "slide toward waypoint %zu (%+.2f, %+.2f)", k, step.normalized().x(),
-                  step.normalized().y());
-    slide(name, step.normalized(), true);
+    std::snprintf(name, sizeof name, "%s %zu (%+.2f, %+.2f)", MotionName(Motion::kSlideTowardWaypoint), k,
+                  step.normalized().x(), step.normalized().y());
+    slide(Motion::kSlideTowardWaypoint, name, step.normalized(), true);
   }
   for (int k = 0; k < 2; ++k) {
     if (needed_only && !need[4 + k]) continue;
     const double sign = k == 0 ? 1.0 : -1.0;
     Wrench d = Wrench::Zero();
     d(5) = sign;
-    MotionMargin m = Margin(s, st, k == 0 ? "turn +z" : "turn -z", O,
+    const Motion turn = k == 0 ? Motion::kTurnPlusZ : Motion::kTurnMinusZ;
+    MotionMargin m = Margin(s, st, turn, MotionName(turn), O,
                             Sliding(st.support_W, O, Eigen::Vector2d::Zero(), sign, mu), d, "N m");
     m.needed = need[4 + k];
     out.motions.push_back(m);
@@ -369,7 +371,8 @@ TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only) {
       if (needed_only && !needed) continue;
       Wrench d = Wrench::Zero();
       d.tail<3>() = sense * over;
-      MotionMargin m = Margin(s, st, std::string(sense > 0 ? "tip over " : "tip back from ") + e.name + " edge", e.mid_W,
+      const Motion tip = sense > 0 ? Motion::kTipOver : Motion::kTipBack;
+      MotionMargin m = Margin(s, st, tip, std::string(MotionName(tip)) + " " + e.name + " edge", e.mid_W,
                               Sticking(e.on_W, e.mid_W, mu, c.friction_facets), d, "N m");
       m.needed = needed;
       out.motions.push_back(m);
@@ -395,7 +398,8 @@ TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only) {
       }
     }
     MotionMargin m;
-    m.motion = "hold at target";
+    m.kind = Motion::kHoldAtTarget;
+    m.motion = MotionName(Motion::kHoldAtTarget);
     m.unit = "N";
     m.needed = true;
     if (!at.tethers.empty()) {
@@ -421,7 +425,7 @@ TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only) {
         const TipEdge& e = edges.front();
         Wrench d = Wrench::Zero();
         d.tail<3>() = -Eigen::Vector3d::UnitZ().cross(e.out_W).normalized();
-        MotionMargin back = Margin(s, at, "bring back at target (past the balance angle)", e.mid_W,
+        MotionMargin back = Margin(s, at, Motion::kBringBack, MotionName(Motion::kBringBack), e.mid_W,
                                    Sticking(e.on_W, e.mid_W, mu, c.friction_facets), d, "N m");
         back.needed = true;
         out.motions.push_back(back);
@@ -435,7 +439,7 @@ TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only) {
     std::snprintf(buf, sizeof buf, "%s: the largest %s beyond breakaway is %.3g %s%s%s", m.motion.c_str(),
                   m.unit == "N" ? "force" : "moment", m.margin, m.unit.c_str(), m.limit.empty() ? "" : "; ",
                   m.limit.c_str());
-    out.reason = m.motion == "hold at target" ? "hold at target: " + m.limit : buf;
+    out.reason = m.kind == Motion::kHoldAtTarget ? m.motion + ": " + m.limit : buf;
     break;
   }
   return out;

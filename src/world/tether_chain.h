@@ -3,7 +3,10 @@
 // Built as its own Featherstone btMultiBody, as rigid bodies with
 // point-to-point constraints, or as a branch of the block's Featherstone tree
 // (scenario key tether.construction). A winch end (WinchDrum) pulls the
-// chain's far end through a straight rope of variable length. Internal.
+// chain's far end through a straight rope of variable length. World frame
+// (+z up); metres, kilograms, newtons, seconds. Internal to the world library:
+// built in tether_chain_build.cpp, stepped and commanded in
+// tether_chain_step.cpp, read in tether_chain_read.cpp.
 #pragma once
 
 #include <btBulletDynamicsCommon.h>

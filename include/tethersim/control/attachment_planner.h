@@ -6,7 +6,11 @@
 // max-min order: each robot in turn takes the best candidate, then each pair
 // of robots the best pair of neighbouring ones, from the evenly spaced set and
 // from random sets. Body frame B (origin at the centre of mass), world frame W
-// at the start; metres, radians, newtons. Pure computation.
+// at the start; metres, radians, newtons. Pure computation. In src/control/:
+// planner_geometry (the start's geometry, the checks of one choice),
+// surface_points, attachment_candidates (distances, neighbours, the evenly
+// spaced set), planned_scenario (WithAttachments), waystations, plan_score
+// (scoring a set) and attachment_search (the search).
 #pragma once
 
 #include <Eigen/Core>

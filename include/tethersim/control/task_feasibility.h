@@ -5,18 +5,21 @@
 // beyond what holds the block (friction and gravity), as cable-robot tools
 // report a wrench-feasible set; and whether the block can be held still at
 // the target pose. The motions the control target needs are marked, so that
-// an impossible task is refused before it runs. Pure computation.
+// an impossible task is refused before it runs. World frame W (+z up) at the
+// start; newtons, newton metres (N m), radians. Pure computation.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "tethersim/control/motion.h"
 #include "tethersim/scenario/scenario.h"
 
 namespace tethersim {
 
 struct MotionMargin {
-  std::string motion;      // "slide +x", "turn -z", "tip over -x edge", "hold at target"
+  Motion kind = Motion::kSlidePlusX;   // what every comparison uses
+  std::string motion;      // displayed: "slide +x", "turn -z", "tip over -x edge", "hold at target" (the planner prefixes a waystation's label)
   bool needed = false;     // the control target asks for it
   bool feasible = false;   // margin > 0 (hold: a solution exists)
   double margin = 0.0;     // the largest force [N] or moment [N m] beyond breakaway (-inf: none balances the rest)
