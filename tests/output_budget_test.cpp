@@ -146,9 +146,9 @@ TEST(Gzip, ABombStopsAtTheLimitAndDamageIsAnInputError) {
 // Measured at commit a81d497 + this change, on these 3 s runs (estimate over
 // file): plain tables -2.7 % .. -0.8 %, gzip tables -5.2 % .. +1.4 %, the
 // other files -0.7 % .. +2.1 %.
-constexpr double kPlainTol = 0.05;
-constexpr double kGzTol = 0.10;
-constexpr double kOtherTol = 0.05;
+constexpr double kPlainTol = 0.035;
+constexpr double kGzTol = 0.07;
+constexpr double kOtherTol = 0.03;
 struct EstimateCase {
   const char* name;
   const char* scenario;   // "" for the embedded default
@@ -163,6 +163,7 @@ TEST_F(OutputBudget, EstimateMatchesTheFilesWritten) {
       {"winch_compressed", "scenarios/winch/heavy_rotate_winches.yaml", {"output.compress=true"}},
       {"passive_summary_only", "scenarios/passive.yaml", {"output.timeseries=false"}},
       {"spatial_20hz", "scenarios/spatial/turn_three_torque.yaml", {"output.rate_hz=20"}},
+      {"cylinder_256_sides", "scenarios/shapes/cylinder_roll_velocity.yaml", {"block.cylinder_sides=256"}},
   };
   for (const EstimateCase& c : cases) {
     SCOPED_TRACE(c.name);
@@ -183,7 +184,7 @@ TEST_F(OutputBudget, EstimateMatchesTheFilesWritten) {
     const double links = size({"tether_links.csv", "tether_links.csv.gz"});
     double other = size({"summary.json", "scene.json", "resolved_scenario.yaml"});
     for (const fs::directory_entry& f : fs::directory_iterator(out))
-      if (f.path().filename().string().rfind("block_mesh.", 0) == 0) other += static_cast<double>(f.file_size());
+      if (f.path().filename().string().starts_with("block_mesh.")) other += static_cast<double>(f.file_size());
     const bool gz = s.output.compress;
     if (s.output.timeseries) {
       EXPECT_NEAR(e.timeseries_bytes / series, 1.0, gz ? kGzTol : kPlainTol) << e.timeseries_bytes << " vs " << series;

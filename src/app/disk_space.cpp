@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "tethersim/scenario/input_error.h"
+
 namespace tethersim {
 
 namespace fs = std::filesystem;
@@ -16,6 +18,15 @@ std::uint64_t FreeBytesAt(const fs::path& path) {
   struct statvfs st {};
   if (::statvfs(p.c_str(), &st) != 0) throw std::runtime_error("cannot read the free space of " + p.string());
   return static_cast<std::uint64_t>(st.f_bavail) * static_cast<std::uint64_t>(st.f_frsize);
+}
+
+void RefuseWithoutRoom(const std::string& where, const std::string& what, double estimate_bytes, const fs::path& dir) {
+  const double free_bytes = static_cast<double>(FreeBytesAt(dir));
+  if (estimate_bytes > free_bytes)
+    throw InputError(Origin{where, 0, 0}, "", what + " estimated output, " + ShowBytes(estimate_bytes) + ", is more than the " +
+                                                  ShowBytes(free_bytes) + " free there: keep less (output.timeseries, "
+                                                  "output.rate_hz, output.tether_links, output.compress) or pass "
+                                                  "--ignore-disk-space");
 }
 
 std::string ShowBytes(double bytes) {

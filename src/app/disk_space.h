@@ -12,6 +12,12 @@ namespace tethersim {
 // path, or would hold it: its nearest existing ancestor is asked.
 std::uint64_t FreeBytesAt(const std::filesystem::path& path);
 
+// Throws an InputError at `where` when estimate_bytes, what `what` will
+// write ("the sweep's", "the 12 runs'"), exceeds the free space at dir: both
+// numbers, the keys that keep less, and the flag that goes on anyway.
+void RefuseWithoutRoom(const std::string& where, const std::string& what, double estimate_bytes,
+                       const std::filesystem::path& dir);
+
 // "12.3 GB", "850 kB", "17 B" (powers of 1000).
 std::string ShowBytes(double bytes);
 

@@ -63,7 +63,7 @@ void GzipEncoder::Finish(std::string* out) {
 }
 
 bool IsGzipName(const std::string& path) {
-  return path.size() >= 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
+  return path.ends_with(".gz");
 }
 
 std::string ReadGzipInputFile(const std::string& path, const std::string& what, std::size_t max_bytes) {

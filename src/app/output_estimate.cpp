@@ -28,7 +28,10 @@ constexpr double kOtherBytes = 8206;
 constexpr double kOtherBytesPerTether = 1502;
 constexpr double kOtherBytesPerRobot = 425;
 constexpr double kOtherBytesWithControl = 4623;
-constexpr double kOtherBytesForCylinder = 30968;    // its convex parts in scene.json
+// A cylinder's prism in scene.json, per side (block.cylinder_sides): measured
+// on scenarios/shapes/cylinder_roll_velocity.yaml, scene.json 9,971, 34,565
+// and 134,161 bytes at 16, 64 and 256 sides, 512-519 bytes a side.
+constexpr double kOtherBytesPerCylinderSide = 516;
 
 double TableBytes(const std::vector<std::string>& columns, long rows, double bytes_per_cell, double gzip_ratio,
                   bool compress) {
@@ -50,7 +53,7 @@ OutputEstimate EstimateRunOutput(const Scenario& s) {
   e.other_bytes = kOtherBytes + kOtherBytesPerTether * static_cast<double>(s.tethers.size()) +
                   kOtherBytesPerRobot * static_cast<double>(s.robots.size()) +
                   (s.control.enabled ? kOtherBytesWithControl : 0.0) +
-                  (s.block.shape == ObjectShape::kCylinder ? kOtherBytesForCylinder : 0.0);
+                  (s.block.shape == ObjectShape::kCylinder ? kOtherBytesPerCylinderSide * s.block.cylinder_sides : 0.0);
   if (s.block.shape == ObjectShape::kMesh) {
     std::error_code ec;
     const std::uintmax_t mesh = std::filesystem::file_size(s.block.mesh_file, ec);

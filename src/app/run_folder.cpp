@@ -228,7 +228,7 @@ RunResult RunToFolder(Simulation& sim, const TaskFeasibility& feasibility, const
   std::vector<fs::path> leftovers;
   for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
-    if ((name.rfind("block_mesh.", 0) == 0 && name != mesh_copy) || IsOthersTemporaryName(name)) leftovers.push_back(e.path());
+    if ((name.starts_with("block_mesh.") && name != mesh_copy) || IsOthersTemporaryName(name)) leftovers.push_back(e.path());
   }
   for (const fs::path& p : leftovers) fs::remove(p, ec);
   // The tables, the scene and the summary appear together or not at all;

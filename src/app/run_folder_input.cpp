@@ -80,7 +80,7 @@ void CheckRunSummary(const JsonIn& s) {
   if (!complete) s.At("failure").At("message").String();
   double v = 0;
   for (const char* k : {"simulated_s", "wall_s", "real_time_factor"})
-    if (s.At(k).Number() < 0) s.At(k).Fail("must be 0 or more");
+    NonNegative(s.At(k));
   const JsonIn tethers = s.At("tethers");
   for (std::size_t i = 0; i < tethers.Size(); ++i) {
     const JsonIn t = tethers.At(i);

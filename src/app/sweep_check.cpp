@@ -32,6 +32,13 @@ namespace fs = std::filesystem;
 constexpr double kShortProbeS = 0.01;
 constexpr double kLongProbeS = 1.0;
 
+// The shards --check writes its commands for by default: about this many
+// runs each, at most kMaxArrayTasks (Slurm's default MaxArraySize is 1001),
+// with at most kThrottle array tasks at once (sbatch --array=1-N%kThrottle).
+constexpr std::size_t kRunsPerShard = 100;
+constexpr std::size_t kMaxArrayTasks = 1000;
+constexpr int kThrottle = 100;
+
 struct Probe {
   bool ok = false;
   double cpu_s = 0.0;
@@ -41,8 +48,8 @@ struct Probe {
 // Runs run 0 as the sweep would, cut to duration_s (and not stopped early),
 // in a temporary folder; returns the CPU time the process took.
 Probe ProbeRun(const SweepOptions& opt, const SweepSpec& spec, double duration_s) {
-  const char* tmpdir = std::getenv("TMPDIR");
-  std::string tmpl = (tmpdir && *tmpdir ? std::string(tmpdir) : std::string("/tmp")) + "/tethersim_sweep_check.XXXXXX";
+  std::error_code ec;
+  std::string tmpl = (fs::temp_directory_path(ec) / "tethersim_sweep_check.XXXXXX").string();   // $TMPDIR or /tmp
   const char* made = ::mkdtemp(tmpl.data());
   Probe p;
   if (made == nullptr) {
@@ -67,7 +74,6 @@ Probe ProbeRun(const SweepOptions& opt, const SweepSpec& spec, double duration_s
     p.cpu_s = static_cast<double>(use.ru_utime.tv_sec + use.ru_stime.tv_sec) +
               1e-6 * static_cast<double>(use.ru_utime.tv_usec + use.ru_stime.tv_usec);
   }
-  std::error_code ec;
   fs::remove_all(tmp, ec);
   return p;
 }
@@ -102,7 +108,6 @@ int SweepCheckCommand(const SweepOptions& opt) {
   auto last = t0;
   const bool tty = ::isatty(STDERR_FILENO);
   std::size_t checked = 0;
-  const int threads = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   ValidateSweep(spec, ShardRuns(spec.run_count, 1, 1), [&](std::size_t, const Scenario& s) {
     const OutputEstimate e = EstimateRunOutput(s);
     out.timeseries_bytes += e.timeseries_bytes;
@@ -115,7 +120,7 @@ int SweepCheckCommand(const SweepOptions& opt) {
       last = now;
       std::fprintf(stderr, tty ? "\rchecked %zu of %zu runs " : "checked %zu of %zu runs\n", checked, spec.run_count);
     }
-  }, threads);
+  }, SweepJobs(opt));
   const double check_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (tty && check_s > 1) std::fprintf(stderr, "\r%*s\r", 40, "");
   const double n = static_cast<double>(spec.run_count);
@@ -147,28 +152,24 @@ int SweepCheckCommand(const SweepOptions& opt) {
                 (a.ok ? b.why : a.why).c_str());
   }
 
-  // One shard per array task: at most 1,000 (Slurm's default MaxArraySize is
-  // 1001), about 100 runs each.
-  const std::size_t shards = opt.check_shards > 0 ? static_cast<std::size_t>(opt.check_shards)
-                                                  : std::clamp<std::size_t>((spec.run_count + 99) / 100, 1, 1000);
+  const std::size_t shards =
+      opt.check_shards > 0 ? static_cast<std::size_t>(opt.check_shards)
+                           : std::clamp<std::size_t>((spec.run_count + kRunsPerShard - 1) / kRunsPerShard, 1, kMaxArrayTasks);
   const std::size_t per = (spec.run_count + shards - 1) / shards;
   const std::string exe = fs::absolute(opt.self_exe).lexically_normal().string();
   const std::string sweep = ShellQuoted(opt.sweep_path), folder = ShellQuoted(dir.string());
   std::printf("as %zu shards of up to %zu runs", shards, per);
   if (total_cpu_s >= 0) std::printf(" (about %s of CPU each)", ShowSeconds(total_cpu_s / static_cast<double>(shards)).c_str());
   std::printf(":\n");
-  std::printf("  Slurm:        sbatch --array=1-%zu%%100 --export=ALL,TETHERSIM=%s %s %s %s %zu\n", shards,
+  std::printf("  Slurm:        sbatch --array=1-%zu%%%d --export=ALL,TETHERSIM=%s %s %s %s %zu\n", shards, kThrottle,
               ShellQuoted(exe).c_str(), ShellQuoted(SlurmScript(opt.self_exe)).c_str(), sweep.c_str(), folder.c_str(), shards);
-  if (shards > 1000) std::printf("                (more than 1,000 tasks: Slurm's default MaxArraySize is 1001)\n");
+  if (shards > kMaxArrayTasks) std::printf("                (more than %zu tasks: Slurm's default MaxArraySize is 1001)\n", kMaxArrayTasks);
   std::printf("  GNU parallel: parallel -j %u %s sweep %s --shard {}/%zu --jobs 1 --out %s/shard_{} ::: $(seq 1 %zu)\n",
-              std::max(1u, static_cast<unsigned>(::sysconf(_SC_NPROCESSORS_ONLN))), ShellQuoted(exe).c_str(), sweep.c_str(),
+              static_cast<unsigned>(SweepJobs(SweepOptions{})), ShellQuoted(exe).c_str(), sweep.c_str(),
               shards, folder.c_str(), shards);
   std::printf("  then:         %s sweep-merge %s/shard_* --out %s/merged\n", ShellQuoted(exe).c_str(), folder.c_str(),
               folder.c_str());
-  if (out.total_bytes() > free_bytes && !opt.ignore_disk_space)
-    throw InputError(out_origin, "", "the sweep's estimated output, " + ShowBytes(out.total_bytes()) + ", is more than the " +
-                                         ShowBytes(free_bytes) + " free there: keep less (output.timeseries, output.rate_hz, "
-                                         "output.tether_links, output.compress) or pass --ignore-disk-space");
+  if (!opt.ignore_disk_space) RefuseWithoutRoom(out_origin.source, "the sweep's", out.total_bytes(), dir);
   return 0;
 }
 

@@ -89,6 +89,10 @@ std::string FirstLine(const fs::path& p) {
 
 }  // namespace
 
+int SweepJobs(const SweepOptions& opt) {
+  return opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 void ParseShard(const std::string& text, int* k, int* n) {
   const Origin where{"--shard " + text, 0, 0};
   const auto slash = text.find('/');
@@ -144,16 +148,10 @@ int SweepCommand(const SweepOptions& opt) {
   // The runs to do, validated, and what they will write: refused with the
   // numbers, before anything is written, if the file system cannot hold it.
   double estimate = 0.0;
-  const int jobs = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = SweepJobs(opt);
   ValidateSweep(spec, todo, [&](std::size_t, const Scenario& s) { estimate += EstimateRunOutput(s).total_bytes(); }, jobs);
-  if (!opt.ignore_disk_space) {
-    const double free_bytes = static_cast<double>(FreeBytesAt(dir));
-    if (estimate > free_bytes)
-      throw InputError(out_origin, "", "the " + std::to_string(todo.size()) + " runs' estimated output, " + ShowBytes(estimate) +
-                                           ", is more than the " + ShowBytes(free_bytes) +
-                                           " free there: keep less (output.timeseries, output.rate_hz, output.tether_links, "
-                                           "output.compress) or pass --ignore-disk-space");
-  }
+  if (!opt.ignore_disk_space)
+    RefuseWithoutRoom(out_origin.source, "the " + std::to_string(todo.size()) + " runs'", estimate, dir);
   // plan.json first, so that a sweep killed at any point after it is
   // resumed; then the snapshots (again, if a kill came between): every run
   // reads the base scenario from the sweep folder, so that its command.txt

@@ -399,10 +399,5 @@ void ValidateSweep(const SweepSpec& spec, const std::vector<std::size_t>& runs, 
   if (error) throw *error;
 }
 
-SweepSpec LoadSweep(const std::string& path) {
-  SweepSpec s = ParseSweepText(ReadInputFile(path, "a sweep file"), path);
-  ValidateSweep(s, ShardRuns(s.run_count, 1, 1));
-  return s;
-}
 
 }  // namespace tethersim

@@ -20,6 +20,9 @@ struct SweepOptions {
   bool ignore_disk_space = false;   // run (or pass --check) even when the estimate exceeds the free space
 };
 
+// The runs at once (and validation threads): --jobs, or every core.
+int SweepJobs(const SweepOptions& opt);
+
 // "K/N" for --shard, strictly (digits, one slash, nothing else, 1 <= K <= N);
 // throws InputError otherwise.
 void ParseShard(const std::string& text, int* k, int* n);

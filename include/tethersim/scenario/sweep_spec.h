@@ -15,8 +15,9 @@ struct SweepRunSpec {
   std::vector<std::string> values;            // one per SweepSpec::keys, as YAML text
 };
 
-// One entry of a sweep file's parameters: its keys and its rows of values
-// (a {key, values} or {key, range} entry has one key; zip and random several).
+// One entry of a sweep file's parameters: its rows of values, each one value
+// per key of the entry (a {key, values} or {key, range} entry has one key;
+// zip and random several; the keys are SweepSpec::keys, in order).
 struct SweepBlock {
   std::vector<std::vector<std::string>> rows;   // each: one value per key of the entry, as YAML text
 };
@@ -52,10 +53,6 @@ std::string SweepRunId(std::size_t index);
 // The runs of shard k of n (1 <= k <= n): the indices i with i % n == k - 1,
 // so that shards agree on their runs without reading each other.
 std::vector<std::size_t> ShardRuns(std::size_t run_count, int shard_k, int shard_n);
-
-// Parses a sweep file, then validates every run (ValidateSweep); every
-// problem is an InputError naming the file, line and key.
-SweepSpec LoadSweep(const std::string& path);
 
 // Parses sweep text named `path` (the base scenario is resolved beside it)
 // without reading any other file.
