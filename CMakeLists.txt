@@ -140,6 +140,7 @@ add_library(tethersim_control STATIC
   src/control/object_estimate.cpp
   src/control/pose_target.cpp
   src/control/control_mode.cpp
+  src/control/tip_guard.cpp
   src/control/wrench_law.cpp
   src/control/ground_contacts.cpp
   src/control/robot_limits.cpp

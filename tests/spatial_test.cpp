@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -152,6 +153,38 @@ INSTANTIATE_TEST_SUITE_P(Spatial, SpatialPlannedTilt,
                          ::testing::Values("tip_x_neg_plan_velocity", "tip_x_pos_plan_velocity", "tip_y_neg_plan_velocity",
                                            "tip_y_pos_plan_velocity"),
                          Name);
+
+}  // namespace
+}  // namespace tethersim
+
+namespace tethersim {
+namespace {
+
+// The body z axis's angle from the vertical [rad].
+double TiltFromVertical(const BlockState& b) {
+  return std::acos(std::clamp((b.R_WB * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
+}
+
+double LargestTilt(const testing::Recorded& r) {
+  double most = 0.0;
+  for (const testing::Sample& s : r.samples) most = std::max(most, TiltFromVertical(s.block));
+  return most;
+}
+
+// The tip guard (control.tip_guard_rad, docs/control.md): a planned tilt to
+// +0.45 rad, 0.09 rad before the balance angle, that fell onto its side
+// without the guard holds with it, never past the balance angle.
+TEST(Spatial, TheTipGuardKeepsAPlannedTiltFromToppling) {
+  const std::string file = "scenarios/spatial/tip_x_pos_guard_velocity.yaml";
+  const double balance = std::atan(0.15 / 0.25);
+  const auto off = RunAndRecord(file, {"control.tip_guard_rad=0", "duration_s=20"});
+  ASSERT_FALSE(off.result.fault);
+  EXPECT_GT(TiltFromVertical(off.samples.back().block), 1.2) << "toppled without the guard";
+  const auto on = RunAndRecord(file);
+  ASSERT_FALSE(on.result.fault);
+  EXPECT_LT(LargestTilt(on), balance);
+  EXPECT_NEAR(TiltFromVertical(on.samples.back().block), 0.45, on.scenario.control.angle_tolerance_rad);
+}
 
 }  // namespace
 }  // namespace tethersim

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "tethersim/control/tip_guard.h"
 #include "tethersim/control/wrench_law.h"
 #include "tethersim/scenario/object_geometry.h"
 
@@ -115,6 +116,68 @@ TEST(WrenchLaw, IntegratesOnlyAboutTheTiltAxisAndYawWhenTheBlockCanTurn) {
   turning.Update(At(0.0), e, true, true);
   EXPECT_NEAR(turning.integral_torque_N_m().z(), 0.3 * 0.01, kTol);
   EXPECT_NEAR(turning.integral_torque_N_m().x(), 0.0, kTol);
+}
+
+// The block of At(angle) standing on its -x bottom edge (along y through the origin).
+ObjectEstimate OnEdge(double angle) {
+  ObjectEstimate e = At(angle);
+  e.support.type = SupportType::kEdge;
+  e.support.p_W = {Eigen::Vector3d(0, -0.15, 0), Eigen::Vector3d(0, 0.15, 0)};
+  e.support.axis_W = Eigen::Vector3d::UnitY();
+  return e;
+}
+
+TEST(TipGuard, GravitysTippingStiffnessIsTheWeightTimesTheHeightOverTheEdge) {
+  for (double angle : {0.0, -0.3, -0.54, -0.7}) {
+    const ObjectEstimate e = OnEdge(angle);
+    const double height = -r * std::sin(angle) + d * std::cos(angle);
+    EXPECT_NEAR(GravityTipStiffness(M, g, e.p_com_W, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY()), M * g * height,
+                1e-12);
+    EXPECT_NEAR(GravityTipStiffness(M, g, e.p_com_W, Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitY()), M * g * height,
+                1e-12);
+    // d(moment)/d(angle) by central differences of gravity's moment about +y.
+    const double h = 1e-6;
+    const auto moment = [&](double a) { return OnEdge(a).p_com_W.cross(Eigen::Vector3d(0, 0, -M * g)).y(); };
+    EXPECT_NEAR((moment(angle + h) - moment(angle - h)) / (2 * h), M * g * height, 1e-7);
+  }
+}
+
+TEST(TipGuard, MeasuresTheAngleToBalanceAndTheWayOver) {
+  const double balance = std::atan(r / d);
+  const TipGuard upright = TipGuardFor(OnEdge(0.0), M, g, 0.2);
+  EXPECT_TRUE(upright.on_edge);
+  EXPECT_NEAR(upright.to_balance_rad, balance, 1e-12);
+  EXPECT_EQ(upright.share, 0.0);   // 0.540 rad from balance, beyond twice the guard
+  const TipGuard near = TipGuardFor(OnEdge(-balance + 0.1), M, g, 0.2);
+  EXPECT_NEAR(near.to_balance_rad, 0.1, 1e-12);
+  EXPECT_EQ(near.share, 1.0);
+  EXPECT_NEAR(TipGuardFor(OnEdge(-balance + 0.3), M, g, 0.2).share, 0.5, 1e-12);   // fading between 0.2 and 0.4 rad
+  EXPECT_NEAR(TipGuardFor(OnEdge(-balance - 0.1), M, g, 0.2).to_balance_rad, 0.1, 1e-12);   // past it, the same
+  // Tilted toward -x, a turn about -y tips it further.
+  EXPECT_NEAR((near.over_W - Eigen::Vector3d(0, -1, 0)).norm(), 0.0, 1e-12);
+  EXPECT_EQ(TipGuardFor(OnEdge(-0.3), M, g, 0.0).share, 0.0);   // no guard
+  EXPECT_FALSE(TipGuardFor(At(-0.3), M, g, 0.2).on_edge);       // no edge support
+}
+
+TEST(TipGuard, NearTheBalanceAngleTheRulesStiffnessAboutTheEdgeIsARatioOfGravitys) {
+  WrenchLawParams p = Params(0.5);
+  p.tip_stiffness_ratio = 2.0;
+  p.tip_guard_rad = 0.2;
+  WrenchLaw guarded(p, 0.01);
+  p.tip_stiffness_ratio = 0.0;
+  WrenchLaw plain(p, 0.01);
+  const double balance = std::atan(r / d);
+  const double angle = -balance + 0.05;
+  const double I_edge = M * (4 * r * r + 4 * d * d) / 3.0;   // about the edge, as the pivot's
+  const double k_tip = M * g * (-r * std::sin(angle) + d * std::cos(angle));
+  ASSERT_GT(2.0 * k_tip, 4 * I_edge / 0.25);   // gravity's stiffness x 2 exceeds the rule's 16 I
+  const double de = 0.03;
+  const double extra = guarded.Update(OnEdge(angle), Error(de, 0), true, false)(4) -
+                       plain.Update(OnEdge(angle), Error(de, 0), true, false)(4);
+  EXPECT_NEAR(extra, (2.0 * k_tip - 4 * I_edge / 0.25) * de, 1e-12);
+  // Far from the balance angle (upright on the edge) it does nothing.
+  EXPECT_NEAR(guarded.Update(OnEdge(0.0), Error(de, 0), true, false)(4),
+              plain.Update(OnEdge(0.0), Error(de, 0), true, false)(4), 1e-15);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "tethersim/control/ground_contacts.h"
 #include "tethersim/control/repositioner.h"
 #include "tethersim/control/robot_limits.h"
+#include "tethersim/control/tip_guard.h"
 #include "tethersim/control/task_feasibility.h"
 #include "tethersim/math/spatial_grasp_map.h"
 #include "tethersim/scenario/initial_pose.h"
@@ -103,7 +104,7 @@ TargetPose GraspController::Setpoint(const TargetPose& target, const ObjectEstim
   return sp;
 }
 
-AllocationProblem GraspController::Problem(const ObjectEstimate& est, const GraspCommand& cmd,
+AllocationProblem GraspController::Problem(const ObjectEstimate& est, const GraspCommand& cmd, bool hold_support,
                                            std::vector<SpatialContact>* ground_out) const {
   std::vector<SpatialContact> tethers;
   for (const TetherEstimate& t : est.tethers) {
@@ -121,7 +122,7 @@ AllocationProblem GraspController::Problem(const ObjectEstimate& est, const Gras
   if (!cmd.holding) {
     const Eigen::Vector3d rot = cmd.error.rotation_W;
     if (rot.norm() > settle * cfg_.angle_tolerance_rad) motion.rotation_W = rot;
-    if (cfg_.friction_feedforward > 0) {
+    if (cfg_.friction_feedforward > 0 && !hold_support) {
       // A body that rolls as it tilts covers that part of the way without sliding.
       Eigen::Vector2d slide = cmd.error.position_xy;
       if (roll_r_m_ > 0) {
@@ -185,8 +186,23 @@ GraspCommand GraspController::Update(double t_s, const BlockState& block, const 
   cmd.wrench = law_.Update(est, e_rule, stiffness, m.engaged && stiffness);
 
   std::vector<SpatialContact> ground;
-  const AllocationProblem problem = Problem(est, cmd, &ground);
-  const WrenchAllocation a = AllocateWrench(problem);
+  AllocationProblem problem = Problem(est, cmd, false, &ground);
+  WrenchAllocation a = AllocateWrench(problem);
+  // The tip guard: within control.tip_guard_rad of the balance angle the
+  // tilt comes first. A slide or a turn of the support that the tethers
+  // cannot pay for without a residual is not asked; the support is held
+  // where it is and the tilt balanced.
+  if (a.status != AllocationStatus::kOk &&
+      TipGuardFor(est, s_.block.mass_kg, s_.gravity_m_s2, cfg_.tip_guard_rad).share >= 1.0) {
+    std::vector<SpatialContact> held_ground;
+    AllocationProblem held = Problem(est, cmd, true, &held_ground);
+    WrenchAllocation b = AllocateWrench(held);
+    if (b.status != AllocationStatus::kFailed) {
+      problem = std::move(held);
+      ground = std::move(held_ground);
+      a = std::move(b);
+    }
+  }
   cmd.status = Classify(a, problem, ground);
   cmd.residual_N = a.force_residual_N;
   cmd.residual_N_m = a.moment_residual_N_m;

@@ -17,6 +17,7 @@ const char* MotionName(Motion m) {
     case Motion::kTipBack: return "tip back from";
     case Motion::kHoldAtTarget: return "hold at target";
     case Motion::kBringBack: return "bring back at target (past the balance angle)";
+    case Motion::kBringBackFromBand: return "bring back from the tolerance's far edge (past the balance angle)";
   }
   return "";
 }

@@ -380,23 +380,30 @@ TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only) {
   }
   // Holding still at the final target, the robots where they start.
   {
-    const Eigen::Vector3d ref0 = InitialBlockPose(s) * ReferencePoint_B(s);
+    const Eigen::Isometry3d X0 = InitialBlockPose(s);
+    const Eigen::Vector3d ref0 = X0 * ReferencePoint_B(s);
     const TargetPose t = ControlTargets(c, s.block.yaw_rad, ref0.head<2>()).back();
-    const Eigen::Isometry3d X = TargetPlacement(t, ReferencePoint_B(s), ObjectVertices_B(s.block));
-    Start at = StartOf(s, X);
-    if (c.reposition.enabled) {
-      // The robots there: where repositioning takes them, their start turned
-      // and moved with the object's yaw and reference point.
-      const Eigen::Isometry3d X0 = InitialBlockPose(s);
-      const double turn = TwistAboutZ(Eigen::Quaterniond(X.linear())) - TwistAboutZ(Eigen::Quaterniond(X0.linear()));
-      const Eigen::Vector3d ref1 = X * ReferencePoint_B(s);
-      for (std::size_t k = 0; k < at.tethers.size(); ++k) {
-        if (!EndRepositions(s, s.tethers[static_cast<std::size_t>(at.tethers[k])].end)) continue;
-        Eigen::Vector3d p = at.far_W[k];
-        p.head<2>() = Eigen::Rotation2Dd(turn) * (p - ref0).head<2>() + ref1.head<2>();
-        at.far_W[k] = p;
+    // The block placed at a target pose, and the robots where they are then:
+    // where they start or, repositioning, their start turned and moved with
+    // the object's yaw and reference point.
+    const auto placed = [&](const TargetPose& pose, Eigen::Isometry3d* X) {
+      *X = TargetPlacement(pose, ReferencePoint_B(s), ObjectVertices_B(s.block));
+      Start at = StartOf(s, *X);
+      if (c.reposition.enabled) {
+        const double turn =
+            TwistAboutZ(Eigen::Quaterniond(X->linear())) - TwistAboutZ(Eigen::Quaterniond(X0.linear()));
+        const Eigen::Vector3d ref1 = *X * ReferencePoint_B(s);
+        for (std::size_t k = 0; k < at.tethers.size(); ++k) {
+          if (!EndRepositions(s, s.tethers[static_cast<std::size_t>(at.tethers[k])].end)) continue;
+          Eigen::Vector3d p = at.far_W[k];
+          p.head<2>() = Eigen::Rotation2Dd(turn) * (p - ref0).head<2>() + ref1.head<2>();
+          at.far_W[k] = p;
+        }
       }
-    }
+      return at;
+    };
+    Eigen::Isometry3d X;
+    const Start at = placed(t, &X);
     MotionMargin m;
     m.kind = Motion::kHoldAtTarget;
     m.motion = MotionName(Motion::kHoldAtTarget);
@@ -416,20 +423,32 @@ TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only) {
     out.motions.push_back(m);
     // Past the balance angle (its centre of mass beyond the pivot edge, so
     // that gravity tips it on) a block the tethers hold must also be one they
-    // can bring back: a positive margin for tipping back at the target, the
-    // robots as for the hold. A body that rolls has no balance angle.
-    if (roll_r <= 0 && !at.tethers.empty()) {
-      const std::vector<TipEdge> edges = TipEdges(s, at);
-      const Eigen::Vector3d c_W = X.translation();
-      if (SupportIsLine(at.support_W) && !edges.empty() && (c_W - edges.front().mid_W).dot(edges.front().out_W) > 1e-9) {
-        const TipEdge& e = edges.front();
-        Wrench d = Wrench::Zero();
-        d.tail<3>() = -Eigen::Vector3d::UnitZ().cross(e.out_W).normalized();
-        MotionMargin back = Margin(s, at, Motion::kBringBack, MotionName(Motion::kBringBack), e.mid_W,
-                                   Sticking(e.on_W, e.mid_W, mu, c.friction_facets), d, "N m");
-        back.needed = true;
-        out.motions.push_back(back);
-      }
+    // can bring back: a positive margin for tipping back, the robots as for
+    // the hold. Checked at the target and at the far edge of its angle
+    // tolerance, as far as the controller lets the tilt go (a tilt before
+    // the balance angle whose tolerance reaches past it is one the tethers
+    // must be able to bring back). A body that rolls has no balance angle.
+    const auto bring_back = [&](Motion kind, const Eigen::Isometry3d& Xb, const Start& atb) {
+      if (roll_r > 0 || atb.tethers.empty()) return;
+      const std::vector<TipEdge> edges = TipEdges(s, atb);
+      const Eigen::Vector3d c_W = Xb.translation();
+      if (!SupportIsLine(atb.support_W) || edges.empty() || (c_W - edges.front().mid_W).dot(edges.front().out_W) <= 1e-9)
+        return;
+      const TipEdge& e = edges.front();
+      Wrench d = Wrench::Zero();
+      d.tail<3>() = -Eigen::Vector3d::UnitZ().cross(e.out_W).normalized();
+      MotionMargin back = Margin(s, atb, kind, MotionName(kind), e.mid_W, Sticking(e.on_W, e.mid_W, mu, c.friction_facets), d, "N m");
+      back.needed = true;
+      out.motions.push_back(back);
+    };
+    bring_back(Motion::kBringBack, X, at);
+    if (t.tilt_rad != 0.0 && c.angle_tolerance_rad > 0) {
+      TargetPose far = t;
+      far.tilt_rad = t.tilt_rad + std::copysign(c.angle_tolerance_rad + c.tip_guard_rad, t.tilt_rad);
+      far.R_WB = TiltedOrientation(t.yaw_rad, c.tilt_axis, far.tilt_rad);
+      Eigen::Isometry3d X_far;
+      const Start at_far = placed(far, &X_far);
+      bring_back(Motion::kBringBackFromBand, X_far, at_far);
     }
   }
   for (const MotionMargin& m : out.motions) {

@@ -277,6 +277,15 @@ void VisitControl(Keys& k, ControlConfig& c) {
   k.Choice(c.x_reference, "control.x_reference", references,
            "the point whose x is controlled: the pivot edge or the block centre");
   k.Pos(c.accel_time_s, "control.accel_time_s", "s", "T in alpha = 4 dtheta / T^2 and a = 4 dx / T^2");
+  k.NonNeg(c.tip_stiffness_ratio, "control.tip_stiffness_ratio", "",
+           "the tip guard's stiffness: on an edge near the balance angle (in full within control.tip_guard_rad of it, "
+           "fading to none at twice that) the rule's stiffness about the edge (4 I / T^2) is raised to at least this x "
+           "gravity's tipping stiffness there (m g x the centre of mass's height over the edge) (0: the rule alone)");
+  k.NonNeg(c.tip_guard_rad, "control.tip_guard_rad", "rad",
+           "the tip guard: while the block is on an edge within this angle of its balance angle, a slide or turn of the "
+           "support the tethers cannot pay for without a residual is not asked (the support is held, the tilt balanced); "
+           "and analyze asks a tilt target's tethers to bring the block back from this far beyond the far edge of its "
+           "angle tolerance, where that is past the balance angle (0: no guard; docs/control.md)");
   k.Pos(c.angle_tolerance_rad, "control.angle_tolerance_rad", "rad", "goal tolerance on the angle");
   k.Pos(c.x_tolerance_m, "control.x_tolerance_m", "m", "goal tolerance on x");
   k.NonNeg(c.min_tension_N, "control.min_tension_N", "N", "tensions below this (pushing) are clamped to it");

@@ -69,8 +69,10 @@ class GraspController {
  private:
   // The pose the rule steers toward now, and whether it has stiffness.
   TargetPose Setpoint(const TargetPose& target, const ObjectEstimate& est, bool* stiffness);
-  // ground_out: the support points in the modes of the asked motion.
-  AllocationProblem Problem(const ObjectEstimate& est, const GraspCommand& cmd, std::vector<SpatialContact>* ground_out) const;
+  // ground_out: the support points in the modes of the asked motion;
+  // hold_support: none of them slides (the tip guard's fallback).
+  AllocationProblem Problem(const ObjectEstimate& est, const GraspCommand& cmd, bool hold_support,
+                            std::vector<SpatialContact>* ground_out) const;
   // The step's status from its allocation: met, failed, or (with a
   // residual) within reach or out of reach.
   GraspStatus Classify(const WrenchAllocation& a, const AllocationProblem& p, const std::vector<SpatialContact>& ground) const;

@@ -1,7 +1,8 @@
 // The motions tethersim analyze checks a scenario's tethers can produce
 // (control/task_feasibility.h): sliding, turning about the vertical, tipping
 // over an edge and back, holding still at the target and bringing a block
-// back from past its balance angle. Directions are in the world frame W (+z
+// back from past its balance angle, at the target or at the far edge of
+// its angle tolerance. Directions are in the world frame W (+z
 // up) at the start. Compare motions by their kind; their display names are
 // the text of tethersim analyze's table, analysis.json and the planner's
 // reports.
@@ -21,6 +22,7 @@ enum class Motion {
   kTipBack,               // "tip back from -x edge"
   kHoldAtTarget,          // "hold at target"
   kBringBack,             // "bring back at target (past the balance angle)"
+  kBringBackFromBand,     // "bring back from the tolerance's far edge (past the balance angle)"
 };
 
 // The display name: the whole text for a motion with no parameters; for a

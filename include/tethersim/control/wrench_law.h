@@ -32,6 +32,13 @@ struct WrenchLawParams {
   double integral_window_m = 0.0;
   double integral_torque_limit_N_m = 0.0;
   double integral_force_limit_N = 0.0;
+  // On an edge, the stiffness about it is raised to at least this x
+  // gravity's tipping stiffness there (m g x the centre of mass's height
+  // over the edge; 0: the rule's 4 I / T^2 alone).
+  double tip_stiffness_ratio = 0.0;
+  // in full while the centre of mass is within this angle of the vertical
+  // through the edge (seen along it), fading to none at twice it (0: never)
+  double tip_guard_rad = 0.0;
   // The angle integral acts about the pivot edge's axis (body frame, the
   // tilt's axis) and, when the tethers can turn the block, about world z; an
   // axis they cannot act on would only wind up.

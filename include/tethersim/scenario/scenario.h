@@ -284,6 +284,8 @@ struct ControlConfig {
   std::vector<PoseTarget> path;  // waypoints; empty: the one target above
   XReference x_reference;
   double accel_time_s;         // T in alpha = 4 dtheta / T^2
+  double tip_stiffness_ratio;  // on an edge: the rule's stiffness about it is at least this x gravity's tipping stiffness
+  double tip_guard_rad;        // in full within this of the balance angle, none beyond twice it
   double angle_tolerance_rad;
   double x_tolerance_m;
   double min_tension_N;        // infeasible (pushing) tensions are clamped to this
