@@ -171,19 +171,38 @@ double LargestTilt(const testing::Recorded& r) {
   return most;
 }
 
-// The tip guard (control.tip_guard_rad, docs/control.md): a planned tilt to
-// +0.45 rad, 0.09 rad before the balance angle, that fell onto its side
-// without the guard holds with it, never past the balance angle.
-TEST(Spatial, TheTipGuardKeepsAPlannedTiltFromToppling) {
-  const std::string file = "scenarios/spatial/tip_x_pos_guard_velocity.yaml";
-  const double balance = std::atan(0.15 / 0.25);
-  const auto off = RunAndRecord(file, {"control.tip_guard_rad=0", "duration_s=20"});
-  ASSERT_FALSE(off.result.fault);
-  EXPECT_GT(TiltFromVertical(off.samples.back().block), 1.2) << "toppled without the guard";
-  const auto on = RunAndRecord(file);
-  ASSERT_FALSE(on.result.fault);
-  EXPECT_LT(LargestTilt(on), balance);
-  EXPECT_NEAR(TiltFromVertical(on.samples.back().block), 0.45, on.scenario.control.angle_tolerance_rad);
+// A tilt to -0.45 rad, 0.09 rad before the balance angle (docs/control.md,
+// "Tilts and toppling"). The grasp the planner chose before it asked for
+// bring-back beyond the tolerance is refused up front, and run anyway it
+// falls onto its side; planned now, the task converges and stays, its tilt
+// never beyond where the analysis has its tethers bring it back from (the
+// tolerance's far edge and control.tip_guard_rad on: 0.75 rad; measured, at
+// most 0.568 rad, past the balance angle for a moment).
+TEST(Spatial, ATiltWhoseTethersCannotBringItBackIsRefusedAndWouldTopple) {
+  const std::string file = "scenarios/spatial/tip_x_neg_topples_velocity.yaml";
+  const TaskFeasibility f = AnalyzeTask(LoadScenario(testing::SourcePath(file)));
+  EXPECT_FALSE(f.feasible);
+  EXPECT_NE(f.reason.find("bring back from the tolerance's far edge"), std::string::npos) << f.reason;
+  const MotionMargin* hold = Find(f, Motion::kHoldAtTarget);
+  ASSERT_NE(hold, nullptr);
+  EXPECT_TRUE(hold->feasible);   // it can be held at the target: the hold alone would not warn
+  const auto run = RunAndRecord(file, {"control.refuse_infeasible=false"});
+  ASSERT_FALSE(run.result.fault);
+  EXPECT_GT(TiltFromVertical(run.samples.back().block), 1.2) << "fell onto its side";
+}
+
+TEST(Spatial, APlannedTiltNearTheBalanceAngleConvergesWithinWhereItsTethersBringItBack) {
+  const std::string file = "scenarios/spatial/tip_x_neg_045_plan_velocity.yaml";
+  const PlanReport r = PlanAttachments(LoadScenario(testing::SourcePath(file)));
+  ASSERT_TRUE(r.found);
+  ASSERT_TRUE(r.best.feasibility.feasible) << r.best.feasibility.reason;
+  const MotionMargin* back = Find(r.best.feasibility, Motion::kBringBackFromBand);
+  ASSERT_NE(back, nullptr);
+  EXPECT_GT(back->margin, 0.0);
+  const auto run = RunAndRecord(r.best.scenario);
+  testing::ExpectConvergesAndStays(run, file);
+  const ControlConfig& c = run.scenario.control;
+  EXPECT_LT(LargestTilt(run), std::abs(c.target_angle_rad) + c.angle_tolerance_rad + c.tip_guard_rad);
 }
 
 }  // namespace
