@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "sim_fixture.h"
+#include "validation_record.h"
 #include "tethersim/scenario/initial_pose.h"
 
 namespace tethersim {
@@ -67,6 +68,10 @@ Creep MeasureCreep(const std::vector<std::string>& solver) {
 void ExpectNoCreep(const Creep& c) {
   EXPECT_LT(c.pivot_m_s, kCreepTol_m_s) << "block pivot";
   for (int i = 0; i < 2; ++i) EXPECT_LT(c.robot_m_s[i], kCreepTol_m_s) << "robot " << i + 1;
+  testing::RecordBound("block pivot's creep, 10-60 s", "0 (static friction holds)", c.pivot_m_s, kCreepTol_m_s, "m/s");
+  for (int i = 0; i < 2; ++i)
+    testing::RecordBound("robot " + std::to_string(i + 1) + "'s creep, 10-60 s", "0 (static friction holds)",
+                         c.robot_m_s[i], kCreepTol_m_s, "m/s");
 }
 
 // At the default solver settings: no override.

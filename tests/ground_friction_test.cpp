@@ -15,6 +15,7 @@
 #include <string>
 
 #include "sim_fixture.h"
+#include "validation_record.h"
 
 namespace tethersim {
 namespace {
@@ -107,13 +108,20 @@ void CheckIsotropic(const Pull& p) {
   const double late_N = rate_N_s * std::cbrt(6.0 * M * d_onset / rate_N_s);
   const double tol = std::string(p.body) == "rigid" ? kOnsetTol : kOnsetTolMultibody;
   EXPECT_NEAR(f.dot(u), limit + late_N, tol * limit) << "onset at t = " << onset->t_s << " s";
+  testing::RecordRelativeError("pull at breakaway, less the detection lag", "mu (M g - f_z)", f.dot(u) - late_N, limit,
+                               tol);
   const testing::Sample& last = r.samples.back();
   const Eigen::Vector3d d = last.block.p_WB_m - p0;
   ASSERT_GT(d.head<2>().norm(), 0.01) << "slid less than 1 cm by the end";
   const double heading = std::atan2(d.y(), d.x()) - a;
   EXPECT_LT(std::abs(std::remainder(heading, 2 * kPi)), kHeadingTol_rad) << "slid " << d.head<2>().norm() << " m";
+  testing::RecordBound("slide's heading off the pull, 14 s", "0 (Coulomb: friction opposes the slip)",
+                       std::abs(std::remainder(heading, 2 * kPi)), kHeadingTol_rad, "rad");
   const Eigen::Matrix3d R = last.block.R_WB.toRotationMatrix();
   EXPECT_LT(std::abs(std::remainder(std::atan2(R(1, 0), R(0, 0)) - p.yaw_deg * kPi / 180.0, 2 * kPi)), kYawTol_rad);
+  testing::RecordBound("block's turn, 14 s", "0 (no moment about z)",
+                       std::abs(std::remainder(std::atan2(R(1, 0), R(0, 0)) - p.yaw_deg * kPi / 180.0, 2 * kPi)),
+                       kYawTol_rad, "rad");
 }
 
 TEST_P(GroundFriction, BreaksAwayAtMuNormalAndSlidesAlongThePull) { CheckIsotropic(GetParam()); }

@@ -8,11 +8,13 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <vector>
 
 #include "converge_check.h"
 #include "sim_fixture.h"
+#include "validation_record.h"
 #include "tethersim/app/simulation.h"
 #include "tethersim/scenario/initial_pose.h"
 #include "tethersim/scenario/scenario_loader.h"
@@ -92,6 +94,13 @@ TEST(ShapesAtRest, StandingCylinderCarriesItsWeightUnderItsAxis) {
     const AtRest r = RestOf(block, 2.0);
     EXPECT_LT(r.mean_weight_error, 5e-4) << block;
     EXPECT_LT(r.mean_cop_error_m, 5e-4) << block;
+    const std::string which = std::strstr(block, "x_m")   ? " (off the origin)"
+                              : std::strstr(block, "yaw") ? " (0.2 x 0.6 m, turned)"
+                                                          : "";
+    testing::RecordBound("standing cylinder" + which + ": mean support force off m g", "m g", r.mean_weight_error, 5e-4,
+                         "relative");
+    testing::RecordBound("standing cylinder" + which + ": mean centre of pressure off the axis",
+                         "under the centre of mass", r.mean_cop_error_m, 5e-4, "m");
     EXPECT_LT(r.drift_m, 1e-5) << block;
     EXPECT_LT(r.turn_rad, 1e-5) << block;
   }
@@ -109,6 +118,9 @@ TEST(ShapesAtRest, LShapedMeshKeepsItsPoseAndCentroid) {
   EXPECT_LT(r.cop_error_m, 1e-9);
   EXPECT_LT(r.drift_m, 1e-5);
   EXPECT_LT(r.turn_rad, 1e-5);
+  testing::RecordBound("L mesh: support force off m g, worst step", "m g", r.weight_error, 1e-9, "relative");
+  testing::RecordBound("L mesh: centre of pressure off the centroid, worst step", "under the centroid", r.cop_error_m,
+                       1e-9, "m");
 }
 
 // Known failing (label known_failing): Bullet's cylinder-box contact.
@@ -126,6 +138,13 @@ TEST(ShapesKnownFailing, StandingCylinderReportsItsWeightUnderItsAxisAtEachStep)
     const AtRest r = RestOf(block, 2.0);
     EXPECT_LT(r.weight_error, 1e-3) << block;
     EXPECT_LT(r.cop_error_m, 1e-3) << block;
+    const std::string which = std::strstr(block, "x_m")   ? " (off the origin)"
+                              : std::strstr(block, "yaw") ? " (0.2 x 0.6 m, turned)"
+                                                          : "";
+    testing::RecordBound("standing cylinder" + which + ": support force off m g, worst step", "m g", r.weight_error,
+                         1e-3, "relative");
+    testing::RecordBound("standing cylinder" + which + ": centre of pressure off the axis, worst step",
+                         "under the centre of mass", r.cop_error_m, 1e-3, "m");
   }
 }
 
@@ -136,6 +155,10 @@ TEST(ShapesKnownFailing, LShapedMeshKeepsItsCentroidAtTheDefaultIterations) {
   const AtRest r = RestOf("block: {shape: mesh, mesh_file: ../meshes/l_block.obj, yaw_rad: 0.3}\n", 2.0, {});
   EXPECT_LT(r.weight_error, 1e-9);
   EXPECT_LT(r.cop_error_m, 1e-9);
+  testing::RecordBound("L mesh, 10 iterations: support force off m g, worst step", "m g", r.weight_error, 1e-9,
+                       "relative");
+  testing::RecordBound("L mesh, 10 iterations: centre of pressure off the centroid, worst step", "under the centroid",
+                       r.cop_error_m, 1e-9, "m");
 }
 
 TEST(ShapesKnownFailing, LyingCylinderStaysPut) {
@@ -158,6 +181,7 @@ TEST(ShapesRoll, LyingCylinderRollsWithoutSlipping) {
   const double x = end.block.p_WB_m.x() - r.samples.front().block.p_WB_m.x();
   ASSERT_GT(theta, 0.3);   // it rolled forward, a good part of a turn
   EXPECT_NEAR(x / (radius * theta), 1.0, 2e-3) << "x " << x << " m, theta " << theta << " rad";
+  testing::RecordRelativeError("axis's advance", "r theta (rolling without slip)", x, radius * theta, 2e-3);
   EXPECT_NEAR(end.block.p_WB_m.z(), radius, 1e-4);   // the axis stays at its height
 }
 

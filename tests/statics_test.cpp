@@ -4,16 +4,20 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
 #include "sim_fixture.h"
 #include "tethersim/math/grasp_map.h"
+#include "validation_record.h"
 
 namespace tethersim {
 namespace {
 
 using testing::RunAndRecord;
+using testing::RecordBound;
+using testing::RecordRelativeError;
 using testing::StatOf;
 
 constexpr double kG = 9.81;
@@ -72,10 +76,14 @@ testing::Recorded ExpectSymmetricMatchesCatenary(const std::vector<std::string>&
   for (int i = 0; i < 2; ++i) {
     const auto be = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].block_end_N; });
     EXPECT_NEAR(be.mean, exact, tol.block_end * exact) << "tether " << i;
+    const std::string tether = ", tether " + std::to_string(i + 1);
+    RecordRelativeError("block-end tension" + tether, "heavy chain (catenary)", be.mean, exact, tol.block_end);
     const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].stretch; });
     EXPECT_LT(st.max, tol.stretch) << "tether " << i;
+    RecordBound("largest stretch" + tether, "0 (inextensible)", st.max, tol.stretch, "of the length");
     const auto n = StatOf(r, r.scenario.duration_s - 5.0, [i](const auto& s) { return s.tethers[i].tension_N; });
     EXPECT_LT(n.rel_std, tol.noise) << "tether " << i;
+    RecordBound("tension std/mean, last 5 s" + tether, "0 (static)", n.rel_std, tol.noise, "of the mean");
     std::printf("tether %d: %+.5f %%, stretch %.2e, noise %.4f %%\n", i, 100 * (be.mean / exact - 1), st.max,
                 100 * n.rel_std);
   }
@@ -104,6 +112,8 @@ TEST(Example1, SymmetricMatchesHeavyChainClosedForm) {
   for (int i = 0; i < 2; ++i) {
     const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].block_end_N; });
     EXPECT_NEAR(st.mean, exact, kTensionTol * exact) << "tether " << i;
+    RecordRelativeError("block-end tension, tether " + std::to_string(i + 1), "heavy chain (catenary)", st.mean, exact,
+                        kTensionTol);
   }
 }
 
@@ -142,6 +152,9 @@ TEST(Example1, SymmetricAndAsymmetricMatchThe3x2System) {
     for (int i = 0; i < 2; ++i) {
       const auto st = StatOf(r, r.scenario.duration_s - 2.0, [i](const auto& s) { return s.tethers[i].block_end_N; });
       EXPECT_NEAR(st.mean, t(i), kMasslessModelTol * t(i)) << file << " tether " << i;
+      RecordRelativeError(std::string(std::strstr(file, "asym") ? "asymmetric" : "symmetric") +
+                              " block: block-end tension, tether " + std::to_string(i + 1),
+                          "massless 3x2 system G t = (0, M g, 0)", st.mean, t(i), kMasslessModelTol);
     }
   }
 }
@@ -154,6 +167,8 @@ TEST(HangingTether, TopSensorReadsTetherPlusLoad) {
   const auto bottom = StatOf(r, kSettle_s, [](const auto& s) { return s.tethers[0].block_end_N; });
   EXPECT_NEAR(top.mean, (M + m) * kG, kTensionTol * (M + m) * kG);
   EXPECT_NEAR(bottom.mean, M * kG, kTensionTol * M * kG);
+  RecordRelativeError("top sensor", "(M + m) g", top.mean, (M + m) * kG, kTensionTol);
+  RecordRelativeError("bottom sensor", "M g", bottom.mean, M * kG, kTensionTol);
 }
 
 TEST(TetherQuality, StretchUnderOneNewtonAndNoise) {
@@ -162,14 +177,19 @@ TEST(TetherQuality, StretchUnderOneNewtonAndNoise) {
   ASSERT_FALSE(h.result.fault);
   const auto stretch = StatOf(h, kSettle_s, [](const auto& s) { return s.tethers[0].stretch; });
   EXPECT_LT(stretch.max, kStretchTol);
+  RecordBound("hanging line: largest stretch", "0 (inextensible)", stretch.max, kStretchTol, "of the length");
   // Noise of the measured tension over the last 5 s of the suspended block.
   const auto r = RunAndRecord("scenarios/statics/suspended_symmetric.yaml");
   ASSERT_FALSE(r.result.fault);
   for (int i = 0; i < 2; ++i) {
     const auto n = StatOf(r, r.scenario.duration_s - 5.0, [i](const auto& s) { return s.tethers[i].tension_N; });
     EXPECT_LT(n.rel_std, kNoiseTol) << "tether " << i;
+    const std::string tether = ", tether " + std::to_string(i + 1);
+    RecordBound("suspended block: tension std/mean, last 5 s" + tether, "0 (static)", n.rel_std, kNoiseTol,
+                "of the mean");
     const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].stretch; });
     EXPECT_LT(st.max, kStretchTol) << "tether " << i;
+    RecordBound("suspended block: largest stretch" + tether, "0 (inextensible)", st.max, kStretchTol, "of the length");
   }
 }
 
@@ -191,6 +211,7 @@ TEST(Example2, SlidesOnlyAboveMuTimesNormalForce) {
   const Eigen::Vector3d f = onset->tethers[0].f_block_N;
   const double limit = mu * (M * kG - f.z());
   EXPECT_NEAR(f.x(), limit, 0.05 * limit) << "onset at t = " << onset->t_s;
+  RecordRelativeError("pull at breakaway (first 0.5 mm of slide)", "mu (M g - f_z)", f.x(), limit, 0.05);
   // Thesis Example 2 in its own terms: t > mu M g (within 5 %, tether weight included above).
   EXPECT_GT(f.x(), 0.95 * mu * M * kG);
   // Until breakaway, wherever the pull is below 95 % of the limit the block stays put.
@@ -231,6 +252,8 @@ TEST_P(TreeConstruction, HangingTopReadsTetherPlusLoadBottomLoad) {
   const auto bottom = StatOf(r, kSettle_s, [](const auto& s) { return s.tethers[0].block_end_N; });
   EXPECT_NEAR(top.mean, (M + m) * kG, c.tension_tol * (M + m) * kG);
   EXPECT_NEAR(bottom.mean, M * kG, c.tension_tol * M * kG);
+  RecordRelativeError("top sensor", "(M + m) g", top.mean, (M + m) * kG, c.tension_tol);
+  RecordRelativeError("bottom sensor (the branch's momentum balance)", "M g", bottom.mean, M * kG, c.tension_tol);
 }
 
 // Light tethers (1 g; 0.2 g, a fishing line) on the symmetric block. With

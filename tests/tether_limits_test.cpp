@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "sim_fixture.h"
+#include "validation_record.h"
 
 namespace tethersim {
 namespace {
@@ -42,6 +43,8 @@ void ExpectEightyLinksRun(const std::string& construction) {
   ASSERT_FALSE(r.fault) << construction << ": " << r.fault->ToString();
   std::printf("80 links, %s: stretch %.4f %%\n", construction.c_str(), 100 * MaxStretch(r));
   EXPECT_LT(MaxStretch(r), kLightStretchTol) << construction;
+  testing::RecordBound("80 links (" + construction + "): largest stretch, 3 s", "0 (inextensible)", MaxStretch(r),
+                       kLightStretchTol, "of the length");
 }
 
 TEST(LongChain, ThesisSceneRunsWithEightyLinks) { ExpectEightyLinksRun("multibody"); }
@@ -52,6 +55,8 @@ TEST(LightTether, ThesisSceneRunsWithOneGramTether) {
   ASSERT_FALSE(r.fault) << r.fault->ToString();
   std::printf("1 g: stretch %.4f %%\n", 100 * MaxStretch(r));
   EXPECT_LT(MaxStretch(r), kLightStretchTol);
+  testing::RecordBound("1 g tether: largest stretch, 3 s", "0 (inextensible)", MaxStretch(r), kLightStretchTol,
+                       "of the length");
 }
 
 TEST(LightTether, ThesisSceneRunsWithFifthOfAGramTether) {
@@ -59,6 +64,8 @@ TEST(LightTether, ThesisSceneRunsWithFifthOfAGramTether) {
   ASSERT_FALSE(r.fault) << r.fault->ToString();
   std::printf("0.2 g: stretch %.4f %%\n", 100 * MaxStretch(r));
   EXPECT_LT(MaxStretch(r), kLightStretchTol);
+  testing::RecordBound("0.2 g tether: largest stretch, 3 s", "0 (inextensible)", MaxStretch(r), kLightStretchTol,
+                       "of the length");
 }
 
 // The floor leaves the default tether (20 links of 0.5 g, 37 mm and 28 mm
