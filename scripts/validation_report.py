@@ -36,7 +36,8 @@ GROUPS = [
      "scenarios/control/hold_velocity.yaml with the controller off, 60 s"),
     ("tether_limits_test", "LongChain.*:LightTether.*", "Long and light tethers in the thesis scene",
      "the thesis scene under control, 3 s, at the defaults"),
-    ("shapes_test", "ShapesAtRest.*:ShapesRoll.*:ShapesKnownFailing.LShaped*:ShapesKnownFailing.Standing*",
+    ("shapes_test", "ShapesAtRest.*:ShapesRoll.*:ShapesKnownFailing.LShaped*:ShapesKnownFailing.Standing*:"
+     "ShapesKnownFailing.Lying*",
      "Shapes at rest and rolling", "a body alone on the ground for 2 s; a lying cylinder towed by its top"),
     ("ground_friction_test", "*", "Block-ground friction in every direction",
      "thesis Example 2 with the pull turned about z: breakaway at mu (M g - f_z), the slide along the pull, no turn"),
@@ -44,7 +45,7 @@ GROUPS = [
 
 
 def run_group(build, binary, flt, xml_dir):
-    exe = os.path.join(build, binary)
+    exe = os.path.join(build, "tests", binary)
     if not os.access(exe, os.X_OK):
         raise SystemExit(f"{exe}: not built (cmake --build {build} --target {binary})")
     xml = os.path.join(xml_dir, binary + ".xml")
@@ -96,7 +97,7 @@ def table(rows):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--build", default="build", help="the build folder with the test binaries and tethersim")
+    ap.add_argument("--build", default="build", help="the build folder (its tests/ binaries and tethersim)")
     ap.add_argument("--write", default=os.path.join(ROOT, "docs", "validation.md"), help="the page to write")
     ap.add_argument("--print", action="store_true", help="print the tables instead of writing the page")
     ap.add_argument("--jobs", type=int, default=2)

@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "sim_fixture.h"
-#include "validation_record.h"
 #include "tethersim/scenario/initial_pose.h"
+#include "validation_record.h"
 
 namespace tethersim {
 namespace {

@@ -109,7 +109,7 @@ void CheckIsotropic(const Pull& p) {
   const double tol = std::string(p.body) == "rigid" ? kOnsetTol : kOnsetTolMultibody;
   EXPECT_NEAR(f.dot(u), limit + late_N, tol * limit) << "onset at t = " << onset->t_s << " s";
   testing::RecordRelativeError("pull at breakaway, less the detection lag", "mu (M g - f_z)", f.dot(u) - late_N, limit,
-                               tol);
+                               tol, "N");
   const testing::Sample& last = r.samples.back();
   const Eigen::Vector3d d = last.block.p_WB_m - p0;
   ASSERT_GT(d.head<2>().norm(), 0.01) << "slid less than 1 cm by the end";

@@ -14,10 +14,10 @@
 
 #include "converge_check.h"
 #include "sim_fixture.h"
-#include "validation_record.h"
 #include "tethersim/app/simulation.h"
 #include "tethersim/scenario/initial_pose.h"
 #include "tethersim/scenario/scenario_loader.h"
+#include "validation_record.h"
 
 namespace tethersim {
 namespace {
@@ -101,6 +101,8 @@ TEST(ShapesAtRest, StandingCylinderCarriesItsWeightUnderItsAxis) {
                          "relative");
     testing::RecordBound("standing cylinder" + which + ": mean centre of pressure off the axis",
                          "under the centre of mass", r.mean_cop_error_m, 5e-4, "m");
+    testing::RecordBound("standing cylinder" + which + ": largest drift", "at rest", r.drift_m, 1e-5, "m");
+    testing::RecordBound("standing cylinder" + which + ": largest turn", "at rest", r.turn_rad, 1e-5, "rad");
     EXPECT_LT(r.drift_m, 1e-5) << block;
     EXPECT_LT(r.turn_rad, 1e-5) << block;
   }
@@ -121,6 +123,8 @@ TEST(ShapesAtRest, LShapedMeshKeepsItsPoseAndCentroid) {
   testing::RecordBound("L mesh: support force off m g, worst step", "m g", r.weight_error, 1e-9, "relative");
   testing::RecordBound("L mesh: centre of pressure off the centroid, worst step", "under the centroid", r.cop_error_m,
                        1e-9, "m");
+  testing::RecordBound("L mesh: largest drift", "at rest", r.drift_m, 1e-5, "m");
+  testing::RecordBound("L mesh: largest turn", "at rest", r.turn_rad, 1e-5, "rad");
 }
 
 // Known failing (label known_failing): Bullet's cylinder-box contact.
@@ -167,6 +171,11 @@ TEST(ShapesKnownFailing, LyingCylinderStaysPut) {
   EXPECT_LT(r.cop_error_m, 1e-3);
   EXPECT_LT(r.drift_m, 1e-5);
   EXPECT_LT(r.turn_rad, 1e-5);
+  testing::RecordBound("lying cylinder: support force off m g, worst step", "m g", r.weight_error, 1e-3, "relative");
+  testing::RecordBound("lying cylinder: centre of pressure off the centre of mass, worst step",
+                       "under the centre of mass", r.cop_error_m, 1e-3, "m");
+  testing::RecordBound("lying cylinder: largest drift", "at rest", r.drift_m, 1e-5, "m");
+  testing::RecordBound("lying cylinder: largest turn", "at rest", r.turn_rad, 1e-5, "rad");
 }
 
 // A lying cylinder towed by its top: its axis advances r theta.
@@ -181,7 +190,7 @@ TEST(ShapesRoll, LyingCylinderRollsWithoutSlipping) {
   const double x = end.block.p_WB_m.x() - r.samples.front().block.p_WB_m.x();
   ASSERT_GT(theta, 0.3);   // it rolled forward, a good part of a turn
   EXPECT_NEAR(x / (radius * theta), 1.0, 2e-3) << "x " << x << " m, theta " << theta << " rad";
-  testing::RecordRelativeError("axis's advance", "r theta (rolling without slip)", x, radius * theta, 2e-3);
+  testing::RecordRelativeError("axis's advance", "r theta (rolling without slip)", x, radius * theta, 2e-3, "m");
   EXPECT_NEAR(end.block.p_WB_m.z(), radius, 1e-4);   // the axis stays at its height
 }
 

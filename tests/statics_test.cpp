@@ -15,9 +15,9 @@
 namespace tethersim {
 namespace {
 
-using testing::RunAndRecord;
 using testing::RecordBound;
 using testing::RecordRelativeError;
+using testing::RunAndRecord;
 using testing::StatOf;
 
 constexpr double kG = 9.81;
@@ -77,7 +77,7 @@ testing::Recorded ExpectSymmetricMatchesCatenary(const std::vector<std::string>&
     const auto be = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].block_end_N; });
     EXPECT_NEAR(be.mean, exact, tol.block_end * exact) << "tether " << i;
     const std::string tether = ", tether " + std::to_string(i + 1);
-    RecordRelativeError("block-end tension" + tether, "heavy chain (catenary)", be.mean, exact, tol.block_end);
+    RecordRelativeError("block-end tension" + tether, "heavy chain (catenary)", be.mean, exact, tol.block_end, "N");
     const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].stretch; });
     EXPECT_LT(st.max, tol.stretch) << "tether " << i;
     RecordBound("largest stretch" + tether, "0 (inextensible)", st.max, tol.stretch, "of the length");
@@ -113,7 +113,7 @@ TEST(Example1, SymmetricMatchesHeavyChainClosedForm) {
     const auto st = StatOf(r, kSettle_s, [i](const auto& s) { return s.tethers[i].block_end_N; });
     EXPECT_NEAR(st.mean, exact, kTensionTol * exact) << "tether " << i;
     RecordRelativeError("block-end tension, tether " + std::to_string(i + 1), "heavy chain (catenary)", st.mean, exact,
-                        kTensionTol);
+                        kTensionTol, "N");
   }
 }
 
@@ -154,7 +154,7 @@ TEST(Example1, SymmetricAndAsymmetricMatchThe3x2System) {
       EXPECT_NEAR(st.mean, t(i), kMasslessModelTol * t(i)) << file << " tether " << i;
       RecordRelativeError(std::string(std::strstr(file, "asym") ? "asymmetric" : "symmetric") +
                               " block: block-end tension, tether " + std::to_string(i + 1),
-                          "massless 3x2 system G t = (0, M g, 0)", st.mean, t(i), kMasslessModelTol);
+                          "massless 3x2 system G t = (0, M g, 0)", st.mean, t(i), kMasslessModelTol, "N");
     }
   }
 }
@@ -167,8 +167,8 @@ TEST(HangingTether, TopSensorReadsTetherPlusLoad) {
   const auto bottom = StatOf(r, kSettle_s, [](const auto& s) { return s.tethers[0].block_end_N; });
   EXPECT_NEAR(top.mean, (M + m) * kG, kTensionTol * (M + m) * kG);
   EXPECT_NEAR(bottom.mean, M * kG, kTensionTol * M * kG);
-  RecordRelativeError("top sensor", "(M + m) g", top.mean, (M + m) * kG, kTensionTol);
-  RecordRelativeError("bottom sensor", "M g", bottom.mean, M * kG, kTensionTol);
+  RecordRelativeError("top sensor", "(M + m) g", top.mean, (M + m) * kG, kTensionTol, "N");
+  RecordRelativeError("bottom sensor", "M g", bottom.mean, M * kG, kTensionTol, "N");
 }
 
 TEST(TetherQuality, StretchUnderOneNewtonAndNoise) {
@@ -211,7 +211,7 @@ TEST(Example2, SlidesOnlyAboveMuTimesNormalForce) {
   const Eigen::Vector3d f = onset->tethers[0].f_block_N;
   const double limit = mu * (M * kG - f.z());
   EXPECT_NEAR(f.x(), limit, 0.05 * limit) << "onset at t = " << onset->t_s;
-  RecordRelativeError("pull at breakaway (first 0.5 mm of slide)", "mu (M g - f_z)", f.x(), limit, 0.05);
+  RecordRelativeError("pull at breakaway (first 0.5 mm of slide)", "mu (M g - f_z)", f.x(), limit, 0.05, "N");
   // Thesis Example 2 in its own terms: t > mu M g (within 5 %, tether weight included above).
   EXPECT_GT(f.x(), 0.95 * mu * M * kG);
   // Until breakaway, wherever the pull is below 95 % of the limit the block stays put.
@@ -252,8 +252,8 @@ TEST_P(TreeConstruction, HangingTopReadsTetherPlusLoadBottomLoad) {
   const auto bottom = StatOf(r, kSettle_s, [](const auto& s) { return s.tethers[0].block_end_N; });
   EXPECT_NEAR(top.mean, (M + m) * kG, c.tension_tol * (M + m) * kG);
   EXPECT_NEAR(bottom.mean, M * kG, c.tension_tol * M * kG);
-  RecordRelativeError("top sensor", "(M + m) g", top.mean, (M + m) * kG, c.tension_tol);
-  RecordRelativeError("bottom sensor (the branch's momentum balance)", "M g", bottom.mean, M * kG, c.tension_tol);
+  RecordRelativeError("top sensor", "(M + m) g", top.mean, (M + m) * kG, c.tension_tol, "N");
+  RecordRelativeError("bottom sensor (the branch's momentum balance)", "M g", bottom.mean, M * kG, c.tension_tol, "N");
 }
 
 // Light tethers (1 g; 0.2 g, a fishing line) on the symmetric block. With

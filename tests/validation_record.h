@@ -28,16 +28,16 @@ inline std::string ValidationNumber(double v) {
 inline void RecordValidation(const std::string& quantity, const std::string& reference, double measured,
                              double tolerance, const std::string& unit) {
   static int count = 0;
-  ::testing::Test::RecordProperty("validation_" + std::to_string(++count),
-                                  quantity + "|" + reference + "|" + ValidationNumber(measured) + "|" +
-                                      ValidationNumber(tolerance) + "|" + unit);
+  ::testing::Test::RecordProperty(
+      "validation_" + std::to_string(++count),
+      quantity + "|" + reference + "|" + ValidationNumber(measured) + "|" + ValidationNumber(tolerance) + "|" + unit);
 }
 
-// measured against exact, within tolerance x |exact|.
+// measured against exact (in unit), within tolerance x |exact|.
 inline void RecordRelativeError(const std::string& quantity, const std::string& reference, double measured,
-                                double exact, double tolerance) {
-  RecordValidation(quantity, reference + " = " + ValidationNumber(exact), measured / exact - 1.0, tolerance,
-                   "relative");
+                                double exact, double tolerance, const std::string& unit) {
+  RecordValidation(quantity, reference + " = " + ValidationNumber(exact) + " " + unit, measured / exact - 1.0,
+                   tolerance, "relative");
 }
 
 // measured against exact, within tolerance (in unit).

@@ -14,9 +14,9 @@
 namespace tethersim {
 namespace {
 
-using testing::RunAndRecord;
 using testing::RecordBound;
 using testing::RecordRelativeError;
+using testing::RunAndRecord;
 using testing::StatOf;
 
 // Measured (multibody chain, 50 iterations, before the pins were solved
@@ -82,13 +82,13 @@ TEST(Winch, HoistAtConstantSpeedReadsTheWeights) {
   EXPECT_LT(block.rel_std, kNoiseTol);
   EXPECT_LT(drum.rel_std, kNoiseTol);
   EXPECT_LT(stretch.max, kStretchTol);
-  RecordRelativeError("block-end tension", "m_block g", block.mean, m.block_kg * m.g, kTensionTol);
-  RecordRelativeError("drum-end tension", "(m_block + m_tether) g + drag", drum.mean, drum_exact, kTensionTol);
+  RecordRelativeError("block-end tension", "m_block g", block.mean, m.block_kg * m.g, kTensionTol, "N");
+  RecordRelativeError("drum-end tension", "(m_block + m_tether) g + drag", drum.mean, drum_exact, kTensionTol, "N");
   RecordBound("largest stretch", "0 (inextensible)", stretch.max, kStretchTol, "of the length");
   // The speed servo is a solver row: at 50 iterations it holds 0.23 % below
   // the command (0.0004 % at 200).
   EXPECT_NEAR(speed.mean, v, 0.004 * v);
-  RecordRelativeError("rope speed", "the commanded r omega", speed.mean, v, 0.004);
+  RecordRelativeError("rope speed", "the commanded r omega", speed.mean, v, 0.004, "m/s");
   EXPECT_NEAR(rise.mean, speed.mean, 1e-4 * v);
   // The tether is shorter by what was reeled in.
   const auto& last = r.samples.back();
@@ -106,7 +106,7 @@ TEST(Winch, TreeConstructionReadsTheSameWeights) {
   const Masses m = MassesOf(r.scenario);
   const auto block = StatOf(r, kStart_s, [](const auto& s) { return s.tethers[0].block_end_N; });
   EXPECT_NEAR(block.mean, m.block_kg * m.g, kTensionTol * m.block_kg * m.g);
-  RecordRelativeError("block-end tension (tree)", "m_block g", block.mean, m.block_kg * m.g, kTensionTol);
+  RecordRelativeError("block-end tension (tree)", "m_block g", block.mean, m.block_kg * m.g, kTensionTol, "N");
   EXPECT_LT(block.rel_std, kNoiseTol);
   EXPECT_GT(r.samples.back().block.p_WB_m.z(), r.samples.front().block.p_WB_m.z() + 0.1) << "reeled in";
 }
@@ -124,13 +124,14 @@ void ExpectConstantTorqueAcceleratesAsTheClosedForm(const std::vector<std::strin
   const double mass = m.block_kg + m.tether_kg;
   const double a = (w.torque_N_m / w.drum_radius_m - w.friction_N_m / w.drum_radius_m - mass * m.g) / (mass + m.reflected_kg);
   EXPECT_NEAR(Acceleration(r, 0.05, 0.3), a, kExactTol * a);
-  RecordRelativeError("acceleration", "(tau/r - f/r - m g) / (m + J/r^2)", Acceleration(r, 0.05, 0.3), a, kExactTol);
+  RecordRelativeError("acceleration", "(tau/r - f/r - m g) / (m + J/r^2)", Acceleration(r, 0.05, 0.3), a, kExactTol,
+                      "m/s^2");
   const auto block = StatOf(r, 0.05, [](const auto& s) { return s.tethers[0].block_end_N; });
   const auto drum = StatOf(r, 0.05, [](const auto& s) { return s.tethers[0].far_end_N; });
   EXPECT_NEAR(block.mean, m.block_kg * (m.g + a), kExactTol * m.block_kg * (m.g + a));
   EXPECT_NEAR(drum.mean, mass * (m.g + a), kExactTol * mass * (m.g + a));
-  RecordRelativeError("block-end tension", "m_block (g + a)", block.mean, m.block_kg * (m.g + a), kExactTol);
-  RecordRelativeError("drum-end tension", "(m_block + m_tether) (g + a)", drum.mean, mass * (m.g + a), kExactTol);
+  RecordRelativeError("block-end tension", "m_block (g + a)", block.mean, m.block_kg * (m.g + a), kExactTol, "N");
+  RecordRelativeError("drum-end tension", "(m_block + m_tether) (g + a)", drum.mean, mass * (m.g + a), kExactTol, "N");
   EXPECT_LT(block.rel_std, kNoiseTol);
 }
 
@@ -151,10 +152,10 @@ void ExpectBrakeLowersAsTheClosedForm(const std::vector<std::string>& solver) {
   const double a_down = (mass * m.g - (w.brake_torque_N_m + w.friction_N_m) / w.drum_radius_m) / (mass + m.reflected_kg);
   EXPECT_NEAR(-Acceleration(r, 0.05, 0.6), a_down, kExactTol * a_down);
   RecordRelativeError("descent's acceleration", "(m g - (brake + f)/r) / (m + J/r^2)", -Acceleration(r, 0.05, 0.6),
-                      a_down, kExactTol);
+                      a_down, kExactTol, "m/s^2");
   const auto block = StatOf(r, 0.05, [](const auto& s) { return s.tethers[0].block_end_N; });
   EXPECT_NEAR(block.mean, m.block_kg * (m.g - a_down), kExactTol * m.block_kg * (m.g - a_down));
-  RecordRelativeError("block-end tension", "m_block (g - a)", block.mean, m.block_kg * (m.g - a_down), kExactTol);
+  RecordRelativeError("block-end tension", "m_block (g - a)", block.mean, m.block_kg * (m.g - a_down), kExactTol, "N");
   const auto& last = r.samples.back();
   EXPECT_GT(last.tethers[0].winch_length_m, r.scenario.tethers[0].length_m + 0.05) << "paid out as it lowered";
   const auto stretch = StatOf(r, 0.0, [](const auto& s) { return s.tethers[0].stretch; });
@@ -187,7 +188,7 @@ TEST(Winch, RatchetHoldsWithTheMotorOffAndReleasesWithout) {
   // sinking at all from 0.5 s to 5 s (Bullet's joint limit, whose error goes
   // to the split impulse, let it sink 0.117 mm/s).
   EXPECT_LT(SinkRate_m_s(r, 0.5), 1e-8);
-  RecordRelativeError("held block-end tension", "m_block g", block.mean, m.block_kg * m.g, kTensionTol);
+  RecordRelativeError("held block-end tension", "m_block g", block.mean, m.block_kg * m.g, kTensionTol, "N");
   RecordBound("sinking speed on the ratchet, 0.5-5 s", "0", SinkRate_m_s(r, 0.5), 1e-8, "m/s");
   // Without the pawl the block falls, turning the free drum: a = m g / (m + J / r^2).
   std::vector<std::string> free = off;
@@ -198,7 +199,8 @@ TEST(Winch, RatchetHoldsWithTheMotorOffAndReleasesWithout) {
   const double mass = m.block_kg + m.tether_kg;
   const double a = mass * m.g / (mass + m.reflected_kg);
   EXPECT_NEAR(-Acceleration(f, 0.05, 0.3), a, kExactTol * a);
-  RecordRelativeError("free drum: acceleration", "m g / (m + J/r^2)", -Acceleration(f, 0.05, 0.3), a, kExactTol);
+  RecordRelativeError("free drum: acceleration", "m g / (m + J/r^2)", -Acceleration(f, 0.05, 0.3), a, kExactTol,
+                      "m/s^2");
 }
 
 TEST(Winch, EndStopHoldsTheChainAtTheDrum) {
@@ -244,9 +246,9 @@ void ExpectDrumOnARobotReelsItInAsTheClosedForm(const std::vector<std::string>& 
   const auto block = StatOf(r, 0.05, [](const auto& x) { return x.tethers[0].block_end_N; });
   EXPECT_NEAR(drum.mean, M * a, kDrumEndTol * M * a);
   EXPECT_NEAR(block.mean, M * a, kBlockEndTol * M * a);
-  RecordRelativeError("robot's acceleration", "(tau/r) / (M + J/r^2)", accel_of(r), a, kAccelTol);
-  RecordRelativeError("rope tension at the drum", "M a", drum.mean, M * a, kDrumEndTol);
-  RecordRelativeError("block-end tension", "M a", block.mean, M * a, kBlockEndTol);
+  RecordRelativeError("robot's acceleration", "(tau/r) / (M + J/r^2)", accel_of(r), a, kAccelTol, "m/s^2");
+  RecordRelativeError("rope tension at the drum", "M a", drum.mean, M * a, kDrumEndTol, "N");
+  RecordRelativeError("block-end tension", "M a", block.mean, M * a, kBlockEndTol, "N");
   EXPECT_LT(drum.rel_std, 1e-6);
   // The rope is reeled in as fast as the robot comes: the chain stays put.
   const testing::Sample& last = r.samples.back();
@@ -265,8 +267,8 @@ void ExpectDrumOnARobotReelsItInAsTheClosedForm(const std::vector<std::string>& 
   EXPECT_NEAR(accel_of(tree), a, kAccelTol * a);
   const auto tree_block = StatOf(tree, 0.05, [](const auto& x) { return x.tethers[0].block_end_N; });
   EXPECT_NEAR(tree_block.mean, M * a, 1e-3 * M * a);
-  RecordRelativeError("tree: robot's acceleration", "(tau/r) / (M + J/r^2)", accel_of(tree), a, kAccelTol);
-  RecordRelativeError("tree: block-end tension (momentum balance)", "M a", tree_block.mean, M * a, 1e-3);
+  RecordRelativeError("tree: robot's acceleration", "(tau/r) / (M + J/r^2)", accel_of(tree), a, kAccelTol, "m/s^2");
+  RecordRelativeError("tree: block-end tension (momentum balance)", "M a", tree_block.mean, M * a, 1e-3, "N");
 }
 
 TEST(Winch, DrumOnARobotReelsItInAsTheClosedForm) {
