@@ -57,17 +57,22 @@ def run_group(build, binary, flt, xml_dir):
 
 
 def records(xml):
-    """(test, failed, quantity, reference, measured, tolerance, unit) per recorded comparison, in order."""
-    out = []
+    """(test, failed, quantity, reference, measured, tolerance, unit) per recorded comparison, in order;
+    and (test, first line of its failure) for each test that recorded none (it stopped at an earlier
+    assertion)."""
+    out, silent = [], []
     for case in ET.parse(xml).getroot().iter("testcase"):
         test = case.get("classname") + "." + case.get("name")
-        failed = case.find("failure") is not None
+        failure = case.find("failure")
         props = [p for p in case.iter("property") if p.get("name", "").startswith("validation_")]
         props.sort(key=lambda p: int(p.get("name").split("_")[1]))
         for p in props:
             quantity, reference, measured, tolerance, unit = p.get("value").split("|")
-            out.append((test, failed, quantity, reference, float(measured), float(tolerance), unit))
-    return out
+            out.append((test, failure is not None, quantity, reference, float(measured), float(tolerance), unit))
+        if not props and failure is not None:
+            lines = (failure.get("message") or "").strip().splitlines() if failure is not None else []
+            silent.append((test, next((x for x in lines if x.strip() and not x.startswith("/")), "failed")))
+    return out, silent
 
 
 RELATIVE_UNITS = ("relative", "of the length", "of the mean")
@@ -109,10 +114,15 @@ def main():
         parts = [stamp(os.path.join(build, "tethersim")) + " Regenerate with `python3 scripts/validation_report.py`."]
         missing = []
         for binary, _, title, what in GROUPS:
-            rows = records(xmls[binary])
+            rows, silent = records(xmls[binary])
             if not rows:
                 missing.append(binary)
-            parts.append(f"### {title}\n\n`tests/{binary}.cpp`: {what}.\n\n{table(rows)}")
+            part = f"### {title}\n\n`tests/{binary}.cpp`: {what}.\n\n{table(rows)}"
+            if silent:
+                part += ("\n\nStopped before a comparison: " +
+                         "; ".join(f"`{t}`" + (" (known_failing)" if "KnownFailing" in t else "") + f": {m}"
+                                   for t, m in silent) + ".")
+            parts.append(part)
     body = "\n\n".join(parts) + "\n"
     if args.print:
         print(body)

@@ -212,6 +212,9 @@ TEST(Winch, EndStopHoldsTheChainAtTheDrum) {
   const WinchConfig& w = s.tethers[0].end.winch;
   const auto& last = r.samples.back();
   EXPECT_NEAR(last.tethers[0].winch_length_m, s.tethers[0].length_m - w.reel_in_max_m + w.drum_radius_m, 1e-4);
+  testing::RecordAbsoluteError("tether length at the end stop", "the chain plus the drum's radius",
+                               last.tethers[0].winch_length_m,
+                               s.tethers[0].length_m - w.reel_in_max_m + w.drum_radius_m, 1e-4, "m");
   EXPECT_NEAR(last.tethers[0].winch_speed_m_s, 0.0, 1e-3);
   EXPECT_NEAR(last.tethers[0].block_end_N, s.block.mass_kg * s.gravity_m_s2, 1e-3);
 }
