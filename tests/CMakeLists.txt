@@ -99,7 +99,7 @@ endforeach()
 # The Python module's tests (pytest under the interpreter the module is built
 # for, Debian's /usr/bin/python3), one CTest test per file, label `python`.
 if(TETHERSIM_BUILD_PYTHON)
-  foreach(case load stepping commands faults examples typing docs)
+  foreach(case load stepping commands faults examples typing docs doc_commands)
     add_test(NAME Python.${case}
              COMMAND ${TETHERSIM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/python/tests/test_${case}.py)
     set_tests_properties(Python.${case} PROPERTIES LABELS python TIMEOUT 600

@@ -1,4 +1,5 @@
-"""The scenario keys the docs name exist: every `a.b.c` in README.md,
+"""The scenario keys the docs name exist (the commands, links and commits the
+docs show: test_doc_commands.py): every `a.b.c` in README.md,
 CONTRIBUTING.md and docs/*.md whose first part is a scenario section must be
 a scenario key (robots[0].x_m and robots.0.x_m as robots[].x_m), a section
 of keys, or a key of the summary.json a run writes; file names (plan.json)
