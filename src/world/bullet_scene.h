@@ -1,5 +1,6 @@
 // The Bullet objects of one world: solver, ground, block, tethers, robots.
-// Internal to the world library.
+// World frame W (z up, the ground at z = 0), SI units. Internal to the world
+// library.
 #pragma once
 
 #include <btBulletDynamicsCommon.h>

@@ -1,5 +1,7 @@
 // One robot in Bullet: a box chassis on four wheels, each a rigid body on a
-// motorised hinge, driven by wheel speed targets or wheel torques. Internal.
+// motorised hinge, driven by wheel speed targets or wheel torques. Robot
+// frame: x forward, z up; world frame W for poses; rad/s, N m, metres.
+// Internal.
 #pragma once
 
 #include <btBulletDynamicsCommon.h>

@@ -1,5 +1,5 @@
 // Running statistics of a run, folded in sample by sample, and the metrics of
-// summary.json computed from them.
+// summary.json computed from them. SI units (s, N, m, rad), world frame.
 #pragma once
 
 #include <string>

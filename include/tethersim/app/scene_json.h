@@ -1,5 +1,6 @@
 // scene.json: the geometry a replay needs (block, robots, tethers, target
-// pose), written beside summary.json so that a viewer needs no YAML.
+// pose), written beside summary.json so that a viewer needs no YAML. Poses
+// in the world frame W (z up), shapes in the body frame B; metres, radians.
 #pragma once
 
 #include <Eigen/Geometry>

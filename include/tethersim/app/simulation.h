@@ -2,6 +2,7 @@
 // advanced a physics step at a time (Step) or to the end (Run), with the
 // samples written at the output rate. Robots can be driven from outside
 // (wheel speed or torque targets, desired tensions for their trackers).
+// Time in s (one step is solver.time_step_s), world frame, SI units.
 #pragma once
 
 #include <functional>

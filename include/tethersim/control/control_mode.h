@@ -2,7 +2,8 @@
 // manipulation), the waypoint being steered to, translate-first sequencing
 // (slide at the sliding tilt, then turn), and holding with hysteresis (it
 // begins once the errors are within settle_fraction of the tolerances and ends
-// when either leaves its tolerance). Pure logic.
+// when either leaves its tolerance). Pure logic; errors in rad and m, times
+// in s.
 #pragma once
 
 #include <vector>

@@ -1,6 +1,8 @@
 // Everything that controls a run: the grasp controller, one tension tracker
 // per robot that holds a tether and one per winch, and a station keeper per
-// robot that carries a winch, updated at the control rate.
+// robot that carries a winch, updated at the control rate (control.rate_hz,
+// Hz). Reads the world's plain state (world frame, SI) and gives wheel and
+// drum commands (rad/s or N m).
 #pragma once
 
 #include <memory>

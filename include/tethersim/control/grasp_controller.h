@@ -4,6 +4,7 @@
 // support in the modes of the asked motion, and allocates the tensions with
 // the LP (math/wrench_allocation.h) within each tether's bounds (its robot's
 // traction and motors). Pure computation over plain state; no physics.
+// World frame W (z up); wrenches about the pivot in N and N m, tensions in N.
 #pragma once
 
 #include <Eigen/Core>

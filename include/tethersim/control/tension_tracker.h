@@ -2,7 +2,8 @@
 // own tether's desired and measured tension to wheel commands, left and right
 // (skid steering: it turns to keep its tether in line behind it). Each robot
 // has its own and knows nothing of the others. Forward (away from the block)
-// raises the tension.
+// raises the tension. Tensions in N; commands wheel speeds (rad/s) or wheel
+// torques (N m); headings about world +z (rad).
 #pragma once
 
 #include "tethersim/scenario/scenario.h"

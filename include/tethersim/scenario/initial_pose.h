@@ -1,5 +1,7 @@
 // Where things start: the block's pose and each tether's end points, from a
 // scenario alone (pure geometry, used by the loader's checks and the world).
+// World frame W (z up, the ground at z = 0), body frame B (origin at the
+// centre of mass); metres and radians.
 #pragma once
 
 #include <Eigen/Core>

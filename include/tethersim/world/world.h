@@ -1,6 +1,7 @@
 // The physical world of a scenario: ground, block, tethers with an end force
 // sensor at each end, and wheeled robots. The only door to Bullet; everything
-// it returns is plain data. Advance with Step().
+// it returns is plain data. Advance with Step(). World frame W (x along the
+// report's pull, z up, the ground at z = 0); SI units (m, kg, s, N, N m, rad).
 #pragma once
 
 #include <memory>
