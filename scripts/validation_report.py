@@ -71,7 +71,9 @@ def records(xml):
             out.append((test, failure is not None, quantity, reference, float(measured), float(tolerance), unit))
         if not props and failure is not None:
             lines = (failure.get("message") or "").strip().splitlines() if failure is not None else []
-            silent.append((test, next((x for x in lines if x.strip() and not x.startswith("/")), "failed")))
+            silent.append((test, lines[-1].strip() if lines else "failed"))
+        if failure is not None and "KnownFailing" not in test:
+            print(f"warning: {test} failed (it is not known_failing)", file=sys.stderr)
     return out, silent
 
 
