@@ -191,8 +191,9 @@ GraspCommand GraspController::Update(double t_s, const BlockState& block, const 
   // The tip guard: within control.tip_guard_rad of the balance angle the
   // tilt comes first. A slide or a turn of the support that the tethers
   // cannot pay for without a residual is not asked; the support is held
-  // where it is and the tilt balanced.
-  if (a.status != AllocationStatus::kOk &&
+  // where it is and the tilt balanced. A body that rolls (a lying
+  // cylinder) has no balance angle.
+  if (a.status != AllocationStatus::kOk && roll_r_m_ <= 0 &&
       TipGuardFor(est, s_.block.mass_kg, s_.gravity_m_s2, cfg_.tip_guard_rad).share >= 1.0) {
     std::vector<SpatialContact> held_ground;
     AllocationProblem held = Problem(est, cmd, true, &held_ground);

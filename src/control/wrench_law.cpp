@@ -55,7 +55,8 @@ WrenchLawParams WrenchLawFromScenario(const Scenario& s) {
   p.integral_window_m = c.integral_window_m;
   p.integral_torque_limit_N_m = c.integral_torque_limit_N_m;
   p.integral_force_limit_N = c.integral_force_limit_N;
-  p.tip_stiffness_ratio = c.tip_stiffness_ratio;
+  // A body that rolls as it tilts (a lying cylinder) has no balance angle.
+  p.tip_stiffness_ratio = RollingRadius(s.block, p.tilt_axis_B) > 0 ? 0.0 : c.tip_stiffness_ratio;
   p.tip_guard_rad = c.tip_guard_rad;
   return p;
 }

@@ -284,8 +284,8 @@ void VisitControl(Keys& k, ControlConfig& c) {
   k.NonNeg(c.tip_guard_rad, "control.tip_guard_rad", "rad",
            "the tip guard: while the block is on an edge within this angle of its balance angle, a slide or turn of the "
            "support the tethers cannot pay for without a residual is not asked (the support is held, the tilt balanced); "
-           "and analyze asks a tilt target's tethers to bring the block back from this far beyond the far edge of its "
-           "angle tolerance, where that is past the balance angle (0: no guard; docs/control.md)");
+           "and analyze asks the tethers of a tilt whose angle tolerance reaches past the balance angle to bring the block "
+           "back from this far beyond the tolerance's far edge (0: no guard; docs/control.md)");
   k.Pos(c.angle_tolerance_rad, "control.angle_tolerance_rad", "rad", "goal tolerance on the angle");
   k.Pos(c.x_tolerance_m, "control.x_tolerance_m", "m", "goal tolerance on x");
   k.NonNeg(c.min_tension_N, "control.min_tension_N", "N", "tensions below this (pushing) are clamped to it");
