@@ -11,7 +11,7 @@ control:
   tilt_axis: x                # x: tilt in the body x-z plane onto the -x or +x bottom edge (the thesis) | y: in the y-z plane
   x_reference: pivot          # pivot (the bottom edge the block tips on) | centre
   accel_time_s: 0.5           # T: alpha = 4 dtheta / T^2, a = 4 dx / T^2 (the thesis: 15 s; see docs/control.md)
-  tip_guard_rad: 0.2          # tip guard: within this of the balance angle a slide the tethers cannot pay for is not asked; analyze asks for bring-back from this far past a tolerance that reaches past it (0: off)
+  tip_guard_rad: 0.2          # tip guard: within this of the balance angle a slide or turn the tethers cannot pay for is not asked; analyze asks for bring-back from this far past a tolerance that reaches past it (0: off)
   tip_stiffness_ratio: 0.0    # tip guard: the rule's stiffness about the edge at least this x gravity's m g h near the balance angle (0: off; docs/control.md)
   angle_tolerance_rad: 0.1
   x_tolerance_m: 0.05

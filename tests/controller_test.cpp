@@ -127,6 +127,35 @@ TEST(GraspController, StaticFrictionKeepsTheMomentWithOneTetherAtItsMinimum) {
   EXPECT_LE(std::abs(W(0)), s.block.ground_mu * normal + 1e-12);
 }
 
+// The thesis's tethers on a block in pose b, pulled toward their robots.
+std::vector<TetherReading> TautAt(const BlockState& b, double t) {
+  return {Reading(b.p_WB_m + b.R_WB * Eigen::Vector3d(-0.15, 0, 0.25), Eigen::Vector3d(-0.75, 0, 0.025), t),
+          Reading(b.p_WB_m + b.R_WB * Eigen::Vector3d(0.15, 0, -0.25), Eigen::Vector3d(0.80, 0, 0.025), t)};
+}
+
+TEST(GraspController, NearTheBalanceAngleTheTipGuardHoldsTheSupportRatherThanAskAnImpossibleSlide) {
+  // At -0.5 rad, 0.04 rad before the balance angle, asked to slide 0.2 m
+  // along -y, which no tether can pull: with the support sliding (friction
+  // mu N against the slide) the wrench is not met; held (the edge's
+  // friction cones), the tilt's balance and the asked force are.
+  const std::vector<std::string> task = {"control.target_angle_rad=-0.5", "control.target_dy_m=-0.2",
+                                         "control.sequence=simultaneous", "control.pretension_N=0"};
+  const BlockState b = Tilted(-0.5);
+  std::vector<std::string> off = task;
+  off.push_back("control.tip_guard_rad=0");
+  GraspController plain(Thesis(off), {0, 1}, 0.01);
+  const GraspCommand p = plain.Update(0.0, b, Corners(b, false), TautAt(b, 0.5));
+  EXPECT_FALSE(p.support_held);
+  EXPECT_NE(p.status, GraspStatus::kMet);
+  GraspController guarded(Thesis(task), {0, 1}, 0.01);
+  const GraspCommand g = guarded.Update(0.0, b, Corners(b, false), TautAt(b, 0.5));
+  EXPECT_TRUE(g.support_held);
+  EXPECT_EQ(g.status, GraspStatus::kMet);
+  // Far from the balance angle (upright on its base) the guard does nothing.
+  GraspController upright(Thesis(task), {0, 1}, 0.01);
+  EXPECT_FALSE(upright.Update(0.0, Upright(), Corners(Upright(), true), TautAt(Upright(), 0.5)).support_held);
+}
+
 TEST(GraspController, HoldingBeginsInsideTheSettleFractionAndEndsOutsideTheTolerance) {
   const Scenario s = Thesis({"control.target_angle_rad=-0.5", "control.settle_fraction=0.5"});
   GraspController g(s, {0, 1}, 0.01);

@@ -174,7 +174,8 @@ double LargestTilt(const testing::Recorded& r) {
 // A tilt to -0.45 rad, 0.09 rad before the balance angle (docs/control.md,
 // "Tilts and toppling"). The grasp the planner chose before it asked for
 // bring-back beyond the tolerance is refused up front, and run anyway it
-// falls onto its side; planned now, the task converges and stays, its tilt
+// falls onto its side (a failure the test asserts: a controller that some
+// day holds even this grasp should change the test, not fail it silently); planned now, the task converges and stays, its tilt
 // never beyond where the analysis has its tethers bring it back from (the
 // tolerance's far edge and control.tip_guard_rad on: 0.75 rad; measured, at
 // most 0.568 rad, past the balance angle for a moment).

@@ -2,7 +2,8 @@
 # kg block to -0.45 rad onto its -x bottom edge (the balance angle is 0.540
 # rad) with the grasp `tethersim plan-attachments` chose for it before
 # commit 973a9bc (the task battery's tilt run_0000): two tethers on the -x
-# face tip it, one low on the +y face is its only way back. It holds at the
+# face tip it; one on the +y face, 0.15 m above the centre, pulling toward
+# +x, is its only way back. It holds at the
 # target, but its angle tolerance reaches past the balance angle and from
 # there, 0.2 rad on (control.tip_guard_rad), the tethers cannot bring it
 # back. analyze refuses it ("bring back from the tolerance's far edge");

@@ -130,6 +130,7 @@ Json SummaryJson(const Scenario& s, const std::vector<std::string>& overrides, c
                         {"infeasible_steps", c.infeasible_steps},
                         {"within_reach_steps", c.within_reach_steps},
                         {"failed_steps", c.failed_steps},
+                        {"support_held_steps", c.support_held_steps},
                         {"max_residual_N", Num(c.max_residual_N)},
                         {"max_residual_N_m", Num(c.max_residual_N_m)}}},
         {"infeasible_steps", c.infeasible_steps},

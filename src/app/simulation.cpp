@@ -162,6 +162,7 @@ bool Simulation::Step(const ControlHook& after_control) {
     if (g.status == GraspStatus::kOutOfReach) ++cm.infeasible_steps;
     if (g.status == GraspStatus::kWithinReach) ++cm.within_reach_steps;
     if (g.status == GraspStatus::kFailed) ++cm.failed_steps;
+    if (g.support_held) ++cm.support_held_steps;
     cm.max_residual_N = std::max(cm.max_residual_N, g.residual_N);
     cm.max_residual_N_m = std::max(cm.max_residual_N_m, g.residual_N_m);
     for (const int t : control_->tethers())

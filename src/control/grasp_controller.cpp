@@ -193,7 +193,9 @@ GraspCommand GraspController::Update(double t_s, const BlockState& block, const 
   // cannot pay for without a residual is not asked; the support is held
   // where it is and the tilt balanced. A body that rolls (a lying
   // cylinder) has no balance angle.
-  if (a.status != AllocationStatus::kOk && roll_r_m_ <= 0 &&
+  // (A held support changes the problem only where a slide may be asked.)
+  const bool may_slide = cfg_.friction_feedforward > 0 && !cmd.holding;
+  if (a.status != AllocationStatus::kOk && may_slide && roll_r_m_ <= 0 &&
       TipGuardFor(est, s_.block.mass_kg, s_.gravity_m_s2, cfg_.tip_guard_rad).share >= 1.0) {
     std::vector<SpatialContact> held_ground;
     AllocationProblem held = Problem(est, cmd, true, &held_ground);
@@ -202,6 +204,7 @@ GraspCommand GraspController::Update(double t_s, const BlockState& block, const 
       problem = std::move(held);
       ground = std::move(held_ground);
       a = std::move(b);
+      cmd.support_held = true;
     }
   }
   cmd.status = Classify(a, problem, ground);

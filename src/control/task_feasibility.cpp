@@ -442,11 +442,11 @@ TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only) {
       out.motions.push_back(back);
     };
     bring_back(Motion::kBringBack, X, at);
-    if (t.tilt_rad != 0.0 && c.angle_tolerance_rad > 0 && roll_r <= 0) {
+    if (t.tilt_rad != 0.0 && c.angle_tolerance_rad > 0 && c.tip_guard_rad > 0 && roll_r <= 0) {
       // A tolerance band that reaches past the balance angle: from
       // control.tip_guard_rad beyond its far edge the tethers must bring
       // the block back (an approach overshoots the band).
-      const auto tilted = [&](double tilt_rad) {
+      const auto at_tilt = [&](double tilt_rad) {
         TargetPose pose = t;
         pose.tilt_rad = tilt_rad;
         pose.R_WB = TiltedOrientation(t.yaw_rad, c.tilt_axis, tilt_rad);
@@ -454,12 +454,12 @@ TaskFeasibility AnalyzeTask(const Scenario& s, bool needed_only) {
       };
       const double edge_rad = t.tilt_rad + std::copysign(c.angle_tolerance_rad, t.tilt_rad);
       Eigen::Isometry3d X_edge;
-      const Start at_edge = placed(tilted(edge_rad), &X_edge);
+      const Start at_edge = placed(at_tilt(edge_rad), &X_edge);
       const std::vector<TipEdge> edges = TipEdges(s, at_edge);
       if (SupportIsLine(at_edge.support_W) && !edges.empty() &&
           (X_edge.translation() - edges.front().mid_W).dot(edges.front().out_W) > 1e-9) {
         Eigen::Isometry3d X_far;
-        const Start at_far = placed(tilted(edge_rad + std::copysign(c.tip_guard_rad, t.tilt_rad)), &X_far);
+        const Start at_far = placed(at_tilt(edge_rad + std::copysign(c.tip_guard_rad, t.tilt_rad)), &X_far);
         bring_back(Motion::kBringBackFromBand, X_far, at_far);
       }
     }

@@ -1,11 +1,8 @@
 #include "tethersim/control/wrench_law.h"
 
-#include "tethersim/control/tip_guard.h"
-
 #include <Eigen/Geometry>
-#include <algorithm>
-#include <cmath>
 
+#include "tethersim/control/tip_guard.h"
 #include "tethersim/scenario/initial_pose.h"
 #include "tethersim/scenario/object_geometry.h"
 
@@ -74,18 +71,19 @@ Wrench WrenchLaw::Update(const ObjectEstimate& est, const PoseError& e, bool sti
     const Eigen::Vector2d a = 4.0 * CapNorm(e.position_xy, p_.max_position_m) / T2;
     W.head<2>() = p_.mass_kg * a;
     W.tail<3>() = I_pivot * alpha;
-    const TipGuard g = TipGuardFor(est, p_.mass_kg, p_.gravity_m_s2, p_.tip_guard_rad);
-    if (p_.tip_stiffness_ratio > 0 && g.on_edge && g.share > 0) {
+    if (p_.tip_stiffness_ratio > 0) {
+      const TipGuard guard = TipGuardFor(est, p_.mass_kg, p_.gravity_m_s2, p_.tip_guard_rad);
       // On an edge gravity pushes a tilt on (an inverted pendulum) and the
       // tensions lag the rule: near the balance angle the stiffness about the
       // edge is at least tip_stiffness_ratio x gravity's.
-      const Eigen::Vector3d& axis = g.over_W;
-      const Eigen::Vector3d r_e = est.p_com_W - g.p_edge_W;
+      const Eigen::Vector3d& axis = guard.over_W;
+      const Eigen::Vector3d r_e = est.p_com_W - guard.p_edge_W;
       const Eigen::Matrix3d I_edge =
           I_com + p_.mass_kg * (r_e.squaredNorm() * Eigen::Matrix3d::Identity() - r_e * r_e.transpose());
       const double rule = 4.0 * axis.dot(I_edge * axis) / T2;
-      const double need = g.share * p_.tip_stiffness_ratio * g.k_tip_N_m_rad;
-      if (need > rule) W.tail<3>() += (need - rule) * CapNorm(e.rotation_W, p_.max_rotation_rad).dot(axis) * axis;
+      const double need = guard.share * p_.tip_stiffness_ratio * guard.k_tip_N_m_rad;
+      if (guard.on_edge && need > rule)
+        W.tail<3>() += (need - rule) * CapNorm(e.rotation_W, p_.max_rotation_rad).dot(axis) * axis;
     }
   }
   W(2) = p_.mass_kg * p_.gravity_m_s2;

@@ -49,6 +49,7 @@ struct ControlMetrics {
   long infeasible_steps = 0;       // the wrench was out of reach of the tethers and the ground's whole friction cones
   long within_reach_steps = 0;     // not met as asked, but within reach of the tethers and the whole friction cones
   long failed_steps = 0;           // the solver failed
+  long support_held_steps = 0;     // the tip guard held the support (control.tip_guard_rad), whatever the status
   double max_residual_N = 0.0;     // the largest unmet force and moment of any step
   double max_residual_N_m = 0.0;
   double max_wheel_torque_N_m = 0.0;

@@ -47,6 +47,8 @@ struct GraspCommand {
   PoseError error;                  // toward the current waypoint
   int ground_contacts = 0;          // support points from the physics (before the lift-off modes)
   bool stalled = false;
+  bool support_held = false;        // the tip guard held the support (control.tip_guard_rad): this step's
+                                    // allocation is the re-solve with no support point sliding
 };
 
 class GraspController {

@@ -285,7 +285,8 @@ struct ControlConfig {
   XReference x_reference;
   double accel_time_s;         // T in alpha = 4 dtheta / T^2
   double tip_stiffness_ratio;  // on an edge: the rule's stiffness about it is at least this x gravity's tipping stiffness
-  double tip_guard_rad;        // in full within this of the balance angle, none beyond twice it
+  double tip_guard_rad;        // the tip guard: the support held within this of the balance angle; analyze's bring-back
+                               // from this beyond a tolerance reaching past it; the stiffness in full within it (0: off)
   double angle_tolerance_rad;
   double x_tolerance_m;
   double min_tension_N;        // infeasible (pushing) tensions are clamped to this
