@@ -39,7 +39,8 @@ TEST_P(SpatialConverges, AndStaysWithinItsTolerances) {
 
 const std::vector<std::string> kScenes = {"turn_three_velocity",       "turn_three_torque",      "tip_edge45_velocity",
                                           "tip_edge45_torque",         "path_l_velocity",        "path_l_torque",
-                                          "slide_diagonal_4_velocity", "slide_diagonal_4_torque", "turn_half_three_velocity"};
+                                          "slide_diagonal_4_velocity", "slide_diagonal_4_torque", "turn_half_three_velocity",
+                                          "tip_edge45_pos_velocity",   "tip_edge45_pos_torque"};
 std::string Name(const ::testing::TestParamInfo<std::string>& i) { return i.param; }
 INSTANTIATE_TEST_SUITE_P(Spatial, SpatialConverges, ::testing::ValuesIn(kScenes), Name);
 // The large motions repositioning does not do yet (docs/control.md,
